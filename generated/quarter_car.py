@@ -1,0 +1,714 @@
+# symveh-generated: written by `symveh generate` from quarter_car.py; do not edit by hand.
+# model-sha256: 5b0d42d2afaf2526f103cd7daee6171344dde47e73634dabd1162e620106c023
+# sympy-version: 1.14.0
+# symveh-version: 0.1.0
+# body-sha256: f288d77e55d2c6469c1444f06fdcd01ec0f6f2dafff00618dfbdcdd2a36069a4
+"""Generated numeric code for the model 'quarter_car': Quarter car (dual spring-mass-damper) on a road input.
+
+Plain numpy, vectorized over parameter arrays: every argument broadcasts,
+and every matrix comes back with its axes last, shape (..., rows, cols).
+"""
+
+import numpy
+
+MODEL = 'quarter_car'
+PARAMETERS = ('m_s', 'm_u', 'k_s', 'c_s', 'k_t', 'c_t')
+UNITS = {'m_s': 'kg', 'm_u': 'kg', 'k_s': 'N/m', 'c_s': 'N*s/m', 'k_t': 'N/m', 'c_t': 'N*s/m'}
+DEFAULTS = {'m_s': 227.0, 'm_u': 22.7, 'k_s': 81000.0, 'c_s': 7710.0, 'k_t': 350000.0, 'c_t': 0.0}
+COORDINATES = ('z_s', 'z_u')
+INPUTS = ('z_r',)
+OUTPUTS = ('z_s', 'z_u', 'travel', 'tyre_deflection', 'body_acceleration')
+STATES = ('z_s', 'z_u', 'z_s_dot', 'p_z_u')
+NONLINEAR_STATES = ('z_s', 'z_u', 'z_s_dot', 'z_u_dot')
+NUM_DEGREE = ((2,), (3,), (3,), (4,), (4,))
+
+
+def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Mass matrix M of the linear model.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 2, 2)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _M = numpy.zeros((4,) + shape)
+    _M[0] = m_s
+    _M[3] = m_u
+    _M = numpy.moveaxis(_M.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _M
+
+
+def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Damping matrix C of the linear model.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 2, 2)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c0 = -c_s
+    _c1 = c_s + c_t
+    _C = numpy.zeros((4,) + shape)
+    _C[0] = c_s
+    _C[1] = _c0
+    _C[2] = _c0
+    _C[3] = _c1
+    _C = numpy.moveaxis(_C.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Stiffness matrix K of the linear model.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    K : numpy.ndarray, shape (..., 2, 2)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c2 = -k_s
+    _c3 = k_s + k_t
+    _K = numpy.zeros((4,) + shape)
+    _K[0] = k_s
+    _K[1] = _c2
+    _K[2] = _c2
+    _K[3] = _c3
+    _K = numpy.moveaxis(_K.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _K
+
+
+def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 2, 1)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _B0 = numpy.zeros((2,) + shape)
+    _B0[1] = k_t
+    _B0 = numpy.moveaxis(_B0.reshape((2, 1) + shape), (0, 1), (-2, -1))
+    return _B0
+
+
+def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    B1 : numpy.ndarray, shape (..., 2, 1)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _B1 = numpy.zeros((2,) + shape)
+    _B1[1] = c_t
+    _B1 = numpy.moveaxis(_B1.reshape((2, 1) + shape), (0, 1), (-2, -1))
+    return _B1
+
+
+def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """State matrix A of x' = A x + B u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., 4, 4)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c1 = c_s + c_t
+    _c3 = k_s + k_t
+    _c4 = m_s**(-1.0)
+    _c5 = _c4*k_s
+    _c6 = -_c5
+    _c7 = _c4*c_s
+    _c8 = -_c7
+    _c9 = m_u**(-1.0)
+    _c10 = _c9*k_s
+    _c11 = -_c3*_c9
+    _c12 = _c9*c_s
+    _c13 = -_c1*_c9
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[8] = _c6
+    _A[9] = _c5
+    _A[10] = _c8
+    _A[11] = _c7
+    _A[12] = _c10
+    _A[13] = _c11
+    _A[14] = _c12
+    _A[15] = _c13
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _A
+
+
+def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Input matrix B of x' = A x + B u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    B : numpy.ndarray, shape (..., 4, 1)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c4 = m_s**(-1.0)
+    _c7 = _c4*c_s
+    _c9 = m_u**(-1.0)
+    _c14 = _c9*c_t
+    _c15 = _c14*_c7
+    _c16 = c_s*c_t
+    _c17 = (-_c16 - c_t**2 + k_t*m_u)/m_u**2
+    _B = numpy.zeros((4,) + shape)
+    _B[1] = _c14
+    _B[2] = _c15
+    _B[3] = _c17
+    _B = numpy.moveaxis(_B.reshape((4, 1) + shape), (0, 1), (-2, -1))
+    return _B
+
+
+def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Output matrix C of y = C x + D u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 5, 4)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c4 = m_s**(-1.0)
+    _c5 = _c4*k_s
+    _c6 = -_c5
+    _c7 = _c4*c_s
+    _c8 = -_c7
+    _C = numpy.zeros((20,) + shape)
+    _C[0] = 1
+    _C[5] = 1
+    _C[8] = 1
+    _C[9] = -1
+    _C[13] = 1
+    _C[16] = _c6
+    _C[17] = _c5
+    _C[18] = _c8
+    _C[19] = _c7
+    _C = numpy.moveaxis(_C.reshape((5, 4) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Feedthrough matrix D of y = C x + D u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    D : numpy.ndarray, shape (..., 5, 1)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c4 = m_s**(-1.0)
+    _c7 = _c4*c_s
+    _c9 = m_u**(-1.0)
+    _c14 = _c9*c_t
+    _c15 = _c14*_c7
+    _D = numpy.zeros((5,) + shape)
+    _D[3] = -1
+    _D[4] = _c15
+    _D = numpy.moveaxis(_D.reshape((5, 1) + shape), (0, 1), (-2, -1))
+    return _D
+
+
+def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """State space A, B, C, D in one call (shared subexpressions computed once).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., nx, nx)
+    B : numpy.ndarray, shape (..., nx, nu)
+    C : numpy.ndarray, shape (..., ny, nx)
+    D : numpy.ndarray, shape (..., ny, nu)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c1 = c_s + c_t
+    _c3 = k_s + k_t
+    _c4 = m_s**(-1.0)
+    _c5 = _c4*k_s
+    _c6 = -_c5
+    _c7 = _c4*c_s
+    _c8 = -_c7
+    _c9 = m_u**(-1.0)
+    _c10 = _c9*k_s
+    _c11 = -_c3*_c9
+    _c12 = _c9*c_s
+    _c13 = -_c1*_c9
+    _c14 = _c9*c_t
+    _c15 = _c14*_c7
+    _c16 = c_s*c_t
+    _c17 = (-_c16 - c_t**2 + k_t*m_u)/m_u**2
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[8] = _c6
+    _A[9] = _c5
+    _A[10] = _c8
+    _A[11] = _c7
+    _A[12] = _c10
+    _A[13] = _c11
+    _A[14] = _c12
+    _A[15] = _c13
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    _B = numpy.zeros((4,) + shape)
+    _B[1] = _c14
+    _B[2] = _c15
+    _B[3] = _c17
+    _B = numpy.moveaxis(_B.reshape((4, 1) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((20,) + shape)
+    _C[0] = 1
+    _C[5] = 1
+    _C[8] = 1
+    _C[9] = -1
+    _C[13] = 1
+    _C[16] = _c6
+    _C[17] = _c5
+    _C[18] = _c8
+    _C[19] = _c7
+    _C = numpy.moveaxis(_C.reshape((5, 4) + shape), (0, 1), (-2, -1))
+    _D = numpy.zeros((5,) + shape)
+    _D[3] = -1
+    _D[4] = _c15
+    _D = numpy.moveaxis(_D.reshape((5, 1) + shape), (0, 1), (-2, -1))
+    return _A, _B, _C, _D
+
+
+def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Denominator det(M s^2 + C s + K), highest power of s first.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., 5)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c16 = c_s*c_t
+    _c18 = m_s*m_u
+    _c19 = c_t*m_s
+    _c20 = c_s*m_s + c_s*m_u
+    _c21 = k_t*m_s
+    _c22 = _c16 + _c21
+    _c23 = k_s*m_s + k_s*m_u
+    _c24 = c_s*k_t + c_t*k_s
+    _c25 = k_s*k_t
+    _den = numpy.zeros((5,) + shape)
+    _den[0] = _c18
+    _den[1] = _c19 + _c20
+    _den[2] = _c22 + _c23
+    _den[3] = _c24
+    _den[4] = _c25
+    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
+    return _den
+
+
+def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., 5, 1, 5)
+
+    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c16 = c_s*c_t
+    _c18 = m_s*m_u
+    _c19 = c_t*m_s
+    _c20 = c_s*m_s + c_s*m_u
+    _c21 = k_t*m_s
+    _c22 = _c16 + _c21
+    _c23 = k_s*m_s + k_s*m_u
+    _c24 = c_s*k_t + c_t*k_s
+    _c25 = k_s*k_t
+    _num = numpy.zeros((25,) + shape)
+    _num[2] = _c16
+    _num[3] = _c24
+    _num[4] = _c25
+    _num[6] = _c19
+    _num[7] = _c22
+    _num[8] = _c24
+    _num[9] = _c25
+    _num[11] = -_c19
+    _num[12] = -_c21
+    _num[15] = -_c18
+    _num[16] = -_c20
+    _num[17] = -_c23
+    _num[20] = _c16
+    _num[21] = _c24
+    _num[22] = _c25
+    _num = numpy.moveaxis(_num.reshape((5, 1, 5) + shape), (0, 1, 2), (-3, -2, -1))
+    return _num
+
+
+def rhs(state, inputs, input_rates, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [z_s, z_u, z_s_dot, z_u_dot] (SI)
+    inputs : array_like, shape (..., 1)
+        [z_r [m]]
+    input_rates : array_like, shape (..., 1)
+        time derivatives of the inputs, same order
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    xdot : numpy.ndarray, shape (..., 4)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    z_s = state[..., 0]
+    z_u = state[..., 1]
+    z_s__dot = state[..., 2]
+    z_u__dot = state[..., 3]
+    z_r = inputs[..., 0]
+    z_r__dot = input_rates[..., 0]
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(z_s), numpy.shape(z_u), numpy.shape(z_s__dot), numpy.shape(z_u__dot), numpy.shape(z_r), numpy.shape(z_r__dot))
+    _c4 = m_s**(-1.0)
+    _c9 = m_u**(-1.0)
+    _c26 = c_s*z_s__dot - c_s*z_u__dot + k_s*z_s - k_s*z_u
+    _xdot = numpy.zeros((4,) + shape)
+    _xdot[0] = z_s__dot
+    _xdot[1] = z_u__dot
+    _xdot[2] = -_c26*_c4
+    _xdot[3] = _c9*(_c26 + c_t*z_r__dot - c_t*z_u__dot + k_t*z_r - k_t*z_u)
+    _xdot = numpy.moveaxis(_xdot.reshape((4,) + shape), (0,), (-1,))
+    return _xdot
+
+
+def rhs_jacobian(state, inputs, input_rates, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Jacobian dF/dx of the nonlinear right-hand side.
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [z_s, z_u, z_s_dot, z_u_dot] (SI)
+    inputs : array_like, shape (..., 1)
+        [z_r [m]]
+    input_rates : array_like, shape (..., 1)
+        time derivatives of the inputs, same order
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    jacobian : numpy.ndarray, shape (..., 4, 4)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    z_s = state[..., 0]
+    z_u = state[..., 1]
+    z_s__dot = state[..., 2]
+    z_u__dot = state[..., 3]
+    z_r = inputs[..., 0]
+    z_r__dot = input_rates[..., 0]
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(z_s), numpy.shape(z_u), numpy.shape(z_s__dot), numpy.shape(z_u__dot), numpy.shape(z_r), numpy.shape(z_r__dot))
+    _c1 = c_s + c_t
+    _c3 = k_s + k_t
+    _c4 = m_s**(-1.0)
+    _c5 = _c4*k_s
+    _c6 = -_c5
+    _c7 = _c4*c_s
+    _c8 = -_c7
+    _c9 = m_u**(-1.0)
+    _c10 = _c9*k_s
+    _c12 = _c9*c_s
+    _jacobian = numpy.zeros((16,) + shape)
+    _jacobian[2] = 1
+    _jacobian[7] = 1
+    _jacobian[8] = _c6
+    _jacobian[9] = _c5
+    _jacobian[10] = _c8
+    _jacobian[11] = _c7
+    _jacobian[12] = _c10
+    _jacobian[13] = -_c3*_c9
+    _jacobian[14] = _c12
+    _jacobian[15] = -_c1*_c9
+    _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _jacobian

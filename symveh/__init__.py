@@ -1,0 +1,33 @@
+"""symveh: vehicle-dynamics models from symbolic free-body equations to fast numeric code.
+
+The main entry points:
+
+- :class:`ModelSpec` to write a model, :func:`load_model` to load one;
+- :func:`derive` for the Newton and Lagrange forms, the linear model, the
+  state space and the exact transfer functions;
+- :mod:`symveh.numeric` for python-control objects and modes;
+- :func:`symveh.codegen.generate` for plain-numpy modules.
+"""
+
+from symveh.derive import Derivation, derive
+from symveh.errors import SymvehError
+from symveh.loader import load_model
+from symveh.model import Model, ModelSpec, Output, Param, Signal, t
+from symveh.transfer import s
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Derivation",
+    "Model",
+    "ModelSpec",
+    "Output",
+    "Param",
+    "Signal",
+    "SymvehError",
+    "derive",
+    "load_model",
+    "s",
+    "t",
+    "__version__",
+]

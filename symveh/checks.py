@@ -1,0 +1,154 @@
+"""The checks symveh runs on every model, and the model's own closed-form checks.
+
+Built in, for every model:
+
+- ``newton_lagrange``: the two forms agree, equation by equation;
+- ``linearization_exact``: for a model whose equations are linear, the
+  linear model reproduces them exactly;
+- ``cramer_vs_state_space``: every transfer function from the impedance
+  matrix equals ``C (sI - A)^-1 B + D`` (symbolically up to 3 degrees of
+  freedom, at random complex ``s`` and parameter points beyond);
+- ``generated_vs_symbolic``: the generated module reproduces the symbolic
+  matrices and polynomials at two parameter sets.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from symveh.codegen.files import load_generated
+from symveh.derive import Derivation, derive
+from symveh.errors import SymvehError
+from symveh.model import Model
+from symveh.transfer import s, state_space_transfer
+
+#: Up to this many degrees of freedom the Cramer/state-space check is symbolic.
+SYMBOLIC_TF_CHECK_MAX_DOF = 3
+
+
+@dataclass(frozen=True)
+class CheckOutcome:
+    """One check's result: ``passed`` and a one-line ``detail``."""
+
+    model: str
+    name: str
+    description: str
+    passed: bool
+    detail: str
+
+    def to_json(self) -> dict:
+        """Plain-dict form for ``--json``."""
+        return {"model": self.model, "check": self.name, "description": self.description,
+                "passed": self.passed, "detail": self.detail}
+
+
+def _is_linear(d: Derivation) -> bool:
+    sym = d.symbols
+    variables = [*sym.q, *sym.qd, *sym.qdd, *sym.u, *sym.ud]
+    for e in d.newton.residuals:
+        expr = sym.to_plain(e)
+        if not expr.is_polynomial(*variables) or sp.Poly(expr, *variables).total_degree() > 1:
+            return False
+    return True
+
+
+def check_newton_lagrange(d: Derivation) -> tuple[bool, str]:
+    """Newton and Lagrange forms agree equation by equation."""
+    return d.agreement.agree, d.agreement.describe()
+
+
+def check_linearization(d: Derivation) -> tuple[bool, str]:
+    """A linear model's linearization reproduces its equations exactly."""
+    return d.linear.exact, "linear model reproduced exactly" if d.linear.exact else "linearization differs from the linear equations"
+
+
+def _random_points(model: Model, rng: np.random.Generator, count: int) -> list[dict[str, float]]:
+    points = []
+    for _ in range(count):
+        point = {}
+        for p in model.params:
+            scale = abs(p.default) if p.default != 0 else 1.0
+            value = scale * rng.uniform(0.5, 2.0)
+            point[p.name] = -value if p.constraint == "negative" else value
+        points.append(point)
+    return points
+
+
+def check_cramer_vs_state_space(d: Derivation) -> tuple[bool, str]:
+    """Impedance-matrix transfer functions equal ``C (sI - A)^-1 B + D``."""
+    model, tf, ss = d.model, d.transfer, d.state_space
+    if d.linear.dof <= SYMBOLIC_TF_CHECK_MAX_DOF:
+        for j, u in enumerate(model.inputs):
+            ss_num, ss_den = state_space_transfer(ss, j)
+            for k, y in enumerate(model.outputs):
+                num, den = tf.get(u.name, y.name)
+                # num/den == ss_num/ss_den  <=>  num*ss_den - den*ss_num == 0
+                cross = sp.expand(sp.numer(sp.together(num.as_expr() * ss_den - den.as_expr() * ss_num[k])))
+                if cross != 0:
+                    return False, f"{u.name} -> {y.name}: the cross-multiplied difference is {cross}"
+        return True, f"{len(model.outputs) * len(model.inputs)} transfer functions equal symbolically"
+    rng = np.random.default_rng(0)
+    worst = 0.0
+    params = [p.symbol for p in model.params]
+    A, B, C, D = (sp.lambdify(params, M, "numpy") for M in (ss.A, ss.B, ss.C, ss.D))
+    den = sp.lambdify([s, *params], tf.den.as_expr(), "numpy")
+    nums = {key: sp.lambdify([s, *params], p.as_expr(), "numpy") for key, p in tf.num.items()}
+    for point in _random_points(model, rng, 3):
+        args = list(point.values())
+        a, b, c, dd = (np.asarray(f(*args), dtype=float) for f in (A, B, C, D))
+        for sval in rng.normal(size=3) + 1j * rng.normal(size=3) * 10:
+            H = c @ np.linalg.solve(sval * np.eye(a.shape[0]) - a, b) + dd
+            for (yname, uname), f in nums.items():
+                h = f(sval, *args) / den(sval, *args)
+                ref = H[model.output_index(yname), model.input_index(uname)]
+                worst = max(worst, abs(h - ref) / max(abs(ref), 1e-300))
+    return worst < 1e-8, f"largest relative difference at 3 parameter points x 3 values of s: {worst:.1e}"
+
+
+def check_generated(d: Derivation) -> tuple[bool, str]:
+    """Generated code reproduces the lambdified symbolic expressions."""
+    model, lin, ss, tf = d.model, d.linear, d.state_space, d.transfer
+    mod = load_generated(model)
+    params = [p.symbol for p in model.params]
+    pairs = {
+        "mass_matrix": lin.M, "damping_matrix": lin.C, "stiffness_matrix": lin.K,
+        "input_matrix": lin.B0, "input_rate_matrix": lin.B1,
+        "state_matrix": ss.A, "state_input_matrix": ss.B, "output_matrix": ss.C, "feedthrough_matrix": ss.D,
+        "tf_den": sp.Matrix([tf.den.all_coeffs()]),
+    }
+    points = [model.defaults, *_random_points(model, np.random.default_rng(1), 1)]
+    worst = 0.0
+    for point in points:
+        for name, matrix in pairs.items():
+            want = np.array(sp.lambdify(params, matrix, "numpy")(*point.values()), dtype=float).reshape(matrix.shape)
+            got = np.asarray(getattr(mod, name)(**point)).reshape(matrix.shape)
+            worst = max(worst, float(np.max(np.abs(got - want) / np.maximum(np.abs(want), 1.0), initial=0.0)))
+    return worst < 1e-12, f"{len(pairs)} functions at {len(points)} parameter sets, largest relative error {worst:.1e}"
+
+
+BUILTIN: tuple[tuple[str, str, Callable[[Derivation], tuple[bool, str]]], ...] = (
+    ("newton_lagrange", "Newton and Lagrange forms agree", check_newton_lagrange),
+    ("cramer_vs_state_space", "impedance-matrix TFs equal C (sI - A)^-1 B + D", check_cramer_vs_state_space),
+    ("generated_vs_symbolic", "generated code equals the symbolic expressions", check_generated),
+)
+
+
+def run_checks(model: Model) -> list[CheckOutcome]:
+    """Run every built-in check and the model's own; a crashing check fails with its error."""
+    d = derive(model)
+    checks = list(BUILTIN)
+    if _is_linear(d):
+        checks.insert(1, ("linearization_exact", "linearization of the linear model is exact", check_linearization))
+    checks += [(c.name, c.description, c.run) for c in model.checks]
+    outcomes = []
+    for name, description, run in checks:
+        try:
+            passed, detail = run(d)
+        except SymvehError as exc:
+            passed, detail = False, str(exc)
+        outcomes.append(CheckOutcome(model.name, name, description, bool(passed), detail))
+    return outcomes

@@ -1,0 +1,233 @@
+"""Render one model's plain-numpy module.
+
+Every function takes the model's parameters as named keyword arguments (in
+declared order, defaulting to the model's SI defaults) and broadcasts over
+arrays of them.  One ``sympy.cse`` pass runs over every expression of the
+module; each function then emits just the subexpressions it needs.
+
+Matrices are filled entry by entry into an array allocated once, entry-major
+(each entry's batch is contiguous), and returned as a view with the matrix
+axes last, ``(..., rows, cols)``.  Zero entries are never written and other
+constants broadcast like any entry, which plain ``lambdify`` cannot do: it
+builds nested lists and fails with an "inhomogeneous shape" error when a
+constant entry meets an array entry.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+
+from symveh.derive import Derivation
+from symveh.linear import inverse
+
+_PRINTER = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
+
+
+@dataclass
+class Function:
+    """One generated function: named matrices of expressions, returned in order."""
+
+    name: str
+    summary: str
+    returns: list[tuple[str, sp.Matrix, str]]
+    state_args: bool = False
+    extra_doc: str = ""
+    flat: list = field(default_factory=list)
+
+
+def _param_doc(model) -> list[str]:
+    lines = []
+    for p in model.params:
+        lines.append(f"    {p.name} : float or array_like, default {p.default!r}")
+        lines.append(f"        {p.description} [{p.unit}]")
+    return lines
+
+
+def _functions(d: Derivation) -> list[Function]:
+    lin, ss, tf, model, sym = d.linear, d.state_space, d.transfer, d.model, d.symbols
+    n = lin.dof
+    den = tf.den.all_coeffs()
+    width = len(den)
+    num = sp.zeros(len(model.outputs), len(model.inputs) * width)
+    for k, y in enumerate(model.outputs):
+        for j, u in enumerate(model.inputs):
+            coeffs = tf.num[(y.name, u.name)].all_coeffs()
+            coeffs = [0] * (width - len(coeffs)) + coeffs
+            for i, c in enumerate(coeffs):
+                num[k, j * width + i] = c
+
+    newton = d.newton
+    qdd = (inverse(newton.mass_matrix) * newton.forcing).applyfunc(sym.to_plain)
+    rhs = sp.Matrix([*sym.qd, *qdd])
+    states = sp.Matrix([*sym.q, *sym.qd])
+    in_dims = f"{n}, {len(model.inputs)}"
+    return [
+        Function("mass_matrix", "Mass matrix M of the linear model", [("M", lin.M, f"(..., {n}, {n})")]),
+        Function("damping_matrix", "Damping matrix C of the linear model", [("C", lin.C, f"(..., {n}, {n})")]),
+        Function("stiffness_matrix", "Stiffness matrix K of the linear model", [("K", lin.K, f"(..., {n}, {n})")]),
+        Function("input_matrix", "Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u')", [("B0", lin.B0, f"(..., {in_dims})")]),
+        Function("input_rate_matrix", "Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u')", [("B1", lin.B1, f"(..., {in_dims})")]),
+        Function("state_matrix", "State matrix A of x' = A x + B u", [("A", ss.A, f"(..., {2 * n}, {2 * n})")]),
+        Function("state_input_matrix", "Input matrix B of x' = A x + B u", [("B", ss.B, f"(..., {2 * n}, {len(model.inputs)})")]),
+        Function("output_matrix", "Output matrix C of y = C x + D u", [("C", ss.C, f"(..., {len(model.outputs)}, {2 * n})")]),
+        Function("feedthrough_matrix", "Feedthrough matrix D of y = C x + D u", [("D", ss.D, f"(..., {len(model.outputs)}, {len(model.inputs)})")]),
+        Function(
+            "state_space",
+            "State space A, B, C, D in one call (shared subexpressions computed once)",
+            [("A", ss.A, "(..., nx, nx)"), ("B", ss.B, "(..., nx, nu)"), ("C", ss.C, "(..., ny, nx)"), ("D", ss.D, "(..., ny, nu)")],
+        ),
+        Function(
+            "tf_den",
+            "Denominator det(M s^2 + C s + K), highest power of s first",
+            [("den", sp.Matrix([den]), f"(..., {width})")],
+        ),
+        Function(
+            "tf_num",
+            "Numerators of every output/input pair, highest power first, zero-padded to the denominator's length",
+            [("num", num, f"(..., {len(model.outputs)}, {len(model.inputs)}, {width})")],
+            extra_doc="Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].",
+        ),
+        Function(
+            "rhs",
+            "Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form)",
+            [("xdot", rhs, f"(..., {2 * n})")],
+            state_args=True,
+        ),
+        Function(
+            "rhs_jacobian",
+            "Jacobian dF/dx of the nonlinear right-hand side",
+            [("jacobian", rhs.jacobian(states), f"(..., {2 * n}, {2 * n})")],
+            state_args=True,
+        ),
+    ]
+
+
+def _shape_of(name: str, matrix: sp.Matrix) -> tuple[int, ...]:
+    if name in {"den", "xdot"}:
+        return (len(matrix),)
+    return matrix.shape
+
+
+def render_module(d: Derivation) -> str:
+    """Return the source of the generated module for ``d`` (without the file header)."""
+    model, sym = d.model, d.symbols
+    functions = _functions(d)
+    # tf_num is stored flat; reshape it to (outputs, inputs, width).
+    width = len(d.transfer.den.all_coeffs())
+    shapes = {}
+    exprs: list[sp.Expr] = []
+    for fn in functions:
+        for name, matrix, _ in fn.returns:
+            if fn.name == "tf_num":
+                shape = (len(model.outputs), len(model.inputs), width)
+            else:
+                shape = _shape_of(name, matrix)
+            shapes[(fn.name, name)] = shape
+            fn.flat.append((name, len(exprs), len(matrix)))
+            exprs.extend(list(matrix))
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_c"), order="canonical")
+    replacement_names = [r[0] for r in replacements]
+    depends = {lhs: rhs.free_symbols & set(replacement_names) for lhs, rhs in replacements}
+
+    params = [p.name for p in model.params]
+    lines = [
+        f'"""Generated numeric code for the model {model.name!r}: {model.title}.',
+        "",
+        "Plain numpy, vectorized over parameter arrays: every argument broadcasts,",
+        "and every matrix comes back with its axes last, shape (..., rows, cols).",
+        '"""',
+        "",
+        "import numpy",
+        "",
+        f"MODEL = {model.name!r}",
+        f"PARAMETERS = {tuple(params)!r}",
+        f"UNITS = {dict((p.name, p.unit) for p in model.params)!r}",
+        f"DEFAULTS = {dict((p.name, p.default) for p in model.params)!r}",
+        f"COORDINATES = {tuple(q.name for q in model.coordinates)!r}",
+        f"INPUTS = {tuple(u.name for u in model.inputs)!r}",
+        f"OUTPUTS = {tuple(y.name for y in model.outputs)!r}",
+        f"STATES = {d.state_space.states!r}",
+        f"NONLINEAR_STATES = {tuple(q.name for q in model.coordinates) + tuple(q.name + '_dot' for q in model.coordinates)!r}",
+        "NUM_DEGREE = "
+        + repr(tuple(tuple(d.transfer.num[(y.name, u.name)].degree() for u in model.inputs) for y in model.outputs)),
+        "",
+    ]
+    signature = ", ".join(f"{p.name}={p.default!r}" for p in model.params)
+    for fn in functions:
+        lines += _render_function(fn, model, sym, signature, reduced, replacements, depends, shapes)
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def _render_function(fn, model, sym, signature, reduced, replacements, depends, shapes) -> list[str]:
+    args = ("state, inputs, input_rates, *, " if fn.state_args else "*, ") + signature
+    lines = ["", f"def {fn.name}({args}):", f'    """{fn.summary}.', "", "    Parameters", "    ----------"]
+    if fn.state_args:
+        names = [q.name for q in model.coordinates] + [q.name + "_dot" for q in model.coordinates]
+        lines += [
+            f"    state : array_like, shape (..., {len(names)})",
+            f"        [{', '.join(names)}] (SI)",
+            f"    inputs : array_like, shape (..., {len(model.inputs)})",
+            f"        [{', '.join(u.name + ' [' + u.unit + ']' for u in model.inputs)}]",
+            f"    input_rates : array_like, shape (..., {len(model.inputs)})",
+            "        time derivatives of the inputs, same order",
+        ]
+    lines += _param_doc(model)
+    lines += ["", "    Returns", "    -------"]
+    for name, _, shape in fn.returns:
+        lines += [f"    {name} : numpy.ndarray, shape {shape}"]
+    if fn.extra_doc:
+        lines += ["", f"    {fn.extra_doc}"]
+    lines += ['    """']
+    pnames = [p.name for p in model.params]
+    for p in pnames:
+        lines.append(f"    {p} = numpy.asarray({p}, dtype=float)")
+    batch = list(pnames)
+    if fn.state_args:
+        lines += ["    state = numpy.asarray(state, dtype=float)", "    inputs = numpy.asarray(inputs, dtype=float)",
+                  "    input_rates = numpy.asarray(input_rates, dtype=float)"]
+        for i, q in enumerate(sym.q):
+            lines.append(f"    {q.name} = state[..., {i}]")
+        for i, q in enumerate(sym.qd):
+            lines.append(f"    {q.name} = state[..., {len(sym.q) + i}]")
+        for i, u in enumerate(sym.u):
+            lines.append(f"    {u.name} = inputs[..., {i}]")
+        for i, u in enumerate(sym.ud):
+            lines.append(f"    {u.name} = input_rates[..., {i}]")
+        batch += [q.name for q in sym.q] + [q.name for q in sym.qd] + [u.name for u in sym.u] + [u.name for u in sym.ud]
+    lines.append(f"    shape = numpy.broadcast_shapes({', '.join(f'numpy.shape({b})' for b in batch)})")
+
+    used = set()
+    for _, start, size in fn.flat:
+        for e in reduced[start:start + size]:
+            used |= e.free_symbols
+    needed = set()
+    stack = [s for s in used if s in depends]
+    while stack:
+        s = stack.pop()
+        if s not in needed:
+            needed.add(s)
+            stack.extend(depends[s])
+    for lhs, rhs in replacements:
+        if lhs in needed:
+            lines.append(f"    {lhs.name} = {_PRINTER.doprint(rhs)}")
+
+    results = []
+    for name, start, size in fn.flat:
+        shape = shapes[(fn.name, name)]
+        var = f"_{name}"
+        lines.append(f"    {var} = numpy.zeros(({size},) + shape)")
+        for k, e in enumerate(reduced[start:start + size]):
+            if e != 0:
+                lines.append(f"    {var}[{k}] = {_PRINTER.doprint(e)}")
+        axes = len(shape)
+        lines.append(
+            f"    {var} = numpy.moveaxis({var}.reshape({shape!r} + shape), "
+            f"{tuple(range(axes))!r}, {tuple(range(-axes, 0))!r})"
+        )
+        results.append(var)
+    lines.append(f"    return {', '.join(results)}")
+    lines.append("")
+    return lines

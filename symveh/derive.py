@@ -1,0 +1,184 @@
+"""Equations of motion from the Newton form and the Lagrange form, and their agreement.
+
+Both give ``M(q) q'' = f(q, q', u, u')``.  The Newton form is the model's
+free-body equations as written; the Lagrange form comes from T, V, the Rayleigh
+function D and the generalized forces through
+:class:`sympy.physics.mechanics.LagrangesMethod`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property, lru_cache
+
+import sympy as sp
+from sympy.physics.mechanics import LagrangesMethod, Point, ReferenceFrame
+
+from symveh.model import Model, t
+from symveh.symbols import PlainSymbols
+
+
+@dataclass(frozen=True)
+class EquationsOfMotion:
+    """``M(q) q'' = f(q, q', u, u')`` in dynamic-symbol form.
+
+    Attributes
+    ----------
+    method : str
+        ``"Newton"`` or ``"Lagrange"``.
+    residuals : sympy.Matrix
+        One expression per coordinate, zero along every motion (``M q'' - f``).
+    mass_matrix : sympy.Matrix
+        ``M(q)``.
+    forcing : sympy.Matrix
+        ``f(q, q', u, u')``.
+    """
+
+    method: str
+    residuals: sp.Matrix
+    mass_matrix: sp.Matrix
+    forcing: sp.Matrix
+
+
+def _split(method: str, residuals: sp.Matrix, model: Model) -> EquationsOfMotion:
+    qdd = [q.function.diff(t, 2) for q in model.coordinates]
+    mass = residuals.jacobian(qdd)
+    forcing = (mass * sp.Matrix(qdd) - residuals).applyfunc(sp.expand)
+    return EquationsOfMotion(method, residuals, mass, forcing)
+
+
+def newton_equations(model: Model) -> EquationsOfMotion:
+    """The model's free-body equations, one per coordinate, in declared order."""
+    residuals = sp.Matrix([sp.expand(eq.residual) for eq in model.newton])
+    return _split("Newton", residuals, model)
+
+
+def lagrange_equations(model: Model) -> EquationsOfMotion:
+    """Lagrange's equations from T, V, D and the generalized forces.
+
+    Rayleigh dissipation and generalized forces enter
+    :class:`~sympy.physics.mechanics.LagrangesMethod` as forces on one
+    auxiliary point per coordinate whose velocity is that coordinate's rate, so
+    the force's partial-velocity projection is exactly ``Q_i - dD/dq_i'``.
+    """
+    frame = ReferenceFrame("N")
+    coords = [q.function for q in model.coordinates]
+    forces = []
+    for q, generalized in zip(coords, model.generalized_forces):
+        point = Point(f"P_{q.func.__name__}")
+        point.set_vel(frame, q.diff(t) * frame.x)
+        force = generalized - sp.diff(model.dissipation, q.diff(t))
+        if force != 0:
+            forces.append((point, force * frame.x))
+    method = LagrangesMethod(model.kinetic - model.potential, coords, forcelist=forces or None, frame=frame)
+    residuals = method.form_lagranges_equations().applyfunc(sp.expand)
+    return _split("Lagrange", residuals, model)
+
+
+@dataclass(frozen=True)
+class Disagreement:
+    """Where one coordinate's Newton and Lagrange equations differ."""
+
+    coordinate: str
+    difference: sp.Expr
+
+    def describe(self) -> str:
+        """One line naming the equation and the differing terms."""
+        terms = sp.Add.make_args(self.difference)
+        shown = " ; ".join(str(term) for term in terms[:6])
+        more = f" (and {len(terms) - 6} more)" if len(terms) > 6 else ""
+        return (
+            f"equation of {self.coordinate}: Newton minus Lagrange leaves {len(terms)} term(s): "
+            f"{shown}{more}"
+        )
+
+
+@dataclass(frozen=True)
+class Agreement:
+    """Result of comparing the Newton and Lagrange forms coordinate by coordinate."""
+
+    disagreements: tuple[Disagreement, ...]
+
+    @property
+    def agree(self) -> bool:
+        """True when every coordinate's two equations are identical."""
+        return not self.disagreements
+
+    def describe(self) -> str:
+        """A short report: agreement, or each differing equation and its terms."""
+        if self.agree:
+            return "Newton and Lagrange forms agree for every coordinate."
+        return "; ".join(d.describe() for d in self.disagreements)
+
+
+def compare(model: Model, newton: EquationsOfMotion, lagrange: EquationsOfMotion) -> Agreement:
+    """Compare the two forms; a difference survives ``expand`` and ``simplify``."""
+    found = []
+    for q, rn, rl in zip(model.coordinates, newton.residuals, lagrange.residuals):
+        diff = sp.expand(rn - rl)
+        if diff != 0:
+            diff = sp.simplify(diff)
+        if diff != 0:
+            found.append(Disagreement(q.name, sp.expand(diff)))
+    return Agreement(tuple(found))
+
+
+class Derivation:
+    """Everything symveh derives from one model, computed on first use.
+
+    Parameters
+    ----------
+    model : Model
+        The model to derive.
+
+    Attributes
+    ----------
+    model : Model
+    symbols : PlainSymbols
+    """
+
+    def __init__(self, model: Model) -> None:
+        self.model = model
+        self.symbols = PlainSymbols.of(model)
+
+    @cached_property
+    def newton(self) -> EquationsOfMotion:
+        """The Newton (free-body) form."""
+        return newton_equations(self.model)
+
+    @cached_property
+    def lagrange(self) -> EquationsOfMotion:
+        """The Lagrange form."""
+        return lagrange_equations(self.model)
+
+    @cached_property
+    def agreement(self) -> Agreement:
+        """Newton against Lagrange."""
+        return compare(self.model, self.newton, self.lagrange)
+
+    @cached_property
+    def linear(self):
+        """The linearization about the static equilibrium (see :mod:`symveh.linear`)."""
+        from symveh.linear import linearize
+
+        return linearize(self)
+
+    @cached_property
+    def state_space(self):
+        """The symbolic state space (see :mod:`symveh.linear`)."""
+        from symveh.linear import state_space
+
+        return state_space(self.linear, self.model)
+
+    @cached_property
+    def transfer(self):
+        """Exact transfer functions from the impedance matrix (see :mod:`symveh.transfer`)."""
+        from symveh.transfer import transfer_functions
+
+        return transfer_functions(self.linear, self.model)
+
+
+@lru_cache(maxsize=32)
+def derive(model: Model) -> Derivation:
+    """Return the (cached) :class:`Derivation` of ``model``."""
+    return Derivation(model)

@@ -1,0 +1,141 @@
+"""``symveh show``: a derived model as text, LaTeX, Markdown or JSON.
+
+Equations print in dotted notation (``z_s''`` in text, ``\\ddot{z}_{s}`` in
+LaTeX) through :mod:`sympy.physics.vector.printing`.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.physics.vector.printing import vlatex, vsprint
+
+from symveh.derive import Derivation
+
+
+def _matrices(d: Derivation) -> list[tuple[str, str, sp.Matrix]]:
+    lin, ss = d.linear, d.state_space
+    return [
+        ("M", "mass matrix", lin.M),
+        ("C", "damping matrix", lin.C),
+        ("K", "stiffness matrix", lin.K),
+        ("B0", "input matrix (M q'' + C q' + K q = B0 u + B1 u')", lin.B0),
+        ("B1", "input-rate matrix", lin.B1),
+        ("A", "state matrix", ss.A),
+        ("B", "state input matrix", ss.B),
+        ("C_out", "output matrix C of y = C x + D u", ss.C),
+        ("D", "feedthrough matrix", ss.D),
+    ]
+
+
+def _signals(d: Derivation) -> list[tuple[str, list[tuple[str, str, str]]]]:
+    m = d.model
+    return [
+        ("Coordinates", [(q.name, q.unit, q.description) for q in m.coordinates]),
+        ("Inputs", [(u.name, u.unit, u.description) for u in m.inputs]),
+        ("Outputs", [(y.name, y.unit, f"{y.description}: {vsprint(y.expr)}") for y in m.outputs]),
+        ("States", [(n, "", desc) for n, desc in zip(d.state_space.states, d.state_space.state_descriptions)]),
+    ]
+
+
+def _lagrange_parts(d: Derivation) -> list[tuple[str, sp.Expr]]:
+    m = d.model
+    parts = [("T", m.kinetic), ("V", m.potential), ("D", m.dissipation)]
+    parts += [(f"Q_{q.name}", f) for q, f in zip(m.coordinates, m.generalized_forces) if f != 0]
+    return parts
+
+
+def show_text(d: Derivation) -> str:
+    """Plain-text report: parameters, both forms and their agreement, matrices."""
+    m = d.model
+    out = [f"{m.name}: {m.title}", "", "Parameters"]
+    for p in m.params:
+        out.append(f"  {p.name:<10} = {p.default:<12g} {p.unit:<10} {p.constraint:<11} {p.description}")
+    for title, rows in _signals(d):
+        out += ["", title]
+        out += [f"  {n:<18} {u:<8} {desc}" for n, u, desc in rows]
+    out += ["", "Newton form (free-body equations as written)"]
+    for eq in m.newton:
+        out.append(f"  [{eq.body}] {vsprint(eq.lhs)} = {vsprint(eq.rhs)}")
+    out += ["", "Lagrange form"]
+    out += [f"  {name} = {vsprint(expr)}" for name, expr in _lagrange_parts(d)]
+    for q, r in zip(m.coordinates, d.lagrange.residuals):
+        out.append(f"  [{q.name}] {vsprint(r)} = 0")
+    out += ["", f"Agreement: {d.agreement.describe()}", ""]
+    point = ", ".join(f"{k} = {v}" for k, v in d.linear.operating_point.items())
+    out.append(f"Linear model about the static equilibrium ({point}); exact: {d.linear.exact}")
+    for name, what, matrix in _matrices(d):
+        out += ["", f"{name} ({what}):", sp.pretty(matrix, use_unicode=False)]
+    return "\n".join(out) + "\n"
+
+
+def show_latex(d: Derivation) -> str:
+    """LaTeX fragment (an ``align*`` per section) for a report or a notebook."""
+    m = d.model
+    out = [f"% {m.name}: {m.title}", r"\begin{tabular}{llll}", r"parameter & default & unit & description \\"]
+    for p in m.params:
+        out.append(rf"${sp.latex(p.symbol)}$ & {p.default:g} & \verb|{p.unit}| & {p.description} \\")
+    out += [r"\end{tabular}", "", r"Newton form:", r"\begin{align*}"]
+    out += [rf"{vlatex(eq.lhs)} &= {vlatex(eq.rhs)} \\" for eq in m.newton]
+    out += [r"\end{align*}", r"Lagrange form:", r"\begin{align*}"]
+    out += [rf"{name} &= {vlatex(expr)} \\" for name, expr in _lagrange_parts(d)]
+    out += [rf"{vlatex(r)} &= 0 \\" for r in d.lagrange.residuals]
+    out += [r"\end{align*}", f"Agreement: {d.agreement.describe()}", r"\begin{align*}"]
+    out += [rf"{name.replace('_out', '')} &= {sp.latex(matrix)} \\" for name, _, matrix in _matrices(d)]
+    out.append(r"\end{align*}")
+    return "\n".join(out) + "\n"
+
+
+def show_markdown(d: Derivation) -> str:
+    """Markdown with ``$$`` math, for notebooks and issue trackers."""
+    m = d.model
+    out = [f"# {m.name}: {m.title}", "", "| parameter | default | unit | description |", "|---|---|---|---|"]
+    out += [f"| ${sp.latex(p.symbol)}$ | {p.default:g} | {p.unit} | {p.description} |" for p in m.params]
+    for title, rows in _signals(d):
+        out += ["", f"**{title}**: " + ", ".join(f"`{n}` ({desc})" for n, _, desc in rows)]
+    out += ["", "## Newton form", ""]
+    out += [f"$${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$$" for eq in m.newton]
+    out += ["", "## Lagrange form", ""]
+    out += [f"$${name} = {vlatex(expr)}$$" for name, expr in _lagrange_parts(d)]
+    out += [f"$${vlatex(r)} = 0$$" for r in d.lagrange.residuals]
+    out += ["", f"**Agreement**: {d.agreement.describe()}", "", "## Matrices", ""]
+    out += [f"$${name.replace('_out', '')} = {sp.latex(matrix)}$$" for name, _, matrix in _matrices(d)]
+    return "\n".join(out) + "\n"
+
+
+def _matrix_json(matrix: sp.Matrix) -> list[list[str]]:
+    return [[str(matrix[i, j]) for j in range(matrix.cols)] for i in range(matrix.rows)]
+
+
+def show_json(d: Derivation) -> dict:
+    """Everything ``show`` prints, as JSON-ready data (expressions in sympy syntax)."""
+    m, lin, ss = d.model, d.linear, d.state_space
+    return {
+        "model": m.name,
+        "title": m.title,
+        "parameters": [
+            {"name": p.name, "default": p.default, "unit": p.unit, "constraint": p.constraint,
+             "description": p.description} for p in m.params
+        ],
+        "coordinates": [{"name": q.name, "unit": q.unit, "description": q.description} for q in m.coordinates],
+        "inputs": [{"name": u.name, "unit": u.unit, "description": u.description} for u in m.inputs],
+        "outputs": [{"name": y.name, "unit": y.unit, "description": y.description, "expr": str(y.expr)}
+                    for y in m.outputs],
+        "newton": [{"coordinate": str(eq.coordinate.func), "body": eq.body, "lhs": str(eq.lhs), "rhs": str(eq.rhs)}
+                   for eq in m.newton],
+        "lagrange": {
+            "T": str(m.kinetic), "V": str(m.potential), "D": str(m.dissipation),
+            "generalized_forces": [str(f) for f in m.generalized_forces],
+            "equations": [str(r) for r in d.lagrange.residuals],
+        },
+        "agreement": {"agree": d.agreement.agree, "detail": d.agreement.describe()},
+        "linear": {
+            "exact": lin.exact,
+            "operating_point": {str(k): str(v) for k, v in lin.operating_point.items()},
+            "M": _matrix_json(lin.M), "C": _matrix_json(lin.C), "K": _matrix_json(lin.K),
+            "B0": _matrix_json(lin.B0), "B1": _matrix_json(lin.B1),
+        },
+        "state_space": {
+            "states": list(ss.states), "inputs": list(ss.inputs), "outputs": list(ss.outputs),
+            "A": _matrix_json(ss.A), "B": _matrix_json(ss.B), "C": _matrix_json(ss.C), "D": _matrix_json(ss.D),
+        },
+    }

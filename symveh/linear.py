@@ -1,0 +1,208 @@
+"""Linearization into M, C, K and input matrices, and the exact state space.
+
+The linear model is ``M q'' + C q' + K q = B0 u + B1 u'``.  Inputs that act
+through a damper (``B1 != 0``) are realized exactly without ``u'`` using the
+states ``x = [q; p]`` with ``p = q' - M^-1 B1 u``::
+
+    A = [[0, I], [-M^-1 K, -M^-1 C]]
+    B = [[M^-1 B1], [M^-1 (B0 - C M^-1 B1)]]
+
+sympy's own linearizer refuses derivatives of specified inputs, so the
+Jacobians are taken here directly, with ``u'`` as a variable of its own.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from symveh.errors import SymvehError
+from symveh.model import Model
+
+
+@dataclass(frozen=True)
+class LinearModel:
+    """``M q'' + C q' + K q = B0 u + B1 u'`` and the output map.
+
+    Outputs are ``y = Cq q + Cv q' + Ca q'' + Du u + Dd u'`` (deviations from
+    the operating point).  All matrices are in plain parameter symbols.
+    """
+
+    M: sp.Matrix
+    C: sp.Matrix
+    K: sp.Matrix
+    B0: sp.Matrix
+    B1: sp.Matrix
+    Cq: sp.Matrix
+    Cv: sp.Matrix
+    Ca: sp.Matrix
+    Du: sp.Matrix
+    Dd: sp.Matrix
+    operating_point: dict
+    exact: bool
+
+    @property
+    def dof(self) -> int:
+        """Number of generalized coordinates."""
+        return self.M.shape[0]
+
+
+def _at(matrix: sp.Matrix, point: dict) -> sp.Matrix:
+    return matrix.xreplace(point).applyfunc(sp.expand) if point else matrix.applyfunc(sp.expand)
+
+
+def static_equilibrium(derivation) -> dict:
+    """The operating point with all rates and inputs zero: ``f(q, 0, 0) = 0``.
+
+    Returns a mapping of plain coordinate symbols to values (all zero when the
+    origin is an equilibrium, as for every model measured from static
+    equilibrium).
+    """
+    sym = derivation.symbols
+    residual = derivation.newton.residuals.applyfunc(sym.to_plain)
+    rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.udd)}
+    at_rest = residual.xreplace(rest)
+    origin = {q: 0 for q in sym.q}
+    if all(sp.simplify(e.xreplace(origin)) == 0 for e in at_rest):
+        return origin
+    solutions = sp.solve(list(at_rest), list(sym.q), dict=True)
+    if not solutions:
+        raise SymvehError(
+            f"model {derivation.model.name!r} has no static equilibrium symveh can solve for; "
+            "measure its coordinates from equilibrium or give an operating point."
+        )
+    return solutions[0]
+
+
+def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
+    """Linearize the Newton form about an operating point.
+
+    Parameters
+    ----------
+    derivation : symveh.derive.Derivation
+        The derived model.
+    operating_point : dict, optional
+        Plain coordinate symbol -> value; default: the static equilibrium.
+
+    Returns
+    -------
+    LinearModel
+        Exact (``exact=True``) when the model is linear.
+    """
+    model: Model = derivation.model
+    sym = derivation.symbols
+    residual = derivation.newton.residuals.applyfunc(sym.to_plain)
+    if any(residual.has(x) for x in sym.udd):
+        raise SymvehError(
+            f"model {model.name!r} uses the second derivative of an input; "
+            "only inputs and their first derivatives can be realized."
+        )
+    point = dict(static_equilibrium(derivation) if operating_point is None else operating_point)
+    rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud)}
+    op = {**point, **rest}
+
+    M = _at(residual.jacobian(sym.qdd), op)
+    C = _at(residual.jacobian(sym.qd), op)
+    K = _at(residual.jacobian(sym.q), op)
+    B0 = _at(-residual.jacobian(sym.u), op) if sym.u else sp.zeros(len(sym.q), 0)
+    B1 = _at(-residual.jacobian(sym.ud), op) if sym.u else sp.zeros(len(sym.q), 0)
+
+    dq = sp.Matrix([q - point.get(q, 0) for q in sym.q])
+    linear = M * sp.Matrix(sym.qdd) + C * sp.Matrix(sym.qd) + K * dq
+    if sym.u:
+        linear -= B0 * sp.Matrix(sym.u) + B1 * sp.Matrix(sym.ud)
+    base = residual.xreplace(op)
+    exact = all(sp.expand(e) == 0 for e in residual - linear - base)
+
+    outputs = sp.Matrix([sym.to_plain(y.expr) for y in model.outputs]) if model.outputs else sp.zeros(0, 1)
+    if outputs.shape[0] and any(outputs.has(x) for x in sym.udd):
+        raise SymvehError(f"an output of model {model.name!r} uses the second derivative of an input; remove it.")
+    n_out, n_in = outputs.shape[0], len(sym.u)
+
+    def jac(vars_, cols):
+        return _at(outputs.jacobian(vars_), op) if n_out and vars_ else sp.zeros(n_out, cols)
+
+    return LinearModel(
+        M=M, C=C, K=K, B0=B0, B1=B1,
+        Cq=jac(sym.q, len(sym.q)), Cv=jac(sym.qd, len(sym.q)), Ca=jac(sym.qdd, len(sym.q)),
+        Du=jac(sym.u, n_in), Dd=jac(sym.ud, n_in),
+        operating_point=point, exact=exact,
+    )
+
+
+def inverse(M: sp.Matrix) -> sp.Matrix:
+    """Symbolic inverse, exact and cheap for the diagonal mass matrices of most models."""
+    if M.is_diagonal():
+        return sp.diag(*[1 / d for d in M.diagonal()])
+    return M.inv(method="LU").applyfunc(sp.cancel)
+
+
+@dataclass(frozen=True)
+class StateSpaceModel:
+    """Symbolic ``x' = A x + B u``, ``y = C x + D u`` with named signals.
+
+    Attributes
+    ----------
+    states, inputs, outputs : tuple of str
+        Signal names in declared order.
+    state_descriptions : tuple of str
+        What each state is (a shifted velocity state names its shift).
+    """
+
+    A: sp.Matrix
+    B: sp.Matrix
+    C: sp.Matrix
+    D: sp.Matrix
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    state_descriptions: tuple[str, ...]
+
+
+def state_space(lin: LinearModel, model: Model) -> StateSpaceModel:
+    """Exact realization of the linear model (see the module docstring).
+
+    Raises
+    ------
+    SymvehError
+        When an output needs the derivative of an input (an improper output).
+    """
+    n = lin.dof
+    Minv = inverse(lin.M)
+    N = (Minv * lin.B1).applyfunc(sp.cancel)
+    MiK = (Minv * lin.K).applyfunc(sp.cancel)
+    MiC = (Minv * lin.C).applyfunc(sp.cancel)
+    A = sp.zeros(n, n).row_join(sp.eye(n)).col_join((-MiK).row_join(-MiC))
+    B = N.col_join((Minv * (lin.B0 - lin.C * N)).applyfunc(sp.cancel))
+
+    Cx = (lin.Cq - lin.Ca * MiK).row_join(lin.Cv - lin.Ca * MiC)
+    D = lin.Cv * N + lin.Ca * Minv * (lin.B0 - lin.C * N) + lin.Du
+    improper = (lin.Dd + lin.Ca * N).applyfunc(sp.cancel)
+    for k, j in ((k, j) for k in range(improper.rows) for j in range(improper.cols)):
+        if improper[k, j] != 0:
+            raise SymvehError(
+                f"output {model.outputs[k].name!r} of model {model.name!r} needs the derivative of input "
+                f"{model.inputs[j].name!r} (it is improper); drop that output or the damper on that input."
+            )
+
+    names, descriptions = [], []
+    for q in model.coordinates:
+        names.append(q.name)
+        descriptions.append(q.description)
+    for i, q in enumerate(model.coordinates):
+        shift = sum((N[i, j] * u.function for j, u in enumerate(model.inputs)), sp.S.Zero)
+        if shift == 0:
+            names.append(f"{q.name}_dot")
+            descriptions.append(f"rate of {q.name}")
+        else:
+            names.append(f"p_{q.name}")
+            descriptions.append(f"{q.name}' - ({shift}): velocity state free of the input's derivative")
+    return StateSpaceModel(
+        A=A, B=B,
+        C=Cx.applyfunc(sp.cancel), D=D.applyfunc(sp.cancel),
+        states=tuple(names),
+        inputs=tuple(u.name for u in model.inputs),
+        outputs=tuple(y.name for y in model.outputs),
+        state_descriptions=tuple(descriptions),
+    )

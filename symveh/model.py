@@ -1,0 +1,418 @@
+"""Model description: parameters, coordinates, inputs, outputs and equations.
+
+A model file builds a :class:`ModelSpec`, declares everything through its
+methods (each returns the sympy object to write equations with), and ends with
+``MODEL = spec.build()``.  The frozen :class:`Model` is plain data; derivation
+is a set of pure functions of it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import keyword
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import sympy as sp
+from sympy.physics.mechanics import dynamicsymbols
+
+from symveh.errors import SymvehError
+
+#: The time symbol shared by every model (sympy.physics.mechanics' own).
+t = dynamicsymbols._t
+
+#: Names the generated code and the Laplace/time variables use for themselves.
+RESERVED = frozenset({"s", "t", "state", "inputs", "input_rates", "shape", "numpy", "MODEL"})
+
+#: Physical constraints a parameter may carry, with the sympy assumptions
+#: they imply and the test a numeric value must pass.
+CONSTRAINTS: dict[str, tuple[dict[str, bool], Callable[[float], bool]]] = {
+    "positive": ({"positive": True}, lambda v: v > 0),
+    "nonnegative": ({"nonnegative": True}, lambda v: v >= 0),
+    "negative": ({"negative": True}, lambda v: v < 0),
+    "nonzero": ({"nonzero": True, "real": True}, lambda v: v != 0),
+    "real": ({"real": True}, lambda v: True),
+}
+
+
+@dataclass(frozen=True)
+class Param:
+    """A model parameter.
+
+    Attributes
+    ----------
+    symbol : sympy.Symbol
+        The symbol used in the equations (carries the constraint as a sympy
+        assumption, e.g. ``positive=True``).
+    description : str
+        What the parameter is, in words.
+    unit : str
+        SI unit in pint syntax (``"kg"``, ``"N/m"``, ``"N*s/m"``).
+    default : float
+        Default value in SI units.
+    constraint : str
+        One of :data:`CONSTRAINTS`.
+    """
+
+    symbol: sp.Symbol
+    description: str
+    unit: str
+    default: float
+    constraint: str = "positive"
+
+    @property
+    def name(self) -> str:
+        """The parameter's name (its symbol's name)."""
+        return self.symbol.name
+
+    def admits(self, value: float) -> bool:
+        """Return True when ``value`` satisfies the parameter's constraint."""
+        return CONSTRAINTS[self.constraint][1](value)
+
+
+@dataclass(frozen=True)
+class Signal:
+    """A coordinate or an input: a function of time with a unit.
+
+    Attributes
+    ----------
+    function : sympy.Function
+        The dynamic symbol, e.g. ``z_s(t)``.
+    description : str
+        What the signal is, with its sign convention.
+    unit : str
+        SI unit in pint syntax.
+    """
+
+    function: sp.Expr
+    description: str
+    unit: str
+
+    @property
+    def name(self) -> str:
+        """The signal's name (``z_s`` for ``z_s(t)``)."""
+        return self.function.func.__name__
+
+
+@dataclass(frozen=True)
+class Output:
+    """A named output: any expression of coordinates, their rates and inputs."""
+
+    name: str
+    expr: sp.Expr
+    description: str
+    unit: str
+
+
+@dataclass(frozen=True)
+class NewtonEquation:
+    """One free-body equation, written as by hand: ``lhs = rhs``.
+
+    ``coordinate`` names the generalized coordinate the equation governs, so
+    that it can be compared with that coordinate's Lagrange equation.
+    """
+
+    coordinate: sp.Expr
+    lhs: sp.Expr
+    rhs: sp.Expr
+    body: str
+
+    @property
+    def residual(self) -> sp.Expr:
+        """``lhs - rhs``, zero along every motion."""
+        return self.lhs - self.rhs
+
+
+@dataclass(frozen=True)
+class Check:
+    """A closed-form check a model carries.
+
+    ``run`` receives the model's :class:`symveh.derive.Derivation` and returns
+    ``(passed, detail)``, where ``detail`` is one line saying what was compared.
+    """
+
+    name: str
+    description: str
+    run: Callable[[Any], tuple[bool, str]]
+
+
+@dataclass(frozen=True)
+class Model:
+    """A frozen model description; build it with :class:`ModelSpec`."""
+
+    name: str
+    title: str
+    description: str
+    params: tuple[Param, ...]
+    coordinates: tuple[Signal, ...]
+    inputs: tuple[Signal, ...]
+    outputs: tuple[Output, ...]
+    newton: tuple[NewtonEquation, ...]
+    kinetic: sp.Expr
+    potential: sp.Expr
+    dissipation: sp.Expr
+    generalized_forces: tuple[sp.Expr, ...]
+    checks: tuple[Check, ...] = ()
+    source: str = ""
+    path: Path | None = field(default=None, compare=False)
+
+    @property
+    def source_hash(self) -> str:
+        """SHA-256 of the model file's text (what generated code is keyed on)."""
+        return hashlib.sha256(self.source.encode()).hexdigest()
+
+    def param(self, name: str) -> Param:
+        """Return the parameter called ``name``, or raise a clear error."""
+        for p in self.params:
+            if p.name == name:
+                return p
+        raise SymvehError(
+            f"unknown parameter {name!r} for model {self.name!r}; "
+            f"known parameters: {', '.join(p.name for p in self.params)}."
+        )
+
+    def input_index(self, name: str) -> int:
+        """Index of the input called ``name``, or raise a clear error."""
+        names = [u.name for u in self.inputs]
+        if name not in names:
+            raise SymvehError(
+                f"unknown input {name!r} for model {self.name!r}; "
+                f"known inputs: {', '.join(names)}."
+            )
+        return names.index(name)
+
+    def output_index(self, name: str) -> int:
+        """Index of the output called ``name``, or raise a clear error."""
+        names = [y.name for y in self.outputs]
+        if name not in names:
+            raise SymvehError(
+                f"unknown output {name!r} for model {self.name!r}; "
+                f"known outputs: {', '.join(names)}."
+            )
+        return names.index(name)
+
+    @property
+    def defaults(self) -> dict[str, float]:
+        """Default parameter values in SI, in declared order."""
+        return {p.name: p.default for p in self.params}
+
+
+class ModelSpec:
+    """Builder for a :class:`Model`; each method declares one thing.
+
+    Parameters
+    ----------
+    name : str
+        The model's name, a Python identifier (``quarter_car``).
+    title : str
+        One line saying what the model is.
+    description : str, optional
+        Longer text, typically a free-body sketch.
+
+    Examples
+    --------
+    >>> from symveh import ModelSpec, t
+    >>> spec = ModelSpec("smd", "Spring-mass-damper")
+    >>> m = spec.param("m", 1.0, "kg", "mass")
+    >>> k = spec.param("k", 100.0, "N/m", "spring rate")
+    >>> x = spec.coordinate("x", "m", "displacement, positive up")
+    >>> F = spec.input("F", "N", "applied force, positive up")
+    >>> _ = spec.newton(x, m * x.diff(t, 2), F - k * x, body="mass")
+    >>> spec.kinetic(m * x.diff(t) ** 2 / 2)
+    >>> spec.potential(k * x**2 / 2)
+    >>> spec.generalized_force(x, F)
+    >>> model = spec.build()
+    >>> [p.name for p in model.params]
+    ['m', 'k']
+    """
+
+    def __init__(self, name: str, title: str, description: str = "") -> None:
+        if not name.isidentifier() or keyword.iskeyword(name):
+            raise SymvehError(f"model name {name!r} is not a Python identifier; use letters, digits and _.")
+        self.name = name
+        self.title = title
+        self.description = description
+        self._params: list[Param] = []
+        self._coords: list[Signal] = []
+        self._inputs: list[Signal] = []
+        self._outputs: list[Output] = []
+        self._newton: list[NewtonEquation] = []
+        self._T = sp.S.Zero
+        self._V = sp.S.Zero
+        self._D = sp.S.Zero
+        self._forces: dict[sp.Expr, sp.Expr] = {}
+        self._checks: list[Check] = []
+        self._names: set[str] = set()
+
+    def _claim(self, name: str) -> None:
+        if not name.isidentifier() or keyword.iskeyword(name) or "__" in name or name.startswith("_"):
+            raise SymvehError(
+                f"name {name!r} in model {self.name!r} is not usable; use a Python identifier "
+                "that does not start with '_' or contain '__'."
+            )
+        if name in RESERVED:
+            raise SymvehError(f"name {name!r} is reserved ({', '.join(sorted(RESERVED))}); rename it in model {self.name!r}.")
+        if name in self._names:
+            raise SymvehError(f"name {name!r} is declared twice in model {self.name!r}; rename one.")
+        self._names.add(name)
+
+    def param(
+        self, name: str, default: float, unit: str, description: str, constraint: str = "positive"
+    ) -> sp.Symbol:
+        """Declare a parameter and return its symbol.
+
+        Parameters
+        ----------
+        name : str
+            Symbol name, e.g. ``"k_s"``.
+        default : float
+            Default value in SI units.
+        unit : str
+            SI unit in pint syntax.
+        description : str
+            What the parameter is.
+        constraint : str, default "positive"
+            Physical constraint, one of ``positive``, ``nonnegative``,
+            ``negative``, ``nonzero``, ``real``.
+        """
+        if constraint not in CONSTRAINTS:
+            raise SymvehError(
+                f"constraint {constraint!r} of parameter {name!r} is unknown; use one of {', '.join(CONSTRAINTS)}."
+            )
+        self._claim(name)
+        symbol = sp.Symbol(name, **CONSTRAINTS[constraint][0])
+        param = Param(symbol, description, unit, float(default), constraint)
+        if not param.admits(param.default):
+            raise SymvehError(f"default {default} of parameter {name!r} breaks its constraint ({constraint}); fix the default.")
+        self._params.append(param)
+        return symbol
+
+    def coordinate(self, name: str, unit: str, description: str) -> sp.Expr:
+        """Declare a generalized coordinate and return it as ``name(t)``."""
+        self._claim(name)
+        q = dynamicsymbols(name)
+        self._coords.append(Signal(q, description, unit))
+        return q
+
+    def input(self, name: str, unit: str, description: str) -> sp.Expr:
+        """Declare an input (road displacement, force, steer) as ``name(t)``."""
+        self._claim(name)
+        u = dynamicsymbols(name)
+        self._inputs.append(Signal(u, description, unit))
+        return u
+
+    def output(self, name: str, expr: sp.Expr, unit: str, description: str) -> None:
+        """Declare a named output, any expression of coordinates, rates and inputs.
+
+        Outputs have a namespace of their own, so an output may share its
+        coordinate's name (``z_s``); they may not share a parameter's.
+        """
+        if not name.isidentifier() or keyword.iskeyword(name) or "__" in name or name.startswith("_"):
+            raise SymvehError(f"output name {name!r} in model {self.name!r} is not a Python identifier without '__'.")
+        if name in {y.name for y in self._outputs} or name in {p.name for p in self._params}:
+            raise SymvehError(f"output name {name!r} in model {self.name!r} is already used; rename it.")
+        self._outputs.append(Output(name, sp.sympify(expr), description, unit))
+
+    def newton(self, coordinate: sp.Expr, lhs: sp.Expr, rhs: sp.Expr, body: str = "") -> NewtonEquation:
+        """Declare the free-body equation that governs ``coordinate``.
+
+        Write it as by hand: ``lhs`` is mass times acceleration (or inertia
+        times angular acceleration), ``rhs`` the sum of forces (moments).
+        """
+        eq = NewtonEquation(coordinate, sp.sympify(lhs), sp.sympify(rhs), body or str(coordinate.func))
+        self._newton.append(eq)
+        return eq
+
+    def kinetic(self, expr: sp.Expr) -> None:
+        """Add to the kinetic energy T."""
+        self._T += sp.sympify(expr)
+
+    def potential(self, expr: sp.Expr) -> None:
+        """Add to the potential energy V."""
+        self._V += sp.sympify(expr)
+
+    def dissipation(self, expr: sp.Expr) -> None:
+        """Add to the Rayleigh dissipation function D."""
+        self._D += sp.sympify(expr)
+
+    def generalized_force(self, coordinate: sp.Expr, expr: sp.Expr) -> None:
+        """Add a non-conservative generalized force acting on ``coordinate``."""
+        self._forces[coordinate] = self._forces.get(coordinate, sp.S.Zero) + sp.sympify(expr)
+
+    def mass(self, m: sp.Expr, velocity: sp.Expr) -> None:
+        """Element: a mass moving at ``velocity`` adds ``m v^2 / 2`` to T."""
+        self.kinetic(m * velocity**2 / 2)
+
+    def spring(self, k: sp.Expr, stretch: sp.Expr) -> None:
+        """Element: a linear spring of rate ``k`` adds ``k stretch^2 / 2`` to V."""
+        self.potential(k * stretch**2 / 2)
+
+    def damper(self, c: sp.Expr, rate: sp.Expr) -> None:
+        """Element: a linear damper adds ``c rate^2 / 2`` to D."""
+        self.dissipation(c * rate**2 / 2)
+
+    def check(self, name: str, description: str) -> Callable:
+        """Decorator registering a closed-form check ``f(derivation) -> (ok, detail)``."""
+
+        def register(func: Callable[[Any], tuple[bool, str]]) -> Callable:
+            self._checks.append(Check(name, description, func))
+            return func
+
+        return register
+
+    def build(self) -> Model:
+        """Validate the declarations and return the frozen :class:`Model`."""
+        if not self._coords:
+            raise SymvehError(f"model {self.name!r} declares no coordinate; add spec.coordinate(...).")
+        governed = [eq.coordinate for eq in self._newton]
+        for q in self._coords:
+            if governed.count(q.function) != 1:
+                raise SymvehError(
+                    f"model {self.name!r} needs exactly one Newton equation for coordinate {q.name!r}; "
+                    f"found {governed.count(q.function)}."
+                )
+        coords = [q.function for q in self._coords]
+        extra = [q for q in self._forces if q not in coords]
+        if extra:
+            raise SymvehError(f"generalized force on {extra[0]} in model {self.name!r}: it is not a declared coordinate.")
+        for thing in (*self._params, *self._coords, *self._inputs, *self._outputs):
+            if not thing.description.strip() or not thing.unit.strip():
+                raise SymvehError(f"{thing.name!r} in model {self.name!r} needs a description and a unit.")
+        self._check_symbols(coords)
+        order = {q: i for i, q in enumerate(coords)}
+        newton = tuple(sorted(self._newton, key=lambda eq: order[eq.coordinate]))
+        return Model(
+            name=self.name,
+            title=self.title,
+            description=self.description,
+            params=tuple(self._params),
+            coordinates=tuple(self._coords),
+            inputs=tuple(self._inputs),
+            outputs=tuple(self._outputs),
+            newton=newton,
+            kinetic=self._T,
+            potential=self._V,
+            dissipation=self._D,
+            generalized_forces=tuple(self._forces.get(q, sp.S.Zero) for q in coords),
+            checks=tuple(self._checks),
+        )
+
+    def _check_symbols(self, coords: list[sp.Expr]) -> None:
+        """Refuse expressions that use symbols the model never declared."""
+        known_syms = {p.symbol for p in self._params} | {t}
+        known_funcs = {q.func for q in coords} | {u.function.func for u in self._inputs}
+        exprs = [eq.residual for eq in self._newton] + [y.expr for y in self._outputs]
+        exprs += [self._T, self._V, self._D, *self._forces.values()]
+        for expr in exprs:
+            stray = expr.free_symbols - known_syms
+            if stray:
+                names = ", ".join(sorted(str(s) for s in stray))
+                raise SymvehError(f"model {self.name!r} uses undeclared symbol(s) {names}; declare them with spec.param(...).")
+            funcs = {f.func for f in expr.atoms(sp.core.function.AppliedUndef)} - known_funcs
+            if funcs:
+                names = ", ".join(sorted(str(f) for f in funcs))
+                raise SymvehError(
+                    f"model {self.name!r} uses undeclared signal(s) {names}; declare them with spec.coordinate or spec.input."
+                )
