@@ -9,7 +9,7 @@ The main entry points:
 - :func:`symveh.codegen.generate` for plain-numpy modules.
 """
 
-from symveh.derive import Derivation, derive
+from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.loader import load_model
 from symveh.model import Model, ModelSpec, Output, Param, Signal, t

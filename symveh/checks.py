@@ -21,7 +21,7 @@ import numpy as np
 import sympy as sp
 
 from symveh.codegen.files import load_generated
-from symveh.derive import Derivation, derive
+from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.transfer import s, state_space_transfer

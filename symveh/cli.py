@@ -47,7 +47,7 @@ def cmd_list(args) -> int:
 def cmd_show(args) -> int:
     """Show parameters, both forms of the equations, their agreement and the matrices."""
     from symveh import display
-    from symveh.derive import derive
+    from symveh.derivation import derive
 
     d = derive(_model(args))
     if args.json:
@@ -63,7 +63,7 @@ def cmd_tf(args) -> int:
     import sympy as sp
 
     from symveh import numeric
-    from symveh.derive import derive
+    from symveh.derivation import derive
 
     model = _model(args)
     model.input_index(args.input)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.physics.vector.printing import vlatex, vsprint
 
-from symveh.derive import Derivation
+from symveh.derivation import Derivation
 
 
 def _matrices(d: Derivation) -> list[tuple[str, str, sp.Matrix]]:

@@ -80,7 +80,7 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
 
     Parameters
     ----------
-    derivation : symveh.derive.Derivation
+    derivation : symveh.derivation.Derivation
         The derived model.
     operating_point : dict, optional
         Plain coordinate symbol -> value; default: the static equilibrium.

@@ -129,7 +129,7 @@ class NewtonEquation:
 class Check:
     """A closed-form check a model carries.
 
-    ``run`` receives the model's :class:`symveh.derive.Derivation` and returns
+    ``run`` receives the model's :class:`symveh.derivation.Derivation` and returns
     ``(passed, detail)``, where ``detail`` is one line saying what was compared.
     """
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.linalg
@@ -17,6 +18,9 @@ from symveh.codegen.files import load_generated
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.units import split_assignment, to_si
+
+if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
+    import control
 
 
 def parameter_values(model: Model, overrides: Mapping[str, float | str] | None = None) -> dict[str, float]:
@@ -82,12 +86,14 @@ def tf_coefficients(
     return [float(x) for x in num[len(num) - degree - 1:]], [float(x) for x in den]
 
 
-def state_space_matrices(model: Model, params: Mapping[str, float | str] | None = None):
+def state_space_matrices(
+    model: Model, params: Mapping[str, float | str] | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(A, B, C, D)`` as numpy arrays at a parameter set."""
     return load_generated(model).state_space(**_params(model, params))
 
 
-def state_space(model: Model, params: Mapping[str, float | str] | None = None):
+def state_space(model: Model, params: Mapping[str, float | str] | None = None) -> control.StateSpace:
     """A :class:`control.StateSpace` with named states, inputs and outputs.
 
     Examples
@@ -105,7 +111,9 @@ def state_space(model: Model, params: Mapping[str, float | str] | None = None):
                       outputs=list(mod.OUTPUTS), name=model.name)
 
 
-def transfer_function(model: Model, input: str, output: str, params: Mapping[str, float | str] | None = None):
+def transfer_function(
+    model: Model, input: str, output: str, params: Mapping[str, float | str] | None = None
+) -> control.TransferFunction:
     """A :class:`control.TransferFunction` ``output/input`` with named signals."""
     import control
 

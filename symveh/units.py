@@ -15,6 +15,7 @@ from functools import lru_cache
 
 from symveh.errors import SymvehError
 
+_LEADING_NUMBER = re.compile(r"^\s*[-+]?(\d|\.\d)")
 _NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*$")
 
 
@@ -51,6 +52,8 @@ def to_si(text: str, unit: str, name: str) -> float:
     text = text.strip()
     if not text:
         raise SymvehError(f"value for {name} is empty; write {name}=NUMBER[UNIT], e.g. {name}=1.5 {unit}.")
+    if not _LEADING_NUMBER.match(text):
+        raise SymvehError(f"value {text!r} for {name} is not a number with an optional unit; write e.g. 1.5 {unit}.")
     if _NUMBER.match(text):
         value = float(text)
     else:

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import sympy
 
-from symveh.derive import derive
+from symveh.derivation import derive
 from symveh.model import Model
 
 HEADER_PREFIX = "# symveh-generated"

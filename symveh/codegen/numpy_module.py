@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from symveh.derive import Derivation
+from symveh.derivation import Derivation
 from symveh.linear import inverse
 
 _PRINTER = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})

@@ -1,0 +1,44 @@
+"""Shared fixtures: the project root, built-in models, and a CLI runner."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from symveh.cli import main
+from symveh.loader import builtin_names, load_model
+
+ROOT = Path(__file__).resolve().parent.parent
+MODEL_NAMES = builtin_names(ROOT)
+
+
+@pytest.fixture(params=MODEL_NAMES)
+def model(request):
+    """Each built-in model in turn."""
+    return load_model(request.param, ROOT)
+
+
+@pytest.fixture
+def cli(capsys, monkeypatch):
+    """Run ``symveh ARGS`` in-process from the project root; return (status, stdout, stderr)."""
+    monkeypatch.chdir(ROOT)
+
+    def run(*args: str, cwd: Path | None = None):
+        if cwd is not None:
+            monkeypatch.chdir(cwd)
+        try:
+            status = main(list(args))
+        except SystemExit as exc:  # argparse errors and --help
+            status = exc.code
+        out, err = capsys.readouterr()
+        return status, out, err
+
+    return run
+
+
+def run_symveh(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    """Run ``python -m symveh ARGS`` in a subprocess."""
+    return subprocess.run([sys.executable, "-m", "symveh", *args], cwd=cwd, capture_output=True, text=True)

@@ -1,0 +1,192 @@
+"""Generated code: equals the symbolic expressions, broadcasts, is deterministic and in sync."""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import sympy as sp
+from conftest import MODEL_NAMES, ROOT, run_symveh
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from symveh import derive, load_model
+from symveh.codegen import files
+from symveh.codegen.files import check_generated, load_generated
+
+
+def _symbolic(d):
+    lin, ss = d.linear, d.state_space
+    return {"mass_matrix": lin.M, "damping_matrix": lin.C, "stiffness_matrix": lin.K,
+            "input_matrix": lin.B0, "input_rate_matrix": lin.B1, "state_matrix": ss.A,
+            "state_input_matrix": ss.B, "output_matrix": ss.C, "feedthrough_matrix": ss.D}
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+@settings(max_examples=15, deadline=None)
+@given(scale=st.lists(st.floats(0.3, 3.0), min_size=8, max_size=8))
+def test_generated_code_equals_the_symbolic_expressions(name, scale):
+    model = load_model(name)
+    d = derive(model)
+    mod = load_generated(model)
+    point = {p.name: (p.default or 1.0) * f for p, f in zip(model.params, scale)}
+    subs = {p.symbol: point[p.name] for p in model.params}
+    for fname, matrix in _symbolic(d).items():
+        want = np.array(matrix.xreplace(subs).evalf(), dtype=float)
+        assert np.allclose(getattr(mod, fname)(**point), want, rtol=1e-12, atol=0), fname
+    den = [float(c.xreplace(subs)) for c in d.transfer.den.all_coeffs()]
+    assert np.allclose(mod.tf_den(**point), den, rtol=1e-12)
+    num = mod.tf_num(**point)
+    for k, y in enumerate(model.outputs):
+        for j, u in enumerate(model.inputs):
+            coeffs = [float(c.xreplace(subs)) for c in d.transfer.num[(y.name, u.name)].all_coeffs()]
+            assert np.allclose(num[k, j, len(den) - len(coeffs):], coeffs, rtol=1e-12)
+            assert not np.any(num[k, j, : len(den) - len(coeffs)])
+
+
+def test_a_batch_of_100000_parameter_sets_in_one_call():
+    model = load_model("quarter_car")
+    mod = load_generated(model)
+    rng = np.random.default_rng(3)
+    k_s = 81000.0 * rng.uniform(0.5, 2.0, 100_000)
+    A = mod.state_matrix(k_s=k_s)
+    assert A.shape == (100_000, 4, 4)
+    # Constant entries broadcast to the batch like every other entry.
+    assert np.all(A[:, 0, 2] == 1.0) and np.all(A[:, 0, 0] == 0.0)
+    for i in (0, 4321, 99_999):
+        assert np.allclose(A[i], mod.state_matrix(k_s=k_s[i]))
+
+
+def test_parameter_arrays_broadcast_against_each_other():
+    mod = load_generated(load_model("quarter_car"))
+    K = mod.stiffness_matrix(k_s=np.linspace(5e4, 9e4, 3)[:, None], k_t=np.linspace(2e5, 4e5, 4))
+    assert K.shape == (3, 4, 2, 2)
+    assert np.isclose(K[2, 3, 1, 1], 9e4 + 4e5)
+    A, B, C, D = mod.state_space(m_s=np.array([200.0, 250.0]))
+    assert A.shape == (2, 4, 4) and B.shape == (2, 4, 1) and C.shape == (2, 5, 4) and D.shape == (2, 5, 1)
+
+
+def test_arguments_follow_the_declared_order_not_the_alphabet():
+    model = load_model("quarter_car")
+    mod = load_generated(model)
+    declared = [p.name for p in model.params]
+    assert declared != sorted(declared)
+    assert list(mod.PARAMETERS) == declared
+    for fname in ("stiffness_matrix", "state_space", "tf_num"):
+        assert list(inspect.signature(getattr(mod, fname)).parameters) == declared
+    assert list(inspect.signature(mod.rhs).parameters)[:3] == ["state", "inputs", "input_rates"]
+    assert list(mod.COORDINATES) == ["z_s", "z_u"] and list(mod.OUTPUTS)[:3] == ["z_s", "z_u", "travel"]
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_generated_module_imports_only_numpy_and_documents_units(name):
+    source = (ROOT / "generated" / f"{name}.py").read_text()
+    imports = [node for node in ast.walk(ast.parse(source)) if isinstance(node, (ast.Import, ast.ImportFrom))]
+    assert [alias.name for node in imports for alias in node.names] == ["numpy"]
+    model = load_model(name)
+    doc = load_generated(model).stiffness_matrix.__doc__
+    for p in model.params:
+        assert f"{p.description} [{p.unit}]" in doc
+
+
+def test_rhs_jacobian_matches_finite_differences():
+    model = load_model("quarter_car")
+    mod = load_generated(model)
+    x = np.array([0.01, -0.02, 0.3, -0.1])
+    J = mod.rhs_jacobian(x, [0.005], [0.1], c_t=564.0)
+    eps = 1e-7
+    fd = np.column_stack([(mod.rhs(x + eps * e, [0.005], [0.1], c_t=564.0) - mod.rhs(x - eps * e, [0.005], [0.1], c_t=564.0))
+                          / (2 * eps) for e in np.eye(4)])
+    assert np.allclose(J, fd, rtol=1e-6, atol=1e-3)
+
+
+def test_rendering_is_deterministic_across_hash_seeds():
+    code = "from symveh import load_model; from symveh.codegen.files import render_file; " \
+           "import sys; sys.stdout.write(render_file(load_model('quarter_car')))"
+    outputs = set()
+    for seed in ("0", "1", "12345"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        outputs.add(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout)
+    assert len(outputs) == 1
+    assert outputs.pop() == (ROOT / "generated" / "quarter_car.py").read_text()
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_generated_files_are_in_sync_with_models(name):
+    result = check_generated(load_model(name, ROOT), ROOT)
+    assert result.ok, result.reason
+
+
+def test_generate_check_command_passes_on_the_checkout():
+    proc = run_symveh("generate", "--check")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+@pytest.fixture
+def project_copy(tmp_path):
+    """A throwaway copy of the project's models/ and generated/."""
+    for folder in ("models", "generated"):
+        shutil.copytree(ROOT / folder, tmp_path / folder)
+    return tmp_path
+
+
+def test_check_names_hand_edited_stale_missing_and_orphan_files(project_copy):
+    gen = project_copy / "generated"
+    (gen / "smd.py").write_text((gen / "smd.py").read_text().replace("numpy.zeros", "numpy.ones", 1))
+    qc = project_copy / "models" / "quarter_car.py"
+    qc.write_text(qc.read_text().replace("227.0", "230.0"))
+    (gen / "extra.py").write_text("# nothing\n")
+    proc = run_symveh("generate", "--check", "--root", str(project_copy))
+    assert proc.returncode == 1
+    assert "HAND-EDITED" in proc.stdout and "smd.py" in proc.stdout
+    assert "STALE" in proc.stdout and "quarter_car.py changed" in proc.stdout
+    assert "ORPHAN" in proc.stdout and "extra.py" in proc.stdout
+    (gen / "smd.py").unlink()
+    proc = run_symveh("generate", "--check", "--root", str(project_copy))
+    assert "MISSING" in proc.stdout
+    # generate repairs all of it.
+    assert run_symveh("generate", "--root", str(project_copy)).returncode == 0
+    (gen / "extra.py").unlink()
+    assert run_symveh("generate", "--check", "--root", str(project_copy)).returncode == 0
+
+
+def test_a_failing_write_leaves_the_old_file_intact(project_copy, monkeypatch):
+    target = project_copy / "generated" / "smd.py"
+    before = target.read_text()
+    model = load_model(str(project_copy / "models" / "smd.py"))
+
+    def boom(src, dst):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(files.os, "replace", boom)
+    with pytest.raises(OSError):
+        files.atomic_write(target, "broken")
+    assert target.read_text() == before
+    assert [p.name for p in target.parent.iterdir() if p.name.endswith(".tmp")] == []
+    monkeypatch.undo()
+    assert files.generate(model, project_copy) == target
+
+
+def test_a_model_that_fails_to_derive_writes_nothing(project_copy):
+    bad = project_copy / "models" / "smd.py"
+    bad.write_text(bad.read_text().replace("spec.newton(x,", "spec.newton(x, sp.Symbol('zeta') +"))
+    before = (project_copy / "generated" / "smd.py").read_text()
+    proc = run_symveh("generate", "smd", "--root", str(project_copy))
+    assert proc.returncode == 2 and "undeclared symbol" in proc.stderr and "Traceback" not in proc.stderr
+    assert (project_copy / "generated" / "smd.py").read_text() == before
+
+
+def test_stale_file_is_not_used_for_numbers(project_copy, capsys):
+    qc = project_copy / "models" / "quarter_car.py"
+    qc.write_text(qc.read_text().replace("227.0", "230.0"))
+    model = load_model(str(qc))
+    mod = load_generated(model, project_copy)
+    assert mod.DEFAULTS["m_s"] == 230.0
+    assert "out of date" in capsys.readouterr().err
+    assert sp.Symbol("m_s") is not None

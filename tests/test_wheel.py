@@ -1,0 +1,72 @@
+"""A wheel installed into a fresh virtual environment works from any folder.
+
+Needs the package registry for the build backend and the dependencies; set
+SYMVEH_OFFLINE=1 to skip it where there is none (CI always runs it).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import venv
+from pathlib import Path
+
+import pytest
+from conftest import MODEL_NAMES, ROOT
+
+pytestmark = [
+    pytest.mark.network,
+    pytest.mark.skipif(os.environ.get("SYMVEH_OFFLINE") == "1", reason="SYMVEH_OFFLINE=1: no package registry"),
+]
+
+
+def _run(cmd, cwd, **kw):
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=900, **kw)
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory):
+    """A fresh venv with the symveh wheel installed; returns (bin folder, a foreign work folder)."""
+    base = tmp_path_factory.mktemp("wheel")
+    dist = base / "dist"
+    proc = _run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(dist), str(ROOT)], cwd=base)
+    assert proc.returncode == 0, proc.stderr
+    wheels = list(dist.glob("symveh-*.whl"))
+    assert len(wheels) == 1
+    env_dir = base / "venv"
+    venv.create(env_dir, with_pip=True)
+    bindir = env_dir / ("Scripts" if os.name == "nt" else "bin")
+    proc = _run([str(bindir / "python"), "-m", "pip", "install", "-q", str(wheels[0])], cwd=base)
+    assert proc.returncode == 0, proc.stderr
+    elsewhere = base / "elsewhere"
+    elsewhere.mkdir()
+    return bindir, elsewhere
+
+
+def test_installed_wheel_lists_every_builtin_model(installed):
+    bindir, elsewhere = installed
+    proc = _run([str(bindir / "symveh"), "list", "--json"], cwd=elsewhere)
+    assert proc.returncode == 0, proc.stderr
+    rows = json.loads(proc.stdout)
+    assert [r["name"] for r in rows] == MODEL_NAMES
+    assert all("site-packages" in r["path"] for r in rows)
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_installed_wheel_shows_and_derives_every_model(installed, name):
+    bindir, elsewhere = installed
+    proc = _run([str(bindir / "symveh"), "show", name], cwd=elsewhere)
+    assert proc.returncode == 0 and "agree" in proc.stdout, proc.stderr
+    proc = _run([str(bindir / "symveh"), "check", name], cwd=elsewhere)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    # The shipped generated code is in sync, and used without regeneration.
+    assert "out of date" not in proc.stderr
+
+
+def test_installed_wheel_generated_copy_is_in_sync_and_python_m_works(installed):
+    bindir, elsewhere = installed
+    proc = _run([str(bindir / "python"), "-m", "symveh", "generate", "--check"], cwd=elsewhere)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert Path(proc.stdout.split()[1]).parts[-3:-1] == ("symveh", "generated")
