@@ -109,7 +109,7 @@ def check_cramer_vs_state_space(d: Derivation) -> tuple[bool, str]:
     return worst < 1e-8, f"largest relative difference at 3 parameter points x 3 values of s: {worst:.1e}"
 
 
-def check_generated(d: Derivation) -> tuple[bool, str]:
+def check_generated_code(d: Derivation) -> tuple[bool, str]:
     """Generated code reproduces the lambdified symbolic expressions."""
     model, lin, ss, tf = d.model, d.linear, d.state_space, d.transfer
     mod = load_generated(model)
@@ -133,7 +133,7 @@ def check_generated(d: Derivation) -> tuple[bool, str]:
 BUILTIN: tuple[tuple[str, str, Callable[[Derivation], tuple[bool, str]]], ...] = (
     ("newton_lagrange", "Newton and Lagrange forms agree", check_newton_lagrange),
     ("cramer_vs_state_space", "impedance-matrix TFs equal C (sI - A)^-1 B + D", check_cramer_vs_state_space),
-    ("generated_vs_symbolic", "generated code equals the symbolic expressions", check_generated),
+    ("generated_vs_symbolic", "generated code equals the symbolic expressions", check_generated_code),
 )
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from collections.abc import Sequence
 
 from symveh.errors import SymvehError
@@ -141,10 +142,11 @@ def cmd_generate(args) -> int:
         for r in results:
             print(("ok     " if r.ok else f"{r.status.upper():<7}") + f" {r.reason}")
         return 1 if bad else 0
+    in_project = not (args.model and is_path_like(args.model))
     for model in models:
-        in_project = not (args.model and is_path_like(args.model))
+        start = time.perf_counter()
         path = files.generate(model, root if in_project else None)
-        print(f"wrote {path}" if path.exists() else f"failed {path}")
+        print(f"wrote {path} ({time.perf_counter() - start:.1f} s)", flush=True)
     return 0
 
 
