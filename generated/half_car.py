@@ -1,0 +1,1017 @@
+# symveh-generated: written by `symveh generate` from half_car.py; do not edit by hand.
+# model-sha256: b7e39872946458dafc3e50841f2f8d865ffb59ccb8d3fe01b4c79dcf44cdb918
+# sympy-version: 1.14.0
+# symveh-version: 0.1.0
+# body-sha256: 2f78ff9ed7d1830248ca7b6f763c255d6d1e5a9b430c80f1fad595d88b17aa4e
+"""Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
+
+Plain numpy, vectorized over parameter arrays: every argument broadcasts,
+and every matrix comes back with its axes last, shape (..., rows, cols).
+"""
+
+import numpy
+
+MODEL = 'half_car'
+PARAMETERS = ('m', 'J_y', 'k_f', 'k_r', 'c_f', 'c_r', 'a', 'b')
+UNITS = {'m': 'kg', 'J_y': 'kg*m**2', 'k_f': 'N/m', 'k_r': 'N/m', 'c_f': 'N*s/m', 'c_r': 'N*s/m', 'a': 'm', 'b': 'm'}
+DEFAULTS = {'m': 2000.0, 'J_y': 2500.0, 'k_f': 30000.0, 'k_r': 30000.0, 'c_f': 3000.0, 'c_r': 3000.0, 'a': 1.5, 'b': 1.0}
+COORDINATES = ('z', 'theta')
+INPUTS = ('y_f', 'y_r')
+OUTPUTS = ('z', 'theta', 'front_deflection', 'rear_deflection', 'z_front', 'z_rear')
+STATES = ('z', 'theta', 'p_z', 'p_theta')
+NONLINEAR_STATES = ('z', 'theta', 'z_dot', 'theta_dot')
+NUM_DEGREE = ((3, 3), (3, 3), (4, 3), (3, 4), (3, 3), (3, 3))
+
+
+def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Mass matrix M of the linear model.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _M = numpy.zeros((4,) + shape)
+    _M[0] = m
+    _M[3] = J_y
+    _M = numpy.moveaxis(_M.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _M
+
+
+def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Damping matrix C of the linear model.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c0 = c_f + c_r
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c3 = -_c2
+    _c4 = _c1 + _c3
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c9 = _c6 + _c8
+    _C = numpy.zeros((4,) + shape)
+    _C[0] = _c0
+    _C[1] = _c4
+    _C[2] = _c4
+    _C[3] = _c9
+    _C = numpy.moveaxis(_C.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Stiffness matrix K of the linear model.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    K : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c5 = a**2
+    _c7 = b**2
+    _c10 = k_f + k_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c13 = -_c12
+    _c14 = _c11 + _c13
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c17 = _c15 + _c16
+    _K = numpy.zeros((4,) + shape)
+    _K[0] = _c10
+    _K[1] = _c14
+    _K[2] = _c14
+    _K[3] = _c17
+    _K = numpy.moveaxis(_K.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _K
+
+
+def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c13 = -_c12
+    _B0 = numpy.zeros((4,) + shape)
+    _B0[0] = k_f
+    _B0[1] = k_r
+    _B0[2] = _c11
+    _B0[3] = _c13
+    _B0 = numpy.moveaxis(_B0.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _B0
+
+
+def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    B1 : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c3 = -_c2
+    _B1 = numpy.zeros((4,) + shape)
+    _B1[0] = c_f
+    _B1[1] = c_r
+    _B1[2] = _c1
+    _B1[3] = _c3
+    _B1 = numpy.moveaxis(_B1.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _B1
+
+
+def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """State matrix A of x' = A x + B u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., 4, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c0 = c_f + c_r
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c3 = -_c2
+    _c4 = _c1 + _c3
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c9 = _c6 + _c8
+    _c10 = k_f + k_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c13 = -_c12
+    _c14 = _c11 + _c13
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c17 = _c15 + _c16
+    _c18 = m**(-1.0)
+    _c19 = -_c10*_c18
+    _c20 = -_c14*_c18
+    _c21 = -_c0*_c18
+    _c22 = -_c18*_c4
+    _c23 = J_y**(-1.0)
+    _c24 = -_c14*_c23
+    _c25 = -_c17*_c23
+    _c26 = -_c23*_c4
+    _c27 = -_c23*_c9
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[8] = _c19
+    _A[9] = _c20
+    _A[10] = _c21
+    _A[11] = _c22
+    _A[12] = _c24
+    _A[13] = _c25
+    _A[14] = _c26
+    _A[15] = _c27
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _A
+
+
+def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Input matrix B of x' = A x + B u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    B : numpy.ndarray, shape (..., 4, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c12 = b*k_r
+    _c18 = m**(-1.0)
+    _c23 = J_y**(-1.0)
+    _c28 = _c18*c_f
+    _c29 = _c18*c_r
+    _c30 = _c1*_c23
+    _c31 = -_c2*_c23
+    _c32 = c_f**2
+    _c33 = J_y*_c32
+    _c34 = _c32*m
+    _c35 = J_y*c_f
+    _c36 = _c35*c_r - a*b*c_f*c_r*m
+    _c37 = _c23/m**2
+    _c38 = _c37*(J_y*k_f*m - _c33 - _c34*_c5 - _c36)
+    _c39 = c_r**2
+    _c40 = J_y*_c39
+    _c41 = _c39*m
+    _c42 = _c37*(J_y*k_r*m - _c36 - _c40 - _c41*_c7)
+    _c43 = _c8*m
+    _c44 = _c18/J_y**2
+    _c45 = _c44*(J_y*a*k_f*m + J_y*b*c_f*c_r - _c1*_c43 - _c33*a - _c34*a**3)
+    _c46 = J_y*c_r
+    _c47 = J_y*m
+    _c48 = _c6*m
+    _c49 = _c44*(-_c1*_c46 - _c12*_c47 + _c2*_c48 + _c40*b + _c41*b**3)
+    _B = numpy.zeros((8,) + shape)
+    _B[0] = _c28
+    _B[1] = _c29
+    _B[2] = _c30
+    _B[3] = _c31
+    _B[4] = _c38
+    _B[5] = _c42
+    _B[6] = _c45
+    _B[7] = _c49
+    _B = numpy.moveaxis(_B.reshape((4, 2) + shape), (0, 1), (-2, -1))
+    return _B
+
+
+def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Output matrix C of y = C x + D u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 6, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c50 = -b
+    _C = numpy.zeros((24,) + shape)
+    _C[0] = 1
+    _C[5] = 1
+    _C[8] = 1
+    _C[9] = a
+    _C[12] = 1
+    _C[13] = _c50
+    _C[16] = 1
+    _C[17] = a
+    _C[20] = 1
+    _C[21] = _c50
+    _C = numpy.moveaxis(_C.reshape((6, 4) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Feedthrough matrix D of y = C x + D u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    D : numpy.ndarray, shape (..., 6, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _D = numpy.zeros((12,) + shape)
+    _D[4] = -1
+    _D[7] = -1
+    _D = numpy.moveaxis(_D.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    return _D
+
+
+def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """State space A, B, C, D in one call (shared subexpressions computed once).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., nx, nx)
+    B : numpy.ndarray, shape (..., nx, nu)
+    C : numpy.ndarray, shape (..., ny, nx)
+    D : numpy.ndarray, shape (..., ny, nu)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c0 = c_f + c_r
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c3 = -_c2
+    _c4 = _c1 + _c3
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c9 = _c6 + _c8
+    _c10 = k_f + k_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c13 = -_c12
+    _c14 = _c11 + _c13
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c17 = _c15 + _c16
+    _c18 = m**(-1.0)
+    _c19 = -_c10*_c18
+    _c20 = -_c14*_c18
+    _c21 = -_c0*_c18
+    _c22 = -_c18*_c4
+    _c23 = J_y**(-1.0)
+    _c24 = -_c14*_c23
+    _c25 = -_c17*_c23
+    _c26 = -_c23*_c4
+    _c27 = -_c23*_c9
+    _c28 = _c18*c_f
+    _c29 = _c18*c_r
+    _c30 = _c1*_c23
+    _c31 = -_c2*_c23
+    _c32 = c_f**2
+    _c33 = J_y*_c32
+    _c34 = _c32*m
+    _c35 = J_y*c_f
+    _c36 = _c35*c_r - a*b*c_f*c_r*m
+    _c37 = _c23/m**2
+    _c38 = _c37*(J_y*k_f*m - _c33 - _c34*_c5 - _c36)
+    _c39 = c_r**2
+    _c40 = J_y*_c39
+    _c41 = _c39*m
+    _c42 = _c37*(J_y*k_r*m - _c36 - _c40 - _c41*_c7)
+    _c43 = _c8*m
+    _c44 = _c18/J_y**2
+    _c45 = _c44*(J_y*a*k_f*m + J_y*b*c_f*c_r - _c1*_c43 - _c33*a - _c34*a**3)
+    _c46 = J_y*c_r
+    _c47 = J_y*m
+    _c48 = _c6*m
+    _c49 = _c44*(-_c1*_c46 - _c12*_c47 + _c2*_c48 + _c40*b + _c41*b**3)
+    _c50 = -b
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[8] = _c19
+    _A[9] = _c20
+    _A[10] = _c21
+    _A[11] = _c22
+    _A[12] = _c24
+    _A[13] = _c25
+    _A[14] = _c26
+    _A[15] = _c27
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    _B = numpy.zeros((8,) + shape)
+    _B[0] = _c28
+    _B[1] = _c29
+    _B[2] = _c30
+    _B[3] = _c31
+    _B[4] = _c38
+    _B[5] = _c42
+    _B[6] = _c45
+    _B[7] = _c49
+    _B = numpy.moveaxis(_B.reshape((4, 2) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((24,) + shape)
+    _C[0] = 1
+    _C[5] = 1
+    _C[8] = 1
+    _C[9] = a
+    _C[12] = 1
+    _C[13] = _c50
+    _C[16] = 1
+    _C[17] = a
+    _C[20] = 1
+    _C[21] = _c50
+    _C = numpy.moveaxis(_C.reshape((6, 4) + shape), (0, 1), (-2, -1))
+    _D = numpy.zeros((12,) + shape)
+    _D[4] = -1
+    _D[7] = -1
+    _D = numpy.moveaxis(_D.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    return _A, _B, _C, _D
+
+
+def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Denominator det(M s^2 + C s + K), highest power of s first.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., 5)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c35 = J_y*c_f
+    _c43 = _c8*m
+    _c46 = J_y*c_r
+    _c47 = J_y*m
+    _c48 = _c6*m
+    _c51 = _c43 + _c46
+    _c52 = _c35 + _c48
+    _c53 = J_y*k_r
+    _c54 = _c16*m + _c53
+    _c55 = J_y*k_f
+    _c56 = _c15*m + _c55
+    _c57 = _c8*c_f
+    _c58 = _c6*c_r
+    _c59 = _c1*_c2
+    _c60 = _c57 + _c58 + 2*_c59
+    _c61 = _c56 + _c60
+    _c62 = _c1*_c12
+    _c63 = _c11*_c2
+    _c64 = _c16*c_f + _c8*k_f
+    _c65 = _c15*c_r + _c6*k_r
+    _c66 = 2*_c62 + 2*_c63 + _c64 + _c65
+    _c67 = _c15*k_r
+    _c68 = _c16*k_f
+    _c69 = _c11*_c12
+    _c70 = _c67 + _c68 + 2*_c69
+    _den = numpy.zeros((5,) + shape)
+    _den[0] = _c47
+    _den[1] = _c51 + _c52
+    _den[2] = _c54 + _c61
+    _den[3] = _c66
+    _den[4] = _c70
+    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
+    return _den
+
+
+def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., 6, 2, 5)
+
+    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c35 = J_y*c_f
+    _c43 = _c8*m
+    _c46 = J_y*c_r
+    _c47 = J_y*m
+    _c48 = _c6*m
+    _c51 = _c43 + _c46
+    _c52 = _c35 + _c48
+    _c53 = J_y*k_r
+    _c54 = _c16*m + _c53
+    _c55 = J_y*k_f
+    _c56 = _c15*m + _c55
+    _c57 = _c8*c_f
+    _c58 = _c6*c_r
+    _c59 = _c1*_c2
+    _c60 = _c57 + _c58 + 2*_c59
+    _c61 = _c56 + _c60
+    _c62 = _c1*_c12
+    _c63 = _c11*_c2
+    _c64 = _c16*c_f + _c8*k_f
+    _c65 = _c15*c_r + _c6*k_r
+    _c66 = 2*_c62 + 2*_c63 + _c64 + _c65
+    _c67 = _c15*k_r
+    _c68 = _c16*k_f
+    _c69 = _c11*_c12
+    _c70 = _c67 + _c68 + 2*_c69
+    _c71 = _c62 + _c63
+    _c72 = _c1*m
+    _c73 = _c11*m
+    _c74 = _c1*c_r + _c2*c_f
+    _c75 = _c1*k_r + _c11*c_r + _c12*c_f + _c2*k_f
+    _c76 = _c11*k_r + _c12*k_f
+    _c77 = _c2*m
+    _c78 = _c12*m
+    _c79 = -_c47
+    _c80 = _c46 - _c77*a
+    _c81 = _c53 - _c78*a
+    _c82 = _c35 - _c72*b
+    _c83 = _c55 - _c73*b
+    _num = numpy.zeros((60,) + shape)
+    _num[1] = _c35
+    _num[2] = _c55 + _c57 + _c59
+    _num[3] = _c64 + _c71
+    _num[4] = _c68 + _c69
+    _num[6] = _c46
+    _num[7] = _c53 + _c58 + _c59
+    _num[8] = _c65 + _c71
+    _num[9] = _c67 + _c69
+    _num[11] = _c72
+    _num[12] = _c73 + _c74
+    _num[13] = _c75
+    _num[14] = _c76
+    _num[16] = -_c77
+    _num[17] = -_c74 - _c78
+    _num[18] = -_c75
+    _num[19] = -_c76
+    _num[20] = _c79
+    _num[21] = -_c51
+    _num[22] = -_c54
+    _num[26] = _c80
+    _num[27] = _c81
+    _num[31] = _c82
+    _num[32] = _c83
+    _num[35] = _c79
+    _num[36] = -_c52
+    _num[37] = -_c56
+    _num[41] = _c52
+    _num[42] = _c61
+    _num[43] = _c66
+    _num[44] = _c70
+    _num[46] = _c80
+    _num[47] = _c81
+    _num[51] = _c82
+    _num[52] = _c83
+    _num[56] = _c51
+    _num[57] = _c54 + _c60
+    _num[58] = _c66
+    _num[59] = _c70
+    _num = numpy.moveaxis(_num.reshape((6, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
+    return _num
+
+
+def rhs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [z, theta, z_dot, theta_dot] (SI)
+    inputs : array_like, shape (..., 2)
+        [y_f [m], y_r [m]]
+    input_rates : array_like, shape (..., 2)
+        time derivatives of the inputs, same order
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    xdot : numpy.ndarray, shape (..., 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    z = state[..., 0]
+    theta = state[..., 1]
+    z__dot = state[..., 2]
+    theta__dot = state[..., 3]
+    y_f = inputs[..., 0]
+    y_r = inputs[..., 1]
+    y_f__dot = input_rates[..., 0]
+    y_r__dot = input_rates[..., 1]
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(z), numpy.shape(theta), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(y_f), numpy.shape(y_r), numpy.shape(y_f__dot), numpy.shape(y_r__dot))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c18 = m**(-1.0)
+    _c23 = J_y**(-1.0)
+    _xdot = numpy.zeros((4,) + shape)
+    _xdot[0] = z__dot
+    _xdot[1] = theta__dot
+    _xdot[2] = _c18*(-_c1*theta__dot - _c11*theta + b*c_r*theta__dot + b*k_r*theta + c_f*y_f__dot - c_f*z__dot + c_r*y_r__dot - c_r*z__dot + k_f*y_f - k_f*z + k_r*y_r - k_r*z)
+    _xdot[3] = _c23*(-_c1*z__dot - _c11*z - _c12*y_r - _c15*theta - _c16*theta - _c2*y_r__dot - _c6*theta__dot - _c8*theta__dot + a*c_f*y_f__dot + a*k_f*y_f + b*c_r*z__dot + b*k_r*z)
+    _xdot = numpy.moveaxis(_xdot.reshape((4,) + shape), (0,), (-1,))
+    return _xdot
+
+
+def rhs_jacobian(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Jacobian dF/dx of the nonlinear right-hand side.
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [z, theta, z_dot, theta_dot] (SI)
+    inputs : array_like, shape (..., 2)
+        [y_f [m], y_r [m]]
+    input_rates : array_like, shape (..., 2)
+        time derivatives of the inputs, same order
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    jacobian : numpy.ndarray, shape (..., 4, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    z = state[..., 0]
+    theta = state[..., 1]
+    z__dot = state[..., 2]
+    theta__dot = state[..., 3]
+    y_f = inputs[..., 0]
+    y_r = inputs[..., 1]
+    y_f__dot = input_rates[..., 0]
+    y_r__dot = input_rates[..., 1]
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(z), numpy.shape(theta), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(y_f), numpy.shape(y_r), numpy.shape(y_f__dot), numpy.shape(y_r__dot))
+    _c0 = c_f + c_r
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c3 = -_c2
+    _c4 = _c1 + _c3
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c9 = _c6 + _c8
+    _c10 = k_f + k_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c13 = -_c12
+    _c14 = _c11 + _c13
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c17 = _c15 + _c16
+    _c18 = m**(-1.0)
+    _c23 = J_y**(-1.0)
+    _c84 = -_c14
+    _c85 = -_c4
+    _jacobian = numpy.zeros((16,) + shape)
+    _jacobian[2] = 1
+    _jacobian[7] = 1
+    _jacobian[8] = -_c10*_c18
+    _jacobian[9] = _c18*_c84
+    _jacobian[10] = -_c0*_c18
+    _jacobian[11] = _c18*_c85
+    _jacobian[12] = _c23*_c84
+    _jacobian[13] = -_c17*_c23
+    _jacobian[14] = _c23*_c85
+    _jacobian[15] = -_c23*_c9
+    _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _jacobian

@@ -1,0 +1,697 @@
+# symveh-generated: written by `symveh generate` from quarter_bus.py; do not edit by hand.
+# model-sha256: 8f3b32971a6119d9eb1cb003d5d13287ad16b40815e3126aa9facfbfdfa4651f
+# sympy-version: 1.14.0
+# symveh-version: 0.1.0
+# body-sha256: b51753b08b2de259b85802743edb07056f24046a3a3fad85dba3ceb41b7ef4fc
+"""Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
+
+Plain numpy, vectorized over parameter arrays: every argument broadcasts,
+and every matrix comes back with its axes last, shape (..., rows, cols).
+"""
+
+import numpy
+
+MODEL = 'quarter_bus'
+PARAMETERS = ('M1', 'M2', 'K1', 'K2', 'B1', 'B2')
+UNITS = {'M1': 'kg', 'M2': 'kg', 'K1': 'N/m', 'K2': 'N/m', 'B1': 'N*s/m', 'B2': 'N*s/m'}
+DEFAULTS = {'M1': 2500.0, 'M2': 320.0, 'K1': 80000.0, 'K2': 500000.0, 'B1': 350.0, 'B2': 15020.0}
+COORDINATES = ('X1', 'X2')
+INPUTS = ('U', 'W')
+OUTPUTS = ('X1', 'X2', 'Y1')
+STATES = ('X1', 'X2', 'X1_dot', 'p_X2')
+NONLINEAR_STATES = ('X1', 'X2', 'X1_dot', 'X2_dot')
+NUM_DEGREE = ((2, 2), (2, 3), (2, 3))
+
+
+def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Mass matrix M of the linear model.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 2, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _M = numpy.zeros((4,) + shape)
+    _M[0] = M1
+    _M[3] = M2
+    _M = numpy.moveaxis(_M.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _M
+
+
+def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Damping matrix C of the linear model.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 2, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c0 = -B1
+    _c1 = B1 + B2
+    _C = numpy.zeros((4,) + shape)
+    _C[0] = B1
+    _C[1] = _c0
+    _C[2] = _c0
+    _C[3] = _c1
+    _C = numpy.moveaxis(_C.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Stiffness matrix K of the linear model.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    K : numpy.ndarray, shape (..., 2, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c2 = -K1
+    _c3 = K1 + K2
+    _K = numpy.zeros((4,) + shape)
+    _K[0] = K1
+    _K[1] = _c2
+    _K[2] = _c2
+    _K[3] = _c3
+    _K = numpy.moveaxis(_K.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _K
+
+
+def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 2, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _B0 = numpy.zeros((4,) + shape)
+    _B0[0] = 1
+    _B0[2] = -1
+    _B0[3] = K2
+    _B0 = numpy.moveaxis(_B0.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _B0
+
+
+def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    B1 : numpy.ndarray, shape (..., 2, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _B1 = numpy.zeros((4,) + shape)
+    _B1[3] = B2
+    _B1 = numpy.moveaxis(_B1.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _B1
+
+
+def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """State matrix A of x' = A x + B u.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., 4, 4)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c1 = B1 + B2
+    _c3 = K1 + K2
+    _c4 = M1**(-1.0)
+    _c5 = K1*_c4
+    _c6 = -_c5
+    _c7 = B1*_c4
+    _c8 = -_c7
+    _c9 = M2**(-1.0)
+    _c10 = K1*_c9
+    _c11 = -_c3*_c9
+    _c12 = B1*_c9
+    _c13 = -_c1*_c9
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[8] = _c6
+    _A[9] = _c5
+    _A[10] = _c8
+    _A[11] = _c7
+    _A[12] = _c10
+    _A[13] = _c11
+    _A[14] = _c12
+    _A[15] = _c13
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _A
+
+
+def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Input matrix B of x' = A x + B u.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    B : numpy.ndarray, shape (..., 4, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c4 = M1**(-1.0)
+    _c7 = B1*_c4
+    _c9 = M2**(-1.0)
+    _c14 = B2*_c9
+    _c15 = _c14*_c7
+    _c16 = -_c9
+    _c17 = B1*B2
+    _c18 = (-B2**2 + K2*M2 - _c17)/M2**2
+    _B = numpy.zeros((8,) + shape)
+    _B[3] = _c14
+    _B[4] = _c4
+    _B[5] = _c15
+    _B[6] = _c16
+    _B[7] = _c18
+    _B = numpy.moveaxis(_B.reshape((4, 2) + shape), (0, 1), (-2, -1))
+    return _B
+
+
+def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Output matrix C of y = C x + D u.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 3, 4)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _C = numpy.zeros((12,) + shape)
+    _C[0] = 1
+    _C[5] = 1
+    _C[8] = 1
+    _C[9] = -1
+    _C = numpy.moveaxis(_C.reshape((3, 4) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Feedthrough matrix D of y = C x + D u.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    D : numpy.ndarray, shape (..., 3, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _D = numpy.zeros((6,) + shape)
+    _D = numpy.moveaxis(_D.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    return _D
+
+
+def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """State space A, B, C, D in one call (shared subexpressions computed once).
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., nx, nx)
+    B : numpy.ndarray, shape (..., nx, nu)
+    C : numpy.ndarray, shape (..., ny, nx)
+    D : numpy.ndarray, shape (..., ny, nu)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c1 = B1 + B2
+    _c3 = K1 + K2
+    _c4 = M1**(-1.0)
+    _c5 = K1*_c4
+    _c6 = -_c5
+    _c7 = B1*_c4
+    _c8 = -_c7
+    _c9 = M2**(-1.0)
+    _c10 = K1*_c9
+    _c11 = -_c3*_c9
+    _c12 = B1*_c9
+    _c13 = -_c1*_c9
+    _c14 = B2*_c9
+    _c15 = _c14*_c7
+    _c16 = -_c9
+    _c17 = B1*B2
+    _c18 = (-B2**2 + K2*M2 - _c17)/M2**2
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[8] = _c6
+    _A[9] = _c5
+    _A[10] = _c8
+    _A[11] = _c7
+    _A[12] = _c10
+    _A[13] = _c11
+    _A[14] = _c12
+    _A[15] = _c13
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    _B = numpy.zeros((8,) + shape)
+    _B[3] = _c14
+    _B[4] = _c4
+    _B[5] = _c15
+    _B[6] = _c16
+    _B[7] = _c18
+    _B = numpy.moveaxis(_B.reshape((4, 2) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((12,) + shape)
+    _C[0] = 1
+    _C[5] = 1
+    _C[8] = 1
+    _C[9] = -1
+    _C = numpy.moveaxis(_C.reshape((3, 4) + shape), (0, 1), (-2, -1))
+    _D = numpy.zeros((6,) + shape)
+    _D = numpy.moveaxis(_D.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    return _A, _B, _C, _D
+
+
+def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Denominator det(M s^2 + C s + K), highest power of s first.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., 5)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c17 = B1*B2
+    _c19 = B2*M1
+    _c20 = K2*M1
+    _c21 = _c17 + _c20
+    _c22 = B1*K2 + B2*K1
+    _c23 = K1*K2
+    _den = numpy.zeros((5,) + shape)
+    _den[0] = M1*M2
+    _den[1] = B1*M1 + B1*M2 + _c19
+    _den[2] = K1*M1 + K1*M2 + _c21
+    _den[3] = _c22
+    _den[4] = _c23
+    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
+    return _den
+
+
+def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., 3, 2, 5)
+
+    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c17 = B1*B2
+    _c19 = B2*M1
+    _c20 = K2*M1
+    _c21 = _c17 + _c20
+    _c22 = B1*K2 + B2*K1
+    _c23 = K1*K2
+    _num = numpy.zeros((30,) + shape)
+    _num[2] = M2
+    _num[3] = B2
+    _num[4] = K2
+    _num[7] = _c17
+    _num[8] = _c22
+    _num[9] = _c23
+    _num[12] = -M1
+    _num[16] = _c19
+    _num[17] = _c21
+    _num[18] = _c22
+    _num[19] = _c23
+    _num[22] = M1 + M2
+    _num[23] = B2
+    _num[24] = K2
+    _num[26] = -_c19
+    _num[27] = -_c20
+    _num = numpy.moveaxis(_num.reshape((3, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
+    return _num
+
+
+def rhs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [X1, X2, X1_dot, X2_dot] (SI)
+    inputs : array_like, shape (..., 2)
+        [U [N], W [m]]
+    input_rates : array_like, shape (..., 2)
+        time derivatives of the inputs, same order
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    xdot : numpy.ndarray, shape (..., 4)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    X1 = state[..., 0]
+    X2 = state[..., 1]
+    X1__dot = state[..., 2]
+    X2__dot = state[..., 3]
+    U = inputs[..., 0]
+    W = inputs[..., 1]
+    U__dot = input_rates[..., 0]
+    W__dot = input_rates[..., 1]
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2), numpy.shape(X1), numpy.shape(X2), numpy.shape(X1__dot), numpy.shape(X2__dot), numpy.shape(U), numpy.shape(W), numpy.shape(U__dot), numpy.shape(W__dot))
+    _c4 = M1**(-1.0)
+    _c9 = M2**(-1.0)
+    _c24 = -B1*X1__dot + B1*X2__dot - K1*X1 + K1*X2 + U
+    _xdot = numpy.zeros((4,) + shape)
+    _xdot[0] = X1__dot
+    _xdot[1] = X2__dot
+    _xdot[2] = _c24*_c4
+    _xdot[3] = _c9*(B2*W__dot - B2*X2__dot + K2*W - K2*X2 - _c24)
+    _xdot = numpy.moveaxis(_xdot.reshape((4,) + shape), (0,), (-1,))
+    return _xdot
+
+
+def rhs_jacobian(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Jacobian dF/dx of the nonlinear right-hand side.
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [X1, X2, X1_dot, X2_dot] (SI)
+    inputs : array_like, shape (..., 2)
+        [U [N], W [m]]
+    input_rates : array_like, shape (..., 2)
+        time derivatives of the inputs, same order
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    jacobian : numpy.ndarray, shape (..., 4, 4)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    X1 = state[..., 0]
+    X2 = state[..., 1]
+    X1__dot = state[..., 2]
+    X2__dot = state[..., 3]
+    U = inputs[..., 0]
+    W = inputs[..., 1]
+    U__dot = input_rates[..., 0]
+    W__dot = input_rates[..., 1]
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2), numpy.shape(X1), numpy.shape(X2), numpy.shape(X1__dot), numpy.shape(X2__dot), numpy.shape(U), numpy.shape(W), numpy.shape(U__dot), numpy.shape(W__dot))
+    _c1 = B1 + B2
+    _c3 = K1 + K2
+    _c4 = M1**(-1.0)
+    _c5 = K1*_c4
+    _c6 = -_c5
+    _c7 = B1*_c4
+    _c8 = -_c7
+    _c9 = M2**(-1.0)
+    _c10 = K1*_c9
+    _c12 = B1*_c9
+    _jacobian = numpy.zeros((16,) + shape)
+    _jacobian[2] = 1
+    _jacobian[7] = 1
+    _jacobian[8] = _c6
+    _jacobian[9] = _c5
+    _jacobian[10] = _c8
+    _jacobian[11] = _c7
+    _jacobian[12] = _c10
+    _jacobian[13] = -_c3*_c9
+    _jacobian[14] = _c12
+    _jacobian[15] = -_c1*_c9
+    _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _jacobian
