@@ -2,7 +2,7 @@
 # model-sha256: b7e39872946458dafc3e50841f2f8d865ffb59ccb8d3fe01b4c79dcf44cdb918
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 2f78ff9ed7d1830248ca7b6f763c255d6d1e5a9b430c80f1fad595d88b17aa4e
+# body-sha256: 54e31af960e2edfbf04d773fb8a604b1652ffe44e908251c80d4e592078e1fe4
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -541,10 +541,10 @@ def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
 
     Returns
     -------
-    A : numpy.ndarray, shape (..., nx, nx)
-    B : numpy.ndarray, shape (..., nx, nu)
-    C : numpy.ndarray, shape (..., ny, nx)
-    D : numpy.ndarray, shape (..., ny, nu)
+    A : numpy.ndarray, shape (..., 4, 4)
+    B : numpy.ndarray, shape (..., 4, 2)
+    C : numpy.ndarray, shape (..., 6, 4)
+    D : numpy.ndarray, shape (..., 6, 2)
     """
     m = numpy.asarray(m, dtype=float)
     J_y = numpy.asarray(J_y, dtype=float)

@@ -2,7 +2,7 @@
 # model-sha256: 8f3b32971a6119d9eb1cb003d5d13287ad16b40815e3126aa9facfbfdfa4651f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: b51753b08b2de259b85802743edb07056f24046a3a3fad85dba3ceb41b7ef4fc
+# body-sha256: ebff97e4c268df3771a93545fb472e9b55e948bd6de96754e2b49895f7a292c6
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -406,10 +406,10 @@ def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
 
     Returns
     -------
-    A : numpy.ndarray, shape (..., nx, nx)
-    B : numpy.ndarray, shape (..., nx, nu)
-    C : numpy.ndarray, shape (..., ny, nx)
-    D : numpy.ndarray, shape (..., ny, nu)
+    A : numpy.ndarray, shape (..., 4, 4)
+    B : numpy.ndarray, shape (..., 4, 2)
+    C : numpy.ndarray, shape (..., 3, 4)
+    D : numpy.ndarray, shape (..., 3, 2)
     """
     M1 = numpy.asarray(M1, dtype=float)
     M2 = numpy.asarray(M2, dtype=float)

@@ -2,7 +2,7 @@
 # model-sha256: 5b0d42d2afaf2526f103cd7daee6171344dde47e73634dabd1162e620106c023
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: f288d77e55d2c6469c1444f06fdcd01ec0f6f2dafff00618dfbdcdd2a36069a4
+# body-sha256: b640088dbf2d7cb6800d395c5c1d527b4e36e061d0a0d1530ce4ee07be7510c0
 """Generated numeric code for the model 'quarter_car': Quarter car (dual spring-mass-damper) on a road input.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -418,10 +418,10 @@ def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c
 
     Returns
     -------
-    A : numpy.ndarray, shape (..., nx, nx)
-    B : numpy.ndarray, shape (..., nx, nu)
-    C : numpy.ndarray, shape (..., ny, nx)
-    D : numpy.ndarray, shape (..., ny, nu)
+    A : numpy.ndarray, shape (..., 4, 4)
+    B : numpy.ndarray, shape (..., 4, 1)
+    C : numpy.ndarray, shape (..., 5, 4)
+    D : numpy.ndarray, shape (..., 5, 1)
     """
     m_s = numpy.asarray(m_s, dtype=float)
     m_u = numpy.asarray(m_u, dtype=float)

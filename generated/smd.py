@@ -2,7 +2,7 @@
 # model-sha256: add2ee594a0da8909298fa5e667c815f08f1f49ebd3c791089ed2fd807ab2988
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: c434ddf1981f52ce1a45e9dc4c6710037bb8b593db854ae3bb9253c740e407e2
+# body-sha256: b184ace83524c12b4279acefec6b102614cdb36d532c9200e77cd2894d7824fa
 """Generated numeric code for the model 'smd': Single spring-mass-damper driven by a force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -283,10 +283,10 @@ def state_space(*, m=1.0, c=4.0, k=400.0):
 
     Returns
     -------
-    A : numpy.ndarray, shape (..., nx, nx)
-    B : numpy.ndarray, shape (..., nx, nu)
-    C : numpy.ndarray, shape (..., ny, nx)
-    D : numpy.ndarray, shape (..., ny, nu)
+    A : numpy.ndarray, shape (..., 2, 2)
+    B : numpy.ndarray, shape (..., 2, 1)
+    C : numpy.ndarray, shape (..., 3, 2)
+    D : numpy.ndarray, shape (..., 3, 1)
     """
     m = numpy.asarray(m, dtype=float)
     c = numpy.asarray(c, dtype=float)

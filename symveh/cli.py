@@ -92,8 +92,6 @@ def cmd_tf(args) -> int:
 
 def cmd_modes(args) -> int:
     """Undamped natural frequencies and mode shapes, damped poles."""
-    import numpy as np
-
     from symveh import numeric
 
     model = _model(args)
@@ -104,7 +102,7 @@ def cmd_modes(args) -> int:
     lines.append("Poles (damped):")
     for p, wn, z in zip(result.poles, result.wn_rad_s, result.zeta):
         lines.append(f"  {p.real:+12.6g} {p.imag:+12.6g}j   wn {wn:10.6g} rad/s   zeta {z:8.4g}")
-    _emit(result.to_json(), args.json, "\n".join(lines).replace(str(np.nan), "nan"))
+    _emit(result.to_json(), args.json, "\n".join(lines))
     return 0
 
 

@@ -191,7 +191,7 @@ def state_space(lin: LinearModel, model: Model) -> StateSpaceModel:
         names.append(q.name)
         descriptions.append(q.description)
     for i, q in enumerate(model.coordinates):
-        shift = sum((N[i, j] * u.function for j, u in enumerate(model.inputs)), sp.S.Zero)
+        shift = sum((N[i, j] * sp.Symbol(u.name) for j, u in enumerate(model.inputs)), sp.S.Zero)
         if shift == 0:
             names.append(f"{q.name}_dot")
             descriptions.append(f"rate of {q.name}")

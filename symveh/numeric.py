@@ -65,10 +65,6 @@ def parse_settings(model: Model, settings: Iterable[str]) -> dict[str, float]:
     return parameter_values(model, overrides)
 
 
-def _params(model: Model, params: Mapping[str, float | str] | None) -> dict[str, float]:
-    return parameter_values(model, params)
-
-
 def tf_coefficients(
     model: Model, input: str, output: str, params: Mapping[str, float | str] | None = None
 ) -> tuple[list[float], list[float]]:
@@ -79,7 +75,7 @@ def tf_coefficients(
     """
     j, k = model.input_index(input), model.output_index(output)
     mod = load_generated(model)
-    values = _params(model, params)
+    values = parameter_values(model, params)
     den = mod.tf_den(**values)
     num = mod.tf_num(**values)[k, j]
     degree = mod.NUM_DEGREE[k][j]
@@ -90,7 +86,7 @@ def state_space_matrices(
     model: Model, params: Mapping[str, float | str] | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(A, B, C, D)`` as numpy arrays at a parameter set."""
-    return load_generated(model).state_space(**_params(model, params))
+    return load_generated(model).state_space(**parameter_values(model, params))
 
 
 def state_space(model: Model, params: Mapping[str, float | str] | None = None) -> control.StateSpace:
@@ -106,7 +102,7 @@ def state_space(model: Model, params: Mapping[str, float | str] | None = None) -
     import control
 
     mod = load_generated(model)
-    A, B, C, D = mod.state_space(**_params(model, params))
+    A, B, C, D = mod.state_space(**parameter_values(model, params))
     return control.ss(A, B, C, D, states=list(mod.STATES), inputs=list(mod.INPUTS),
                       outputs=list(mod.OUTPUTS), name=model.name)
 
@@ -163,7 +159,7 @@ class Modes:
 def modes(model: Model, params: Mapping[str, float | str] | None = None) -> Modes:
     """Undamped modes from ``K v = w^2 M v`` and damped poles from ``eig(A)``."""
     mod = load_generated(model)
-    values = _params(model, params)
+    values = parameter_values(model, params)
     M, K = mod.mass_matrix(**values), mod.stiffness_matrix(**values)
     lam, vecs = scipy.linalg.eig(K, M)
     lam = lam.real

@@ -32,7 +32,7 @@ class Function:
 
     name: str
     summary: str
-    returns: list[tuple[str, sp.Matrix, str]]
+    returns: list[tuple[str, sp.Matrix, tuple[int, ...]]]
     state_args: bool = False
     extra_doc: str = ""
     flat: list = field(default_factory=list)
@@ -63,69 +63,47 @@ def _functions(d: Derivation) -> list[Function]:
     qdd = (inverse(newton.mass_matrix) * newton.forcing).applyfunc(sym.to_plain)
     rhs = sp.Matrix([*sym.qd, *qdd])
     states = sp.Matrix([*sym.q, *sym.qd])
-    in_dims = f"{n}, {len(model.inputs)}"
+    nu, ny = len(model.inputs), len(model.outputs)
+
+    def one(name, summary, label, matrix, shape=None, **kw):
+        return Function(name, summary, [(label, matrix, shape or matrix.shape)], **kw)
+
     return [
-        Function("mass_matrix", "Mass matrix M of the linear model", [("M", lin.M, f"(..., {n}, {n})")]),
-        Function("damping_matrix", "Damping matrix C of the linear model", [("C", lin.C, f"(..., {n}, {n})")]),
-        Function("stiffness_matrix", "Stiffness matrix K of the linear model", [("K", lin.K, f"(..., {n}, {n})")]),
-        Function("input_matrix", "Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u')", [("B0", lin.B0, f"(..., {in_dims})")]),
-        Function("input_rate_matrix", "Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u')", [("B1", lin.B1, f"(..., {in_dims})")]),
-        Function("state_matrix", "State matrix A of x' = A x + B u", [("A", ss.A, f"(..., {2 * n}, {2 * n})")]),
-        Function("state_input_matrix", "Input matrix B of x' = A x + B u", [("B", ss.B, f"(..., {2 * n}, {len(model.inputs)})")]),
-        Function("output_matrix", "Output matrix C of y = C x + D u", [("C", ss.C, f"(..., {len(model.outputs)}, {2 * n})")]),
-        Function("feedthrough_matrix", "Feedthrough matrix D of y = C x + D u", [("D", ss.D, f"(..., {len(model.outputs)}, {len(model.inputs)})")]),
+        one("mass_matrix", "Mass matrix M of the linear model", "M", lin.M),
+        one("damping_matrix", "Damping matrix C of the linear model", "C", lin.C),
+        one("stiffness_matrix", "Stiffness matrix K of the linear model", "K", lin.K),
+        one("input_matrix", "Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u')", "B0", lin.B0),
+        one("input_rate_matrix", "Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u')", "B1", lin.B1),
+        one("state_matrix", "State matrix A of x' = A x + B u", "A", ss.A),
+        one("state_input_matrix", "Input matrix B of x' = A x + B u", "B", ss.B),
+        one("output_matrix", "Output matrix C of y = C x + D u", "C", ss.C),
+        one("feedthrough_matrix", "Feedthrough matrix D of y = C x + D u", "D", ss.D),
         Function(
             "state_space",
             "State space A, B, C, D in one call (shared subexpressions computed once)",
-            [("A", ss.A, "(..., nx, nx)"), ("B", ss.B, "(..., nx, nu)"), ("C", ss.C, "(..., ny, nx)"), ("D", ss.D, "(..., ny, nu)")],
+            [("A", ss.A, ss.A.shape), ("B", ss.B, ss.B.shape), ("C", ss.C, ss.C.shape), ("D", ss.D, ss.D.shape)],
         ),
-        Function(
-            "tf_den",
-            "Denominator det(M s^2 + C s + K), highest power of s first",
-            [("den", sp.Matrix([den]), f"(..., {width})")],
-        ),
-        Function(
-            "tf_num",
-            "Numerators of every output/input pair, highest power first, zero-padded to the denominator's length",
-            [("num", num, f"(..., {len(model.outputs)}, {len(model.inputs)}, {width})")],
-            extra_doc="Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].",
-        ),
-        Function(
-            "rhs",
-            "Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form)",
-            [("xdot", rhs, f"(..., {2 * n})")],
-            state_args=True,
-        ),
-        Function(
-            "rhs_jacobian",
-            "Jacobian dF/dx of the nonlinear right-hand side",
-            [("jacobian", rhs.jacobian(states), f"(..., {2 * n}, {2 * n})")],
-            state_args=True,
-        ),
+        one("tf_den", "Denominator det(M s^2 + C s + K), highest power of s first", "den",
+            sp.Matrix([den]), (width,)),
+        one("tf_num", "Numerators of every output/input pair, highest power first, zero-padded to the "
+            "denominator's length", "num", num, (ny, nu, width),
+            extra_doc="Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :]."),
+        one("rhs", "Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form)", "xdot",
+            rhs, (2 * n,), state_args=True),
+        one("rhs_jacobian", "Jacobian dF/dx of the nonlinear right-hand side", "jacobian",
+            rhs.jacobian(states), state_args=True),
     ]
-
-
-def _shape_of(name: str, matrix: sp.Matrix) -> tuple[int, ...]:
-    if name in {"den", "xdot"}:
-        return (len(matrix),)
-    return matrix.shape
 
 
 def render_module(d: Derivation) -> str:
     """Return the source of the generated module for ``d`` (without the file header)."""
     model, sym = d.model, d.symbols
     functions = _functions(d)
-    # tf_num is stored flat; reshape it to (outputs, inputs, width).
-    width = len(d.transfer.den.all_coeffs())
     shapes = {}
     exprs: list[sp.Expr] = []
     for fn in functions:
-        for name, matrix, _ in fn.returns:
-            if fn.name == "tf_num":
-                shape = (len(model.outputs), len(model.inputs), width)
-            else:
-                shape = _shape_of(name, matrix)
-            shapes[(fn.name, name)] = shape
+        for name, matrix, shape in fn.returns:
+            shapes[(fn.name, name)] = tuple(shape)
             fn.flat.append((name, len(exprs), len(matrix)))
             exprs.extend(list(matrix))
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_c"), order="canonical")
@@ -177,7 +155,7 @@ def _render_function(fn, model, sym, signature, reduced, replacements, depends, 
     lines += _param_doc(model)
     lines += ["", "    Returns", "    -------"]
     for name, _, shape in fn.returns:
-        lines += [f"    {name} : numpy.ndarray, shape {shape}"]
+        lines += [f"    {name} : numpy.ndarray, shape (..., {', '.join(map(str, shape))})"]
     if fn.extra_doc:
         lines += ["", f"    {fn.extra_doc}"]
     lines += ['    """']
