@@ -7,11 +7,14 @@ Bad input prints one line naming the problem and exits with status 2.
 from __future__ import annotations
 
 import argparse
-import json
+import importlib
+import pkgutil
 import sys
 import time
 from collections.abc import Sequence
 
+from symveh import commands
+from symveh.cli_support import emit, load_model_arg, make_parents
 from symveh.errors import SymvehError
 
 
@@ -20,16 +23,6 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str):  # noqa: D102 - argparse hook
         self.exit(2, f"symveh: error: {message} (see {self.prog} --help)\n")
-
-
-def _emit(data, as_json: bool, text: str) -> None:
-    print(json.dumps(data, indent=2) if as_json else text)
-
-
-def _model(args):
-    from symveh.loader import find_root, load_model
-
-    return load_model(args.model, find_root(args.root))
 
 
 def cmd_list(args) -> int:
@@ -41,7 +34,7 @@ def cmd_list(args) -> int:
     for name in builtin_names(root):
         model = load_model(name, root)
         rows.append({"name": name, "title": model.title, "path": str(model.path)})
-    _emit(rows, args.json, "\n".join(f"{r['name']:<16} {r['title']}" for r in rows))
+    emit(rows, args.json, "\n".join(f"{r['name']:<16} {r['title']}" for r in rows))
     return 0
 
 
@@ -50,9 +43,9 @@ def cmd_show(args) -> int:
     from symveh import display
     from symveh.derivation import derive
 
-    d = derive(_model(args))
+    d = derive(load_model_arg(args))
     if args.json:
-        _emit(display.show_json(d), True, "")
+        emit(display.show_json(d), True, "")
     else:
         render = {"text": display.show_text, "latex": display.show_latex, "markdown": display.show_markdown}
         sys.stdout.write(render[args.format](d))
@@ -66,7 +59,7 @@ def cmd_tf(args) -> int:
     from symveh import numeric
     from symveh.derivation import derive
 
-    model = _model(args)
+    model = load_model_arg(args)
     model.input_index(args.input)
     model.output_index(args.output)
     values = numeric.parse_settings(model, args.set)
@@ -77,24 +70,36 @@ def cmd_tf(args) -> int:
         "num": num, "den": den,
         "num_symbolic": str(num_sym.as_expr()), "den_symbolic": str(den_sym.as_expr()),
     }
-    s = sp.Symbol("s")
     text = "\n".join([
         f"{args.output}/{args.input} of {model.name} (exact, from det(M s^2 + C s + K)):",
         sp.pretty(num_sym.as_expr() / den_sym.as_expr(), use_unicode=False),
         "",
         "at the parameters " + ", ".join(f"{k}={v:g}" for k, v in values.items()) + ":",
-        f"  num = {sp.Poly(num, s).as_expr() if any(num) else 0}",
-        f"  den = {sp.Poly(den, s).as_expr()}",
+        f"  num = {_poly_text(num)}",
+        f"  den = {_poly_text(den)}",
     ])
-    _emit(data, args.json, text)
+    emit(data, args.json, text)
     return 0
+
+
+def _poly_text(coeffs: list[float]) -> str:
+    """``[1.0, 4.0, 400.0]`` -> ``1*s**2 + 4*s + 400`` (exact digits, highest power first)."""
+    degree = len(coeffs) - 1
+    terms = []
+    for i, c in enumerate(coeffs):
+        power = degree - i
+        if c == 0 and len(coeffs) > 1:
+            continue
+        base = f"{c:.12g}"
+        terms.append(base if power == 0 else f"{base}*s" if power == 1 else f"{base}*s**{power}")
+    return " + ".join(terms).replace("+ -", "- ") or "0"
 
 
 def cmd_modes(args) -> int:
     """Undamped natural frequencies and mode shapes, damped poles."""
     from symveh import numeric
 
-    model = _model(args)
+    model = load_model_arg(args)
     result = numeric.modes(model, numeric.parse_settings(model, args.set))
     lines = [f"Undamped modes of {model.name} (coordinates {', '.join(result.coordinates)}):"]
     for wn, hz, shape in zip(result.undamped_wn_rad_s, result.undamped_wn_hz, result.mode_shapes):
@@ -102,7 +107,7 @@ def cmd_modes(args) -> int:
     lines.append("Poles (damped):")
     for p, wn, z in zip(result.poles, result.wn_rad_s, result.zeta):
         lines.append(f"  {p.real:+12.6g} {p.imag:+12.6g}j   wn {wn:10.6g} rad/s   zeta {z:8.4g}")
-    _emit(result.to_json(), args.json, "\n".join(lines))
+    emit(result.to_json(), args.json, "\n".join(lines))
     return 0
 
 
@@ -120,7 +125,7 @@ def cmd_check(args) -> int:
     lines += [f"{o.model:<14} {o.name:<24} {'PASS' if o.passed else 'FAIL':<6} {o.detail}" for o in outcomes]
     failed = sum(not o.passed for o in outcomes)
     lines.append(f"{len(outcomes) - failed} passed, {failed} failed")
-    _emit([o.to_json() for o in outcomes], args.json, "\n".join(lines))
+    emit([o.to_json() for o in outcomes], args.json, "\n".join(lines))
     return 1 if failed else 0
 
 
@@ -150,13 +155,8 @@ def cmd_generate(args) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``symveh`` command."""
-    common = argparse.ArgumentParser(add_help=False)
-    common.add_argument("--root", metavar="DIR", help="project folder holding models/ and generated/")
-    settable = argparse.ArgumentParser(add_help=False)
-    settable.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                          help="override a parameter, optionally with a unit (m_s=500lb)")
-    as_json = argparse.ArgumentParser(add_help=False)
-    as_json.add_argument("--json", action="store_true", help="print JSON")
+    parents = make_parents()
+    common, settable, as_json = parents.common, parents.settable, parents.as_json
 
     parser = _Parser(prog="symveh", description="Vehicle-dynamics models from free-body equations to numeric code.")
     parser.add_argument("--version", action="version", version=f"symveh {_version()}")
@@ -183,6 +183,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("model", nargs="?")
     p.add_argument("--check", action="store_true", help="exit 1 naming every stale or hand-edited file")
     p.set_defaults(func=cmd_generate)
+    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda i: i.name):
+        importlib.import_module(f"symveh.commands.{info.name}").register(sub, parents)
     return parser
 
 

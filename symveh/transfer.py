@@ -1,7 +1,7 @@
 """Exact transfer functions from the DOF-sized impedance matrix.
 
 ``Z(s) = M s^2 + C s + K`` and the input column ``R(s) = B0 + B1 s``; Cramer's
-rule with fraction-free (Bareiss) determinants gives each coordinate as a ratio
+rule with fraction-free determinants gives each coordinate as a ratio
 of polynomials in ``s`` whose coefficients are polynomials in the parameters.
 Outputs then follow from ``y = (Cq + Cv s + Ca s^2) q + (Du + Dd s) u``.  The
 polynomials are kept exactly as this route gives them: no common factor is
@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
 from symveh.linear import LinearModel
 from symveh.model import Model
@@ -56,6 +57,20 @@ class TransferFunctions:
         return max((p.degree() for p in self.num.values() if not p.is_zero), default=0)
 
 
+def determinant(matrix: sp.Matrix) -> sp.Expr:
+    """Exact determinant in sympy's polynomial domain (fraction-free elimination).
+
+    ``Matrix.det(method="bareiss")`` works on general expressions and cancels
+    at every step; :class:`~sympy.polys.matrices.DomainMatrix` works in the
+    ring ``ZZ[s, parameters]`` directly.  Measured on half_car_4dof's 4x4
+    impedance matrix: 0.08 s against 27 s.
+    """
+    if matrix.rows == 0:
+        return sp.S.One
+    dm = DomainMatrix.from_Matrix(matrix)
+    return sp.expand(dm.domain.to_sympy(dm.det()))
+
+
 def impedance(lin: LinearModel) -> sp.Matrix:
     """``Z(s) = M s^2 + C s + K``."""
     return (lin.M * s**2 + lin.C * s + lin.K).applyfunc(sp.expand)
@@ -69,7 +84,7 @@ def transfer_functions(lin: LinearModel, model: Model) -> TransferFunctions:
     """Every input/output transfer function by Cramer's rule on ``Z(s)``."""
     Z = impedance(lin)
     R = (lin.B0 + lin.B1 * s).applyfunc(sp.expand)
-    den = sp.expand(Z.det(method="bareiss"))
+    den = determinant(Z)
     n = lin.dof
     coordinate_num = {}
     q_num = sp.zeros(n, R.cols)
@@ -77,7 +92,7 @@ def transfer_functions(lin: LinearModel, model: Model) -> TransferFunctions:
         for i, q in enumerate(model.coordinates):
             Zi = Z.copy()
             Zi[:, i] = R[:, j]
-            q_num[i, j] = sp.expand(Zi.det(method="bareiss"))
+            q_num[i, j] = determinant(Zi)
             coordinate_num[(q.name, u.name)] = _poly(q_num[i, j])
     out_map = (lin.Cq + lin.Cv * s + lin.Ca * s**2)
     feed = lin.Du + lin.Dd * s
@@ -98,16 +113,17 @@ def transfer_functions(lin: LinearModel, model: Model) -> TransferFunctions:
 def state_space_transfer(ss, input_index: int) -> tuple[sp.Matrix, sp.Expr]:
     """``C (sI - A)^-1 B + D`` for one input column, as ``(numerators, det(sI - A))``.
 
-    Uses Cramer's rule with Bareiss determinants on ``sI - A``, which is about
-    thirty times faster in sympy than ``LUsolve`` followed by ``cancel``
-    (0.3 s against 9.7 s for the quarter car's five outputs).
+    Uses Cramer's rule with fraction-free determinants on ``sI - A``, which
+    is far faster in sympy than ``LUsolve`` followed by ``cancel`` (0.3 s
+    against 9.7 s for the quarter car's five outputs, before the switch to
+    :func:`determinant`).
     """
     n = ss.A.shape[0]
     shifted = s * sp.eye(n) - ss.A
-    det = shifted.det(method="bareiss")
+    det = determinant(shifted)
     cols = []
     for i in range(n):
         Mi = shifted.copy()
         Mi[:, i] = ss.B[:, input_index]
-        cols.append(Mi.det(method="bareiss"))
+        cols.append(determinant(Mi))
     return ss.C * sp.Matrix(cols) + ss.D[:, input_index] * det, det

@@ -122,4 +122,4 @@ def test_python_dash_m_runs_and_errors_have_no_traceback():
     assert len(proc.stderr.strip().splitlines()) == 1
     proc = run_symveh("tf", "smd", "--input", "F", "--output", "x")
     assert proc.returncode == 0
-    assert "den = 1.0*s**2 + 4.0*s + 400.0" in proc.stdout
+    assert "den = 1*s**2 + 4*s + 400" in proc.stdout and "num = 1\n" in proc.stdout

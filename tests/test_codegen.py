@@ -6,6 +6,7 @@ import ast
 import inspect
 import os
 import shutil
+import stat
 import subprocess
 import sys
 
@@ -30,7 +31,7 @@ def _symbolic(d):
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
 @settings(max_examples=15, deadline=None)
-@given(scale=st.lists(st.floats(0.3, 3.0), min_size=8, max_size=8))
+@given(scale=st.lists(st.floats(0.3, 3.0), min_size=24, max_size=24))
 def test_generated_code_equals_the_symbolic_expressions(name, scale):
     model = load_model(name)
     d = derive(model)
@@ -171,6 +172,15 @@ def test_a_failing_write_leaves_the_old_file_intact(project_copy, monkeypatch):
     assert [p.name for p in target.parent.iterdir() if p.name.endswith(".tmp")] == []
     monkeypatch.undo()
     assert files.generate(model, project_copy) == target
+
+
+def test_generated_files_get_the_usual_permissions(project_copy):
+    target = project_copy / "generated" / "smd.py"
+    target.unlink()
+    files.generate(load_model(str(project_copy / "models" / "smd.py")), project_copy)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE(target.stat().st_mode) == 0o666 & ~umask
 
 
 def test_a_model_that_fails_to_derive_writes_nothing(project_copy):

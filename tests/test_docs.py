@@ -55,3 +55,11 @@ def test_readme_documents_every_command():
     sub = next(a for a in build_parser()._actions if a.dest == "command")
     for command in sub.choices:
         assert re.search(rf"symveh {command}\b", text), command
+
+
+def test_every_subpackage_ships_in_the_wheel():
+    import tomllib
+
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {"symveh"} | {f"symveh.{p.parent.name}" for p in (ROOT / "symveh").glob("*/__init__.py")}
+    assert found <= listed, f"add {sorted(found - listed)} to [tool.setuptools] packages in pyproject.toml"

@@ -1,0 +1,1 @@
+"""Analysis of derived models: road inputs, time and frequency responses, metrics, plots."""
