@@ -1,0 +1,944 @@
+# symveh-generated: written by `symveh generate` from bicycle.py; do not edit by hand.
+# model-sha256: 212d8ae02078fb62bd8eeddc712a81ae1b42b05d127c9d84a1faee663e1d971c
+# sympy-version: 1.14.0
+# symveh-version: 0.1.0
+# body-sha256: e4fa1d902d384eb0df1307a0a6a76c04d0a74866d99339338cf7912f197accce
+"""Generated numeric code for the model 'bicycle': Bicycle (single-track) handling model: sideslip and yaw at constant speed.
+
+Plain numpy, vectorized over parameter arrays: every argument broadcasts,
+and every matrix comes back with its axes last, shape (..., rows, cols).
+"""
+
+import numpy
+
+MODEL = 'bicycle'
+PARAMETERS = ('m', 'I_z', 'a', 'b', 'C_F', 'C_R', 'V')
+UNITS = {'m': 'kg', 'I_z': 'kg*m**2', 'a': 'm', 'b': 'm', 'C_F': 'N/rad', 'C_R': 'N/rad', 'V': 'm/s'}
+DEFAULTS = {'m': 1528.68, 'I_z': 6022.36, 'a': 1.482, 'b': 1.078, 'C_F': -34377.46770784939, 'C_R': -34377.46770784939, 'V': 20.0}
+COORDINATES = ('y', 'psi')
+INPUTS = ('delta', 'F_y', 'M_z')
+OUTPUTS = ('beta', 'r', 'a_y', 'curvature', 'alpha_f', 'alpha_r', 'F_yf', 'F_yr')
+STATES = ('y', 'psi', 'y_dot', 'psi_dot')
+NONLINEAR_STATES = ('y', 'psi', 'y_dot', 'psi_dot')
+NUM_DEGREE = ((3, 3, 2), (3, 2, 3), (4, 4, 3), (3, 2, 3), (4, 3, 3), (3, 3, 3), (4, 3, 3), (3, 3, 3))
+
+
+def mass_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Mass matrix M of the linear model.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _M = numpy.zeros((4,) + shape)
+    _M[0] = m
+    _M[3] = I_z
+    _M = numpy.moveaxis(_M.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _M
+
+
+def damping_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Damping matrix C of the linear model.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c3 = _c1 + _c2
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c6 = -_c5
+    _c7 = _c4 + _c6
+    _c8 = -_c7
+    _c9 = a**2
+    _c10 = _c1*_c9
+    _c11 = b**2
+    _c12 = _c11*_c2
+    _c13 = _c10 + _c12
+    _C = numpy.zeros((4,) + shape)
+    _C[0] = -_c3
+    _C[1] = _c8
+    _C[2] = _c8
+    _C[3] = -_c13
+    _C = numpy.moveaxis(_C.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def stiffness_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Stiffness matrix K of the linear model.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    K : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c14 = C_F + C_R
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c17 = _c15 - _c16
+    _K = numpy.zeros((4,) + shape)
+    _K[1] = _c14
+    _K[3] = _c17
+    _K = numpy.moveaxis(_K.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _K
+
+
+def input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 2, 3)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c15 = C_F*a
+    _c18 = -C_F
+    _c19 = -_c15
+    _B0 = numpy.zeros((6,) + shape)
+    _B0[0] = _c18
+    _B0[1] = 1
+    _B0[3] = _c19
+    _B0[5] = 1
+    _B0 = numpy.moveaxis(_B0.reshape((2, 3) + shape), (0, 1), (-2, -1))
+    return _B0
+
+
+def input_rate_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    B1 : numpy.ndarray, shape (..., 2, 3)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _B1 = numpy.zeros((6,) + shape)
+    _B1 = numpy.moveaxis(_B1.reshape((2, 3) + shape), (0, 1), (-2, -1))
+    return _B1
+
+
+def state_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """State matrix A of x' = A x + B u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., 4, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c0 = V**(-1.0)
+    _c9 = a**2
+    _c11 = b**2
+    _c14 = C_F + C_R
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c17 = _c15 - _c16
+    _c20 = m**(-1.0)
+    _c21 = _c14*_c20
+    _c22 = -_c21
+    _c23 = -_c14
+    _c24 = _c20*_c23
+    _c25 = -_c0*_c24
+    _c26 = -_c17
+    _c27 = -_c0*_c20*_c26
+    _c28 = I_z**(-1.0)
+    _c29 = -_c17*_c28
+    _c30 = _c26*_c28
+    _c31 = -_c0*_c30
+    _c32 = C_F*_c9
+    _c33 = C_R*_c11
+    _c34 = -_c32 - _c33
+    _c35 = _c0*_c34
+    _c36 = -_c28*_c35
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[9] = _c22
+    _A[10] = _c25
+    _A[11] = _c27
+    _A[13] = _c29
+    _A[14] = _c31
+    _A[15] = _c36
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _A
+
+
+def state_input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Input matrix B of x' = A x + B u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    B : numpy.ndarray, shape (..., 4, 3)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c15 = C_F*a
+    _c20 = m**(-1.0)
+    _c28 = I_z**(-1.0)
+    _c37 = -C_F*_c20
+    _c38 = -_c15*_c28
+    _B = numpy.zeros((12,) + shape)
+    _B[6] = _c37
+    _B[7] = _c20
+    _B[9] = _c38
+    _B[11] = _c28
+    _B = numpy.moveaxis(_B.reshape((4, 3) + shape), (0, 1), (-2, -1))
+    return _B
+
+
+def output_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Output matrix C of y = C x + D u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 8, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c6 = -_c5
+    _c14 = C_F + C_R
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c17 = _c15 - _c16
+    _c18 = -C_F
+    _c20 = m**(-1.0)
+    _c21 = _c14*_c20
+    _c23 = -_c14
+    _c24 = _c20*_c23
+    _c39 = _c0*_c21
+    _c40 = _c0*_c17
+    _c41 = _c20*_c40
+    _c42 = _c0*a
+    _c43 = _c0*b
+    _c44 = -_c43
+    _c45 = -C_R
+    _C = numpy.zeros((32,) + shape)
+    _C[1] = -1
+    _C[2] = _c0
+    _C[7] = 1
+    _C[9] = _c24
+    _C[10] = _c39
+    _C[11] = _c41
+    _C[15] = _c0
+    _C[17] = -1
+    _C[18] = _c0
+    _C[19] = _c42
+    _C[21] = -1
+    _C[22] = _c0
+    _C[23] = _c44
+    _C[25] = _c18
+    _C[26] = _c1
+    _C[27] = _c4
+    _C[29] = _c45
+    _C[30] = _c2
+    _C[31] = _c6
+    _C = numpy.moveaxis(_C.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def feedthrough_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Feedthrough matrix D of y = C x + D u.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    D : numpy.ndarray, shape (..., 8, 3)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c18 = -C_F
+    _c20 = m**(-1.0)
+    _c37 = -C_F*_c20
+    _D = numpy.zeros((24,) + shape)
+    _D[6] = _c37
+    _D[7] = _c20
+    _D[12] = -1
+    _D[18] = _c18
+    _D = numpy.moveaxis(_D.reshape((8, 3) + shape), (0, 1), (-2, -1))
+    return _D
+
+
+def state_space(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """State space A, B, C, D in one call (shared subexpressions computed once).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., 4, 4)
+    B : numpy.ndarray, shape (..., 4, 3)
+    C : numpy.ndarray, shape (..., 8, 4)
+    D : numpy.ndarray, shape (..., 8, 3)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c6 = -_c5
+    _c9 = a**2
+    _c11 = b**2
+    _c14 = C_F + C_R
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c17 = _c15 - _c16
+    _c18 = -C_F
+    _c20 = m**(-1.0)
+    _c21 = _c14*_c20
+    _c22 = -_c21
+    _c23 = -_c14
+    _c24 = _c20*_c23
+    _c25 = -_c0*_c24
+    _c26 = -_c17
+    _c27 = -_c0*_c20*_c26
+    _c28 = I_z**(-1.0)
+    _c29 = -_c17*_c28
+    _c30 = _c26*_c28
+    _c31 = -_c0*_c30
+    _c32 = C_F*_c9
+    _c33 = C_R*_c11
+    _c34 = -_c32 - _c33
+    _c35 = _c0*_c34
+    _c36 = -_c28*_c35
+    _c37 = -C_F*_c20
+    _c38 = -_c15*_c28
+    _c39 = _c0*_c21
+    _c40 = _c0*_c17
+    _c41 = _c20*_c40
+    _c42 = _c0*a
+    _c43 = _c0*b
+    _c44 = -_c43
+    _c45 = -C_R
+    _A = numpy.zeros((16,) + shape)
+    _A[2] = 1
+    _A[7] = 1
+    _A[9] = _c22
+    _A[10] = _c25
+    _A[11] = _c27
+    _A[13] = _c29
+    _A[14] = _c31
+    _A[15] = _c36
+    _A = numpy.moveaxis(_A.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    _B = numpy.zeros((12,) + shape)
+    _B[6] = _c37
+    _B[7] = _c20
+    _B[9] = _c38
+    _B[11] = _c28
+    _B = numpy.moveaxis(_B.reshape((4, 3) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((32,) + shape)
+    _C[1] = -1
+    _C[2] = _c0
+    _C[7] = 1
+    _C[9] = _c24
+    _C[10] = _c39
+    _C[11] = _c41
+    _C[15] = _c0
+    _C[17] = -1
+    _C[18] = _c0
+    _C[19] = _c42
+    _C[21] = -1
+    _C[22] = _c0
+    _C[23] = _c44
+    _C[25] = _c18
+    _C[26] = _c1
+    _C[27] = _c4
+    _C[29] = _c45
+    _C[30] = _c2
+    _C[31] = _c6
+    _C = numpy.moveaxis(_C.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    _D = numpy.zeros((24,) + shape)
+    _D[6] = _c37
+    _D[7] = _c20
+    _D[12] = -1
+    _D[18] = _c18
+    _D = numpy.moveaxis(_D.reshape((8, 3) + shape), (0, 1), (-2, -1))
+    return _A, _B, _C, _D
+
+
+def tf_den(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Denominator det(M s^2 + C s + K), highest power of s first.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., 5)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c0 = V**(-1.0)
+    _c9 = a**2
+    _c11 = b**2
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c32 = C_F*_c9
+    _c33 = C_R*_c11
+    _c46 = I_z*m
+    _c47 = C_F*I_z
+    _c48 = _c33*m
+    _c49 = C_R*I_z + _c48
+    _c50 = V**2
+    _c51 = _c50**(-1.0)
+    _c52 = C_R*_c32
+    _c53 = C_F*_c33
+    _c54 = _c15*_c16
+    _c55 = _c50*m
+    _c56 = _c15*_c55
+    _den = numpy.zeros((5,) + shape)
+    _den[0] = _c46
+    _den[1] = _c0*(-_c32*m - _c47 - _c49)
+    _den[2] = _c51*(-_c16*_c55 + _c52 + _c53 + 2*_c54 + _c56)
+    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
+    return _den
+
+
+def tf_num(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., 8, 3, 5)
+
+    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c9 = a**2
+    _c11 = b**2
+    _c14 = C_F + C_R
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c17 = _c15 - _c16
+    _c19 = -_c15
+    _c23 = -_c14
+    _c32 = C_F*_c9
+    _c33 = C_R*_c11
+    _c34 = -_c32 - _c33
+    _c35 = _c0*_c34
+    _c40 = _c0*_c17
+    _c42 = _c0*a
+    _c43 = _c0*b
+    _c46 = I_z*m
+    _c47 = C_F*I_z
+    _c48 = _c33*m
+    _c49 = C_R*I_z + _c48
+    _c50 = V**2
+    _c51 = _c50**(-1.0)
+    _c52 = C_R*_c32
+    _c53 = C_F*_c33
+    _c54 = _c15*_c16
+    _c55 = _c50*m
+    _c56 = _c15*_c55
+    _c57 = I_z*_c1
+    _c58 = _c53 + _c54
+    _c59 = I_z*_c0
+    _c60 = _c16 + _c55
+    _c61 = _c15*m
+    _c62 = C_F*_c16
+    _c63 = C_R*_c15 + _c62
+    _c64 = _c4*m
+    _c65 = C_R*_c47
+    _num = numpy.zeros((120,) + shape)
+    _num[1] = -_c57
+    _num[2] = _c51*(_c56 + _c58)
+    _num[6] = _c59
+    _num[7] = _c34*_c51
+    _num[12] = _c51*(-_c19 - _c60)
+    _num[16] = -_c61
+    _num[17] = _c0*_c63
+    _num[22] = _c40
+    _num[26] = m
+    _num[27] = _c0*_c23
+    _num[30] = -_c47
+    _num[31] = _c0*_c58
+    _num[32] = _c63
+    _num[35] = I_z
+    _num[36] = _c35
+    _num[37] = _c17
+    _num[41] = _c40
+    _num[42] = _c23
+    _num[46] = -_c64
+    _num[47] = _c51*_c63
+    _num[52] = _c17*_c51
+    _num[56] = _c0*m
+    _num[57] = _c23*_c51
+    _num[60] = -_c46
+    _num[61] = _c0*_c49
+    _num[62] = _c16*m
+    _num[66] = _c59
+    _num[67] = _c51*(-_c16*a - _c33)
+    _num[71] = _c42*m
+    _num[72] = _c51*(-C_R*a - _c60)
+    _num[76] = _c0*(C_F*a*b*m - _c47)
+    _num[77] = _c61
+    _num[81] = _c59
+    _num[82] = _c51*(-_c15*b - _c32)
+    _num[86] = -_c43*m
+    _num[87] = _c51*(C_F*b + _c15 - _c55)
+    _num[90] = -C_F*_c46
+    _num[91] = _c0*(C_F*_c48 + _c65)
+    _num[92] = _c62*m
+    _num[96] = _c57
+    _num[97] = -_c51*_c58
+    _num[101] = _c64
+    _num[102] = _c51*(-C_F*_c55 - _c63)
+    _num[106] = _c0*(C_F*C_R*a*b*m - _c65)
+    _num[107] = C_R*_c61
+    _num[111] = I_z*_c2
+    _num[112] = _c51*(-_c52 - _c54)
+    _num[116] = -_c5*m
+    _num[117] = _c51*(-C_R*_c55 + _c63)
+    _num = numpy.moveaxis(_num.reshape((8, 3, 5) + shape), (0, 1, 2), (-3, -2, -1))
+    return _num
+
+
+def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [y, psi, y_dot, psi_dot] (SI)
+    inputs : array_like, shape (..., 3)
+        [delta [rad], F_y [N], M_z [N*m]]
+    input_rates : array_like, shape (..., 3)
+        time derivatives of the inputs, same order
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    xdot : numpy.ndarray, shape (..., 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    y = state[..., 0]
+    psi = state[..., 1]
+    y__dot = state[..., 2]
+    psi__dot = state[..., 3]
+    delta = inputs[..., 0]
+    F_y = inputs[..., 1]
+    M_z = inputs[..., 2]
+    delta__dot = input_rates[..., 0]
+    F_y__dot = input_rates[..., 1]
+    M_z__dot = input_rates[..., 2]
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c9 = a**2
+    _c10 = _c1*_c9
+    _c11 = b**2
+    _c12 = _c11*_c2
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c20 = m**(-1.0)
+    _c28 = I_z**(-1.0)
+    _xdot = numpy.zeros((4,) + shape)
+    _xdot[0] = y__dot
+    _xdot[1] = psi__dot
+    _xdot[2] = _c20*(C_F*_c0*a*psi__dot + C_F*_c0*y__dot - C_F*delta - C_F*psi + C_R*_c0*y__dot - C_R*psi + F_y - _c5*psi__dot)
+    _xdot[3] = _c28*(M_z + _c10*psi__dot + _c12*psi__dot - _c15*delta - _c15*psi + _c16*psi + _c4*y__dot - _c5*y__dot)
+    _xdot = numpy.moveaxis(_xdot.reshape((4,) + shape), (0,), (-1,))
+    return _xdot
+
+
+def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Jacobian dF/dx of the nonlinear right-hand side.
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [y, psi, y_dot, psi_dot] (SI)
+    inputs : array_like, shape (..., 3)
+        [delta [rad], F_y [N], M_z [N*m]]
+    input_rates : array_like, shape (..., 3)
+        time derivatives of the inputs, same order
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    jacobian : numpy.ndarray, shape (..., 4, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    y = state[..., 0]
+    psi = state[..., 1]
+    y__dot = state[..., 2]
+    psi__dot = state[..., 3]
+    delta = inputs[..., 0]
+    F_y = inputs[..., 1]
+    M_z = inputs[..., 2]
+    delta__dot = input_rates[..., 0]
+    F_y__dot = input_rates[..., 1]
+    M_z__dot = input_rates[..., 2]
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c3 = _c1 + _c2
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c6 = -_c5
+    _c7 = _c4 + _c6
+    _c9 = a**2
+    _c10 = _c1*_c9
+    _c11 = b**2
+    _c12 = _c11*_c2
+    _c13 = _c10 + _c12
+    _c14 = C_F + C_R
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c17 = _c15 - _c16
+    _c20 = m**(-1.0)
+    _c23 = -_c14
+    _c24 = _c20*_c23
+    _c26 = -_c17
+    _c28 = I_z**(-1.0)
+    _c30 = _c26*_c28
+    _jacobian = numpy.zeros((16,) + shape)
+    _jacobian[2] = 1
+    _jacobian[7] = 1
+    _jacobian[9] = _c24
+    _jacobian[10] = _c20*_c3
+    _jacobian[11] = _c20*_c7
+    _jacobian[13] = _c30
+    _jacobian[14] = _c28*_c7
+    _jacobian[15] = _c13*_c28
+    _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _jacobian

@@ -1,0 +1,131 @@
+"""``symveh steady`` and ``symveh derivatives``: handling of the bicycle model."""
+
+from __future__ import annotations
+
+import argparse
+import re
+
+import numpy as np
+
+from symveh.cli_support import Parents, emit, load_model_arg
+from symveh.errors import SymvehError
+from symveh.units import split_assignment, to_si
+
+_SWEEP = re.compile(r"^\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*(.*)$")
+
+
+def parse_speeds(text: str) -> list[float]:
+    """``"88 ft/s"`` -> [26.82]; ``"0:80:5km/h"`` -> 0, 5, ..., 80 km/h in m/s (stop included)."""
+    match = _SWEEP.match(text)
+    if not match:
+        return [to_si(text, "m/s", "--speed")]
+    unit = match.group(4).strip()
+    start, stop, step = (to_si(f"{v} {unit}".strip(), "m/s", "--speed") for v in match.group(1, 2, 3))
+    if step <= 0 or stop < start:
+        raise SymvehError(f"speed sweep {text!r} needs start <= stop and a positive step, e.g. 0:80:5km/h.")
+    return [float(v) for v in np.arange(start, stop + step / 2, step)]
+
+
+def _parse_vary(text: str) -> tuple[str, list[float]]:
+    name, values = split_assignment(text)
+    try:
+        factors = [float(v) for v in values.split(",") if v.strip()]
+    except ValueError:
+        raise SymvehError(f"--vary {text!r} needs NAME=factor,factor,..., e.g. C_F=0.7,1,1.3.") from None
+    if not factors:
+        raise SymvehError(f"--vary {text!r} lists no factors; write e.g. C_F=0.7,1,1.3.")
+    return name, factors
+
+
+def _fmt(value) -> str:
+    return "   unbounded" if value is None else f"{value:12.5g}"
+
+
+def _text(sweep) -> str:
+    lines = [f"{sweep.model}: steady-state handling ({sweep.convention} convention: {sweep.convention_meaning})",
+             f"  stability factor K = {sweep.K:.6g} s^2/m^2 (weights form {sweep.K_weights:.6g}, "
+             f"derivatives form {sweep.K_derivatives:.6g})",
+             f"  understeer gradient {sweep.understeer_gradient_rad_per_g:.5g} rad/g = "
+             f"{sweep.understeer_gradient_deg_per_g:.5g} deg/g",
+             f"  neutral steer point {sweep.neutral_steer_point_m:+.4g} m ahead of the CG, static margin "
+             f"{sweep.static_margin:+.4g}"]
+    if sweep.characteristic_speed is not None:
+        lines.append(f"  understeer: characteristic speed {sweep.characteristic_speed:.4g} m/s "
+                     f"({sweep.characteristic_speed * 3.6:.4g} km/h)")
+    elif sweep.critical_speed is not None:
+        lines.append(f"  OVERSTEER: critical speed {sweep.critical_speed:.4g} m/s ({sweep.critical_speed * 3.6:.4g} km/h); "
+                     "unstable at and above it")
+    else:
+        lines.append("  neutral steer (K = 0)")
+    lines.append(f"  {'V m/s':>8} {'km/h':>7} {'r/delta':>12} {'beta/delta':>12} {'curv/delta':>12} {'ay/delta':>12}  stable")
+    for r in sweep.results:
+        lines.append(f"  {r.V:8.3f} {r.V * 3.6:7.2f} {_fmt(r.r_per_delta)} {_fmt(r.beta_per_delta)} "
+                     f"{_fmt(r.curvature_per_delta)} {_fmt(r.ay_per_delta)}  {'yes' if r.stable else 'NO'} {r.note}")
+    return "\n".join(lines)
+
+
+def cmd_steady(args: argparse.Namespace) -> int:
+    """Steady-state responses, K, understeer gradient and characteristic/critical speed over speeds."""
+    from symveh.handling.steady import steady_state
+
+    model = load_model_arg(args)
+    speeds = parse_speeds(args.speed)
+    overrides = dict(split_assignment(s) for s in args.set)
+    if args.vary:
+        name, factors = _parse_vary(args.vary)
+        from symveh.handling.conventions import handling_parameters
+
+        base = handling_parameters(model, overrides, args.convention)[model.param(name).name]
+        value = abs(base) if args.convention == "positive" and name in ("C_F", "C_R") else base
+        sweeps = [steady_state(model, speeds, {**overrides, name: value * f}, args.convention) for f in factors]
+        labels = [f"{name} x {f:g}" for f in factors]
+        data = {"model": model.name, "convention": args.convention, "vary": name,
+                "variants": [{"factor": f, **s.to_json()} for f, s in zip(factors, sweeps)]}
+        text = "\n\n".join(f"[{label}]\n{_text(s)}" for label, s in zip(labels, sweeps))
+    else:
+        sweeps = [steady_state(model, speeds, overrides, args.convention)]
+        labels = None
+        data, text = sweeps[0].to_json(), _text(sweeps[0])
+    if args.plot:
+        from symveh.handling.plots import plot_curvature_response
+
+        plot_curvature_response(sweeps, labels, args.plot)
+        text += f"\nwrote {args.plot}"
+    emit(data, args.json, text)
+    return 0
+
+
+def cmd_derivatives(args: argparse.Namespace) -> int:
+    """The six stability and control derivatives, derived from the model, with their meanings."""
+    import sympy as sp
+
+    from symveh.handling.derivatives import DERIVATIVE_UNITS, DERIVATIVES, handling_model
+
+    h = handling_model(load_model_arg(args))
+    if args.json:
+        emit({name: {"expr": str(h.derivatives[name]), "latex": sp.latex(h.derivatives[name]), "unit": DERIVATIVE_UNITS[name],
+                     "meaning": DERIVATIVES[name][1]} for name in DERIVATIVES}, True, "")
+    elif args.format == "latex":
+        emit(None, False, h.latex())
+    else:
+        emit(None, False, "\n".join(f"{name:<8} = {str(h.derivatives[name]):<28} [{DERIVATIVE_UNITS[name]}]  "
+                                    f"{DERIVATIVES[name][1]}" for name in DERIVATIVES))
+    return 0
+
+
+def register(sub, parents: Parents) -> None:
+    """Add ``steady`` and ``derivatives`` to the command line."""
+    p = sub.add_parser("steady", parents=[parents.common, parents.settable, parents.as_json],
+                       help="steady-state handling, stability factor, characteristic/critical speed")
+    p.add_argument("model", help="a handling model, e.g. bicycle")
+    p.add_argument("--speed", required=True, help="a speed with unit (88ft/s) or a sweep start:stop:step[unit] (0:80:5km/h)")
+    p.add_argument("--convention", choices=["derivative", "positive"], default="derivative",
+                   help="sign of the cornering stiffnesses given with --set (default: derivative, negative)")
+    p.add_argument("--vary", metavar="NAME=F1,F2,...", help="repeat for the parameter scaled by each factor")
+    p.add_argument("--plot", metavar="PNG", help="write the curvature response against speed")
+    p.set_defaults(func=cmd_steady)
+    p = sub.add_parser("derivatives", parents=[parents.common, parents.as_json],
+                       help="the six stability and control derivatives of a handling model")
+    p.add_argument("model")
+    p.add_argument("--format", choices=["text", "latex"], default="text")
+    p.set_defaults(func=cmd_derivatives)
