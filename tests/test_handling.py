@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from symveh import SymvehError, load_model
+from symveh import load_model
 from symveh.handling.derivatives import handling_model
 from symveh.handling.steady import steady_forms, steady_state
 from symveh.handling.transient import eigenvalues_against_speed, step_steer

@@ -24,6 +24,7 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
+from symveh.errors import SymvehError
 from symveh.handling.conventions import CONVENTIONS, check_convention, handling_parameters
 from symveh.handling.derivatives import DERIVATIVES, HandlingModel, handling_model
 from symveh.model import Model
@@ -199,8 +200,6 @@ def steady_state(
     results = []
     for V in np.atleast_1d(np.asarray(speeds, dtype=float)):
         if V < 0:
-            from symveh.errors import SymvehError
-
             raise SymvehError(f"speed {V:g} m/s is negative; give speeds of 0 or more.")
         values = {**base, "V": float(V)}
         margin = 1 + K * V**2
@@ -214,7 +213,7 @@ def steady_state(
             stable = bool(not critical and margin > 0 and all(e.real < 0 for e in eig))
             note = "critical speed: steady-state gains unbounded" if critical else ("" if stable else "unstable: beyond the critical speed")
 
-        def gain(quantity, inp):
+        def gain(quantity, inp, values=values, critical=critical):
             return None if critical else _evaluate(forms.gains[(quantity, inp)], model, values)
 
         has = {u.name for u in model.inputs}
