@@ -3,11 +3,17 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from symveh.handling.steady import SteadySweep
 
+if TYPE_CHECKING:  # matplotlib is imported when a plot is made
+    import matplotlib.figure
 
-def plot_curvature_response(sweeps: Sequence[SteadySweep], labels: Sequence[str] | None = None, path: str | None = None):
+
+def plot_curvature_response(
+    sweeps: Sequence[SteadySweep], labels: Sequence[str] | None = None, path: str | None = None
+) -> matplotlib.figure.Figure:
     """Curvature response (1/R)/delta [1/m per rad] against speed [km/h], one line per sweep.
 
     Critical speeds are marked with a dashed vertical line; at the critical speed
