@@ -106,10 +106,15 @@ def cmd_derivatives(args: argparse.Namespace) -> int:
         emit({name: {"expr": str(h.derivatives[name]), "latex": sp.latex(h.derivatives[name]), "unit": DERIVATIVE_UNITS[name],
                      "meaning": DERIVATIVES[name][1]} for name in DERIVATIVES}, True, "")
     elif args.format == "latex":
-        emit(None, False, h.latex())
+        inputs = ", ".join(sp.latex(sp.Symbol(u.name)) for u in h.model.inputs)
+        emit(None, False, h.latex() + "\n" + rf"\begin{{equation*}}\begin{{bmatrix}}\dot\beta \\ \dot r\end{{bmatrix}} = "
+             rf"{sp.latex(h.A)} \begin{{bmatrix}}\beta \\ r\end{{bmatrix}} + {sp.latex(h.B)}\,[{inputs}]^T\end{{equation*}}")
     else:
-        emit(None, False, "\n".join(f"{name:<8} = {str(h.derivatives[name]):<28} [{DERIVATIVE_UNITS[name]}]  "
-                                    f"{DERIVATIVES[name][1]}" for name in DERIVATIVES))
+        lines = [f"{name:<8} = {str(h.derivatives[name]):<28} [{DERIVATIVE_UNITS[name]}]  {DERIVATIVES[name][1]}"
+                 for name in DERIVATIVES]
+        lines += ["", f"[beta', r'] = A [beta, r] + B [{', '.join(u.name for u in h.model.inputs)}]",
+                  "A =", sp.pretty(h.A, use_unicode=False), "B =", sp.pretty(h.B, use_unicode=False)]
+        emit(None, False, "\n".join(lines))
     return 0
 
 
