@@ -168,3 +168,13 @@ def test_bad_steady_input_is_one_line_exit_2(cli, args, message):
 def test_steady_refuses_a_model_that_is_not_a_handling_model(cli):
     status, _, err = cli("steady", "quarter_car", "--speed", "20")
     assert status == 2 and "not a handling model" in err
+
+
+def test_derivatives_command_lists_the_six_with_meanings(cli):
+    status, out, _ = cli("derivatives", "bicycle", "--json")
+    data = json.loads(out)
+    assert status == 0 and set(data) == {"Y_beta", "Y_r", "Y_delta", "N_beta", "N_r", "N_delta"}
+    assert sp.sympify(data["N_delta"]["expr"]) == -sp.Symbol("C_F") * sp.Symbol("a")
+    assert "control" in data["Y_delta"]["meaning"] and "damping" in data["N_r"]["meaning"]
+    status, out, _ = cli("derivatives", "bicycle", "--format", "latex")
+    assert status == 0 and r"\dot\beta" in out and r"\delta" in out
