@@ -2,7 +2,7 @@
 # model-sha256: 212d8ae02078fb62bd8eeddc712a81ae1b42b05d127c9d84a1faee663e1d971c
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: e4fa1d902d384eb0df1307a0a6a76c04d0a74866d99339338cf7912f197accce
+# body-sha256: 048cb293d24b066ddef1e5cefe6766baad335ef461b16653fd7139c40d33d5b7
 """Generated numeric code for the model 'bicycle': Bicycle (single-track) handling model: sideslip and yaw at constant speed.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -598,6 +598,166 @@ def state_space(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784
     return _A, _B, _C, _D
 
 
+def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [y, psi, y_dot, psi_dot] (SI)
+    inputs : array_like, shape (..., 3)
+        [delta [rad], F_y [N], M_z [N*m]]
+    input_rates : array_like, shape (..., 3)
+        time derivatives of the inputs, same order
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    xdot : numpy.ndarray, shape (..., 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    y = state[..., 0]
+    psi = state[..., 1]
+    y__dot = state[..., 2]
+    psi__dot = state[..., 3]
+    delta = inputs[..., 0]
+    F_y = inputs[..., 1]
+    M_z = inputs[..., 2]
+    delta__dot = input_rates[..., 0]
+    F_y__dot = input_rates[..., 1]
+    M_z__dot = input_rates[..., 2]
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c9 = a**2
+    _c10 = _c1*_c9
+    _c11 = b**2
+    _c12 = _c11*_c2
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c20 = m**(-1.0)
+    _c28 = I_z**(-1.0)
+    _xdot = numpy.zeros((4,) + shape)
+    _xdot[0] = y__dot
+    _xdot[1] = psi__dot
+    _xdot[2] = _c20*(C_F*_c0*a*psi__dot + C_F*_c0*y__dot - C_F*delta - C_F*psi + C_R*_c0*y__dot - C_R*psi + F_y - _c5*psi__dot)
+    _xdot[3] = _c28*(M_z + _c10*psi__dot + _c12*psi__dot - _c15*delta - _c15*psi + _c16*psi + _c4*y__dot - _c5*y__dot)
+    _xdot = numpy.moveaxis(_xdot.reshape((4,) + shape), (0,), (-1,))
+    return _xdot
+
+
+def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Jacobian dF/dx of the nonlinear right-hand side.
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 4)
+        [y, psi, y_dot, psi_dot] (SI)
+    inputs : array_like, shape (..., 3)
+        [delta [rad], F_y [N], M_z [N*m]]
+    input_rates : array_like, shape (..., 3)
+        time derivatives of the inputs, same order
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    jacobian : numpy.ndarray, shape (..., 4, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    y = state[..., 0]
+    psi = state[..., 1]
+    y__dot = state[..., 2]
+    psi__dot = state[..., 3]
+    delta = inputs[..., 0]
+    F_y = inputs[..., 1]
+    M_z = inputs[..., 2]
+    delta__dot = input_rates[..., 0]
+    F_y__dot = input_rates[..., 1]
+    M_z__dot = input_rates[..., 2]
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c3 = _c1 + _c2
+    _c4 = _c1*a
+    _c5 = _c2*b
+    _c6 = -_c5
+    _c7 = _c4 + _c6
+    _c9 = a**2
+    _c10 = _c1*_c9
+    _c11 = b**2
+    _c12 = _c11*_c2
+    _c13 = _c10 + _c12
+    _c14 = C_F + C_R
+    _c15 = C_F*a
+    _c16 = C_R*b
+    _c17 = _c15 - _c16
+    _c20 = m**(-1.0)
+    _c23 = -_c14
+    _c24 = _c20*_c23
+    _c26 = -_c17
+    _c28 = I_z**(-1.0)
+    _c30 = _c26*_c28
+    _jacobian = numpy.zeros((16,) + shape)
+    _jacobian[2] = 1
+    _jacobian[7] = 1
+    _jacobian[9] = _c24
+    _jacobian[10] = _c20*_c3
+    _jacobian[11] = _c20*_c7
+    _jacobian[13] = _c30
+    _jacobian[14] = _c28*_c7
+    _jacobian[15] = _c13*_c28
+    _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _jacobian
+
+
 def tf_den(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
@@ -782,163 +942,3 @@ def tf_num(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, 
     _num[117] = _c51*(-C_R*_c55 + _c63)
     _num = numpy.moveaxis(_num.reshape((8, 3, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
-
-
-def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
-    """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
-
-    Parameters
-    ----------
-    state : array_like, shape (..., 4)
-        [y, psi, y_dot, psi_dot] (SI)
-    inputs : array_like, shape (..., 3)
-        [delta [rad], F_y [N], M_z [N*m]]
-    input_rates : array_like, shape (..., 3)
-        time derivatives of the inputs, same order
-    m : float or array_like, default 1528.68
-        vehicle mass [kg]
-    I_z : float or array_like, default 6022.36
-        yaw moment of inertia about the CG [kg*m**2]
-    a : float or array_like, default 1.482
-        CG to front axle [m]
-    b : float or array_like, default 1.078
-        CG to rear axle [m]
-    C_F : float or array_like, default -34377.46770784939
-        front axle cornering stiffness, negative (RCVD) [N/rad]
-    C_R : float or array_like, default -34377.46770784939
-        rear axle cornering stiffness, negative (RCVD) [N/rad]
-    V : float or array_like, default 20.0
-        forward speed, constant [m/s]
-
-    Returns
-    -------
-    xdot : numpy.ndarray, shape (..., 4)
-    """
-    m = numpy.asarray(m, dtype=float)
-    I_z = numpy.asarray(I_z, dtype=float)
-    a = numpy.asarray(a, dtype=float)
-    b = numpy.asarray(b, dtype=float)
-    C_F = numpy.asarray(C_F, dtype=float)
-    C_R = numpy.asarray(C_R, dtype=float)
-    V = numpy.asarray(V, dtype=float)
-    state = numpy.asarray(state, dtype=float)
-    inputs = numpy.asarray(inputs, dtype=float)
-    input_rates = numpy.asarray(input_rates, dtype=float)
-    y = state[..., 0]
-    psi = state[..., 1]
-    y__dot = state[..., 2]
-    psi__dot = state[..., 3]
-    delta = inputs[..., 0]
-    F_y = inputs[..., 1]
-    M_z = inputs[..., 2]
-    delta__dot = input_rates[..., 0]
-    F_y__dot = input_rates[..., 1]
-    M_z__dot = input_rates[..., 2]
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
-    _c0 = V**(-1.0)
-    _c1 = C_F*_c0
-    _c2 = C_R*_c0
-    _c4 = _c1*a
-    _c5 = _c2*b
-    _c9 = a**2
-    _c10 = _c1*_c9
-    _c11 = b**2
-    _c12 = _c11*_c2
-    _c15 = C_F*a
-    _c16 = C_R*b
-    _c20 = m**(-1.0)
-    _c28 = I_z**(-1.0)
-    _xdot = numpy.zeros((4,) + shape)
-    _xdot[0] = y__dot
-    _xdot[1] = psi__dot
-    _xdot[2] = _c20*(C_F*_c0*a*psi__dot + C_F*_c0*y__dot - C_F*delta - C_F*psi + C_R*_c0*y__dot - C_R*psi + F_y - _c5*psi__dot)
-    _xdot[3] = _c28*(M_z + _c10*psi__dot + _c12*psi__dot - _c15*delta - _c15*psi + _c16*psi + _c4*y__dot - _c5*y__dot)
-    _xdot = numpy.moveaxis(_xdot.reshape((4,) + shape), (0,), (-1,))
-    return _xdot
-
-
-def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
-    """Jacobian dF/dx of the nonlinear right-hand side.
-
-    Parameters
-    ----------
-    state : array_like, shape (..., 4)
-        [y, psi, y_dot, psi_dot] (SI)
-    inputs : array_like, shape (..., 3)
-        [delta [rad], F_y [N], M_z [N*m]]
-    input_rates : array_like, shape (..., 3)
-        time derivatives of the inputs, same order
-    m : float or array_like, default 1528.68
-        vehicle mass [kg]
-    I_z : float or array_like, default 6022.36
-        yaw moment of inertia about the CG [kg*m**2]
-    a : float or array_like, default 1.482
-        CG to front axle [m]
-    b : float or array_like, default 1.078
-        CG to rear axle [m]
-    C_F : float or array_like, default -34377.46770784939
-        front axle cornering stiffness, negative (RCVD) [N/rad]
-    C_R : float or array_like, default -34377.46770784939
-        rear axle cornering stiffness, negative (RCVD) [N/rad]
-    V : float or array_like, default 20.0
-        forward speed, constant [m/s]
-
-    Returns
-    -------
-    jacobian : numpy.ndarray, shape (..., 4, 4)
-    """
-    m = numpy.asarray(m, dtype=float)
-    I_z = numpy.asarray(I_z, dtype=float)
-    a = numpy.asarray(a, dtype=float)
-    b = numpy.asarray(b, dtype=float)
-    C_F = numpy.asarray(C_F, dtype=float)
-    C_R = numpy.asarray(C_R, dtype=float)
-    V = numpy.asarray(V, dtype=float)
-    state = numpy.asarray(state, dtype=float)
-    inputs = numpy.asarray(inputs, dtype=float)
-    input_rates = numpy.asarray(input_rates, dtype=float)
-    y = state[..., 0]
-    psi = state[..., 1]
-    y__dot = state[..., 2]
-    psi__dot = state[..., 3]
-    delta = inputs[..., 0]
-    F_y = inputs[..., 1]
-    M_z = inputs[..., 2]
-    delta__dot = input_rates[..., 0]
-    F_y__dot = input_rates[..., 1]
-    M_z__dot = input_rates[..., 2]
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
-    _c0 = V**(-1.0)
-    _c1 = C_F*_c0
-    _c2 = C_R*_c0
-    _c3 = _c1 + _c2
-    _c4 = _c1*a
-    _c5 = _c2*b
-    _c6 = -_c5
-    _c7 = _c4 + _c6
-    _c9 = a**2
-    _c10 = _c1*_c9
-    _c11 = b**2
-    _c12 = _c11*_c2
-    _c13 = _c10 + _c12
-    _c14 = C_F + C_R
-    _c15 = C_F*a
-    _c16 = C_R*b
-    _c17 = _c15 - _c16
-    _c20 = m**(-1.0)
-    _c23 = -_c14
-    _c24 = _c20*_c23
-    _c26 = -_c17
-    _c28 = I_z**(-1.0)
-    _c30 = _c26*_c28
-    _jacobian = numpy.zeros((16,) + shape)
-    _jacobian[2] = 1
-    _jacobian[7] = 1
-    _jacobian[9] = _c24
-    _jacobian[10] = _c20*_c3
-    _jacobian[11] = _c20*_c7
-    _jacobian[13] = _c30
-    _jacobian[14] = _c28*_c7
-    _jacobian[15] = _c13*_c28
-    _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
-    return _jacobian

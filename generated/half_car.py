@@ -2,7 +2,7 @@
 # model-sha256: b7e39872946458dafc3e50841f2f8d865ffb59ccb8d3fe01b4c79dcf44cdb918
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 54e31af960e2edfbf04d773fb8a604b1652ffe44e908251c80d4e592078e1fe4
+# body-sha256: 62ef4d656f59c7ceaa10516ad7080dc33a93896556968c60c513c53f4659a895
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -647,214 +647,6 @@ def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
     return _A, _B, _C, _D
 
 
-def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
-    """Denominator det(M s^2 + C s + K), highest power of s first.
-
-    Parameters
-    ----------
-    m : float or array_like, default 2000.0
-        body mass [kg]
-    J_y : float or array_like, default 2500.0
-        body pitch moment of inertia about the CG [kg*m**2]
-    k_f : float or array_like, default 30000.0
-        front spring rate (both front wheels, to the road) [N/m]
-    k_r : float or array_like, default 30000.0
-        rear spring rate (both rear wheels, to the road) [N/m]
-    c_f : float or array_like, default 3000.0
-        front damping coefficient [N*s/m]
-    c_r : float or array_like, default 3000.0
-        rear damping coefficient [N*s/m]
-    a : float or array_like, default 1.5
-        CG to front axle [m]
-    b : float or array_like, default 1.0
-        CG to rear axle [m]
-
-    Returns
-    -------
-    den : numpy.ndarray, shape (..., 5)
-    """
-    m = numpy.asarray(m, dtype=float)
-    J_y = numpy.asarray(J_y, dtype=float)
-    k_f = numpy.asarray(k_f, dtype=float)
-    k_r = numpy.asarray(k_r, dtype=float)
-    c_f = numpy.asarray(c_f, dtype=float)
-    c_r = numpy.asarray(c_r, dtype=float)
-    a = numpy.asarray(a, dtype=float)
-    b = numpy.asarray(b, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
-    _c1 = a*c_f
-    _c2 = b*c_r
-    _c5 = a**2
-    _c6 = _c5*c_f
-    _c7 = b**2
-    _c8 = _c7*c_r
-    _c11 = a*k_f
-    _c12 = b*k_r
-    _c15 = _c5*k_f
-    _c16 = _c7*k_r
-    _c35 = J_y*c_f
-    _c43 = _c8*m
-    _c46 = J_y*c_r
-    _c47 = J_y*m
-    _c48 = _c6*m
-    _c51 = _c43 + _c46
-    _c52 = _c35 + _c48
-    _c53 = J_y*k_r
-    _c54 = _c16*m + _c53
-    _c55 = J_y*k_f
-    _c56 = _c15*m + _c55
-    _c57 = _c8*c_f
-    _c58 = _c6*c_r
-    _c59 = _c1*_c2
-    _c60 = _c57 + _c58 + 2*_c59
-    _c61 = _c56 + _c60
-    _c62 = _c1*_c12
-    _c63 = _c11*_c2
-    _c64 = _c16*c_f + _c8*k_f
-    _c65 = _c15*c_r + _c6*k_r
-    _c66 = 2*_c62 + 2*_c63 + _c64 + _c65
-    _c67 = _c15*k_r
-    _c68 = _c16*k_f
-    _c69 = _c11*_c12
-    _c70 = _c67 + _c68 + 2*_c69
-    _den = numpy.zeros((5,) + shape)
-    _den[0] = _c47
-    _den[1] = _c51 + _c52
-    _den[2] = _c54 + _c61
-    _den[3] = _c66
-    _den[4] = _c70
-    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
-    return _den
-
-
-def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
-    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
-
-    Parameters
-    ----------
-    m : float or array_like, default 2000.0
-        body mass [kg]
-    J_y : float or array_like, default 2500.0
-        body pitch moment of inertia about the CG [kg*m**2]
-    k_f : float or array_like, default 30000.0
-        front spring rate (both front wheels, to the road) [N/m]
-    k_r : float or array_like, default 30000.0
-        rear spring rate (both rear wheels, to the road) [N/m]
-    c_f : float or array_like, default 3000.0
-        front damping coefficient [N*s/m]
-    c_r : float or array_like, default 3000.0
-        rear damping coefficient [N*s/m]
-    a : float or array_like, default 1.5
-        CG to front axle [m]
-    b : float or array_like, default 1.0
-        CG to rear axle [m]
-
-    Returns
-    -------
-    num : numpy.ndarray, shape (..., 6, 2, 5)
-
-    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
-    """
-    m = numpy.asarray(m, dtype=float)
-    J_y = numpy.asarray(J_y, dtype=float)
-    k_f = numpy.asarray(k_f, dtype=float)
-    k_r = numpy.asarray(k_r, dtype=float)
-    c_f = numpy.asarray(c_f, dtype=float)
-    c_r = numpy.asarray(c_r, dtype=float)
-    a = numpy.asarray(a, dtype=float)
-    b = numpy.asarray(b, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
-    _c1 = a*c_f
-    _c2 = b*c_r
-    _c5 = a**2
-    _c6 = _c5*c_f
-    _c7 = b**2
-    _c8 = _c7*c_r
-    _c11 = a*k_f
-    _c12 = b*k_r
-    _c15 = _c5*k_f
-    _c16 = _c7*k_r
-    _c35 = J_y*c_f
-    _c43 = _c8*m
-    _c46 = J_y*c_r
-    _c47 = J_y*m
-    _c48 = _c6*m
-    _c51 = _c43 + _c46
-    _c52 = _c35 + _c48
-    _c53 = J_y*k_r
-    _c54 = _c16*m + _c53
-    _c55 = J_y*k_f
-    _c56 = _c15*m + _c55
-    _c57 = _c8*c_f
-    _c58 = _c6*c_r
-    _c59 = _c1*_c2
-    _c60 = _c57 + _c58 + 2*_c59
-    _c61 = _c56 + _c60
-    _c62 = _c1*_c12
-    _c63 = _c11*_c2
-    _c64 = _c16*c_f + _c8*k_f
-    _c65 = _c15*c_r + _c6*k_r
-    _c66 = 2*_c62 + 2*_c63 + _c64 + _c65
-    _c67 = _c15*k_r
-    _c68 = _c16*k_f
-    _c69 = _c11*_c12
-    _c70 = _c67 + _c68 + 2*_c69
-    _c71 = _c62 + _c63
-    _c72 = _c1*m
-    _c73 = _c11*m
-    _c74 = _c1*c_r + _c2*c_f
-    _c75 = _c1*k_r + _c11*c_r + _c12*c_f + _c2*k_f
-    _c76 = _c11*k_r + _c12*k_f
-    _c77 = _c2*m
-    _c78 = _c12*m
-    _c79 = -_c47
-    _c80 = _c46 - _c77*a
-    _c81 = _c53 - _c78*a
-    _c82 = _c35 - _c72*b
-    _c83 = _c55 - _c73*b
-    _num = numpy.zeros((60,) + shape)
-    _num[1] = _c35
-    _num[2] = _c55 + _c57 + _c59
-    _num[3] = _c64 + _c71
-    _num[4] = _c68 + _c69
-    _num[6] = _c46
-    _num[7] = _c53 + _c58 + _c59
-    _num[8] = _c65 + _c71
-    _num[9] = _c67 + _c69
-    _num[11] = _c72
-    _num[12] = _c73 + _c74
-    _num[13] = _c75
-    _num[14] = _c76
-    _num[16] = -_c77
-    _num[17] = -_c74 - _c78
-    _num[18] = -_c75
-    _num[19] = -_c76
-    _num[20] = _c79
-    _num[21] = -_c51
-    _num[22] = -_c54
-    _num[26] = _c80
-    _num[27] = _c81
-    _num[31] = _c82
-    _num[32] = _c83
-    _num[35] = _c79
-    _num[36] = -_c52
-    _num[37] = -_c56
-    _num[41] = _c52
-    _num[42] = _c61
-    _num[43] = _c66
-    _num[44] = _c70
-    _num[46] = _c80
-    _num[47] = _c81
-    _num[51] = _c82
-    _num[52] = _c83
-    _num[56] = _c51
-    _num[57] = _c54 + _c60
-    _num[58] = _c66
-    _num[59] = _c70
-    _num = numpy.moveaxis(_num.reshape((6, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
-    return _num
-
-
 def rhs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
     """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
 
@@ -1000,18 +792,226 @@ def rhs_jacobian(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.
     _c17 = _c15 + _c16
     _c18 = m**(-1.0)
     _c23 = J_y**(-1.0)
-    _c84 = -_c14
-    _c85 = -_c4
+    _c51 = -_c14
+    _c52 = -_c4
     _jacobian = numpy.zeros((16,) + shape)
     _jacobian[2] = 1
     _jacobian[7] = 1
     _jacobian[8] = -_c10*_c18
-    _jacobian[9] = _c18*_c84
+    _jacobian[9] = _c18*_c51
     _jacobian[10] = -_c0*_c18
-    _jacobian[11] = _c18*_c85
-    _jacobian[12] = _c23*_c84
+    _jacobian[11] = _c18*_c52
+    _jacobian[12] = _c23*_c51
     _jacobian[13] = -_c17*_c23
-    _jacobian[14] = _c23*_c85
+    _jacobian[14] = _c23*_c52
     _jacobian[15] = -_c23*_c9
     _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
     return _jacobian
+
+
+def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Denominator det(M s^2 + C s + K), highest power of s first.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., 5)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c35 = J_y*c_f
+    _c43 = _c8*m
+    _c46 = J_y*c_r
+    _c47 = J_y*m
+    _c48 = _c6*m
+    _c53 = _c43 + _c46
+    _c54 = _c35 + _c48
+    _c55 = J_y*k_r
+    _c56 = _c16*m + _c55
+    _c57 = J_y*k_f
+    _c58 = _c15*m + _c57
+    _c59 = _c8*c_f
+    _c60 = _c6*c_r
+    _c61 = _c1*_c2
+    _c62 = _c59 + _c60 + 2*_c61
+    _c63 = _c58 + _c62
+    _c64 = _c1*_c12
+    _c65 = _c11*_c2
+    _c66 = _c16*c_f + _c8*k_f
+    _c67 = _c15*c_r + _c6*k_r
+    _c68 = 2*_c64 + 2*_c65 + _c66 + _c67
+    _c69 = _c15*k_r
+    _c70 = _c16*k_f
+    _c71 = _c11*_c12
+    _c72 = _c69 + _c70 + 2*_c71
+    _den = numpy.zeros((5,) + shape)
+    _den[0] = _c47
+    _den[1] = _c53 + _c54
+    _den[2] = _c56 + _c63
+    _den[3] = _c68
+    _den[4] = _c72
+    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
+    return _den
+
+
+def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., 6, 2, 5)
+
+    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _c35 = J_y*c_f
+    _c43 = _c8*m
+    _c46 = J_y*c_r
+    _c47 = J_y*m
+    _c48 = _c6*m
+    _c53 = _c43 + _c46
+    _c54 = _c35 + _c48
+    _c55 = J_y*k_r
+    _c56 = _c16*m + _c55
+    _c57 = J_y*k_f
+    _c58 = _c15*m + _c57
+    _c59 = _c8*c_f
+    _c60 = _c6*c_r
+    _c61 = _c1*_c2
+    _c62 = _c59 + _c60 + 2*_c61
+    _c63 = _c58 + _c62
+    _c64 = _c1*_c12
+    _c65 = _c11*_c2
+    _c66 = _c16*c_f + _c8*k_f
+    _c67 = _c15*c_r + _c6*k_r
+    _c68 = 2*_c64 + 2*_c65 + _c66 + _c67
+    _c69 = _c15*k_r
+    _c70 = _c16*k_f
+    _c71 = _c11*_c12
+    _c72 = _c69 + _c70 + 2*_c71
+    _c73 = _c64 + _c65
+    _c74 = _c1*m
+    _c75 = _c11*m
+    _c76 = _c1*c_r + _c2*c_f
+    _c77 = _c1*k_r + _c11*c_r + _c12*c_f + _c2*k_f
+    _c78 = _c11*k_r + _c12*k_f
+    _c79 = _c2*m
+    _c80 = _c12*m
+    _c81 = -_c47
+    _c82 = _c46 - _c79*a
+    _c83 = _c55 - _c80*a
+    _c84 = _c35 - _c74*b
+    _c85 = _c57 - _c75*b
+    _num = numpy.zeros((60,) + shape)
+    _num[1] = _c35
+    _num[2] = _c57 + _c59 + _c61
+    _num[3] = _c66 + _c73
+    _num[4] = _c70 + _c71
+    _num[6] = _c46
+    _num[7] = _c55 + _c60 + _c61
+    _num[8] = _c67 + _c73
+    _num[9] = _c69 + _c71
+    _num[11] = _c74
+    _num[12] = _c75 + _c76
+    _num[13] = _c77
+    _num[14] = _c78
+    _num[16] = -_c79
+    _num[17] = -_c76 - _c80
+    _num[18] = -_c77
+    _num[19] = -_c78
+    _num[20] = _c81
+    _num[21] = -_c53
+    _num[22] = -_c56
+    _num[26] = _c82
+    _num[27] = _c83
+    _num[31] = _c84
+    _num[32] = _c85
+    _num[35] = _c81
+    _num[36] = -_c54
+    _num[37] = -_c58
+    _num[41] = _c54
+    _num[42] = _c63
+    _num[43] = _c68
+    _num[44] = _c72
+    _num[46] = _c82
+    _num[47] = _c83
+    _num[51] = _c84
+    _num[52] = _c85
+    _num[56] = _c53
+    _num[57] = _c56 + _c62
+    _num[58] = _c68
+    _num[59] = _c72
+    _num = numpy.moveaxis(_num.reshape((6, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
+    return _num

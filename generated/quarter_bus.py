@@ -2,7 +2,7 @@
 # model-sha256: 8f3b32971a6119d9eb1cb003d5d13287ad16b40815e3126aa9facfbfdfa4651f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: ebff97e4c268df3771a93545fb472e9b55e948bd6de96754e2b49895f7a292c6
+# body-sha256: f79998f474ce9720bd8cf3255e0c41f15cafae04806ecc3f604248c21830cc59
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -465,109 +465,6 @@ def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
     return _A, _B, _C, _D
 
 
-def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
-    """Denominator det(M s^2 + C s + K), highest power of s first.
-
-    Parameters
-    ----------
-    M1 : float or array_like, default 2500.0
-        body mass (a quarter of the bus) [kg]
-    M2 : float or array_like, default 320.0
-        suspension (axle and wheel) mass [kg]
-    K1 : float or array_like, default 80000.0
-        suspension spring constant [N/m]
-    K2 : float or array_like, default 500000.0
-        wheel and tyre spring constant [N/m]
-    B1 : float or array_like, default 350.0
-        suspension damping constant [N*s/m]
-    B2 : float or array_like, default 15020.0
-        wheel and tyre damping constant [N*s/m]
-
-    Returns
-    -------
-    den : numpy.ndarray, shape (..., 5)
-    """
-    M1 = numpy.asarray(M1, dtype=float)
-    M2 = numpy.asarray(M2, dtype=float)
-    K1 = numpy.asarray(K1, dtype=float)
-    K2 = numpy.asarray(K2, dtype=float)
-    B1 = numpy.asarray(B1, dtype=float)
-    B2 = numpy.asarray(B2, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
-    _c17 = B1*B2
-    _c19 = B2*M1
-    _c20 = K2*M1
-    _c21 = _c17 + _c20
-    _c22 = B1*K2 + B2*K1
-    _c23 = K1*K2
-    _den = numpy.zeros((5,) + shape)
-    _den[0] = M1*M2
-    _den[1] = B1*M1 + B1*M2 + _c19
-    _den[2] = K1*M1 + K1*M2 + _c21
-    _den[3] = _c22
-    _den[4] = _c23
-    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
-    return _den
-
-
-def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
-    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
-
-    Parameters
-    ----------
-    M1 : float or array_like, default 2500.0
-        body mass (a quarter of the bus) [kg]
-    M2 : float or array_like, default 320.0
-        suspension (axle and wheel) mass [kg]
-    K1 : float or array_like, default 80000.0
-        suspension spring constant [N/m]
-    K2 : float or array_like, default 500000.0
-        wheel and tyre spring constant [N/m]
-    B1 : float or array_like, default 350.0
-        suspension damping constant [N*s/m]
-    B2 : float or array_like, default 15020.0
-        wheel and tyre damping constant [N*s/m]
-
-    Returns
-    -------
-    num : numpy.ndarray, shape (..., 3, 2, 5)
-
-    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
-    """
-    M1 = numpy.asarray(M1, dtype=float)
-    M2 = numpy.asarray(M2, dtype=float)
-    K1 = numpy.asarray(K1, dtype=float)
-    K2 = numpy.asarray(K2, dtype=float)
-    B1 = numpy.asarray(B1, dtype=float)
-    B2 = numpy.asarray(B2, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
-    _c17 = B1*B2
-    _c19 = B2*M1
-    _c20 = K2*M1
-    _c21 = _c17 + _c20
-    _c22 = B1*K2 + B2*K1
-    _c23 = K1*K2
-    _num = numpy.zeros((30,) + shape)
-    _num[2] = M2
-    _num[3] = B2
-    _num[4] = K2
-    _num[7] = _c17
-    _num[8] = _c22
-    _num[9] = _c23
-    _num[12] = -M1
-    _num[16] = _c19
-    _num[17] = _c21
-    _num[18] = _c22
-    _num[19] = _c23
-    _num[22] = M1 + M2
-    _num[23] = B2
-    _num[24] = K2
-    _num[26] = -_c19
-    _num[27] = -_c20
-    _num = numpy.moveaxis(_num.reshape((3, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
-    return _num
-
-
 def rhs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
     """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
 
@@ -616,12 +513,12 @@ def rhs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=50000
     shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2), numpy.shape(X1), numpy.shape(X2), numpy.shape(X1__dot), numpy.shape(X2__dot), numpy.shape(U), numpy.shape(W), numpy.shape(U__dot), numpy.shape(W__dot))
     _c4 = M1**(-1.0)
     _c9 = M2**(-1.0)
-    _c24 = -B1*X1__dot + B1*X2__dot - K1*X1 + K1*X2 + U
+    _c19 = -B1*X1__dot + B1*X2__dot - K1*X1 + K1*X2 + U
     _xdot = numpy.zeros((4,) + shape)
     _xdot[0] = X1__dot
     _xdot[1] = X2__dot
-    _xdot[2] = _c24*_c4
-    _xdot[3] = _c9*(B2*W__dot - B2*X2__dot + K2*W - K2*X2 - _c24)
+    _xdot[2] = _c19*_c4
+    _xdot[3] = _c9*(B2*W__dot - B2*X2__dot + K2*W - K2*X2 - _c19)
     _xdot = numpy.moveaxis(_xdot.reshape((4,) + shape), (0,), (-1,))
     return _xdot
 
@@ -695,3 +592,106 @@ def rhs_jacobian(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0,
     _jacobian[15] = -_c1*_c9
     _jacobian = numpy.moveaxis(_jacobian.reshape((4, 4) + shape), (0, 1), (-2, -1))
     return _jacobian
+
+
+def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Denominator det(M s^2 + C s + K), highest power of s first.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., 5)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c17 = B1*B2
+    _c20 = B2*M1
+    _c21 = K2*M1
+    _c22 = _c17 + _c21
+    _c23 = B1*K2 + B2*K1
+    _c24 = K1*K2
+    _den = numpy.zeros((5,) + shape)
+    _den[0] = M1*M2
+    _den[1] = B1*M1 + B1*M2 + _c20
+    _den[2] = K1*M1 + K1*M2 + _c22
+    _den[3] = _c23
+    _den[4] = _c24
+    _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
+    return _den
+
+
+def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., 3, 2, 5)
+
+    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c17 = B1*B2
+    _c20 = B2*M1
+    _c21 = K2*M1
+    _c22 = _c17 + _c21
+    _c23 = B1*K2 + B2*K1
+    _c24 = K1*K2
+    _num = numpy.zeros((30,) + shape)
+    _num[2] = M2
+    _num[3] = B2
+    _num[4] = K2
+    _num[7] = _c17
+    _num[8] = _c23
+    _num[9] = _c24
+    _num[12] = -M1
+    _num[16] = _c20
+    _num[17] = _c22
+    _num[18] = _c23
+    _num[19] = _c24
+    _num[22] = M1 + M2
+    _num[23] = B2
+    _num[24] = K2
+    _num[26] = -_c20
+    _num[27] = -_c21
+    _num = numpy.moveaxis(_num.reshape((3, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
+    return _num

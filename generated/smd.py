@@ -2,7 +2,7 @@
 # model-sha256: add2ee594a0da8909298fa5e667c815f08f1f49ebd3c791089ed2fd807ab2988
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: b184ace83524c12b4279acefec6b102614cdb36d532c9200e77cd2894d7824fa
+# body-sha256: 0a20c3e35bfacd875117ecafcf127daa8ab1a3f86f635182efb4a67cfb9c4323
 """Generated numeric code for the model 'smd': Single spring-mass-damper driven by a force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -315,64 +315,6 @@ def state_space(*, m=1.0, c=4.0, k=400.0):
     return _A, _B, _C, _D
 
 
-def tf_den(*, m=1.0, c=4.0, k=400.0):
-    """Denominator det(M s^2 + C s + K), highest power of s first.
-
-    Parameters
-    ----------
-    m : float or array_like, default 1.0
-        mass [kg]
-    c : float or array_like, default 4.0
-        viscous damping coefficient [N*s/m]
-    k : float or array_like, default 400.0
-        spring rate [N/m]
-
-    Returns
-    -------
-    den : numpy.ndarray, shape (..., 3)
-    """
-    m = numpy.asarray(m, dtype=float)
-    c = numpy.asarray(c, dtype=float)
-    k = numpy.asarray(k, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
-    _den = numpy.zeros((3,) + shape)
-    _den[0] = m
-    _den[1] = c
-    _den[2] = k
-    _den = numpy.moveaxis(_den.reshape((3,) + shape), (0,), (-1,))
-    return _den
-
-
-def tf_num(*, m=1.0, c=4.0, k=400.0):
-    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
-
-    Parameters
-    ----------
-    m : float or array_like, default 1.0
-        mass [kg]
-    c : float or array_like, default 4.0
-        viscous damping coefficient [N*s/m]
-    k : float or array_like, default 400.0
-        spring rate [N/m]
-
-    Returns
-    -------
-    num : numpy.ndarray, shape (..., 3, 1, 3)
-
-    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
-    """
-    m = numpy.asarray(m, dtype=float)
-    c = numpy.asarray(c, dtype=float)
-    k = numpy.asarray(k, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
-    _num = numpy.zeros((9,) + shape)
-    _num[2] = 1
-    _num[4] = 1
-    _num[6] = 1
-    _num = numpy.moveaxis(_num.reshape((3, 1, 3) + shape), (0, 1, 2), (-3, -2, -1))
-    return _num
-
-
 def rhs(state, inputs, input_rates, *, m=1.0, c=4.0, k=400.0):
     """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
 
@@ -456,3 +398,61 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1.0, c=4.0, k=400.0):
     _jacobian[3] = _c2
     _jacobian = numpy.moveaxis(_jacobian.reshape((2, 2) + shape), (0, 1), (-2, -1))
     return _jacobian
+
+
+def tf_den(*, m=1.0, c=4.0, k=400.0):
+    """Denominator det(M s^2 + C s + K), highest power of s first.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., 3)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _den = numpy.zeros((3,) + shape)
+    _den[0] = m
+    _den[1] = c
+    _den[2] = k
+    _den = numpy.moveaxis(_den.reshape((3,) + shape), (0,), (-1,))
+    return _den
+
+
+def tf_num(*, m=1.0, c=4.0, k=400.0):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., 3, 1, 3)
+
+    Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _num = numpy.zeros((9,) + shape)
+    _num[2] = 1
+    _num[4] = 1
+    _num[6] = 1
+    _num = numpy.moveaxis(_num.reshape((3, 1, 3) + shape), (0, 1, 2), (-3, -2, -1))
+    return _num

@@ -24,7 +24,7 @@ from symveh.codegen.files import load_generated
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model
-from symveh.transfer import s, state_space_transfer
+from symveh.transfer import state_space_transfer
 
 #: Up to this many degrees of freedom the Cramer/state-space check is symbolic.
 SYMBOLIC_TF_CHECK_MAX_DOF = 3
@@ -91,43 +91,56 @@ def check_cramer_vs_state_space(d: Derivation) -> tuple[bool, str]:
                 if cross != 0:
                     return False, f"{u.name} -> {y.name}: the cross-multiplied difference is {cross}"
         return True, f"{len(model.outputs) * len(model.inputs)} transfer functions equal symbolically"
-    rng = np.random.default_rng(0)
+    # Larger models: the generated Cramer coefficients against the generated state space,
+    # all pairs at once, batched over three random parameter points.
+    mod = load_generated(model)
+    points = _random_points(model, np.random.default_rng(0), 3)
+    batch = {name: np.array([pt[name] for pt in points]) for name in points[0]}
+    A, B, C, D = mod.state_space(**batch)
+    num, den = mod.tf_num(**batch), mod.tf_den(**batch)
     worst = 0.0
-    params = [p.symbol for p in model.params]
-    A, B, C, D = (sp.lambdify(params, M, "numpy") for M in (ss.A, ss.B, ss.C, ss.D))
-    den = sp.lambdify([s, *params], tf.den.as_expr(), "numpy")
-    nums = {key: sp.lambdify([s, *params], p.as_expr(), "numpy") for key, p in tf.num.items()}
-    for point in _random_points(model, rng, 3):
-        args = list(point.values())
-        a, b, c, dd = (np.asarray(f(*args), dtype=float) for f in (A, B, C, D))
-        for sval in rng.normal(size=3) + 1j * rng.normal(size=3) * 10:
-            H = c @ np.linalg.solve(sval * np.eye(a.shape[0]) - a, b) + dd
-            for (yname, uname), f in nums.items():
-                h = f(sval, *args) / den(sval, *args)
-                ref = H[model.output_index(yname), model.input_index(uname)]
-                worst = max(worst, abs(h - ref) / max(abs(ref), 1e-300))
-    return worst < 1e-8, f"largest relative difference at 3 parameter points x 3 values of s: {worst:.1e}"
+    rng = np.random.default_rng(1)
+    for sval in rng.normal(size=3) + 1j * rng.normal(size=3) * 10:
+        eye = np.eye(A.shape[-1])
+        H = C @ np.linalg.solve(sval * eye - A, B.astype(complex)) + D
+        powers = sval ** np.arange(den.shape[-1] - 1, -1, -1)
+        G = (num @ powers) / (den @ powers)[:, None, None]
+        worst = max(worst, float(np.max(np.abs(G - H) / np.maximum(np.abs(H), 1e-300))))
+    return worst < 1e-8, f"largest relative difference over all pairs at 3 parameter points x 3 values of s: {worst:.1e}"
 
 
 def check_generated_code(d: Derivation) -> tuple[bool, str]:
-    """Generated code reproduces the lambdified symbolic expressions."""
+    """Generated code reproduces the symbolic expressions (exact substitution, 17 digits)."""
     model, lin, ss, tf = d.model, d.linear, d.state_space, d.transfer
     mod = load_generated(model)
-    params = [p.symbol for p in model.params]
-    pairs = {
+    functions = {
         "mass_matrix": lin.M, "damping_matrix": lin.C, "stiffness_matrix": lin.K,
         "input_matrix": lin.B0, "input_rate_matrix": lin.B1,
         "state_matrix": ss.A, "state_input_matrix": ss.B, "output_matrix": ss.C, "feedthrough_matrix": ss.D,
         "tf_den": sp.Matrix([tf.den.all_coeffs()]),
     }
+    # Numerators: every pair for small models, the first input's first outputs beyond.
+    pairs = [(k, j) for k in range(len(model.outputs)) for j in range(len(model.inputs))]
+    if d.linear.dof > SYMBOLIC_TF_CHECK_MAX_DOF:
+        pairs = [(k, 0) for k in range(min(3, len(model.outputs)))]
     points = [model.defaults, *_random_points(model, np.random.default_rng(1), 1)]
+    # Exact substitution at each point (the symbolic side needs no code generation of its own).
+    exact = [{p.symbol: sp.Float(point[p.name], 17) for p in model.params} for point in points]
     worst = 0.0
-    for point in points:
-        for name, matrix in pairs.items():
-            want = np.array(sp.lambdify(params, matrix, "numpy")(*point.values()), dtype=float).reshape(matrix.shape)
+    for point, subs in zip(points, exact):
+        for name, matrix in functions.items():
+            want = np.array(matrix.xreplace(subs).evalf(17), dtype=float).reshape(matrix.shape)
             got = np.asarray(getattr(mod, name)(**point)).reshape(matrix.shape)
             worst = max(worst, float(np.max(np.abs(got - want) / np.maximum(np.abs(want), 1.0), initial=0.0)))
-    return worst < 1e-12, f"{len(pairs)} functions at {len(points)} parameter sets, largest relative error {worst:.1e}"
+        num = mod.tf_num(**point)
+        for k, j in pairs:
+            poly = tf.num[(model.outputs[k].name, model.inputs[j].name)]
+            want = np.array([float(c.xreplace(subs).evalf(17)) for c in poly.all_coeffs()])
+            got = num[k, j, num.shape[-1] - len(want):]
+            scale = max(float(np.max(np.abs(want))), 1e-300)
+            worst = max(worst, float(np.max(np.abs(got - want))) / scale)
+    return worst < 1e-12, (f"{len(functions)} functions and {len(pairs)} numerators at {len(points)} parameter sets, "
+                           f"largest relative error {worst:.1e}")
 
 
 BUILTIN: tuple[tuple[str, str, Callable[[Derivation], tuple[bool, str]]], ...] = (

@@ -76,8 +76,11 @@ def tf_coefficients(
     j, k = model.input_index(input), model.output_index(output)
     mod = load_generated(model)
     values = parameter_values(model, params)
-    den = mod.tf_den(**values)
-    num = mod.tf_num(**values)[k, j]
+    if hasattr(mod, "tf_pair"):  # large models: one pair costs one determinant, not all of them
+        num, den = mod.tf_pair(output, input, **values)
+    else:
+        den = mod.tf_den(**values)
+        num = mod.tf_num(**values)[k, j]
     degree = mod.NUM_DEGREE[k][j]
     return [float(x) for x in num[len(num) - degree - 1:]], [float(x) for x in den]
 

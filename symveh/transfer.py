@@ -1,16 +1,22 @@
 """Exact transfer functions from the DOF-sized impedance matrix.
 
-``Z(s) = M s^2 + C s + K`` and the input column ``R(s) = B0 + B1 s``; Cramer's
-rule with fraction-free determinants gives each coordinate as a ratio
-of polynomials in ``s`` whose coefficients are polynomials in the parameters.
-Outputs then follow from ``y = (Cq + Cv s + Ca s^2) q + (Du + Dd s) u``.  The
-polynomials are kept exactly as this route gives them: no common factor is
-cancelled and nothing is normalized.
+``Z(s) = M s^2 + C s + K`` and the input column ``r(s) = B0 + B1 s``.  The
+denominator is ``det Z``; the numerator of output ``y_k`` over input ``u_j``,
+with ``y = c_k(s)^T q + d_kj(s) u`` (``c_k = Cq + Cv s + Ca s^2``,
+``d = Du + Dd s``), is the bordered determinant::
+
+    det [[Z, r_j], [-c_k^T, d_kj]] = det Z * (d_kj + c_k^T Z^-1 r_j)
+
+so every transfer function is a ratio of two determinants: Cramer's rule for
+any output, not just a coordinate.  Coefficients are polynomials in the
+parameters, kept exactly as this route gives them: no common factor is
+cancelled and nothing is normalized.  Pairs are derived when first asked for.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Iterator, Mapping
+from functools import cached_property
 
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
@@ -22,25 +28,124 @@ from symveh.model import Model
 s = sp.Symbol("s")
 
 
-@dataclass(frozen=True)
+def minor_expansion(rows: list[list], zero, one):
+    """Determinant by Laplace expansion along rows, memoized on the set of used columns.
+
+    Works in any commutative ring (sympy domain elements, Python ints, numpy
+    coefficient arrays with a multiplication supplied by the caller's types).
+    There is no division, and structural zeros prune whole branches, which is
+    what makes it fast on the sparse impedance matrices of vehicle models: for
+    the 7-DOF full car it takes 0.4 s where ``DomainMatrix.det`` (Bareiss)
+    takes 41 s and ``Matrix.det(method="bareiss")`` longer still.
+    """
+    n = len(rows)
+    layer = {0: one}
+    for r in range(n):
+        nxt: dict = {}
+        for mask, value in layer.items():
+            for c in range(n):
+                entry = rows[r][c]
+                if mask >> c & 1 or entry == zero:
+                    continue
+                term = value * entry
+                key = mask | (1 << c)
+                # Sign of the permutation: parity of used columns to the right of c.
+                if bin(mask >> (c + 1)).count("1") % 2:
+                    term = -term
+                nxt[key] = nxt[key] + term if key in nxt else term
+        layer = nxt
+    return layer.get((1 << n) - 1, zero)
+
+
+def determinant(matrix: sp.Matrix) -> sp.Expr:
+    """Exact, expanded determinant of a polynomial matrix (see :func:`minor_expansion`)."""
+    if matrix.rows == 0:
+        return sp.S.One
+    dm = DomainMatrix.from_Matrix(matrix)
+    ring = dm.domain
+    return sp.expand(ring.to_sympy(minor_expansion(dm.to_list(), ring.zero, ring.one)))
+
+
+def determinant_poly(matrix: sp.Matrix) -> sp.Poly:
+    """:func:`determinant` as a Poly in ``s``, built term by term from the ring element.
+
+    ``sp.Poly(expr, s)`` re-parses the expanded expression and is the slow step
+    for large models (5.5 s of the full car's 6 s denominator); collecting the
+    ring element's terms by their power of ``s`` takes under a second.
+    """
+    if matrix.rows == 0:
+        return sp.Poly(1, s)
+    dm = DomainMatrix.from_Matrix(matrix)
+    ring = dm.domain
+    value = minor_expansion(dm.to_list(), ring.zero, ring.one)
+    gens = getattr(ring, "symbols", ())
+    if s not in gens or not hasattr(value, "terms"):
+        return sp.Poly(sp.expand(ring.to_sympy(value)), s)
+    at = gens.index(s)
+    groups: dict[int, list] = {}
+    for monom, coeff in value.terms():
+        term = sp.Mul(ring.domain.to_sympy(coeff), *[g**k for g, k in zip(gens, monom) if k and g != s])
+        groups.setdefault(monom[at], []).append(term)
+    return sp.Poly.from_dict({(k,): sp.Add(*terms) for k, terms in groups.items()}, s)
+
+
+def impedance(lin: LinearModel) -> sp.Matrix:
+    """``Z(s) = M s^2 + C s + K``."""
+    return (lin.M * s**2 + lin.C * s + lin.K).applyfunc(sp.expand)
+
+
+def bordered(lin: LinearModel, output_index: int, input_index: int) -> sp.Matrix:
+    """``[[Z, r_j], [-c_k^T, d_kj]]``, whose determinant is the numerator of ``y_k / u_j``."""
+    Z = impedance(lin)
+    r = (lin.B0[:, input_index] + lin.B1[:, input_index] * s).applyfunc(sp.expand)
+    c = (lin.Cq[output_index, :] + lin.Cv[output_index, :] * s + lin.Ca[output_index, :] * s**2)
+    d = lin.Du[output_index, input_index] + lin.Dd[output_index, input_index] * s
+    return Z.row_join(r).col_join((-c).row_join(sp.Matrix([[d]])))
+
+
+class _Pairs(Mapping):
+    """``(output_name, input_name) -> numerator Poly``, each derived when first read."""
+
+    def __init__(self, tf: TransferFunctions) -> None:
+        self._tf = tf
+        self._cache: dict = {}
+
+    def __getitem__(self, key: tuple[str, str]) -> sp.Poly:
+        if key not in self._cache:
+            output_name, input_name = key
+            k, j = self._tf.outputs.index(output_name), self._tf.inputs.index(input_name)
+            self._cache[key] = determinant_poly(bordered(self._tf.linear, k, j))
+        return self._cache[key]
+
+    def __iter__(self) -> Iterator[tuple[str, str]]:
+        return ((y, u) for y in self._tf.outputs for u in self._tf.inputs)
+
+    def __len__(self) -> int:
+        return len(self._tf.outputs) * len(self._tf.inputs)
+
+
 class TransferFunctions:
     """All input/output transfer functions of a model over one denominator.
 
     Attributes
     ----------
-    den : sympy.Poly
-        ``det(M s^2 + C s + K)``.
-    num : dict
-        ``(output_name, input_name) -> sympy.Poly`` in ``s``.
-    coordinate_num : dict
-        ``(coordinate_name, input_name) -> sympy.Poly`` (Cramer numerators).
+    linear : LinearModel
+    inputs, outputs : tuple of str
+    num : Mapping
+        ``(output_name, input_name) -> sympy.Poly`` in ``s``, derived on first use.
     """
 
-    den: sp.Poly
-    num: dict
-    coordinate_num: dict
-    inputs: tuple[str, ...]
-    outputs: tuple[str, ...]
+    def __init__(self, lin: LinearModel, model: Model) -> None:
+        self.linear = lin
+        self.inputs = tuple(u.name for u in model.inputs)
+        self.outputs = tuple(y.name for y in model.outputs)
+        self.coordinates = tuple(q.name for q in model.coordinates)
+        self.num = _Pairs(self)
+
+    @cached_property
+    def den(self) -> sp.Poly:
+        """``det(M s^2 + C s + K)``."""
+        return determinant_poly(impedance(self.linear))
 
     def get(self, input_name: str, output_name: str) -> tuple[sp.Poly, sp.Poly]:
         """``(num, den)`` for one pair."""
@@ -51,72 +156,24 @@ class TransferFunctions:
         num, den = self.get(input_name, output_name)
         return num.as_expr() / den.as_expr()
 
-    @property
-    def max_num_degree(self) -> int:
-        """The highest numerator degree over all pairs."""
-        return max((p.degree() for p in self.num.values() if not p.is_zero), default=0)
-
-
-def determinant(matrix: sp.Matrix) -> sp.Expr:
-    """Exact determinant in sympy's polynomial domain (fraction-free elimination).
-
-    ``Matrix.det(method="bareiss")`` works on general expressions and cancels
-    at every step; :class:`~sympy.polys.matrices.DomainMatrix` works in the
-    ring ``ZZ[s, parameters]`` directly.  Measured on half_car_4dof's 4x4
-    impedance matrix: 0.08 s against 27 s.
-    """
-    if matrix.rows == 0:
-        return sp.S.One
-    dm = DomainMatrix.from_Matrix(matrix)
-    return sp.expand(dm.domain.to_sympy(dm.det()))
-
-
-def impedance(lin: LinearModel) -> sp.Matrix:
-    """``Z(s) = M s^2 + C s + K``."""
-    return (lin.M * s**2 + lin.C * s + lin.K).applyfunc(sp.expand)
-
-
-def _poly(expr: sp.Expr) -> sp.Poly:
-    return sp.Poly(sp.expand(expr), s)
+    def coordinate_num(self, coordinate: str, input_name: str) -> sp.Poly:
+        """Cramer numerator of a coordinate: ``det Z`` with its column replaced by ``r_j``."""
+        i, j = self.coordinates.index(coordinate), self.inputs.index(input_name)
+        Z = impedance(self.linear)
+        Z[:, i] = (self.linear.B0[:, j] + self.linear.B1[:, j] * s).applyfunc(sp.expand)
+        return determinant_poly(Z)
 
 
 def transfer_functions(lin: LinearModel, model: Model) -> TransferFunctions:
-    """Every input/output transfer function by Cramer's rule on ``Z(s)``."""
-    Z = impedance(lin)
-    R = (lin.B0 + lin.B1 * s).applyfunc(sp.expand)
-    den = determinant(Z)
-    n = lin.dof
-    coordinate_num = {}
-    q_num = sp.zeros(n, R.cols)
-    for j, u in enumerate(model.inputs):
-        for i, q in enumerate(model.coordinates):
-            Zi = Z.copy()
-            Zi[:, i] = R[:, j]
-            q_num[i, j] = determinant(Zi)
-            coordinate_num[(q.name, u.name)] = _poly(q_num[i, j])
-    out_map = (lin.Cq + lin.Cv * s + lin.Ca * s**2)
-    feed = lin.Du + lin.Dd * s
-    num = {}
-    for k, y in enumerate(model.outputs):
-        for j, u in enumerate(model.inputs):
-            expr = sum((out_map[k, i] * q_num[i, j] for i in range(n)), sp.S.Zero) + feed[k, j] * den
-            num[(y.name, u.name)] = _poly(expr)
-    return TransferFunctions(
-        den=_poly(den),
-        num=num,
-        coordinate_num=coordinate_num,
-        inputs=tuple(u.name for u in model.inputs),
-        outputs=tuple(y.name for y in model.outputs),
-    )
+    """Every input/output transfer function of ``model`` (derived lazily, pair by pair)."""
+    return TransferFunctions(lin, model)
 
 
 def state_space_transfer(ss, input_index: int) -> tuple[sp.Matrix, sp.Expr]:
     """``C (sI - A)^-1 B + D`` for one input column, as ``(numerators, det(sI - A))``.
 
-    Uses Cramer's rule with fraction-free determinants on ``sI - A``, which
-    is far faster in sympy than ``LUsolve`` followed by ``cancel`` (0.3 s
-    against 9.7 s for the quarter car's five outputs, before the switch to
-    :func:`determinant`).
+    Cramer's rule on ``sI - A``, which in sympy is far faster than ``LUsolve``
+    followed by ``cancel`` (0.3 s against 9.7 s for the quarter car's outputs).
     """
     n = ss.A.shape[0]
     shifted = s * sp.eye(n) - ss.A

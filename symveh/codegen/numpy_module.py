@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
+from symveh.codegen import numeric_tf
+from symveh.codegen.numeric_tf import EXPANDED_TF_MAX_DOF
 from symveh.derivation import Derivation
 from symveh.linear import inverse
 
@@ -46,18 +48,19 @@ def _param_doc(model) -> list[str]:
     return lines
 
 
-def _functions(d: Derivation) -> list[Function]:
+def _functions(d: Derivation, expanded: bool) -> list[Function]:
     lin, ss, tf, model, sym = d.linear, d.state_space, d.transfer, d.model, d.symbols
     n = lin.dof
-    den = tf.den.all_coeffs()
-    width = len(den)
-    num = sp.zeros(len(model.outputs), len(model.inputs) * width)
-    for k, y in enumerate(model.outputs):
-        for j, u in enumerate(model.inputs):
-            coeffs = tf.num[(y.name, u.name)].all_coeffs()
-            coeffs = [0] * (width - len(coeffs)) + coeffs
-            for i, c in enumerate(coeffs):
-                num[k, j * width + i] = c
+    if expanded:
+        den = tf.den.all_coeffs()
+        width = len(den)
+        num = sp.zeros(len(model.outputs), len(model.inputs) * width)
+        for k, y in enumerate(model.outputs):
+            for j, u in enumerate(model.inputs):
+                coeffs = tf.num[(y.name, u.name)].all_coeffs()
+                coeffs = [0] * (width - len(coeffs)) + coeffs
+                for i, c in enumerate(coeffs):
+                    num[k, j * width + i] = c
 
     newton = d.newton
     qdd = (inverse(newton.mass_matrix) * newton.forcing).applyfunc(sym.to_plain)
@@ -68,7 +71,7 @@ def _functions(d: Derivation) -> list[Function]:
     def one(name, summary, label, matrix, shape=None, **kw):
         return Function(name, summary, [(label, matrix, shape or matrix.shape)], **kw)
 
-    return [
+    functions = [
         one("mass_matrix", "Mass matrix M of the linear model", "M", lin.M),
         one("damping_matrix", "Damping matrix C of the linear model", "C", lin.C),
         one("stiffness_matrix", "Stiffness matrix K of the linear model", "K", lin.K),
@@ -83,22 +86,43 @@ def _functions(d: Derivation) -> list[Function]:
             "State space A, B, C, D in one call (shared subexpressions computed once)",
             [("A", ss.A, ss.A.shape), ("B", ss.B, ss.B.shape), ("C", ss.C, ss.C.shape), ("D", ss.D, ss.D.shape)],
         ),
-        one("tf_den", "Denominator det(M s^2 + C s + K), highest power of s first", "den",
-            sp.Matrix([den]), (width,)),
-        one("tf_num", "Numerators of every output/input pair, highest power first, zero-padded to the "
-            "denominator's length", "num", num, (ny, nu, width),
-            extra_doc="Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :]."),
         one("rhs", "Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form)", "xdot",
             rhs, (2 * n,), state_args=True),
         one("rhs_jacobian", "Jacobian dF/dx of the nonlinear right-hand side", "jacobian",
             rhs.jacobian(states), state_args=True),
     ]
+    if expanded:
+        functions += [
+            one("tf_den", "Denominator det(M s^2 + C s + K), highest power of s first", "den",
+                sp.Matrix([den]), (width,)),
+            one("tf_num", "Numerators of every output/input pair, highest power first, zero-padded to the "
+                "denominator's length", "num", num, (ny, nu, width),
+                extra_doc="Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :]."),
+        ]
+    else:
+        functions.append(Function(
+            "output_maps",
+            "Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions)",
+            [("Cq", lin.Cq, lin.Cq.shape), ("Cv", lin.Cv, lin.Cv.shape), ("Ca", lin.Ca, lin.Ca.shape),
+             ("Du", lin.Du, lin.Du.shape), ("Dd", lin.Dd, lin.Dd.shape)],
+        ))
+    return functions
 
 
-def render_module(d: Derivation) -> str:
-    """Return the source of the generated module for ``d`` (without the file header)."""
+def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
+    """Return the source of the generated module for ``d`` (without the file header).
+
+    Parameters
+    ----------
+    d : Derivation
+    expanded_tf : bool, optional
+        Generate transfer-function coefficients as expanded expressions (True)
+        or by numeric minor expansion (False, see :mod:`symveh.codegen.numeric_tf`).
+        Default: expanded up to ``EXPANDED_TF_MAX_DOF`` degrees of freedom.
+    """
     model, sym = d.model, d.symbols
-    functions = _functions(d)
+    expanded = d.linear.dof <= EXPANDED_TF_MAX_DOF if expanded_tf is None else expanded_tf
+    functions = _functions(d, expanded)
     shapes = {}
     exprs: list[sp.Expr] = []
     for fn in functions:
@@ -129,13 +153,21 @@ def render_module(d: Derivation) -> str:
         f"OUTPUTS = {tuple(y.name for y in model.outputs)!r}",
         f"STATES = {d.state_space.states!r}",
         f"NONLINEAR_STATES = {tuple(q.name for q in model.coordinates) + tuple(q.name + '_dot' for q in model.coordinates)!r}",
-        "NUM_DEGREE = "
-        + repr(tuple(tuple(d.transfer.num[(y.name, u.name)].degree() for u in model.inputs) for y in model.outputs)),
-        "",
     ]
+    if expanded:
+        degree = tuple(tuple(d.transfer.num[(y.name, u.name)].degree() for u in model.inputs) for y in model.outputs)
+    else:
+        consts, num_mask = numeric_tf.constants(d.linear, [p.symbol for p in model.params], len(model.outputs),
+                                                len(model.inputs), 2 * d.linear.dof + 1)
+        lines += consts
+        degree = numeric_tf.degrees(num_mask)
+    lines += [f"NUM_DEGREE = {degree!r}", ""]
     signature = ", ".join(f"{p.name}={p.default!r}" for p in model.params)
     for fn in functions:
         lines += _render_function(fn, model, sym, signature, reduced, replacements, depends, shapes)
+    if not expanded:
+        lines += numeric_tf.TEMPLATE.splitlines()
+        lines += numeric_tf.wrappers(model, signature, _param_doc(model))
     return "\n".join(lines).rstrip() + "\n"
 
 

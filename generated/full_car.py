@@ -1,0 +1,2210 @@
+# symveh-generated: written by `symveh generate` from full_car.py; do not edit by hand.
+# model-sha256: c4a8f53575bbd1421600e0071763e7c44bd8c34af43a72a06dd9234de29eee5f
+# sympy-version: 1.14.0
+# symveh-version: 0.1.0
+# body-sha256: 481f76b42b7c581e6b12cf4a0ea2930d94424d60dfb5b19f04c67ea17a4ecab9
+"""Generated numeric code for the model 'full_car': Full car 7-DOF ride model: heave, pitch, roll and four wheels.
+
+Plain numpy, vectorized over parameter arrays: every argument broadcasts,
+and every matrix comes back with its axes last, shape (..., rows, cols).
+"""
+
+import numpy
+
+MODEL = 'full_car'
+PARAMETERS = ('m_s', 'I_roll', 'I_pitch', 'm_u', 'k_sf', 'k_sr', 'c_s', 'k_t', 'c_t', 'a', 'b', 'track', 'x_d', 'y_d')
+UNITS = {'m_s': 'kg', 'I_roll': 'kg*m**2', 'I_pitch': 'kg*m**2', 'm_u': 'kg', 'k_sf': 'N/m', 'k_sr': 'N/m', 'c_s': 'N*s/m', 'k_t': 'N/m', 'c_t': 'N*s/m', 'a': 'm', 'b': 'm', 'track': 'm', 'x_d': 'm', 'y_d': 'm'}
+DEFAULTS = {'m_s': 1500.0, 'I_roll': 460.0, 'I_pitch': 2160.0, 'm_u': 59.0, 'k_sf': 35000.0, 'k_sr': 38000.0, 'c_s': 1000.0, 'k_t': 190000.0, 'c_t': 10.0, 'a': 1.4, 'b': 1.7, 'track': 3.0, 'x_d': 0.3, 'y_d': 0.4}
+COORDINATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr')
+INPUTS = ('r_fl', 'r_fr', 'r_rl', 'r_rr', 'u_fl', 'u_fr', 'u_rl', 'u_rr')
+OUTPUTS = ('z', 'theta', 'phi', 'travel_fl', 'tyre_fl', 'travel_fr', 'tyre_fr', 'travel_rl', 'tyre_rl', 'travel_rr', 'tyre_rr', 'body_acceleration', 'seat_acceleration')
+STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'p_z_fl', 'p_z_fr', 'p_z_rl', 'p_z_rr')
+NONLINEAR_STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'z_fl_dot', 'z_fr_dot', 'z_rl_dot', 'z_rr_dot')
+_Z_PATTERN = ((1, 1, 0, 1, 1, 1, 1), (1, 1, 0, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1), (1, 1, 1, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1))
+_R_PATTERN = ((0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (1, 0, 0, 0, 1, 0, 0, 0), (0, 1, 0, 0, 0, 1, 0, 0), (0, 0, 1, 0, 0, 0, 1, 0), (0, 0, 0, 1, 0, 0, 0, 1))
+_C_PATTERN = ((1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0), (1, 1, 1, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (1, 0, 0, 0, 0, 0, 0), (1, 1, 1, 0, 0, 0, 0))
+_D_PATTERN = ((0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (1, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0))
+DEN_MASK = (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
+NUM_MASK = (((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)))
+NUM_DEGREE = ((12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (13, 12, 12, 12, 12, 12, 12, 12), (14, 11, 11, 11, 12, 11, 11, 11), (12, 13, 12, 12, 12, 12, 12, 12), (11, 14, 11, 11, 11, 12, 11, 11), (12, 12, 13, 12, 12, 12, 12, 12), (11, 11, 14, 11, 11, 11, 12, 11), (12, 12, 12, 13, 12, 12, 12, 12), (11, 11, 11, 14, 11, 11, 11, 12), (14, 14, 14, 14, 14, 14, 14, 14), (14, 14, 14, 14, 14, 14, 14, 14))
+
+
+def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Mass matrix M of the linear model.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 7, 7)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _M = numpy.zeros((49,) + shape)
+    _M[0] = m_s
+    _M[8] = I_pitch
+    _M[16] = I_roll
+    _M[24] = m_u
+    _M[32] = m_u
+    _M[40] = m_u
+    _M[48] = m_u
+    _M = numpy.moveaxis(_M.reshape((7, 7) + shape), (0, 1), (-2, -1))
+    return _M
+
+
+def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Damping matrix C of the linear model.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 7, 7)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c0 = 4*c_s
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c5 = _c2 - _c4
+    _c6 = -c_s
+    _c7 = a**2
+    _c8 = 2*c_s
+    _c9 = _c7*_c8
+    _c10 = b**2
+    _c11 = _c10*_c8
+    _c12 = _c11 + _c9
+    _c13 = -_c1
+    _c14 = track**2
+    _c15 = _c14*c_s
+    _c16 = (1/2)*track
+    _c17 = _c16*c_s
+    _c18 = -_c17
+    _c19 = c_s + c_t
+    _C = numpy.zeros((49,) + shape)
+    _C[0] = _c0
+    _C[1] = _c5
+    _C[3] = _c6
+    _C[4] = _c6
+    _C[5] = _c6
+    _C[6] = _c6
+    _C[7] = _c5
+    _C[8] = _c12
+    _C[10] = _c13
+    _C[11] = _c13
+    _C[12] = _c3
+    _C[13] = _c3
+    _C[16] = _c15
+    _C[17] = _c18
+    _C[18] = _c17
+    _C[19] = _c18
+    _C[20] = _c17
+    _C[21] = _c6
+    _C[22] = _c13
+    _C[23] = _c18
+    _C[24] = _c19
+    _C[28] = _c6
+    _C[29] = _c13
+    _C[30] = _c17
+    _C[32] = _c19
+    _C[35] = _c6
+    _C[36] = _c3
+    _C[37] = _c18
+    _C[40] = _c19
+    _C[42] = _c6
+    _C[43] = _c3
+    _C[44] = _c17
+    _C[48] = _c19
+    _C = numpy.moveaxis(_C.reshape((7, 7) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Stiffness matrix K of the linear model.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    K : numpy.ndarray, shape (..., 7, 7)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c7 = a**2
+    _c10 = b**2
+    _c14 = track**2
+    _c16 = (1/2)*track
+    _c20 = 2*k_sf
+    _c21 = 2*k_sr
+    _c22 = _c20 + _c21
+    _c23 = _c20*a
+    _c24 = _c21*b
+    _c25 = _c23 - _c24
+    _c26 = -k_sf
+    _c27 = -k_sr
+    _c28 = _c20*_c7
+    _c29 = _c10*_c21
+    _c30 = _c28 + _c29
+    _c31 = a*k_sf
+    _c32 = -_c31
+    _c33 = b*k_sr
+    _c34 = _c14*k_sf
+    _c35 = (1/2)*_c34
+    _c36 = _c14*k_sr
+    _c37 = (1/2)*_c36
+    _c38 = _c35 + _c37
+    _c39 = _c16*k_sf
+    _c40 = -_c39
+    _c41 = _c16*k_sr
+    _c42 = -_c41
+    _c43 = k_sf + k_t
+    _c44 = k_sr + k_t
+    _K = numpy.zeros((49,) + shape)
+    _K[0] = _c22
+    _K[1] = _c25
+    _K[3] = _c26
+    _K[4] = _c26
+    _K[5] = _c27
+    _K[6] = _c27
+    _K[7] = _c25
+    _K[8] = _c30
+    _K[10] = _c32
+    _K[11] = _c32
+    _K[12] = _c33
+    _K[13] = _c33
+    _K[16] = _c38
+    _K[17] = _c40
+    _K[18] = _c39
+    _K[19] = _c42
+    _K[20] = _c41
+    _K[21] = _c26
+    _K[22] = _c32
+    _K[23] = _c40
+    _K[24] = _c43
+    _K[28] = _c26
+    _K[29] = _c32
+    _K[30] = _c39
+    _K[32] = _c43
+    _K[35] = _c27
+    _K[36] = _c33
+    _K[37] = _c42
+    _K[40] = _c44
+    _K[42] = _c27
+    _K[43] = _c33
+    _K[44] = _c41
+    _K[48] = _c44
+    _K = numpy.moveaxis(_K.reshape((7, 7) + shape), (0, 1), (-2, -1))
+    return _K
+
+
+def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 7, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c16 = (1/2)*track
+    _c45 = -b
+    _c46 = -_c16
+    _B0 = numpy.zeros((56,) + shape)
+    _B0[4] = 1
+    _B0[5] = 1
+    _B0[6] = 1
+    _B0[7] = 1
+    _B0[12] = a
+    _B0[13] = a
+    _B0[14] = _c45
+    _B0[15] = _c45
+    _B0[20] = _c16
+    _B0[21] = _c46
+    _B0[22] = _c16
+    _B0[23] = _c46
+    _B0[24] = k_t
+    _B0[28] = -1
+    _B0[33] = k_t
+    _B0[37] = -1
+    _B0[42] = k_t
+    _B0[46] = -1
+    _B0[51] = k_t
+    _B0[55] = -1
+    _B0 = numpy.moveaxis(_B0.reshape((7, 8) + shape), (0, 1), (-2, -1))
+    return _B0
+
+
+def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    B1 : numpy.ndarray, shape (..., 7, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _B1 = numpy.zeros((56,) + shape)
+    _B1[24] = c_t
+    _B1[33] = c_t
+    _B1[42] = c_t
+    _B1[51] = c_t
+    _B1 = numpy.moveaxis(_B1.reshape((7, 8) + shape), (0, 1), (-2, -1))
+    return _B1
+
+
+def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """State matrix A of x' = A x + B u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., 14, 14)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c0 = 4*c_s
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c5 = _c2 - _c4
+    _c7 = a**2
+    _c8 = 2*c_s
+    _c9 = _c7*_c8
+    _c10 = b**2
+    _c11 = _c10*_c8
+    _c12 = _c11 + _c9
+    _c14 = track**2
+    _c15 = _c14*c_s
+    _c16 = (1/2)*track
+    _c17 = _c16*c_s
+    _c19 = c_s + c_t
+    _c20 = 2*k_sf
+    _c21 = 2*k_sr
+    _c22 = _c20 + _c21
+    _c23 = _c20*a
+    _c24 = _c21*b
+    _c25 = _c23 - _c24
+    _c28 = _c20*_c7
+    _c29 = _c10*_c21
+    _c30 = _c28 + _c29
+    _c31 = a*k_sf
+    _c33 = b*k_sr
+    _c34 = _c14*k_sf
+    _c36 = _c14*k_sr
+    _c39 = _c16*k_sf
+    _c41 = _c16*k_sr
+    _c43 = k_sf + k_t
+    _c44 = k_sr + k_t
+    _c47 = m_s**(-1.0)
+    _c48 = -_c22*_c47
+    _c49 = -_c25*_c47
+    _c50 = _c47*k_sf
+    _c51 = _c47*k_sr
+    _c52 = -_c0*_c47
+    _c53 = -_c47*_c5
+    _c54 = _c47*c_s
+    _c55 = I_pitch**(-1.0)
+    _c56 = -_c25*_c55
+    _c57 = -_c30*_c55
+    _c58 = _c31*_c55
+    _c59 = -_c33*_c55
+    _c60 = -_c5*_c55
+    _c61 = -_c12*_c55
+    _c62 = _c1*_c55
+    _c63 = _c3*_c55
+    _c64 = -_c63
+    _c65 = I_roll**(-1.0)
+    _c66 = (1/2)*_c65
+    _c67 = -_c66*(_c34 + _c36)
+    _c68 = _c39*_c65
+    _c69 = -_c68
+    _c70 = _c41*_c65
+    _c71 = -_c70
+    _c72 = _c15*_c65
+    _c73 = -_c72
+    _c74 = _c17*_c65
+    _c75 = -_c74
+    _c76 = m_u**(-1.0)
+    _c77 = _c76*k_sf
+    _c78 = _c31*_c76
+    _c79 = _c16*_c77
+    _c80 = -_c43*_c76
+    _c81 = _c76*c_s
+    _c82 = _c1*_c76
+    _c83 = _c16*_c81
+    _c84 = -_c19*_c76
+    _c85 = -_c79
+    _c86 = -_c83
+    _c87 = _c76*k_sr
+    _c88 = -_c33*_c76
+    _c89 = _c16*_c87
+    _c90 = -_c44*_c76
+    _c91 = -_c3*_c76
+    _c92 = -_c89
+    _A = numpy.zeros((196,) + shape)
+    _A[7] = 1
+    _A[22] = 1
+    _A[37] = 1
+    _A[52] = 1
+    _A[67] = 1
+    _A[82] = 1
+    _A[97] = 1
+    _A[98] = _c48
+    _A[99] = _c49
+    _A[101] = _c50
+    _A[102] = _c50
+    _A[103] = _c51
+    _A[104] = _c51
+    _A[105] = _c52
+    _A[106] = _c53
+    _A[108] = _c54
+    _A[109] = _c54
+    _A[110] = _c54
+    _A[111] = _c54
+    _A[112] = _c56
+    _A[113] = _c57
+    _A[115] = _c58
+    _A[116] = _c58
+    _A[117] = _c59
+    _A[118] = _c59
+    _A[119] = _c60
+    _A[120] = _c61
+    _A[122] = _c62
+    _A[123] = _c62
+    _A[124] = _c64
+    _A[125] = _c64
+    _A[128] = _c67
+    _A[129] = _c68
+    _A[130] = _c69
+    _A[131] = _c70
+    _A[132] = _c71
+    _A[135] = _c73
+    _A[136] = _c74
+    _A[137] = _c75
+    _A[138] = _c74
+    _A[139] = _c75
+    _A[140] = _c77
+    _A[141] = _c78
+    _A[142] = _c79
+    _A[143] = _c80
+    _A[147] = _c81
+    _A[148] = _c82
+    _A[149] = _c83
+    _A[150] = _c84
+    _A[154] = _c77
+    _A[155] = _c78
+    _A[156] = _c85
+    _A[158] = _c80
+    _A[161] = _c81
+    _A[162] = _c82
+    _A[163] = _c86
+    _A[165] = _c84
+    _A[168] = _c87
+    _A[169] = _c88
+    _A[170] = _c89
+    _A[173] = _c90
+    _A[175] = _c81
+    _A[176] = _c91
+    _A[177] = _c83
+    _A[180] = _c84
+    _A[182] = _c87
+    _A[183] = _c88
+    _A[184] = _c92
+    _A[188] = _c90
+    _A[189] = _c81
+    _A[190] = _c91
+    _A[191] = _c86
+    _A[195] = _c84
+    _A = numpy.moveaxis(_A.reshape((14, 14) + shape), (0, 1), (-2, -1))
+    return _A
+
+
+def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Input matrix B of x' = A x + B u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    B : numpy.ndarray, shape (..., 14, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c1 = a*c_s
+    _c3 = b*c_s
+    _c16 = (1/2)*track
+    _c47 = m_s**(-1.0)
+    _c54 = _c47*c_s
+    _c55 = I_pitch**(-1.0)
+    _c62 = _c1*_c55
+    _c63 = _c3*_c55
+    _c65 = I_roll**(-1.0)
+    _c76 = m_u**(-1.0)
+    _c81 = _c76*c_s
+    _c93 = _c76*c_t
+    _c94 = _c54*_c93
+    _c95 = _c62*_c93
+    _c96 = -_c63*_c93
+    _c97 = _c55*a
+    _c98 = -_c55*b
+    _c99 = _c16*_c65
+    _c100 = _c81*_c99*c_t
+    _c101 = -_c100
+    _c102 = -_c99
+    _c103 = c_s*c_t
+    _c104 = (-_c103 - c_t**2 + k_t*m_u)/m_u**2
+    _c105 = -_c76
+    _B = numpy.zeros((112,) + shape)
+    _B[24] = _c93
+    _B[33] = _c93
+    _B[42] = _c93
+    _B[51] = _c93
+    _B[56] = _c94
+    _B[57] = _c94
+    _B[58] = _c94
+    _B[59] = _c94
+    _B[60] = _c47
+    _B[61] = _c47
+    _B[62] = _c47
+    _B[63] = _c47
+    _B[64] = _c95
+    _B[65] = _c95
+    _B[66] = _c96
+    _B[67] = _c96
+    _B[68] = _c97
+    _B[69] = _c97
+    _B[70] = _c98
+    _B[71] = _c98
+    _B[72] = _c100
+    _B[73] = _c101
+    _B[74] = _c100
+    _B[75] = _c101
+    _B[76] = _c99
+    _B[77] = _c102
+    _B[78] = _c99
+    _B[79] = _c102
+    _B[80] = _c104
+    _B[84] = _c105
+    _B[89] = _c104
+    _B[93] = _c105
+    _B[98] = _c104
+    _B[102] = _c105
+    _B[107] = _c104
+    _B[111] = _c105
+    _B = numpy.moveaxis(_B.reshape((14, 8) + shape), (0, 1), (-2, -1))
+    return _B
+
+
+def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Output matrix C of y = C x + D u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    C : numpy.ndarray, shape (..., 13, 14)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c0 = 4*c_s
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c5 = _c2 - _c4
+    _c7 = a**2
+    _c8 = 2*c_s
+    _c9 = _c7*_c8
+    _c10 = b**2
+    _c11 = _c10*_c8
+    _c14 = track**2
+    _c15 = _c14*c_s
+    _c16 = (1/2)*track
+    _c20 = 2*k_sf
+    _c21 = 2*k_sr
+    _c22 = _c20 + _c21
+    _c23 = _c20*a
+    _c24 = _c21*b
+    _c25 = _c23 - _c24
+    _c28 = _c20*_c7
+    _c29 = _c10*_c21
+    _c34 = _c14*k_sf
+    _c36 = _c14*k_sr
+    _c45 = -b
+    _c46 = -_c16
+    _c47 = m_s**(-1.0)
+    _c50 = _c47*k_sf
+    _c51 = _c47*k_sr
+    _c52 = -_c0*_c47
+    _c54 = _c47*c_s
+    _c55 = I_pitch**(-1.0)
+    _c65 = I_roll**(-1.0)
+    _c66 = (1/2)*_c65
+    _c72 = _c15*_c65
+    _c106 = -_c22*_c47
+    _c107 = -_c25
+    _c108 = _c107*_c47
+    _c109 = -_c5
+    _c110 = _c109*_c47
+    _c111 = I_pitch*_c20
+    _c112 = I_pitch*_c21
+    _c113 = m_s*x_d
+    _c114 = _c113*_c23
+    _c115 = _c47*_c55
+    _c116 = _c115*(-_c111 - _c112 - _c114 + 2*b*k_sr*m_s*x_d)
+    _c117 = _c115*(-I_pitch*_c23 + 2*I_pitch*b*k_sr - _c113*_c28 - _c113*_c29)
+    _c118 = _c66*(-_c34*y_d - _c36*y_d)
+    _c119 = I_pitch*m_s*track*y_d
+    _c120 = _c119*k_sf
+    _c121 = I_roll*_c111 + I_roll*_c114
+    _c122 = _c115*_c66
+    _c123 = _c122*(_c120 + _c121)
+    _c124 = _c122*(-_c120 + _c121)
+    _c125 = _c119*k_sr
+    _c126 = I_roll*_c113*_c24
+    _c127 = _c122*(I_roll*_c112 + _c125 - _c126)
+    _c128 = _c122*(2*I_pitch*I_roll*k_sr - _c125 - _c126)
+    _c129 = _c113*_c2
+    _c130 = _c115*(-I_pitch*_c0 - _c129 + 2*b*c_s*m_s*x_d)
+    _c131 = _c115*(-I_pitch*_c2 + 2*I_pitch*b*c_s - _c11*_c113 - _c113*_c9)
+    _c132 = -_c72*y_d
+    _c133 = _c119*c_s
+    _c134 = I_pitch*I_roll
+    _c135 = _c134*_c8
+    _c136 = I_roll*_c129
+    _c137 = _c135 + _c136
+    _c138 = _c122*(_c133 + _c137)
+    _c139 = _c122*(-_c133 + _c137)
+    _c140 = I_roll*_c113*_c4
+    _c141 = _c122*(_c133 + _c135 - _c140)
+    _c142 = _c122*(2*I_pitch*I_roll*c_s - _c133 - _c140)
+    _C = numpy.zeros((182,) + shape)
+    _C[0] = 1
+    _C[15] = 1
+    _C[30] = 1
+    _C[42] = 1
+    _C[43] = a
+    _C[44] = _c16
+    _C[45] = -1
+    _C[59] = 1
+    _C[70] = 1
+    _C[71] = a
+    _C[72] = _c46
+    _C[74] = -1
+    _C[88] = 1
+    _C[98] = 1
+    _C[99] = _c45
+    _C[100] = _c16
+    _C[103] = -1
+    _C[117] = 1
+    _C[126] = 1
+    _C[127] = _c45
+    _C[128] = _c46
+    _C[132] = -1
+    _C[146] = 1
+    _C[154] = _c106
+    _C[155] = _c108
+    _C[157] = _c50
+    _C[158] = _c50
+    _C[159] = _c51
+    _C[160] = _c51
+    _C[161] = _c52
+    _C[162] = _c110
+    _C[164] = _c54
+    _C[165] = _c54
+    _C[166] = _c54
+    _C[167] = _c54
+    _C[168] = _c116
+    _C[169] = _c117
+    _C[170] = _c118
+    _C[171] = _c123
+    _C[172] = _c124
+    _C[173] = _c127
+    _C[174] = _c128
+    _C[175] = _c130
+    _C[176] = _c131
+    _C[177] = _c132
+    _C[178] = _c138
+    _C[179] = _c139
+    _C[180] = _c141
+    _C[181] = _c142
+    _C = numpy.moveaxis(_C.reshape((13, 14) + shape), (0, 1), (-2, -1))
+    return _C
+
+
+def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Feedthrough matrix D of y = C x + D u.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    D : numpy.ndarray, shape (..., 13, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c47 = m_s**(-1.0)
+    _c54 = _c47*c_s
+    _c55 = I_pitch**(-1.0)
+    _c65 = I_roll**(-1.0)
+    _c66 = (1/2)*_c65
+    _c76 = m_u**(-1.0)
+    _c93 = _c76*c_t
+    _c94 = _c54*_c93
+    _c103 = c_s*c_t
+    _c113 = m_s*x_d
+    _c115 = _c47*_c55
+    _c119 = I_pitch*m_s*track*y_d
+    _c122 = _c115*_c66
+    _c129 = _c113*_c2
+    _c134 = I_pitch*I_roll
+    _c136 = I_roll*_c129
+    _c140 = I_roll*_c113*_c4
+    _c143 = _c103*_c119
+    _c144 = 2*_c134
+    _c145 = _c103*_c144
+    _c146 = _c136*c_t + _c145
+    _c147 = _c122*_c76
+    _c148 = _c147*(_c143 + _c146)
+    _c149 = _c147*(-_c143 + _c146)
+    _c150 = _c140*c_t
+    _c151 = _c147*(_c143 + _c145 - _c150)
+    _c152 = _c147*(2*I_pitch*I_roll*c_s*c_t - _c143 - _c150)
+    _c153 = 2*I_roll*_c113
+    _c154 = _c144 + _c153*a
+    _c155 = _c122*(_c119 + _c154)
+    _c156 = _c122*(-_c119 + _c154)
+    _c157 = _c153*b
+    _c158 = _c122*(_c119 + _c144 - _c157)
+    _c159 = _c122*(2*I_pitch*I_roll - _c119 - _c157)
+    _D = numpy.zeros((104,) + shape)
+    _D[32] = -1
+    _D[49] = -1
+    _D[66] = -1
+    _D[83] = -1
+    _D[88] = _c94
+    _D[89] = _c94
+    _D[90] = _c94
+    _D[91] = _c94
+    _D[92] = _c47
+    _D[93] = _c47
+    _D[94] = _c47
+    _D[95] = _c47
+    _D[96] = _c148
+    _D[97] = _c149
+    _D[98] = _c151
+    _D[99] = _c152
+    _D[100] = _c155
+    _D[101] = _c156
+    _D[102] = _c158
+    _D[103] = _c159
+    _D = numpy.moveaxis(_D.reshape((13, 8) + shape), (0, 1), (-2, -1))
+    return _D
+
+
+def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """State space A, B, C, D in one call (shared subexpressions computed once).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (..., 14, 14)
+    B : numpy.ndarray, shape (..., 14, 8)
+    C : numpy.ndarray, shape (..., 13, 14)
+    D : numpy.ndarray, shape (..., 13, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c0 = 4*c_s
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c5 = _c2 - _c4
+    _c7 = a**2
+    _c8 = 2*c_s
+    _c9 = _c7*_c8
+    _c10 = b**2
+    _c11 = _c10*_c8
+    _c12 = _c11 + _c9
+    _c14 = track**2
+    _c15 = _c14*c_s
+    _c16 = (1/2)*track
+    _c17 = _c16*c_s
+    _c19 = c_s + c_t
+    _c20 = 2*k_sf
+    _c21 = 2*k_sr
+    _c22 = _c20 + _c21
+    _c23 = _c20*a
+    _c24 = _c21*b
+    _c25 = _c23 - _c24
+    _c28 = _c20*_c7
+    _c29 = _c10*_c21
+    _c30 = _c28 + _c29
+    _c31 = a*k_sf
+    _c33 = b*k_sr
+    _c34 = _c14*k_sf
+    _c36 = _c14*k_sr
+    _c39 = _c16*k_sf
+    _c41 = _c16*k_sr
+    _c43 = k_sf + k_t
+    _c44 = k_sr + k_t
+    _c45 = -b
+    _c46 = -_c16
+    _c47 = m_s**(-1.0)
+    _c48 = -_c22*_c47
+    _c49 = -_c25*_c47
+    _c50 = _c47*k_sf
+    _c51 = _c47*k_sr
+    _c52 = -_c0*_c47
+    _c53 = -_c47*_c5
+    _c54 = _c47*c_s
+    _c55 = I_pitch**(-1.0)
+    _c56 = -_c25*_c55
+    _c57 = -_c30*_c55
+    _c58 = _c31*_c55
+    _c59 = -_c33*_c55
+    _c60 = -_c5*_c55
+    _c61 = -_c12*_c55
+    _c62 = _c1*_c55
+    _c63 = _c3*_c55
+    _c64 = -_c63
+    _c65 = I_roll**(-1.0)
+    _c66 = (1/2)*_c65
+    _c67 = -_c66*(_c34 + _c36)
+    _c68 = _c39*_c65
+    _c69 = -_c68
+    _c70 = _c41*_c65
+    _c71 = -_c70
+    _c72 = _c15*_c65
+    _c73 = -_c72
+    _c74 = _c17*_c65
+    _c75 = -_c74
+    _c76 = m_u**(-1.0)
+    _c77 = _c76*k_sf
+    _c78 = _c31*_c76
+    _c79 = _c16*_c77
+    _c80 = -_c43*_c76
+    _c81 = _c76*c_s
+    _c82 = _c1*_c76
+    _c83 = _c16*_c81
+    _c84 = -_c19*_c76
+    _c85 = -_c79
+    _c86 = -_c83
+    _c87 = _c76*k_sr
+    _c88 = -_c33*_c76
+    _c89 = _c16*_c87
+    _c90 = -_c44*_c76
+    _c91 = -_c3*_c76
+    _c92 = -_c89
+    _c93 = _c76*c_t
+    _c94 = _c54*_c93
+    _c95 = _c62*_c93
+    _c96 = -_c63*_c93
+    _c97 = _c55*a
+    _c98 = -_c55*b
+    _c99 = _c16*_c65
+    _c100 = _c81*_c99*c_t
+    _c101 = -_c100
+    _c102 = -_c99
+    _c103 = c_s*c_t
+    _c104 = (-_c103 - c_t**2 + k_t*m_u)/m_u**2
+    _c105 = -_c76
+    _c106 = -_c22*_c47
+    _c107 = -_c25
+    _c108 = _c107*_c47
+    _c109 = -_c5
+    _c110 = _c109*_c47
+    _c111 = I_pitch*_c20
+    _c112 = I_pitch*_c21
+    _c113 = m_s*x_d
+    _c114 = _c113*_c23
+    _c115 = _c47*_c55
+    _c116 = _c115*(-_c111 - _c112 - _c114 + 2*b*k_sr*m_s*x_d)
+    _c117 = _c115*(-I_pitch*_c23 + 2*I_pitch*b*k_sr - _c113*_c28 - _c113*_c29)
+    _c118 = _c66*(-_c34*y_d - _c36*y_d)
+    _c119 = I_pitch*m_s*track*y_d
+    _c120 = _c119*k_sf
+    _c121 = I_roll*_c111 + I_roll*_c114
+    _c122 = _c115*_c66
+    _c123 = _c122*(_c120 + _c121)
+    _c124 = _c122*(-_c120 + _c121)
+    _c125 = _c119*k_sr
+    _c126 = I_roll*_c113*_c24
+    _c127 = _c122*(I_roll*_c112 + _c125 - _c126)
+    _c128 = _c122*(2*I_pitch*I_roll*k_sr - _c125 - _c126)
+    _c129 = _c113*_c2
+    _c130 = _c115*(-I_pitch*_c0 - _c129 + 2*b*c_s*m_s*x_d)
+    _c131 = _c115*(-I_pitch*_c2 + 2*I_pitch*b*c_s - _c11*_c113 - _c113*_c9)
+    _c132 = -_c72*y_d
+    _c133 = _c119*c_s
+    _c134 = I_pitch*I_roll
+    _c135 = _c134*_c8
+    _c136 = I_roll*_c129
+    _c137 = _c135 + _c136
+    _c138 = _c122*(_c133 + _c137)
+    _c139 = _c122*(-_c133 + _c137)
+    _c140 = I_roll*_c113*_c4
+    _c141 = _c122*(_c133 + _c135 - _c140)
+    _c142 = _c122*(2*I_pitch*I_roll*c_s - _c133 - _c140)
+    _c143 = _c103*_c119
+    _c144 = 2*_c134
+    _c145 = _c103*_c144
+    _c146 = _c136*c_t + _c145
+    _c147 = _c122*_c76
+    _c148 = _c147*(_c143 + _c146)
+    _c149 = _c147*(-_c143 + _c146)
+    _c150 = _c140*c_t
+    _c151 = _c147*(_c143 + _c145 - _c150)
+    _c152 = _c147*(2*I_pitch*I_roll*c_s*c_t - _c143 - _c150)
+    _c153 = 2*I_roll*_c113
+    _c154 = _c144 + _c153*a
+    _c155 = _c122*(_c119 + _c154)
+    _c156 = _c122*(-_c119 + _c154)
+    _c157 = _c153*b
+    _c158 = _c122*(_c119 + _c144 - _c157)
+    _c159 = _c122*(2*I_pitch*I_roll - _c119 - _c157)
+    _A = numpy.zeros((196,) + shape)
+    _A[7] = 1
+    _A[22] = 1
+    _A[37] = 1
+    _A[52] = 1
+    _A[67] = 1
+    _A[82] = 1
+    _A[97] = 1
+    _A[98] = _c48
+    _A[99] = _c49
+    _A[101] = _c50
+    _A[102] = _c50
+    _A[103] = _c51
+    _A[104] = _c51
+    _A[105] = _c52
+    _A[106] = _c53
+    _A[108] = _c54
+    _A[109] = _c54
+    _A[110] = _c54
+    _A[111] = _c54
+    _A[112] = _c56
+    _A[113] = _c57
+    _A[115] = _c58
+    _A[116] = _c58
+    _A[117] = _c59
+    _A[118] = _c59
+    _A[119] = _c60
+    _A[120] = _c61
+    _A[122] = _c62
+    _A[123] = _c62
+    _A[124] = _c64
+    _A[125] = _c64
+    _A[128] = _c67
+    _A[129] = _c68
+    _A[130] = _c69
+    _A[131] = _c70
+    _A[132] = _c71
+    _A[135] = _c73
+    _A[136] = _c74
+    _A[137] = _c75
+    _A[138] = _c74
+    _A[139] = _c75
+    _A[140] = _c77
+    _A[141] = _c78
+    _A[142] = _c79
+    _A[143] = _c80
+    _A[147] = _c81
+    _A[148] = _c82
+    _A[149] = _c83
+    _A[150] = _c84
+    _A[154] = _c77
+    _A[155] = _c78
+    _A[156] = _c85
+    _A[158] = _c80
+    _A[161] = _c81
+    _A[162] = _c82
+    _A[163] = _c86
+    _A[165] = _c84
+    _A[168] = _c87
+    _A[169] = _c88
+    _A[170] = _c89
+    _A[173] = _c90
+    _A[175] = _c81
+    _A[176] = _c91
+    _A[177] = _c83
+    _A[180] = _c84
+    _A[182] = _c87
+    _A[183] = _c88
+    _A[184] = _c92
+    _A[188] = _c90
+    _A[189] = _c81
+    _A[190] = _c91
+    _A[191] = _c86
+    _A[195] = _c84
+    _A = numpy.moveaxis(_A.reshape((14, 14) + shape), (0, 1), (-2, -1))
+    _B = numpy.zeros((112,) + shape)
+    _B[24] = _c93
+    _B[33] = _c93
+    _B[42] = _c93
+    _B[51] = _c93
+    _B[56] = _c94
+    _B[57] = _c94
+    _B[58] = _c94
+    _B[59] = _c94
+    _B[60] = _c47
+    _B[61] = _c47
+    _B[62] = _c47
+    _B[63] = _c47
+    _B[64] = _c95
+    _B[65] = _c95
+    _B[66] = _c96
+    _B[67] = _c96
+    _B[68] = _c97
+    _B[69] = _c97
+    _B[70] = _c98
+    _B[71] = _c98
+    _B[72] = _c100
+    _B[73] = _c101
+    _B[74] = _c100
+    _B[75] = _c101
+    _B[76] = _c99
+    _B[77] = _c102
+    _B[78] = _c99
+    _B[79] = _c102
+    _B[80] = _c104
+    _B[84] = _c105
+    _B[89] = _c104
+    _B[93] = _c105
+    _B[98] = _c104
+    _B[102] = _c105
+    _B[107] = _c104
+    _B[111] = _c105
+    _B = numpy.moveaxis(_B.reshape((14, 8) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((182,) + shape)
+    _C[0] = 1
+    _C[15] = 1
+    _C[30] = 1
+    _C[42] = 1
+    _C[43] = a
+    _C[44] = _c16
+    _C[45] = -1
+    _C[59] = 1
+    _C[70] = 1
+    _C[71] = a
+    _C[72] = _c46
+    _C[74] = -1
+    _C[88] = 1
+    _C[98] = 1
+    _C[99] = _c45
+    _C[100] = _c16
+    _C[103] = -1
+    _C[117] = 1
+    _C[126] = 1
+    _C[127] = _c45
+    _C[128] = _c46
+    _C[132] = -1
+    _C[146] = 1
+    _C[154] = _c106
+    _C[155] = _c108
+    _C[157] = _c50
+    _C[158] = _c50
+    _C[159] = _c51
+    _C[160] = _c51
+    _C[161] = _c52
+    _C[162] = _c110
+    _C[164] = _c54
+    _C[165] = _c54
+    _C[166] = _c54
+    _C[167] = _c54
+    _C[168] = _c116
+    _C[169] = _c117
+    _C[170] = _c118
+    _C[171] = _c123
+    _C[172] = _c124
+    _C[173] = _c127
+    _C[174] = _c128
+    _C[175] = _c130
+    _C[176] = _c131
+    _C[177] = _c132
+    _C[178] = _c138
+    _C[179] = _c139
+    _C[180] = _c141
+    _C[181] = _c142
+    _C = numpy.moveaxis(_C.reshape((13, 14) + shape), (0, 1), (-2, -1))
+    _D = numpy.zeros((104,) + shape)
+    _D[32] = -1
+    _D[49] = -1
+    _D[66] = -1
+    _D[83] = -1
+    _D[88] = _c94
+    _D[89] = _c94
+    _D[90] = _c94
+    _D[91] = _c94
+    _D[92] = _c47
+    _D[93] = _c47
+    _D[94] = _c47
+    _D[95] = _c47
+    _D[96] = _c148
+    _D[97] = _c149
+    _D[98] = _c151
+    _D[99] = _c152
+    _D[100] = _c155
+    _D[101] = _c156
+    _D[102] = _c158
+    _D[103] = _c159
+    _D = numpy.moveaxis(_D.reshape((13, 8) + shape), (0, 1), (-2, -1))
+    return _A, _B, _C, _D
+
+
+def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 14)
+        [z, theta, phi, z_fl, z_fr, z_rl, z_rr, z_dot, theta_dot, phi_dot, z_fl_dot, z_fr_dot, z_rl_dot, z_rr_dot] (SI)
+    inputs : array_like, shape (..., 8)
+        [r_fl [m], r_fr [m], r_rl [m], r_rr [m], u_fl [N], u_fr [N], u_rl [N], u_rr [N]]
+    input_rates : array_like, shape (..., 8)
+        time derivatives of the inputs, same order
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    xdot : numpy.ndarray, shape (..., 14)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    z = state[..., 0]
+    theta = state[..., 1]
+    phi = state[..., 2]
+    z_fl = state[..., 3]
+    z_fr = state[..., 4]
+    z_rl = state[..., 5]
+    z_rr = state[..., 6]
+    z__dot = state[..., 7]
+    theta__dot = state[..., 8]
+    phi__dot = state[..., 9]
+    z_fl__dot = state[..., 10]
+    z_fr__dot = state[..., 11]
+    z_rl__dot = state[..., 12]
+    z_rr__dot = state[..., 13]
+    r_fl = inputs[..., 0]
+    r_fr = inputs[..., 1]
+    r_rl = inputs[..., 2]
+    r_rr = inputs[..., 3]
+    u_fl = inputs[..., 4]
+    u_fr = inputs[..., 5]
+    u_rl = inputs[..., 6]
+    u_rr = inputs[..., 7]
+    r_fl__dot = input_rates[..., 0]
+    r_fr__dot = input_rates[..., 1]
+    r_rl__dot = input_rates[..., 2]
+    r_rr__dot = input_rates[..., 3]
+    u_fl__dot = input_rates[..., 4]
+    u_fr__dot = input_rates[..., 5]
+    u_rl__dot = input_rates[..., 6]
+    u_rr__dot = input_rates[..., 7]
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
+    _c0 = 4*c_s
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c7 = a**2
+    _c8 = 2*c_s
+    _c9 = _c7*_c8
+    _c10 = b**2
+    _c11 = _c10*_c8
+    _c14 = track**2
+    _c15 = _c14*c_s
+    _c16 = (1/2)*track
+    _c17 = _c16*c_s
+    _c20 = 2*k_sf
+    _c21 = 2*k_sr
+    _c23 = _c20*a
+    _c24 = _c21*b
+    _c28 = _c20*_c7
+    _c29 = _c10*_c21
+    _c31 = a*k_sf
+    _c33 = b*k_sr
+    _c34 = _c14*k_sf
+    _c35 = (1/2)*_c34
+    _c36 = _c14*k_sr
+    _c37 = (1/2)*_c36
+    _c39 = _c16*k_sf
+    _c41 = _c16*k_sr
+    _c47 = m_s**(-1.0)
+    _c55 = I_pitch**(-1.0)
+    _c65 = I_roll**(-1.0)
+    _c76 = m_u**(-1.0)
+    _c160 = k_sf*z_fl
+    _c161 = c_s*z_fl__dot
+    _c162 = k_sf*z_fr
+    _c163 = c_s*z_fr__dot
+    _c164 = _c162 + _c163 + u_fr
+    _c165 = c_s*z_rl__dot + k_sr*z_rl + u_rl
+    _c166 = k_sr*z_rr
+    _c167 = c_s*z_rr__dot
+    _c168 = _c166 + _c167 + u_rr
+    _c169 = _c17*phi__dot
+    _c170 = _c169 + _c39*phi
+    _c171 = -c_s*z__dot
+    _c172 = _c41*phi
+    _c173 = _c171 + _c3*theta__dot + _c33*theta - k_sr*z
+    _xdot = numpy.zeros((14,) + shape)
+    _xdot[0] = z__dot
+    _xdot[1] = theta__dot
+    _xdot[2] = phi__dot
+    _xdot[3] = z_fl__dot
+    _xdot[4] = z_fr__dot
+    _xdot[5] = z_rl__dot
+    _xdot[6] = z_rr__dot
+    _xdot[7] = _c47*(-_c0*z__dot + _c160 + _c161 + _c164 + _c165 + _c168 - _c2*theta__dot - _c20*z - _c21*z - _c23*theta + _c24*theta + _c4*theta__dot + u_fl)
+    _xdot[8] = _c55*(-_c11*theta__dot - _c2*z__dot - _c23*z - _c28*theta - _c29*theta - _c3*z_rl__dot - _c3*z_rr__dot - _c33*z_rl - _c33*z_rr - _c9*theta__dot + a*c_s*z_fl__dot + a*c_s*z_fr__dot + a*k_sf*z_fl + a*k_sf*z_fr + a*u_fl + a*u_fr + 2*b*c_s*z__dot + 2*b*k_sr*z - b*u_rl - b*u_rr)
+    _xdot[9] = _c65*(-_c15*phi__dot - _c16*_c162 - _c16*_c163 - _c16*_c166 - _c16*_c167 - _c16*u_fr - _c16*u_rr - _c35*phi - _c37*phi + (1/2)*c_s*track*z_fl__dot + (1/2)*c_s*track*z_rl__dot + (1/2)*k_sf*track*z_fl + (1/2)*k_sr*track*z_rl + (1/2)*track*u_fl + (1/2)*track*u_rl)
+    _xdot[10] = _c76*(_c1*theta__dot - _c160 - _c161 + _c170 + _c31*theta + c_s*z__dot + c_t*r_fl__dot - c_t*z_fl__dot + k_sf*z + k_t*r_fl - k_t*z_fl - u_fl)
+    _xdot[11] = _c76*(-_c164 - _c170 - _c171 + a*c_s*theta__dot + a*k_sf*theta + c_t*r_fr__dot - c_t*z_fr__dot + k_sf*z + k_t*r_fr - k_t*z_fr)
+    _xdot[12] = _c76*(-_c165 + _c169 + _c172 - _c173 + c_t*r_rl__dot - c_t*z_rl__dot + k_t*r_rl - k_t*z_rl)
+    _xdot[13] = _c76*(-_c168 - _c169 - _c172 - _c173 + c_t*r_rr__dot - c_t*z_rr__dot + k_t*r_rr - k_t*z_rr)
+    _xdot = numpy.moveaxis(_xdot.reshape((14,) + shape), (0,), (-1,))
+    return _xdot
+
+
+def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Jacobian dF/dx of the nonlinear right-hand side.
+
+    Parameters
+    ----------
+    state : array_like, shape (..., 14)
+        [z, theta, phi, z_fl, z_fr, z_rl, z_rr, z_dot, theta_dot, phi_dot, z_fl_dot, z_fr_dot, z_rl_dot, z_rr_dot] (SI)
+    inputs : array_like, shape (..., 8)
+        [r_fl [m], r_fr [m], r_rl [m], r_rr [m], u_fl [N], u_fr [N], u_rl [N], u_rr [N]]
+    input_rates : array_like, shape (..., 8)
+        time derivatives of the inputs, same order
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    jacobian : numpy.ndarray, shape (..., 14, 14)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    state = numpy.asarray(state, dtype=float)
+    inputs = numpy.asarray(inputs, dtype=float)
+    input_rates = numpy.asarray(input_rates, dtype=float)
+    z = state[..., 0]
+    theta = state[..., 1]
+    phi = state[..., 2]
+    z_fl = state[..., 3]
+    z_fr = state[..., 4]
+    z_rl = state[..., 5]
+    z_rr = state[..., 6]
+    z__dot = state[..., 7]
+    theta__dot = state[..., 8]
+    phi__dot = state[..., 9]
+    z_fl__dot = state[..., 10]
+    z_fr__dot = state[..., 11]
+    z_rl__dot = state[..., 12]
+    z_rr__dot = state[..., 13]
+    r_fl = inputs[..., 0]
+    r_fr = inputs[..., 1]
+    r_rl = inputs[..., 2]
+    r_rr = inputs[..., 3]
+    u_fl = inputs[..., 4]
+    u_fr = inputs[..., 5]
+    u_rl = inputs[..., 6]
+    u_rr = inputs[..., 7]
+    r_fl__dot = input_rates[..., 0]
+    r_fr__dot = input_rates[..., 1]
+    r_rl__dot = input_rates[..., 2]
+    r_rr__dot = input_rates[..., 3]
+    u_fl__dot = input_rates[..., 4]
+    u_fr__dot = input_rates[..., 5]
+    u_rl__dot = input_rates[..., 6]
+    u_rr__dot = input_rates[..., 7]
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
+    _c0 = 4*c_s
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c5 = _c2 - _c4
+    _c7 = a**2
+    _c8 = 2*c_s
+    _c9 = _c7*_c8
+    _c10 = b**2
+    _c11 = _c10*_c8
+    _c12 = _c11 + _c9
+    _c14 = track**2
+    _c15 = _c14*c_s
+    _c16 = (1/2)*track
+    _c17 = _c16*c_s
+    _c19 = c_s + c_t
+    _c20 = 2*k_sf
+    _c21 = 2*k_sr
+    _c22 = _c20 + _c21
+    _c23 = _c20*a
+    _c24 = _c21*b
+    _c25 = _c23 - _c24
+    _c28 = _c20*_c7
+    _c29 = _c10*_c21
+    _c30 = _c28 + _c29
+    _c31 = a*k_sf
+    _c33 = b*k_sr
+    _c34 = _c14*k_sf
+    _c35 = (1/2)*_c34
+    _c36 = _c14*k_sr
+    _c37 = (1/2)*_c36
+    _c38 = _c35 + _c37
+    _c39 = _c16*k_sf
+    _c41 = _c16*k_sr
+    _c43 = k_sf + k_t
+    _c44 = k_sr + k_t
+    _c47 = m_s**(-1.0)
+    _c50 = _c47*k_sf
+    _c51 = _c47*k_sr
+    _c52 = -_c0*_c47
+    _c54 = _c47*c_s
+    _c55 = I_pitch**(-1.0)
+    _c58 = _c31*_c55
+    _c59 = -_c33*_c55
+    _c62 = _c1*_c55
+    _c63 = _c3*_c55
+    _c64 = -_c63
+    _c65 = I_roll**(-1.0)
+    _c68 = _c39*_c65
+    _c69 = -_c68
+    _c70 = _c41*_c65
+    _c71 = -_c70
+    _c72 = _c15*_c65
+    _c73 = -_c72
+    _c74 = _c17*_c65
+    _c75 = -_c74
+    _c76 = m_u**(-1.0)
+    _c77 = _c76*k_sf
+    _c78 = _c31*_c76
+    _c79 = _c16*_c77
+    _c81 = _c76*c_s
+    _c82 = _c1*_c76
+    _c83 = _c16*_c81
+    _c85 = -_c79
+    _c86 = -_c83
+    _c87 = _c76*k_sr
+    _c88 = -_c33*_c76
+    _c89 = _c16*_c87
+    _c91 = -_c3*_c76
+    _c92 = -_c89
+    _c106 = -_c22*_c47
+    _c107 = -_c25
+    _c108 = _c107*_c47
+    _c109 = -_c5
+    _c110 = _c109*_c47
+    _c174 = -_c43*_c76
+    _c175 = -_c19*_c76
+    _c176 = -_c44*_c76
+    _jacobian = numpy.zeros((196,) + shape)
+    _jacobian[7] = 1
+    _jacobian[22] = 1
+    _jacobian[37] = 1
+    _jacobian[52] = 1
+    _jacobian[67] = 1
+    _jacobian[82] = 1
+    _jacobian[97] = 1
+    _jacobian[98] = _c106
+    _jacobian[99] = _c108
+    _jacobian[101] = _c50
+    _jacobian[102] = _c50
+    _jacobian[103] = _c51
+    _jacobian[104] = _c51
+    _jacobian[105] = _c52
+    _jacobian[106] = _c110
+    _jacobian[108] = _c54
+    _jacobian[109] = _c54
+    _jacobian[110] = _c54
+    _jacobian[111] = _c54
+    _jacobian[112] = _c107*_c55
+    _jacobian[113] = -_c30*_c55
+    _jacobian[115] = _c58
+    _jacobian[116] = _c58
+    _jacobian[117] = _c59
+    _jacobian[118] = _c59
+    _jacobian[119] = _c109*_c55
+    _jacobian[120] = -_c12*_c55
+    _jacobian[122] = _c62
+    _jacobian[123] = _c62
+    _jacobian[124] = _c64
+    _jacobian[125] = _c64
+    _jacobian[128] = -_c38*_c65
+    _jacobian[129] = _c68
+    _jacobian[130] = _c69
+    _jacobian[131] = _c70
+    _jacobian[132] = _c71
+    _jacobian[135] = _c73
+    _jacobian[136] = _c74
+    _jacobian[137] = _c75
+    _jacobian[138] = _c74
+    _jacobian[139] = _c75
+    _jacobian[140] = _c77
+    _jacobian[141] = _c78
+    _jacobian[142] = _c79
+    _jacobian[143] = _c174
+    _jacobian[147] = _c81
+    _jacobian[148] = _c82
+    _jacobian[149] = _c83
+    _jacobian[150] = _c175
+    _jacobian[154] = _c77
+    _jacobian[155] = _c78
+    _jacobian[156] = _c85
+    _jacobian[158] = _c174
+    _jacobian[161] = _c81
+    _jacobian[162] = _c82
+    _jacobian[163] = _c86
+    _jacobian[165] = _c175
+    _jacobian[168] = _c87
+    _jacobian[169] = _c88
+    _jacobian[170] = _c89
+    _jacobian[173] = _c176
+    _jacobian[175] = _c81
+    _jacobian[176] = _c91
+    _jacobian[177] = _c83
+    _jacobian[180] = _c175
+    _jacobian[182] = _c87
+    _jacobian[183] = _c88
+    _jacobian[184] = _c92
+    _jacobian[188] = _c176
+    _jacobian[189] = _c81
+    _jacobian[190] = _c91
+    _jacobian[191] = _c86
+    _jacobian[195] = _c175
+    _jacobian = numpy.moveaxis(_jacobian.reshape((14, 14) + shape), (0, 1), (-2, -1))
+    return _jacobian
+
+
+def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 13, 7)
+    Cv : numpy.ndarray, shape (..., 13, 7)
+    Ca : numpy.ndarray, shape (..., 13, 7)
+    Du : numpy.ndarray, shape (..., 13, 8)
+    Dd : numpy.ndarray, shape (..., 13, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c16 = (1/2)*track
+    _c45 = -b
+    _c46 = -_c16
+    _Cq = numpy.zeros((91,) + shape)
+    _Cq[0] = 1
+    _Cq[8] = 1
+    _Cq[16] = 1
+    _Cq[21] = 1
+    _Cq[22] = a
+    _Cq[23] = _c16
+    _Cq[24] = -1
+    _Cq[31] = 1
+    _Cq[35] = 1
+    _Cq[36] = a
+    _Cq[37] = _c46
+    _Cq[39] = -1
+    _Cq[46] = 1
+    _Cq[49] = 1
+    _Cq[50] = _c45
+    _Cq[51] = _c16
+    _Cq[54] = -1
+    _Cq[61] = 1
+    _Cq[63] = 1
+    _Cq[64] = _c45
+    _Cq[65] = _c46
+    _Cq[69] = -1
+    _Cq[76] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((13, 7) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((91,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((13, 7) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((91,) + shape)
+    _Ca[77] = 1
+    _Ca[84] = 1
+    _Ca[85] = x_d
+    _Ca[86] = y_d
+    _Ca = numpy.moveaxis(_Ca.reshape((13, 7) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((104,) + shape)
+    _Du[32] = -1
+    _Du[49] = -1
+    _Du[66] = -1
+    _Du[83] = -1
+    _Du = numpy.moveaxis(_Du.reshape((13, 8) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((104,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((13, 8) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
+
+def _polymul(a, b):
+    # Product of polynomials stored highest power first along the last axis.
+    out = numpy.zeros(a.shape[:-1] + (a.shape[-1] + b.shape[-1] - 1,))
+    for i in range(b.shape[-1]):
+        out[..., i:i + a.shape[-1]] += a * b[..., i:i + 1]
+    return out
+
+
+def _polyadd(a, b):
+    if a.shape[-1] < b.shape[-1]:
+        a, b = b, a
+    out = a.copy()
+    out[..., a.shape[-1] - b.shape[-1]:] += b
+    return out
+
+
+def _determinant(rows, shape):
+    # Laplace expansion memoized on used columns (symveh.transfer.minor_expansion).
+    n = len(rows)
+    layer = {0: None}
+    for r in range(n):
+        nxt = {}
+        for mask, value in layer.items():
+            for c in range(n):
+                entry = rows[r][c]
+                if mask >> c & 1 or entry is None:
+                    continue
+                term = entry if value is None else _polymul(value, entry)
+                if bin(mask >> (c + 1)).count("1") % 2:
+                    term = -term
+                key = mask | 1 << c
+                nxt[key] = _polyadd(nxt[key], term) if key in nxt else term
+        layer = nxt
+    return layer.get((1 << n) - 1, numpy.zeros(shape + (1,)))
+
+
+def _fit(poly, mask):
+    width = len(mask)
+    out = numpy.zeros(poly.shape[:-1] + (width,))
+    keep = min(width, poly.shape[-1])
+    out[..., width - keep:] = poly[..., poly.shape[-1] - keep:]
+    return out * numpy.asarray(mask, dtype=float)
+
+
+def _impedance_rows(M, C, K):
+    Z = numpy.stack([M, C, K], axis=-1)
+    return [[Z[..., i, j, :] if _Z_PATTERN[i][j] else None for j in range(len(_Z_PATTERN))]
+            for i in range(len(_Z_PATTERN))]
+
+
+def _bordered_rows(Zrows, B0, B1, maps, k, j):
+    Cq, Cv, Ca, Du, Dd = maps
+    n = len(Zrows)
+    r = numpy.stack([B1[..., :, j], B0[..., :, j]], axis=-1)
+    c = -numpy.stack([Ca[..., k, :], Cv[..., k, :], Cq[..., k, :]], axis=-1)
+    d = numpy.stack([Dd[..., k, j], Du[..., k, j]], axis=-1)
+    rows = [list(Zrows[i]) + [r[..., i, :] if _R_PATTERN[i][j] else None] for i in range(n)]
+    rows.append([c[..., i, :] if _C_PATTERN[k][i] else None for i in range(n)] + [d if _D_PATTERN[k][j] else None])
+    return rows
+
+
+def _tf_den(params):
+    M, C, K = mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)
+    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), DEN_MASK)
+
+
+def _tf_pair(output, input, params):
+    k, j = OUTPUTS.index(output), INPUTS.index(input)
+    M, C, K = mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)
+    Zrows = _impedance_rows(M, C, K)
+    rows = _bordered_rows(Zrows, input_matrix(**params), input_rate_matrix(**params), output_maps(**params), k, j)
+    shape = M.shape[:-2]
+    return _fit(_determinant(rows, shape), NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), DEN_MASK)
+
+
+def _tf_num(params):
+    M, C, K = mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)
+    Zrows = _impedance_rows(M, C, K)
+    B0, B1, maps = input_matrix(**params), input_rate_matrix(**params), output_maps(**params)
+    shape = M.shape[:-2]
+    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(DEN_MASK)))
+    for k in range(len(OUTPUTS)):
+        for j in range(len(INPUTS)):
+            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), NUM_MASK[k][j])
+    return out
+
+
+def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Denominator det(M s^2 + C s + K), highest power of s first (numeric minor expansion).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    den : numpy.ndarray, shape (..., len(DEN_MASK))
+    """
+    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
+    return _tf_den(params)
+
+
+def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    num : numpy.ndarray, shape (..., outputs, inputs, len(DEN_MASK))
+    """
+    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
+    return _tf_num(params)
+
+
+def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+    """
+    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
+    return _tf_pair(output, input, params)
