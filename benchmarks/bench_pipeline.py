@@ -143,7 +143,9 @@ def bench_model(name: str, n: int, repeat: int) -> dict[str, Any]:
     got = {"A+B": gen_ab(), "state_space": gen.state_space(**params), "lambdify A+B": base_ab(*args)}
     for label, arrays in got.items():
         for ours, theirs in zip(arrays, ref):
-            if ours.shape != theirs.shape or not np.allclose(ours, theirs, rtol=1e-12, atol=0.0):
+            # Entries that come from cancellations (k_sf a - k_sr b) carry rounding relative to the matrix scale.
+            scale = float(np.max(np.abs(theirs), initial=0.0))
+            if ours.shape != theirs.shape or not np.allclose(ours, theirs, rtol=1e-10, atol=1e-13 * scale):
                 raise SystemExit(f"{name}: {label} disagrees with the lambdify baseline")
     nx, nu = ss.B.shape
     row = {
