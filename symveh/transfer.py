@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from functools import cached_property
+from typing import Any
 
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
@@ -28,7 +29,7 @@ from symveh.model import Model
 s = sp.Symbol("s")
 
 
-def minor_expansion(rows: list[list], zero, one):
+def minor_expansion(rows: list[list], zero: Any, one: Any) -> Any:
     """Determinant by Laplace expansion along rows, memoized on the set of used columns.
 
     Works in any commutative ring (sympy domain elements, Python ints, numpy

@@ -34,7 +34,9 @@ def _exact_poly(matrix: sp.Matrix, point: dict) -> list[sp.Rational]:
     return sp.Poly(sp.expand(value), s).all_coeffs() if value != 0 else [sp.S.Zero]
 
 
-def structural_masks(lin: LinearModel, params: list[sp.Symbol], n_out: int, n_in: int, width: int, seed: int = 0):
+def structural_masks(
+    lin: LinearModel, params: list[sp.Symbol], n_out: int, n_in: int, width: int, seed: int = 0
+) -> tuple[tuple[int, ...], tuple[tuple[tuple[int, ...], ...], ...]]:
     """Zero masks of the denominator and every numerator, highest power first, padded to ``width``.
 
     A coefficient counts as structurally zero when it vanishes, in exact
