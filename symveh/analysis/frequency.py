@@ -1,0 +1,220 @@
+"""Frequency responses from the exact transfer-function coefficients.
+
+``H(jw) = num(jw) / den(jw)`` is evaluated by Horner's rule on the generated
+coefficients (:func:`symveh.numeric.tf_coefficients`), vectorized over
+frequencies and over a batch of designs.  Written here for speed (measured in
+``benchmarks/bench_analysis.py`` against ``control.frequency_response`` on the
+state space).  Resonance peaks are the exact stationary points of
+``|H(jw)|^2``, a ratio of polynomials in ``w^2``: the positive real roots of
+``P' Q - P Q'``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from symveh.codegen.files import load_generated
+from symveh.errors import SymvehError
+from symveh.model import Model
+
+
+@dataclass(frozen=True)
+class Resonance:
+    """A local maximum of ``|H(jw)|``."""
+
+    w: float
+    f_hz: float
+    gain: float
+    gain_db: float
+
+
+@dataclass(frozen=True)
+class FrequencyResponse:
+    """``H(jw)`` of one input/output pair at frequencies ``w``.
+
+    Attributes
+    ----------
+    model, input, output : str
+    unit : str
+        Unit of the gain (output unit / input unit).
+    w : numpy.ndarray
+        Frequencies [rad/s].
+    H : numpy.ndarray of complex, shape (..., len(w))
+    num, den : numpy.ndarray
+        Coefficients (highest power of s first), shape (..., degree + 1).
+    """
+
+    model: str
+    input: str
+    output: str
+    unit: str
+    w: np.ndarray
+    H: np.ndarray
+    num: np.ndarray
+    den: np.ndarray
+
+    @property
+    def f_hz(self) -> np.ndarray:
+        """Frequencies [Hz]."""
+        return self.w / (2 * np.pi)
+
+    @property
+    def magnitude(self) -> np.ndarray:
+        """``|H|`` in the gain's unit."""
+        return np.abs(self.H)
+
+    @property
+    def magnitude_db(self) -> np.ndarray:
+        """``20 log10 |H|`` [dB]."""
+        with np.errstate(divide="ignore"):
+            return 20 * np.log10(np.abs(self.H))
+
+    @property
+    def phase(self) -> np.ndarray:
+        """Phase [rad], unwrapped along frequency."""
+        return np.unwrap(np.angle(self.H), axis=-1)
+
+    @property
+    def phase_deg(self) -> np.ndarray:
+        """Phase [deg], unwrapped along frequency."""
+        return np.degrees(self.phase)
+
+    def resonances(self) -> list[Resonance]:
+        """Exact resonance peaks (one design): local maxima of ``|H|`` at ``w > 0``."""
+        if self.num.ndim != 1:
+            raise SymvehError("resonances are for one design; pick one from the batch first.")
+        return resonances(self.num, self.den)
+
+    def to_json(self) -> dict:
+        """The JSON contract of ``symveh bode`` (one design)."""
+        return {
+            "model": self.model, "input": self.input, "output": self.output, "unit": self.unit,
+            "w_rad_s": self.w.tolist(), "f_hz": self.f_hz.tolist(),
+            "magnitude": self.magnitude.tolist(), "magnitude_db": self.magnitude_db.tolist(),
+            "phase_deg": self.phase_deg.tolist(),
+            "num": self.num.tolist(), "den": self.den.tolist(),
+            "resonances": [r.__dict__ for r in self.resonances()],
+        }
+
+
+def polyval_jw(coeffs: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """``sum_k c_k (jw)^(N-k)`` by Horner's rule; ``coeffs`` shape (..., N + 1) -> (..., len(w))."""
+    coeffs = np.asarray(coeffs, dtype=float)
+    s = 1j * np.asarray(w, dtype=float)
+    out = np.zeros(coeffs.shape[:-1] + s.shape, dtype=complex)
+    for k in range(coeffs.shape[-1]):
+        out = out * s + coeffs[..., k, None]
+    return out
+
+
+def evaluate(num: np.ndarray, den: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """``num(jw) / den(jw)``, batched over leading axes of the coefficients."""
+    return polyval_jw(num, w) / polyval_jw(den, w)
+
+
+def _squared_magnitude_poly(c: np.ndarray) -> np.ndarray:
+    """Coefficients in ``x = w^2`` (highest first) of ``|c(jw)|^2``, ``c`` highest power of s first."""
+    asc = np.asarray(c, dtype=float)[::-1]              # asc[p]: coefficient of s^p
+    p = np.arange(asc.size)
+    sign = np.where((p // 2) % 2 == 0, 1.0, -1.0)       # j^p = sign * (1 or j)
+    re = np.where(p % 2 == 0, sign * asc, 0.0)
+    im = np.where(p % 2 == 1, sign * asc, 0.0)
+    sq = np.convolve(re, re) + np.convolve(im, im)       # ascending in w; odd powers vanish
+    return np.trim_zeros(sq[::2][::-1], "f")
+
+
+def resonances(num: np.ndarray, den: np.ndarray) -> list[Resonance]:
+    """Local maxima of ``|num(jw)/den(jw)|`` over ``w > 0``, exact up to polynomial root finding.
+
+    Parameters
+    ----------
+    num, den : array_like
+        Coefficients, highest power of s first.
+
+    Returns
+    -------
+    list of Resonance
+        Ascending in frequency.
+    """
+    P, Q = _squared_magnitude_poly(num), _squared_magnitude_poly(den)
+    crit = np.polysub(np.polymul(np.polyder(P), Q), np.polymul(P, np.polyder(Q)))
+    crit = np.trim_zeros(crit, "f")
+    if crit.size < 2:
+        return []
+    roots = np.roots(crit)
+    scale = max(1.0, float(np.max(np.abs(roots)))) if roots.size else 1.0
+    x = np.sort(roots[(np.abs(roots.imag) <= 1e-7 * scale) & (roots.real > 0)].real)
+    peaks = []
+    for xi in x:
+        f = np.polyval(P, xi) / np.polyval(Q, xi)
+        lo, hi = xi * (1 - 1e-4), xi * (1 + 1e-4)
+        if f >= np.polyval(P, lo) / np.polyval(Q, lo) and f >= np.polyval(P, hi) / np.polyval(Q, hi):
+            w = float(np.sqrt(xi))
+            g = float(np.sqrt(f))
+            peaks.append(Resonance(w, w / (2 * np.pi), g, float(20 * np.log10(g))))
+    return peaks
+
+
+def frequency_response(
+    model: Model,
+    input: str,
+    output: str,
+    w: np.ndarray | None = None,
+    params: Mapping[str, object] | None = None,
+    hz: bool = False,
+) -> FrequencyResponse:
+    """``output/input`` of ``model`` at frequencies ``w`` from the exact TF coefficients.
+
+    Parameters
+    ----------
+    model : Model
+    input, output : str
+    w : array_like, optional
+        Frequencies, rad/s (or Hz with ``hz=True``); default 1000 points
+        log-spaced from 0.1 to 1000 rad/s.
+    params : mapping, optional
+        Overrides; an array value makes a batch (H gets leading axes).
+    hz : bool
+        Whether ``w`` is given in Hz.
+
+    Returns
+    -------
+    FrequencyResponse
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> r = frequency_response(load_model("smd"), "F", "x", [0.0])
+    >>> float(r.magnitude[0])  # 1/k
+    0.0025
+    """
+    from symveh.analysis.simulate import batch_parameters
+
+    j, k = model.input_index(input), model.output_index(output)
+    mod = load_generated(model)
+    values, _ = batch_parameters(model, params)
+    den = np.asarray(mod.tf_den(**values), dtype=float)
+    num_all = np.asarray(mod.tf_num(**values), dtype=float)[..., k, j, :]
+    degree = mod.NUM_DEGREE[k][j]
+    num = num_all[..., num_all.shape[-1] - degree - 1:]
+    w = np.logspace(-1, 3, 1000) if w is None else np.asarray(w, dtype=float)
+    if hz:
+        w = 2 * np.pi * w
+    if np.any(w < 0):
+        raise SymvehError("frequencies must not be negative; give w >= 0.")
+    unit = f"({model.outputs[k].unit})/({model.inputs[j].unit})"
+    return FrequencyResponse(model.name, input, output, unit, w, evaluate(num, den, w), num, den)
+
+
+def transmissibility(model: Model, input: str, output: str, w: np.ndarray | None = None,
+                     params: Mapping[str, object] | None = None, hz: bool = False) -> np.ndarray:
+    """``|output/input|`` for an output in the input's unit (road to body heave, say)."""
+    j, k = model.input_index(input), model.output_index(output)
+    if model.outputs[k].unit != model.inputs[j].unit:
+        raise SymvehError(f"transmissibility needs an output in the input's unit; {output} is in "
+                          f"{model.outputs[k].unit} and {input} in {model.inputs[j].unit}; pick an output in "
+                          f"{model.inputs[j].unit}.")
+    return frequency_response(model, input, output, w, params, hz).magnitude

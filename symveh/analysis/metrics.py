@@ -1,0 +1,142 @@
+"""Ride metrics over a random road, from a time simulation and from the road PSD.
+
+A metric is the RMS of one output, optionally frequency-weighted (ISO 2631-1
+Wk or Wd) or turned into a force by a stiffness and damping (a dynamic tyre
+load ``k_t d + c_t d'`` from the tyre deflection ``d``).  In the frequency
+domain ``sigma^2 = int |W(f)|^2 |H(f)|^2 G(f) df`` over the road's band, with
+``H = sum_i H_i(j w) e^{-j w tau_i}`` over the driven inputs and their delays
+and ``G`` the temporal ISO 8608 PSD (:func:`symveh.analysis.road_psd.temporal_psd`).
+In time it is the RMS of the ZOH simulation after a settling interval.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from symveh.analysis import iso2631
+from symveh.analysis.frequency import frequency_response
+from symveh.analysis.road_psd import temporal_psd
+from symveh.analysis.roads import InputSignals, RandomRoad, apply_excitation
+from symveh.analysis.simulate import batch_parameters, simulate_linear
+from symveh.errors import SymvehError
+from symveh.model import Model
+
+KINDS = ("rms", "wk", "wd", "tyre_load")
+
+
+@dataclass(frozen=True)
+class Metric:
+    """One ride metric.
+
+    Attributes
+    ----------
+    name : str
+    output : str
+    weighting : str or None
+        ``"Wk"``, ``"Wd"`` or None.
+    stiffness, damping : str or None
+        Parameter names multiplying the output and its rate (a dynamic tyre load).
+    """
+
+    name: str
+    output: str
+    weighting: str | None = None
+    stiffness: str | None = None
+    damping: str | None = None
+
+
+def _tyre_params(model: Model, output: str) -> tuple[str, str | None]:
+    names = {p.name for p in model.params}
+    for prefix, suffix in (("front_", "f"), ("rear_", "r"), ("", "")):
+        if output.startswith(prefix) and f"k_t{suffix}" in names:
+            return f"k_t{suffix}", f"c_t{suffix}" if f"c_t{suffix}" in names else None
+    raise SymvehError(f"model {model.name!r} has no tyre stiffness (k_t, k_tf or k_tr) for {output}; "
+                      "use rms:OUTPUT instead.")
+
+
+def parse_metric(model: Model, text: str) -> Metric:
+    """``KIND:OUTPUT`` with KIND one of rms, wk, wd, tyre_load (e.g. ``wk:body_acceleration``)."""
+    kind, sep, output = text.partition(":")
+    if not sep or kind not in KINDS:
+        raise SymvehError(f"metric {text!r} is not KIND:OUTPUT; KIND is one of {', '.join(KINDS)}, "
+                          "e.g. wk:body_acceleration.")
+    model.output_index(output)
+    if kind == "tyre_load":
+        k, c = _tyre_params(model, output)
+        return Metric(text, output, stiffness=k, damping=c)
+    return Metric(text, output, weighting={"wk": "Wk", "wd": "Wd"}.get(kind))
+
+
+def standard_metrics(model: Model) -> list[Metric]:
+    """RMS and Wk-weighted body acceleration, suspension working space, dynamic tyre load, where the outputs exist."""
+    names = [o.name for o in model.outputs]
+    out = []
+    if "body_acceleration" in names:
+        out += [Metric("rms:body_acceleration", "body_acceleration"),
+                Metric("wk:body_acceleration", "body_acceleration", "Wk")]
+    out += [Metric(f"rms:{n}", n) for n in names if n.endswith("travel")]
+    out += [parse_metric(model, f"tyre_load:{n}") for n in names if n.endswith("tyre_deflection")]
+    return out
+
+
+def _signals(model: Model, road: RandomRoad, values: Mapping, input: str | None) -> InputSignals:
+    scalar = {k: float(np.mean(v)) for k, v in values.items()}
+    return apply_excitation(model, road, scalar, input)
+
+
+def frequency_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric],
+                     params: Mapping[str, object] | None = None, input: str | None = None,
+                     points: int = 4000) -> dict[str, np.ndarray]:
+    """Metrics from the road PSD and ``|H(jw)|^2``, batched over designs (array parameters).
+
+    The integral runs over the road's band ``(V n_min, V n_max)`` on ``points``
+    log-spaced frequencies (trapezoidal rule in ``f``).
+    """
+    values, _ = batch_parameters(model, params)
+    signals = _signals(model, road, values, input)
+    f = np.geomspace(*road.band_hz, points)
+    w = 2 * np.pi * f
+    G = temporal_psd(f, road.speed, road.road_class)
+    out = {}
+    for metric in metrics:
+        H = 0
+        for name, delay in signals.delays.items():
+            H = H + frequency_response(model, name, metric.output, w, values).H * np.exp(-1j * w * delay)
+        if metric.stiffness:
+            factor = np.asarray(values[metric.stiffness])[..., None] + 0j
+            if metric.damping:
+                factor = factor + 1j * w * np.asarray(values[metric.damping])[..., None]
+            H = H * factor
+        if metric.weighting:
+            H = H * iso2631.weighting(f, metric.weighting)
+        out[metric.name] = np.sqrt(np.trapezoid(np.abs(H) ** 2 * G, f, axis=-1))
+    return out
+
+
+def time_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric], t_end: float, dt: float = 1e-3,
+                params: Mapping[str, object] | None = None, input: str | None = None,
+                settle: float = 2.0) -> dict[str, np.ndarray]:
+    """Metrics as RMS of a ZOH simulation over ``road`` from ``settle`` to ``t_end`` (batched over designs)."""
+    if settle >= t_end:
+        raise SymvehError(f"the settling interval {settle:g} s is not shorter than the run {t_end:g} s; "
+                          "give a longer --t-end.")
+    values, _ = batch_parameters(model, params)
+    signals = _signals(model, road, values, input)
+    outputs = sorted({m.output for m in metrics})
+    r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs)
+    keep = r.t >= settle
+    out = {}
+    for metric in metrics:
+        y = r.output(metric.output)
+        if metric.stiffness:
+            force = np.asarray(values[metric.stiffness])[..., None] * y
+            if metric.damping:
+                force = force + np.asarray(values[metric.damping])[..., None] * np.gradient(y, dt, axis=-1)
+            y = force
+        if metric.weighting:
+            y = iso2631.weight_signal(y, 1.0 / dt, metric.weighting)
+        out[metric.name] = np.sqrt(np.mean(y[..., keep] ** 2, axis=-1))
+    return out

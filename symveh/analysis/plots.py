@@ -1,0 +1,114 @@
+"""Matplotlib figures: time histories, Bode plots, mode shapes, metrics against a parameter.
+
+Every function returns a :class:`matplotlib.figure.Figure` built without pyplot
+(no display needed, nothing global); :func:`save` writes one to PNG.
+"""
+
+from __future__ import annotations
+
+import textwrap
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from symveh.errors import SymvehError
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+
+def _figure(rows: int, cols: int = 1, height: float = 2.2, width: float = 7.0):
+    try:
+        from matplotlib.figure import Figure
+    except ImportError:  # pragma: no cover - matplotlib is an optional extra
+        raise SymvehError("plots need matplotlib; install it with pip install 'symveh[plots]'.") from None
+    fig = Figure(figsize=(width, max(2.5, height * rows)), layout="constrained")
+    axes = fig.subplots(rows, cols, sharex=True, squeeze=False)
+    return fig, axes[:, 0] if cols == 1 else axes
+
+
+def save(fig: Figure, path: str | Path, dpi: int = 120) -> Path:
+    """Write ``fig`` to ``path`` (PNG unless the suffix says otherwise)."""
+    path = Path(path)
+    try:
+        fig.savefig(path, dpi=dpi)
+    except OSError as exc:
+        raise SymvehError(f"cannot write {path} ({exc.strerror}); give a writable path.") from None
+    return path
+
+
+def time_history(response, outputs: Sequence[str] | None = None, design: int | None = None) -> Figure:
+    """One panel per output against time, with the driven input(s) in the first panel.
+
+    Parameters
+    ----------
+    response : TimeResponse
+    outputs : sequence of str, optional
+        Default: every simulated output.
+    design : int, optional
+        Which design of a batch to show (default the first).
+    """
+    names = list(outputs or response.output_names)
+    y = response.outputs
+    if y.ndim > 2:
+        y = y.reshape(-1, *y.shape[-2:])[design or 0]
+    fig, axes = _figure(len(names) + 1)
+    driven = [i for i in range(response.inputs.shape[1]) if np.any(response.inputs[:, i])]
+    for i in driven or range(response.inputs.shape[1]):
+        axes[0].plot(response.t, response.inputs[:, i], label=response.input_names[i])
+    axes[0].set_ylabel("input")
+    axes[0].legend(loc="upper right", fontsize="small")
+    title = f"{response.model}: {response.description} [{response.hold}]"
+    axes[0].set_title(textwrap.fill(title, 90), fontsize="small")
+    for ax, name in zip(axes[1:], names):
+        k = response.output_names.index(name)
+        ax.plot(response.t, y[:, k])
+        ax.set_ylabel(f"{name}\n[{response.output_units[k]}]", fontsize="small")
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("t [s]")
+    return fig
+
+
+def bode(response, hz: bool = True, db: bool = True) -> Figure:
+    """Gain and phase of a :class:`~symveh.analysis.frequency.FrequencyResponse` (one design)."""
+    fig, (ax_mag, ax_ph) = _figure(2, height=3.0)
+    x = response.f_hz if hz else response.w
+    mag = response.magnitude_db if db else response.magnitude
+    ax_mag.semilogx(x, mag) if db else ax_mag.loglog(x, mag)
+    ax_mag.set_ylabel(f"|{response.output}/{response.input}|" + (" [dB]" if db else f" [{response.unit}]"))
+    for peak in response.resonances():
+        xp = peak.f_hz if hz else peak.w
+        ax_mag.axvline(xp, color="0.6", lw=0.8, ls="--")
+    ax_ph.semilogx(x, response.phase_deg)
+    ax_ph.set_ylabel("phase [deg]")
+    ax_ph.set_xlabel("f [Hz]" if hz else "w [rad/s]")
+    for ax in (ax_mag, ax_ph):
+        ax.grid(True, which="both", alpha=0.3)
+    ax_mag.set_title(f"{response.model}: {response.output}/{response.input}", fontsize="small")
+    return fig
+
+
+def mode_shapes(modes) -> Figure:
+    """Bar chart of each undamped mode shape (a :class:`symveh.numeric.Modes`)."""
+    count = len(modes.undamped_wn_hz)
+    fig, axes = _figure(count, height=1.8)
+    x = np.arange(len(modes.coordinates))
+    for ax, hz, shape in zip(axes, modes.undamped_wn_hz, modes.mode_shapes):
+        ax.bar(x, shape)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_ylabel(f"{hz:.3g} Hz")
+    axes[-1].set_xticks(x, modes.coordinates)
+    return fig
+
+
+def sweep(values: np.ndarray, metrics: dict[str, np.ndarray], param: str, unit: str = "") -> Figure:
+    """Each metric against the swept parameter, one panel per metric."""
+    fig, axes = _figure(len(metrics))
+    for ax, (name, y) in zip(axes, metrics.items()):
+        ax.plot(values, y, marker=".")
+        ax.set_ylabel(name, fontsize="small")
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel(f"{param} [{unit}]" if unit else param)
+    return fig

@@ -1,0 +1,518 @@
+"""Road and excitation signals: step, ramp, half-sine bump, sine, ISO 8608 random road.
+
+An excitation is a function of time with an analytic rate, the times where it
+or its rate is discontinuous (so integrators never step across them), and the
+time scale of its shortest feature (so integrators bound their step by it).
+The same shapes drive force and steer inputs: the amplitude is in the driven
+input's unit.
+
+:func:`apply_excitation` maps one excitation onto a model's inputs, with the
+wheelbase delay ``l / V`` (``l = a + b``) from the front to the rear road input
+of a half car.  :func:`parse_road` reads the command line's ``--road`` text.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from symveh.analysis.road_psd import class_gd0, iso8608_psd
+from symveh.errors import SymvehError
+from symveh.model import Model
+from symveh.units import to_si
+
+#: ISO 8608's usual band of spatial frequencies for a profile [cycles/m].
+N_MIN, N_MAX = 0.011, 2.83
+
+
+@dataclass(frozen=True)
+class Excitation:
+    """Base class: a scalar signal of time, zero before ``start``.
+
+    Attributes
+    ----------
+    start : float
+        Time the excitation begins [s].
+    speed : float or None
+        Vehicle speed [m/s] where the shape is defined on the road (bump, sine,
+        random road, or a step/ramp given a speed); needed for wheelbase delays.
+    """
+
+    start: float = 0.0
+    speed: float | None = None
+
+    def value(self, t: np.ndarray) -> np.ndarray:
+        """Signal at times ``t`` [s]."""
+        raise NotImplementedError
+
+    def rate(self, t: np.ndarray) -> np.ndarray:
+        """Time derivative at ``t`` (one-sided at kinks; a step's impulse is in :meth:`jumps`)."""
+        raise NotImplementedError
+
+    def breakpoints(self) -> list[float]:
+        """Times where the signal or its rate is discontinuous."""
+        return [self.start]
+
+    def jumps(self) -> list[tuple[float, float]]:
+        """``(time, jump in value)`` of every discontinuity of the signal itself."""
+        return []
+
+    def active(self) -> tuple[float, float]:
+        """The interval where the signal varies (its rate may be nonzero)."""
+        return self.start, np.inf
+
+    @property
+    def time_scale(self) -> float:
+        """Duration of the shortest feature [s] (``inf`` for a step)."""
+        return np.inf
+
+    @property
+    def final_value(self) -> float | None:
+        """The value the signal settles at, or None when it does not settle."""
+        return None
+
+    def describe(self) -> str:
+        """One line saying what the excitation is."""
+        return type(self).__name__
+
+
+def _t(t) -> np.ndarray:
+    return np.asarray(t, dtype=float)
+
+
+@dataclass(frozen=True)
+class Step(Excitation):
+    """A step of ``height`` at ``start``."""
+
+    height: float = 0.1
+
+    def value(self, t) -> np.ndarray:  # noqa: D102
+        return np.where(_t(t) >= self.start, self.height, 0.0)
+
+    def rate(self, t) -> np.ndarray:  # noqa: D102
+        return np.zeros_like(_t(t))
+
+    def jumps(self):  # noqa: D102
+        return [(self.start, self.height)]
+
+    def active(self):  # noqa: D102
+        return self.start, self.start
+
+    @property
+    def final_value(self):  # noqa: D102
+        return self.height
+
+    def describe(self):  # noqa: D102
+        return f"step of {self.height:g} at t = {self.start:g} s"
+
+
+@dataclass(frozen=True)
+class Ramp(Excitation):
+    """A road rising at ``rate`` from ``start``; it levels off at ``height`` when one is given."""
+
+    slope: float = 0.1
+    height: float | None = None
+
+    @property
+    def _end(self) -> float:
+        return np.inf if self.height is None else self.start + self.height / self.slope
+
+    def value(self, t) -> np.ndarray:  # noqa: D102
+        t = _t(t)
+        v = self.slope * np.clip(t - self.start, 0.0, None)
+        return v if self.height is None else np.minimum(v, self.height) if self.slope > 0 else np.maximum(v, self.height)
+
+    def rate(self, t) -> np.ndarray:  # noqa: D102
+        t = _t(t)
+        return np.where((t >= self.start) & (t < self._end), self.slope, 0.0)
+
+    def breakpoints(self):  # noqa: D102
+        return [self.start] + ([self._end] if np.isfinite(self._end) else [])
+
+    def active(self):  # noqa: D102
+        return self.start, self._end
+
+    @property
+    def time_scale(self):  # noqa: D102
+        return self._end - self.start
+
+    @property
+    def final_value(self):  # noqa: D102
+        return self.height
+
+    def describe(self):  # noqa: D102
+        cap = "" if self.height is None else f" up to {self.height:g}"
+        return f"ramp at {self.slope:g}/s from t = {self.start:g} s{cap}"
+
+
+@dataclass(frozen=True)
+class Bump(Excitation):
+    """A half-sine bump of ``height`` and ``length`` [m] crossed at ``speed`` [m/s]."""
+
+    height: float = 0.05
+    length: float = 0.5
+
+    def __post_init__(self):
+        if self.speed is None or self.speed <= 0 or self.length <= 0:
+            raise SymvehError("a bump needs a positive length and speed; write e.g. bump:height=0.05,length=0.5,speed=10.")
+
+    @property
+    def duration(self) -> float:
+        """Time the wheel spends on the bump, ``length / speed`` [s]."""
+        return self.length / self.speed
+
+    def value(self, t) -> np.ndarray:  # noqa: D102
+        tau = _t(t) - self.start
+        on = (tau >= 0) & (tau <= self.duration)
+        return np.where(on, self.height * np.sin(np.pi * np.clip(tau, 0, self.duration) / self.duration), 0.0)
+
+    def rate(self, t) -> np.ndarray:  # noqa: D102
+        tau = _t(t) - self.start
+        on = (tau >= 0) & (tau < self.duration)
+        w = np.pi / self.duration
+        return np.where(on, self.height * w * np.cos(w * np.clip(tau, 0, self.duration)), 0.0)
+
+    def breakpoints(self):  # noqa: D102
+        return [self.start, self.start + self.duration]
+
+    def active(self):  # noqa: D102
+        return self.start, self.start + self.duration
+
+    @property
+    def time_scale(self):  # noqa: D102
+        return self.duration
+
+    @property
+    def final_value(self):  # noqa: D102
+        return 0.0
+
+    def describe(self):  # noqa: D102
+        return (f"half-sine bump {self.height:g} high, {self.length:g} m long at {self.speed:g} m/s "
+                f"({1e3 * self.duration:.4g} ms from t = {self.start:g} s)")
+
+
+@dataclass(frozen=True)
+class Sine(Excitation):
+    """A sinusoidal road of ``amplitude`` and ``wavelength`` [m] at ``speed``: ``f = V / wavelength``."""
+
+    amplitude: float = 0.01
+    wavelength: float = 5.0
+
+    def __post_init__(self):
+        if self.speed is None or self.speed <= 0 or self.wavelength <= 0:
+            raise SymvehError("a sine road needs a positive wavelength and speed; write e.g. "
+                              "sine:amplitude=0.01,wavelength=5,speed=20.")
+
+    @property
+    def frequency_hz(self) -> float:
+        """Excitation frequency ``V / wavelength`` [Hz]."""
+        return self.speed / self.wavelength
+
+    def value(self, t) -> np.ndarray:  # noqa: D102
+        tau = _t(t) - self.start
+        return np.where(tau >= 0, self.amplitude * np.sin(2 * np.pi * self.frequency_hz * tau), 0.0)
+
+    def rate(self, t) -> np.ndarray:  # noqa: D102
+        tau = _t(t) - self.start
+        w = 2 * np.pi * self.frequency_hz
+        return np.where(tau >= 0, self.amplitude * w * np.cos(w * tau), 0.0)
+
+    @property
+    def time_scale(self):  # noqa: D102
+        return 1.0 / self.frequency_hz
+
+    def describe(self):  # noqa: D102
+        return f"sine road {self.amplitude:g} amplitude, {self.wavelength:g} m wavelength at {self.speed:g} m/s ({self.frequency_hz:.4g} Hz)"
+
+
+@dataclass(frozen=True)
+class RandomRoad(Excitation):
+    """An ISO 8608 random road, reproducible from a seed (harmonic superposition).
+
+    The profile is ``z(x) = sum_i A_i cos(2 pi n_i x + phi_i)`` with ``n_i``
+    the midpoints of equal bands of width ``dn`` (about ``1 / profile_length``)
+    covering ``[n_min, n_max]``, ``A_i = sqrt(2 Gd(n_i) dn)`` and phases
+    uniform in ``[0, 2 pi)`` from ``numpy.random.default_rng(seed)``; its
+    variance is exactly ``sum_i Gd(n_i) dn``, the midpoint rule for the PSD's
+    integral over the band.  A wheel at
+    ``speed`` sees ``z(V (t - start))``.
+    """
+
+    road_class: str = "C"
+    seed: int = 0
+    n_min: float = N_MIN
+    n_max: float = N_MAX
+    profile_length: float = 1000.0
+    _components: tuple = field(default=(), init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        class_gd0(self.road_class)  # validates the class
+        if self.speed is None or self.speed <= 0:
+            raise SymvehError("a random road needs a positive speed; write e.g. iso:C,speed=20,seed=1.")
+        if not 0 < self.n_min < self.n_max:
+            raise SymvehError(f"random road band {self.n_min:g} to {self.n_max:g} cycles/m is empty; give 0 < n_min < n_max.")
+        count = max(1, int(round((self.n_max - self.n_min) * self.profile_length)))
+        dn = (self.n_max - self.n_min) / count
+        n = self.n_min + (np.arange(count) + 0.5) * dn
+        amp = np.sqrt(2 * iso8608_psd(n, self.road_class) * dn)
+        phase = np.random.default_rng(self.seed).uniform(0, 2 * np.pi, n.size)
+        object.__setattr__(self, "_components", (n, amp, phase))
+
+    @property
+    def spatial_frequencies(self) -> np.ndarray:
+        """The profile's spatial frequencies ``n_i`` [cycles/m]."""
+        return self._components[0]
+
+    @property
+    def band_hz(self) -> tuple[float, float]:
+        """The band the wheel sees in time, ``(V n_min, V n_max)`` [Hz]."""
+        return self.speed * self.n_min, self.speed * self.n_max
+
+    @property
+    def variance(self) -> float:
+        """Exact variance of the profile, ``sum_i A_i^2 / 2`` [m^2]."""
+        return float(np.sum(self._components[1] ** 2) / 2)
+
+    def _sum(self, t, derivative: bool) -> np.ndarray:
+        t = _t(t)
+        n, amp, phase = self._components
+        k = 2 * np.pi * n
+        x = self.speed * (t.ravel() - self.start)
+        out = np.empty(x.size)
+        chunk = max(1, 2_000_000 // max(n.size, 1))
+        for i in range(0, x.size, chunk):
+            arg = np.multiply.outer(x[i:i + chunk], k) + phase
+            out[i:i + chunk] = (-(np.sin(arg) @ (amp * k * self.speed)) if derivative else np.cos(arg) @ amp)
+        return np.where(t.ravel() >= self.start, out, 0.0).reshape(t.shape)
+
+    def value(self, t) -> np.ndarray:  # noqa: D102
+        return self._sum(t, False)
+
+    def rate(self, t) -> np.ndarray:  # noqa: D102
+        return self._sum(t, True)
+
+    @property
+    def time_scale(self):  # noqa: D102
+        return 1.0 / (self.speed * self.n_max)
+
+    def describe(self):  # noqa: D102
+        return (f"ISO 8608 class {self.road_class.upper()} random road at {self.speed:g} m/s, seed {self.seed} "
+                f"({self.n_min:g} to {self.n_max:g} cycles/m)")
+
+
+# --------------------------------------------------------------------------- applying to a model
+
+
+@dataclass(frozen=True)
+class InputSignals:
+    """One excitation applied to some of a model's inputs, each with its own delay.
+
+    Attributes
+    ----------
+    input_names : tuple of str
+        All the model's inputs, in order.
+    excitation : Excitation
+    delays : dict
+        Driven input name -> delay [s]; inputs not listed stay zero.
+    """
+
+    input_names: tuple[str, ...]
+    excitation: Excitation
+    delays: dict[str, float]
+
+    def _each(self, t, method: str) -> np.ndarray:
+        t = _t(t)
+        u = np.zeros(t.shape + (len(self.input_names),))
+        for name, delay in self.delays.items():
+            u[..., self.input_names.index(name)] = getattr(self.excitation, method)(t - delay)
+        return u
+
+    def value(self, t) -> np.ndarray:
+        """Inputs at times ``t``, shape ``t.shape + (inputs,)``."""
+        return self._each(t, "value")
+
+    def rate(self, t) -> np.ndarray:
+        """Input rates at times ``t``, shape ``t.shape + (inputs,)``."""
+        return self._each(t, "rate")
+
+    def breakpoints(self) -> list[float]:
+        """Every time where an input or its rate is discontinuous, sorted."""
+        return sorted({b + d for d in self.delays.values() for b in self.excitation.breakpoints()})
+
+    def jumps(self) -> list[tuple[float, np.ndarray]]:
+        """``(time, jump of the input vector)`` of every step, sorted by time."""
+        out: dict[float, np.ndarray] = {}
+        for name, delay in self.delays.items():
+            for when, size in self.excitation.jumps():
+                vec = out.setdefault(when + delay, np.zeros(len(self.input_names)))
+                vec[self.input_names.index(name)] += size
+        return sorted(out.items())
+
+    @property
+    def time_scale(self) -> float:
+        """The excitation's shortest feature [s]."""
+        return self.excitation.time_scale
+
+    def varies(self, lo: float, hi: float) -> bool:
+        """Whether any driven input varies somewhere inside ``(lo, hi)``."""
+        a, b = self.excitation.active()
+        return any(a + d < hi and b + d > lo for d in self.delays.values())
+
+    def describe(self) -> str:
+        """One line: the excitation and where it goes."""
+        where = ", ".join(f"{n}" + (f" (delay {d * 1e3:.4g} ms)" if d else "") for n, d in self.delays.items())
+        return f"{self.excitation.describe()} on {where}"
+
+
+def road_inputs(model: Model) -> list[str]:
+    """The model's road inputs: the inputs in metres, in declared order."""
+    return [u.name for u in model.inputs if u.unit == "m"]
+
+
+def wheelbase_delay(model: Model, params: Mapping[str, float], speed: float | None) -> float:
+    """``(a + b) / V`` [s], the time from the front to the rear contact point."""
+    if "a" not in params or "b" not in params:
+        raise SymvehError(f"model {model.name!r} has no parameters a and b for the wheelbase delay; "
+                          "drive one input with --input.")
+    if speed is None or speed <= 0:
+        raise SymvehError("the rear road input follows the front one by l/V, which needs the speed; "
+                          "add speed=V to the road (e.g. step:0.1,speed=10) or drive one input with --input.")
+    return (params["a"] + params["b"]) / speed
+
+
+def target_inputs(model: Model, input: str | None = None) -> list[str]:
+    """The inputs an excitation drives: ``input`` alone, else the model's road inputs (else its only input)."""
+    if input is not None:
+        model.input_index(input)
+        return [input]
+    roads = road_inputs(model)
+    if not roads and len(model.inputs) == 1:
+        return [model.inputs[0].name]
+    if not roads:
+        names = ", ".join(u.name for u in model.inputs)
+        raise SymvehError(f"model {model.name!r} has no road input (an input in m); choose one with --input ({names}).")
+    if len(roads) > 2:
+        raise SymvehError(f"model {model.name!r} has {len(roads)} road inputs; choose one with --input.")
+    return roads
+
+
+def apply_excitation(
+    model: Model, excitation: Excitation, params: Mapping[str, float], input: str | None = None
+) -> InputSignals:
+    """Apply ``excitation`` to ``model``'s inputs.
+
+    With ``input`` the excitation drives that input alone, undelayed.  Without
+    it, it drives the road input(s); with a front and a rear road input (a
+    half car) the rear one is the front one delayed by ``(a + b) / V``.
+
+    Parameters
+    ----------
+    model : Model
+    excitation : Excitation
+    params : mapping
+        SI parameter values (for ``a`` and ``b``).
+    input : str, optional
+        The one input to drive (a force, a steer angle, or one road input).
+
+    Returns
+    -------
+    InputSignals
+    """
+    names = tuple(u.name for u in model.inputs)
+    targets = target_inputs(model, input)
+    if len(targets) == 1:
+        return InputSignals(names, excitation, {targets[0]: 0.0})
+    return InputSignals(names, excitation, {targets[0]: 0.0,
+                                            targets[1]: wheelbase_delay(model, params, excitation.speed)})
+
+
+# --------------------------------------------------------------------------- the --road text
+
+_KINDS = {
+    "step": ("height", {"height": "U", "start": "s", "speed": "m/s"}),
+    "ramp": ("rate", {"rate": "U/s", "height": "U", "start": "s", "speed": "m/s"}),
+    "bump": ("height", {"height": "U", "length": "m", "speed": "m/s", "start": "s"}),
+    "sine": ("amplitude", {"amplitude": "U", "wavelength": "m", "speed": "m/s", "start": "s"}),
+    "iso": ("class", {"class": "", "speed": "m/s", "seed": "", "start": "s", "n_min": "1/m", "n_max": "1/m",
+                      "profile_length": "m"}),
+}
+
+ROAD_SYNTAX = ("step:HEIGHT[,start=S][,speed=V] | ramp:RATE[,height=H][,start=S][,speed=V] | "
+               "bump:height=H,length=L,speed=V[,start=S] | sine:amplitude=A,wavelength=L,speed=V[,start=S] | "
+               "iso:CLASS,speed=V[,seed=N][,start=S][,n_min=N][,n_max=N]")
+
+
+def parse_road(text: str, unit: str = "m") -> Excitation:
+    """An excitation from ``--road`` text; amplitudes are in ``unit`` (the driven input's).
+
+    Parameters
+    ----------
+    text : str
+        ``KIND:FIRST,NAME=VALUE,...``, e.g. ``step:0.1``, ``ramp:rate=0.1,height=0.05``,
+        ``bump:height=5cm,length=0.5,speed=36km/h``, ``sine:amplitude=0.01,wavelength=5,speed=20``,
+        ``iso:C,speed=20,seed=1``.  Values may carry units.
+    unit : str
+        SI unit of the driven input (``"m"`` for a road, ``"N"`` for a force).
+
+    Returns
+    -------
+    Excitation
+
+    Examples
+    --------
+    >>> parse_road("bump:height=5cm,length=0.5,speed=10").duration
+    0.05
+    """
+    kind, _, rest = text.strip().partition(":")
+    kind = kind.strip().lower()
+    if kind not in _KINDS:
+        raise SymvehError(f"road {text!r} has an unknown kind {kind!r}; write one of {ROAD_SYNTAX}.")
+    first, units = _KINDS[kind]
+    values: dict[str, str] = {}
+    for i, item in enumerate(p for p in rest.split(",") if p.strip()):
+        name, sep, value = item.partition("=")
+        if not sep:
+            if i:
+                raise SymvehError(f"road {text!r}: {item!r} needs a name; write NAME=VALUE after the first value.")
+            name, value = first, item
+        name = name.strip()
+        if name not in units:
+            raise SymvehError(f"road {text!r}: unknown setting {name!r} for {kind}; known: {', '.join(units)}.")
+        values[name] = value.strip()
+
+    def num(name: str, default: float | None = None, required: bool = False) -> float | None:
+        if name not in values:
+            if required:
+                raise SymvehError(f"road {text!r} needs {name}=...; write e.g. {ROAD_SYNTAX.split(' | ')[list(_KINDS).index(kind)]}.")
+            return default
+        u = units[name].replace("U", unit) if unit else units[name]
+        return to_si(values[name], u, name)
+
+    start = num("start", 0.0)
+    speed = num("speed")
+    if kind == "step":
+        return Step(start=start, speed=speed, height=num("height", required=True))
+    if kind == "ramp":
+        slope = num("rate", required=True)
+        if slope == 0:
+            raise SymvehError("a ramp's rate is zero; give a nonzero rate=.")
+        height = num("height")
+        if height is not None and np.sign(height) != np.sign(slope):
+            raise SymvehError("a ramp's height has the opposite sign to its rate; give them the same sign.")
+        return Ramp(start=start, speed=speed, slope=slope, height=height)
+    if kind == "bump":
+        return Bump(start=start, speed=num("speed", required=True), height=num("height", required=True),
+                    length=num("length", required=True))
+    if kind == "sine":
+        return Sine(start=start, speed=num("speed", required=True), amplitude=num("amplitude", required=True),
+                    wavelength=num("wavelength", required=True))
+    if "class" not in values:
+        raise SymvehError(f"road {text!r} needs an ISO 8608 class; write e.g. iso:C,speed=20,seed=1.")
+    seed_text = values.get("seed", "0")
+    if not seed_text.isdigit():
+        raise SymvehError(f"road {text!r}: seed {seed_text!r} is not a whole number; write seed=1.")
+    return RandomRoad(start=start, speed=num("speed", required=True), road_class=values["class"], seed=int(seed_text),
+                      n_min=num("n_min", N_MIN), n_max=num("n_max", N_MAX),
+                      profile_length=num("profile_length", 1000.0))

@@ -1,0 +1,402 @@
+"""Time responses: exact zero-order-hold simulation, batched over designs, and solve_ivp.
+
+:func:`simulate_linear` discretizes ``x' = A x + B u`` exactly for inputs held
+constant over each sample (zero-order hold, ZOH) with ``scipy.linalg.expm`` of
+the augmented matrix ``[[A, B], [0, 0]] dt``, for every design of a batch at
+once, then runs the recurrence ``x[k+1] = Ad x[k] + Bd u[k]`` in blocks (see
+:func:`zoh_recurrence`).  python-control's ``forced_response`` and scipy's
+``lsim`` instead interpolate the input linearly between samples (first-order
+hold); on a short bump the two differ by about 1 % of the peak.
+
+:func:`simulate_nonlinear` integrates the model's generated right-hand side
+``x' = F(x, u, u')`` (states ``[q, q']``) with ``scipy.integrate.solve_ivp``
+and the generated Jacobian.  Its maximum step is tied to the input's time
+scale and it integrates piecewise between the input's breakpoints, so it can
+never step over a bump.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+from scipy.integrate import solve_ivp
+
+from symveh.analysis.roads import Excitation, InputSignals, apply_excitation
+from symveh.codegen.files import load_generated
+from symveh.errors import SymvehError
+from symveh.model import Model
+from symveh.numeric import parameter_values
+from symveh.units import to_si
+
+
+@dataclass(frozen=True)
+class TimeResponse:
+    """Outputs of a simulation on a uniform time grid.
+
+    Attributes
+    ----------
+    model : str
+    t : numpy.ndarray, shape (n_t,)
+        Sample times [s].
+    inputs : numpy.ndarray, shape (n_t, inputs)
+        The input samples (the same for every design).
+    outputs : numpy.ndarray, shape (..., n_t, len(output_names))
+        Outputs; leading axes are the design batch (none for one design).
+    input_names, output_names : tuple of str
+    output_units : tuple of str
+    hold : str
+        ``"zoh"`` (exact for inputs held over each sample) or
+        ``"solve_ivp:METHOD"`` (the continuous input).
+    description : str
+        What drove the model.
+    """
+
+    model: str
+    t: np.ndarray
+    inputs: np.ndarray
+    outputs: np.ndarray
+    input_names: tuple[str, ...]
+    output_names: tuple[str, ...]
+    output_units: tuple[str, ...]
+    hold: str
+    description: str = ""
+
+    def output(self, name: str) -> np.ndarray:
+        """One output's samples, shape ``(..., n_t)``."""
+        if name not in self.output_names:
+            raise SymvehError(f"output {name!r} was not simulated; known: {', '.join(self.output_names)}.")
+        return self.outputs[..., self.output_names.index(name)]
+
+    def input(self, name: str) -> np.ndarray:
+        """One input's samples, shape ``(n_t,)``."""
+        if name not in self.input_names:
+            raise SymvehError(f"unknown input {name!r}; known: {', '.join(self.input_names)}.")
+        return self.inputs[:, self.input_names.index(name)]
+
+
+# --------------------------------------------------------------------------- parameters
+
+
+def batch_parameters(model: Model, params: Mapping[str, object] | None = None) -> tuple[dict[str, np.ndarray], tuple]:
+    """Parameter values where any may be an array: the batch of designs.
+
+    Parameters
+    ----------
+    model : Model
+    params : mapping, optional
+        Name -> number, text with a unit, or array of SI numbers.
+
+    Returns
+    -------
+    values : dict
+        Name -> float or array (SI), in declared order.
+    shape : tuple
+        Broadcast shape of the batch (``()`` for one design).
+    """
+    scalars, arrays = {}, {}
+    for name, value in (params or {}).items():
+        if isinstance(value, str | int | float | np.floating | np.integer):
+            scalars[name] = value
+        else:
+            arrays[name] = np.asarray(value, dtype=float)
+    values: dict = parameter_values(model, scalars)
+    for name, arr in arrays.items():
+        param = model.param(name)
+        if not np.all(np.isfinite(arr)):
+            raise SymvehError(f"values for {name} are not all finite; give finite numbers.")
+        if not np.all(param.admits(arr)):
+            raise SymvehError(f"some values of {name} break its constraint ({param.constraint}); give {param.constraint} values.")
+        values[name] = arr
+    shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+    return values, shape
+
+
+# --------------------------------------------------------------------------- ZOH
+
+
+def zoh_discretize(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Exact ZOH discretization ``Ad = e^{A dt}``, ``Bd = int_0^dt e^{A s} ds B``, batched.
+
+    Uses ``scipy.linalg.expm`` on the stacked augmented matrices
+    ``[[A, B], [0, 0]] dt`` (shape ``(..., n + m, n + m)``).
+    """
+    n, m = A.shape[-1], B.shape[-1]
+    batch = np.broadcast_shapes(A.shape[:-2], B.shape[:-2])
+    aug = np.zeros(batch + (n + m, n + m))
+    aug[..., :n, :n] = A
+    aug[..., :n, n:] = B
+    E = scipy.linalg.expm(aug * dt)
+    return E[..., :n, :n], E[..., :n, n:]
+
+
+def _block_size(n_steps: int, designs: int) -> int:
+    # Measured in benchmarks/bench_analysis.py: long blocks pay off for one design
+    # (few Python iterations), short ones for big batches (the block Toeplitz work
+    # grows with the block length while the per-iteration overhead is shared).
+    length = 64 if designs <= 4 else 32 if designs <= 64 else 16
+    return int(min(length, max(1, n_steps)))
+
+
+def zoh_recurrence(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, D: np.ndarray, u: np.ndarray,
+                   block: int | None = None) -> np.ndarray:
+    """Outputs ``y[k] = C x[k] + D u[k]`` of ``x[k+1] = Ad x[k] + Bd u[k]``, ``x[0] = 0``.
+
+    Written here for speed (measured in ``benchmarks/bench_analysis.py``): the
+    samples are cut into blocks of ``L``; inside a block the response to the
+    block's inputs is one matrix product with the block-Toeplitz matrix of
+    Markov parameters ``C Ad^r Bd``, and only the block-boundary states run
+    through a Python loop (``n_t / L`` steps of ``Ad^L``), batched over designs.
+
+    Parameters
+    ----------
+    Ad, Bd, C, D : numpy.ndarray
+        Shapes ``(..., n, n)``, ``(..., n, m)``, ``(..., p, n)``, ``(..., p, m)``.
+    u : numpy.ndarray, shape (n_t, m)
+        Input samples, shared by every design.
+    block : int, optional
+        Block length ``L`` (chosen from the batch size when omitted).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., n_t, p)
+    """
+    batch = np.broadcast_shapes(Ad.shape[:-2], Bd.shape[:-2], C.shape[:-2], D.shape[:-2])
+    n, m, p = Ad.shape[-1], Bd.shape[-1], C.shape[-2]
+    designs = int(np.prod(batch, dtype=int))
+    Ad = np.broadcast_to(Ad, batch + (n, n)).reshape(designs, n, n)
+    Bd = np.broadcast_to(Bd, batch + (n, m)).reshape(designs, n, m)
+    C = np.broadcast_to(C, batch + (p, n)).reshape(designs, p, n)
+    D = np.broadcast_to(D, batch + (p, m)).reshape(designs, p, m)
+    n_t = u.shape[0]
+    L = block or _block_size(n_t, designs)
+    chunks = -(-n_t // L)
+    U = np.zeros((chunks * L, m))
+    U[:n_t] = u
+    U = U.reshape(chunks, L * m)                      # one row per block
+    # Powers Ad^j, j = 0..L, and Markov parameters.
+    P = np.empty((designs, L + 1, n, n))
+    P[:, 0] = np.eye(n)
+    for j in range(1, L + 1):
+        P[:, j] = P[:, j - 1] @ Ad
+    G = P[:, :L] @ Bd[:, None]                        # (designs, L, n, m): Ad^r Bd
+    CP = C[:, None] @ P[:, :L]                        # (designs, L, p, n): C Ad^j
+    CG = C[:, None] @ G                               # (designs, L, p, m): C Ad^r Bd
+    # Block Toeplitz of the Markov parameters: y_forced[j] = D u[j] + sum_{i<j} C Ad^{j-1-i} Bd u[i]
+    # (j, i within a block).
+    T = np.zeros((designs, L * m, L, p))
+    Dt = np.swapaxes(D, 1, 2)
+    for j in range(L):
+        T[:, j * m:(j + 1) * m, j, :] = Dt
+        if j:  # rows i = 0..j-1 of column block j hold C Ad^{j-1-i} Bd
+            T[:, : j * m, j, :] = np.swapaxes(CG[:, j - 1::-1], 2, 3).reshape(designs, j * m, p)
+    T = T.reshape(designs, L * m, L * p)
+    # States at block ends from zero state: sum_i Ad^{L-1-i} Bd u[i].
+    Tend = np.swapaxes(G[:, ::-1], 2, 3).reshape(designs, L * m, n)
+    AL = np.swapaxes(P[:, L], 1, 2)
+    ends = U @ Tend                                   # (designs, chunks, n)
+    S = np.empty((designs, chunks, n))
+    s = np.zeros((designs, 1, n))
+    for c in range(chunks):
+        S[:, c:c + 1] = s
+        s = s @ AL + ends[:, c:c + 1]
+    free = CP.transpose(0, 3, 1, 2).reshape(designs, n, L * p)
+    y = np.empty((designs, chunks, L * p))
+    step = max(1, 2_000_000 // (chunks * L * p))      # a few designs at a time keeps temporaries small
+    for d in range(0, designs, step):
+        np.matmul(U, T[d:d + step], out=y[d:d + step])
+        y[d:d + step] += S[d:d + step] @ free[d:d + step]
+    y = y.reshape(designs, chunks * L, p)[:, :n_t]    # a view: no copy for a one-axis batch
+    return y.reshape(batch + (n_t, p))
+
+
+def time_grid(t_end: float, dt: float) -> np.ndarray:
+    """``0, dt, ..., t_end`` (t_end rounded to a whole number of samples)."""
+    if not (np.isfinite(t_end) and t_end > 0):
+        raise SymvehError(f"end time {t_end!r} s is not positive; give --t-end > 0.")
+    if not (np.isfinite(dt) and 0 < dt <= t_end):
+        raise SymvehError(f"time step {dt!r} s must be positive and at most the end time; give e.g. --dt 1ms.")
+    steps = int(round(t_end / dt))
+    if steps > 50_000_000:
+        raise SymvehError(f"{steps} samples is too many; give a larger --dt or a shorter --t-end.")
+    return np.arange(steps + 1) * dt
+
+
+def _signals(model: Model, road: Excitation | InputSignals, values: Mapping, input: str | None) -> InputSignals:
+    if isinstance(road, InputSignals):
+        return road
+    scalar = {k: float(np.mean(v)) for k, v in values.items()}
+    if input is None and len([u for u in model.inputs if u.unit == "m"]) == 2:
+        for name in ("a", "b"):
+            if name in values and np.ndim(values[name]) > 0 and np.ptp(values[name]) > 0:
+                raise SymvehError(f"{name} varies across the batch, so the wheelbase delay would too; "
+                                  "simulate the designs one by one or fix a and b.")
+    return apply_excitation(model, road, scalar, input)
+
+
+def _select(model: Model, outputs: Sequence[str] | None) -> list[int]:
+    return [model.output_index(o) for o in outputs] if outputs else list(range(len(model.outputs)))
+
+
+def simulate_linear(
+    model: Model,
+    road: Excitation | InputSignals,
+    t_end: float,
+    dt: float = 1e-3,
+    params: Mapping[str, object] | None = None,
+    input: str | None = None,
+    outputs: Sequence[str] | None = None,
+) -> TimeResponse:
+    """Linear time response by exact ZOH discretization, vectorized over a batch of designs.
+
+    Parameters
+    ----------
+    model : Model
+    road : Excitation or InputSignals
+        The excitation (applied with :func:`symveh.analysis.roads.apply_excitation`)
+        or already-applied input signals.
+    t_end, dt : float
+        End time and sample step [s].
+    params : mapping, optional
+        Parameter overrides; an array value makes a batch (1,000 designs in one call).
+    input : str, optional
+        Drive this one input instead of the road input(s).
+    outputs : sequence of str, optional
+        Outputs to keep (default all).
+
+    Returns
+    -------
+    TimeResponse
+        ``hold == "zoh"``: exact for inputs held constant over each sample; the
+        states start at static equilibrium (zero).
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> from symveh.analysis.roads import Step
+    >>> r = simulate_linear(load_model("quarter_car"), Step(height=0.1), t_end=2.0)
+    >>> round(float(r.output("z_s")[-1]), 4)
+    0.1
+    """
+    values, _ = batch_parameters(model, params)
+    signals = _signals(model, road, values, input)
+    t = time_grid(t_end, dt)
+    u = signals.value(t)
+    A, B, C, D = load_generated(model).state_space(**values)
+    Ad, Bd = zoh_discretize(A, B, dt)
+    idx = _select(model, outputs)
+    y = zoh_recurrence(Ad, Bd, C[..., idx, :], D[..., idx, :], u)
+    return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
+                        tuple(model.outputs[i].unit for i in idx), "zoh", signals.describe())
+
+
+# --------------------------------------------------------------------------- nonlinear
+
+
+def default_max_step(signals: InputSignals, t_end: float, per_feature: int = 20) -> float:
+    """Largest integrator step: the input's shortest feature over ``per_feature``.
+
+    An input without a time scale (a step) gives ``t_end / 200``.
+    """
+    scale = signals.time_scale
+    return float(scale / per_feature) if np.isfinite(scale) and scale > 0 else t_end / 200
+
+
+def simulate_nonlinear(
+    model: Model,
+    road: Excitation | InputSignals,
+    t_end: float,
+    dt: float = 1e-3,
+    params: Mapping[str, float | str] | None = None,
+    input: str | None = None,
+    outputs: Sequence[str] | None = None,
+    method: str = "Radau",
+    max_step: float | None = None,
+    rtol: float = 1e-6,
+    atol: float = 1e-9,
+) -> TimeResponse:
+    """Integrate the generated nonlinear right-hand side with ``scipy.integrate.solve_ivp``.
+
+    The integration runs piecewise between the input's breakpoints (the start
+    and end of a bump, the corner of a ramp) with ``max_step`` tied to the
+    input's time scale (:func:`default_max_step`) wherever an input varies, so
+    no input is stepped over; where every input is constant (before and after
+    a bump) the step is left to the error control.
+    A step in an input that acts through a damper (``B1 != 0``) makes the
+    velocities jump by ``M^-1 B1 du`` (from the linear model's ``M`` and
+    ``B1``), which is applied at the step.  Implicit methods (``"Radau"``,
+    ``"BDF"``, ``"LSODA"``) get the generated Jacobian; the default Radau suits
+    the stiff wheel-hop mode.
+
+    Parameters
+    ----------
+    model, road, t_end, dt, params, input, outputs
+        As for :func:`simulate_linear` (one design only).
+    method : str
+        A ``solve_ivp`` method.
+    max_step : float, optional
+        Override the step bound [s].
+    rtol, atol : float
+        Tolerances of ``solve_ivp``.
+
+    Returns
+    -------
+    TimeResponse
+        ``hold == "solve_ivp:METHOD"``: the continuous input.  Outputs are
+        formed with the linear output map ``C, D`` from ``[q, q' - M^-1 B1 u]``
+        (exact while the model's outputs are linear in ``q, q', q'', u``).
+    """
+    values = parameter_values(model, params)
+    signals = _signals(model, road, values, input)
+    t = time_grid(t_end, dt)
+    mod = load_generated(model)
+    step = default_max_step(signals, t_end) if max_step is None else max_step
+    M, B1 = mod.mass_matrix(**values), mod.input_rate_matrix(**values)
+    MinvB1 = np.linalg.solve(M, B1)
+    nq = M.shape[0]
+
+    def fun(time, x):
+        return mod.rhs(x, signals.value(time), signals.rate(time), **values)
+
+    def jac(time, x):
+        return mod.rhs_jacobian(x, signals.value(time), signals.rate(time), **values)
+
+    kwargs = {"jac": jac} if method in ("Radau", "BDF", "LSODA") else {}
+    cuts = [b for b in signals.breakpoints() if 0 < b < t[-1]]
+    edges = [0.0] + sorted(set(cuts)) + [float(t[-1])]
+    jumps = dict(signals.jumps())
+    x = np.zeros(2 * nq)
+    states = np.zeros((t.size, 2 * nq))
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        if lo in jumps:
+            x = x.copy()
+            x[nq:] += MinvB1 @ jumps[lo]
+        if hi <= lo:
+            continue
+        mask = (t >= lo) & ((t <= hi) if hi == edges[-1] else (t < hi))
+        times = t[mask]
+        extra = times.size == 0 or times[-1] < hi
+        t_eval = np.append(times, hi) if extra else times
+        bound = step if signals.varies(lo, hi) else np.inf
+        sol = solve_ivp(fun, (lo, hi), x, method=method, t_eval=t_eval, max_step=bound, rtol=rtol, atol=atol,
+                        **kwargs)
+        if sol.status < 0:
+            raise SymvehError(f"solve_ivp ({method}) failed between {lo:g} and {hi:g} s: {sol.message}; "
+                              "try method=Radau or a smaller max_step.")
+        states[mask] = (sol.y[:, :-1] if extra else sol.y).T
+        x = sol.y[:, -1]
+    u = signals.value(t)
+    lin = states.copy()
+    lin[:, nq:] -= u @ MinvB1.T
+    A, B, C, D = mod.state_space(**values)
+    idx = _select(model, outputs)
+    y = lin @ C[idx].T + u @ D[idx].T
+    return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
+                        tuple(model.outputs[i].unit for i in idx), f"solve_ivp:{method}", signals.describe())
+
+
+def parse_time(text: str, name: str) -> float:
+    """A time from the command line (``10``, ``10 s``, ``50ms``) in seconds."""
+    return to_si(text, "s", name)

@@ -1,0 +1,73 @@
+"""``symveh bode``: gain and phase of one input/output pair from the exact transfer function."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from symveh.cli_support import emit, load_model_arg
+from symveh.errors import SymvehError
+
+
+def register(sub, parents) -> None:
+    """Add ``bode`` to the command line."""
+    p = sub.add_parser("bode", parents=[parents.common, parents.settable, parents.as_json],
+                       help="frequency response of one input/output pair, with its resonance peaks")
+    p.add_argument("model")
+    p.add_argument("--input", required=True, help="input name")
+    p.add_argument("--output", required=True, help="output name")
+    p.add_argument("--f-min", default="0.1", help="lowest frequency, Hz if bare (default 0.1; or e.g. 1rad/s)")
+    p.add_argument("--f-max", default="100", help="highest frequency, Hz if bare (default 100; or e.g. 600rad/s)")
+    p.add_argument("--points", type=int, default=500, help="log-spaced frequencies (default 500)")
+    p.add_argument("--rad", action="store_true", help="plot and print against rad/s instead of Hz")
+    p.add_argument("--plot", metavar="FILE", help="write the Bode plot as PNG")
+    p.add_argument("--csv", metavar="FILE", help="write f, w, gain, gain in dB and phase as CSV")
+    p.set_defaults(func=cmd_bode)
+
+
+def angular_frequency(text: str, name: str) -> float:
+    """``text`` in Hz (bare or with a frequency unit) or in rad/s (a unit with ``rad``), as rad/s.
+
+    pint treats the radian as dimensionless, so ``1 Hz`` would convert to ``1 rad/s``;
+    the two are told apart by the text instead.
+    """
+    from symveh.units import to_si
+
+    if "rad" in text:
+        return to_si(text, "rad/s", name)
+    return 2 * np.pi * to_si(text, "Hz", name)
+
+
+def cmd_bode(args) -> int:
+    """Print the resonances (or the JSON contract) and write the plot and CSV asked for."""
+    from symveh import numeric
+    from symveh.analysis import export, frequency
+    model = load_model_arg(args)
+    values = numeric.parse_settings(model, args.set)
+    lo, hi = angular_frequency(args.f_min, "--f-min"), angular_frequency(args.f_max, "--f-max")
+    if not 0 < lo < hi:
+        raise SymvehError(f"frequency range {args.f_min} to {args.f_max} is empty; give 0 < --f-min < --f-max.")
+    if args.points < 2:
+        raise SymvehError("--points must be at least 2; give e.g. --points 500.")
+    response = frequency.frequency_response(model, args.input, args.output, np.geomspace(lo, hi, args.points), values)
+    data = response.to_json()
+    data["parameters"] = values
+    lines = [f"{args.output}/{args.input} of {model.name} [{response.unit}], {args.points} points "
+             f"from {lo / (2 * np.pi):.4g} to {hi / (2 * np.pi):.4g} Hz (exact transfer function)",
+             f"  gain at {response.f_hz[0]:.4g} Hz: {response.magnitude[0]:.6g} ({response.magnitude_db[0]:.4g} dB)"]
+    peaks = response.resonances()
+    lines += [f"  resonance {r.f_hz:.5g} Hz ({r.w:.5g} rad/s): gain {r.gain:.6g} ({r.gain_db:.4g} dB)" for r in peaks]
+    if not peaks:
+        lines.append("  no resonance peak")
+    if args.csv:
+        cols = {"f": response.f_hz, "w": response.w, "gain": response.magnitude, "gain_db": response.magnitude_db,
+                "phase": response.phase_deg}
+        data["csv"] = str(export.write_csv(args.csv, cols, {"f": "Hz", "w": "rad/s", "gain": response.unit,
+                                                             "gain_db": "dB", "phase": "deg"}))
+        lines.append(f"wrote {data['csv']}")
+    if args.plot:
+        from symveh.analysis import plots
+
+        data["plot"] = str(plots.save(plots.bode(response, hz=not args.rad), args.plot))
+        lines.append(f"wrote {data['plot']}")
+    emit(data, args.json, "\n".join(lines))
+    return 0

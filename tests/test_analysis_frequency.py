@@ -1,0 +1,77 @@
+"""Frequency responses from exact TF coefficients, resonances, transmissibility."""
+
+from __future__ import annotations
+
+import control
+import numpy as np
+import pytest
+
+from symveh import SymvehError, load_model, numeric
+from symveh.analysis.frequency import frequency_response, resonances, transmissibility
+from tests.conftest import ROOT
+
+
+def test_smd_gain_and_phase_closed_form():
+    """REFERENCE smd: |G| = 1/sqrt((k - m w^2)^2 + (c w)^2), phase = -atan2(c w, k - m w^2)."""
+    w = np.logspace(-1, 3, 200)
+    r = frequency_response(load_model("smd", ROOT), "F", "x", w)
+    m, c, k = 1.0, 4.0, 400.0
+    assert np.allclose(r.magnitude, 1 / np.sqrt((k - m * w**2) ** 2 + (c * w) ** 2), rtol=1e-12)
+    assert np.allclose(np.radians(r.phase_deg), -np.arctan2(c * w, k - m * w**2), atol=1e-12)
+    assert np.allclose(r.magnitude_db, 20 * np.log10(r.magnitude))
+
+
+def test_smd_resonance_is_the_exact_maximum():
+    """d|G|^2/dw^2 = 0 of the REFERENCE formula: w_r = sqrt(k/m - c^2/(2 m^2))."""
+    r = frequency_response(load_model("smd", ROOT), "F", "x", [1.0])
+    (peak,) = r.resonances()
+    assert peak.w == pytest.approx(np.sqrt(400 - 16 / 2), rel=1e-12)
+    assert peak.gain == pytest.approx(1 / np.sqrt((400 - peak.w**2) ** 2 + (4 * peak.w) ** 2), rel=1e-12)
+
+
+def test_no_resonance_when_heavily_damped():
+    assert frequency_response(load_model("smd", ROOT), "F", "x", [1.0], {"c": 40.0}).resonances() == []
+
+
+@pytest.mark.parametrize("name, inp, out", [("quarter_car", "z_r", "body_acceleration"),
+                                            ("half_car_4dof", "y_r", "pitch_acceleration"),
+                                            ("quarter_bus", "U", "Y1")])
+def test_agrees_with_control_frequency_response_on_the_state_space(name, inp, out):
+    model = load_model(name, ROOT)
+    w = np.logspace(-1, 3, 300)
+    sys = numeric.state_space(model)
+    ref = control.frequency_response(sys[model.output_index(out), model.input_index(inp)], w).complex
+    mine = frequency_response(model, inp, out, w).H
+    assert np.allclose(mine, np.squeeze(ref), rtol=1e-8)
+
+
+def test_quarter_car_body_resonance_near_its_coupled_mode():
+    """REFERENCE R4: the coupled body mode is 16.99 rad/s undamped; with zeta ~ 0.9 the z_s peak moves up."""
+    r = frequency_response(load_model("quarter_car", ROOT), "z_r", "z_s", np.logspace(0, 3, 20000))
+    peaks = r.resonances()
+    grid_peak = r.w[np.argmax(r.magnitude)]
+    assert peaks[0].w == pytest.approx(grid_peak, rel=1e-3)
+    assert peaks[0].gain == pytest.approx(np.max(r.magnitude), rel=1e-6)
+
+
+def test_hz_and_batch():
+    model = load_model("smd", ROOT)
+    r = frequency_response(model, "F", "x", [1.0, 2.0], {"k": np.array([100.0, 400.0, 900.0])}, hz=True)
+    assert r.H.shape == (3, 2)
+    assert r.w.tolist() == pytest.approx([2 * np.pi, 4 * np.pi])
+    one = frequency_response(model, "F", "x", [1.0, 2.0], {"k": 900.0}, hz=True)
+    assert np.allclose(r.H[2], one.H)
+
+
+def test_transmissibility_is_unity_at_low_frequency_and_needs_matching_units():
+    model = load_model("quarter_car", ROOT)
+    assert transmissibility(model, "z_r", "z_s", [1e-3])[0] == pytest.approx(1.0, rel=1e-6)
+    with pytest.raises(SymvehError, match="unit"):
+        transmissibility(model, "z_r", "body_acceleration", [1.0])
+
+
+def test_resonances_of_a_pure_denominator():
+    # 1 / (s^2 + 2 zeta s + 1) with zeta = 0.1: peak at sqrt(1 - 2 zeta^2), gain 1 / (2 zeta sqrt(1 - zeta^2))
+    (p,) = resonances([1.0], [1.0, 0.2, 1.0])
+    assert p.w == pytest.approx(np.sqrt(0.98))
+    assert p.gain == pytest.approx(1 / (0.2 * np.sqrt(0.99)))
