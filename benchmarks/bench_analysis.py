@@ -2,7 +2,7 @@
 
 Measured (all in one run, best of ``--repeat`` wall times with ``time.perf_counter``)
 -------------------------------------------------------------------------------------
-For quarter_car and half_car_4dof (there is no full_car model yet):
+For quarter_car, half_car_4dof and full_car:
 
 1. **sim 1** -- one design, 10 s at 1 kHz (10,001 samples) of a 50 ms half-sine
    bump (front road input; the half car gets the rear one 0.25 s later):
@@ -55,6 +55,7 @@ ROOT = Path(__file__).resolve().parent.parent
 CASES = {
     "quarter_car": {"stiffness": "k_s", "bode": ("z_r", "body_acceleration")},
     "half_car_4dof": {"stiffness": "k_f", "bode": ("y_f", "body_acceleration")},
+    "full_car": {"stiffness": "k_sf", "bode": ("r_fl", "seat_acceleration")},
 }
 
 

@@ -109,3 +109,15 @@ def test_parse_road(text, kind, attr, value):
 def test_parse_road_errors_name_the_problem(text, words):
     with pytest.raises(SymvehError, match=words):
         parse_road(text)
+
+
+def test_full_car_rear_corners_follow_the_front_ones_by_the_wheelbase():
+    from symveh.analysis.roads import Bump, apply_excitation
+
+    car = load_model("full_car")
+    signals = apply_excitation(car, Bump(height=0.05, length=0.5, speed=10.0, start=1.0), car.defaults)
+    t = np.array([1.025, 1.025 + (1.4 + 1.7) / 10.0])
+    u = signals.value(t)
+    fl, rl = car.input_index("r_fl"), car.input_index("r_rl")
+    assert u[0, fl] == pytest.approx(0.05) and u[0, car.input_index("r_fr")] == pytest.approx(0.05)
+    assert u[1, rl] == pytest.approx(0.05) and u[0, rl] == 0.0

@@ -393,7 +393,7 @@ def target_inputs(model: Model, input: str | None = None) -> list[str]:
     if not roads:
         names = ", ".join(u.name for u in model.inputs)
         raise SymvehError(f"model {model.name!r} has no road input (an input in m); choose one with --input ({names}).")
-    if len(roads) > 2:
+    if len(roads) not in (1, 2, 4):
         raise SymvehError(f"model {model.name!r} has {len(roads)} road inputs; choose one with --input.")
     return roads
 
@@ -405,7 +405,9 @@ def apply_excitation(
 
     With ``input`` the excitation drives that input alone, undelayed.  Without
     it, it drives the road input(s); with a front and a rear road input (a
-    half car) the rear one is the front one delayed by ``(a + b) / V``.
+    half car) the rear one is the front one delayed by ``(a + b) / V``; with
+    four (a full car, declared fl, fr, rl, rr) both tracks get the same profile
+    and the rear pair the same delay.
 
     Parameters
     ----------
@@ -424,8 +426,12 @@ def apply_excitation(
     targets = target_inputs(model, input)
     if len(targets) == 1:
         return InputSignals(names, excitation, {targets[0]: 0.0})
-    return InputSignals(names, excitation, {targets[0]: 0.0,
-                                            targets[1]: wheelbase_delay(model, params, excitation.speed)})
+    delay = wheelbase_delay(model, params, excitation.speed)
+    if len(targets) == 2:
+        return InputSignals(names, excitation, {targets[0]: 0.0, targets[1]: delay})
+    # Four corners declared front-left, front-right, rear-left, rear-right: both tracks see the same
+    # profile (no left/right offset), the rear pair l/V after the front pair.
+    return InputSignals(names, excitation, dict(zip(targets, (0.0, 0.0, delay, delay))))
 
 
 # --------------------------------------------------------------------------- the --road text
