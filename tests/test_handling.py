@@ -178,3 +178,12 @@ def test_derivatives_command_lists_the_six_with_meanings(cli):
     assert "control" in data["Y_delta"]["meaning"] and "damping" in data["N_r"]["meaning"]
     status, out, _ = cli("derivatives", "bicycle", "--format", "latex")
     assert status == 0 and r"\dot\beta" in out and r"\delta" in out
+
+
+def test_verify_knows_the_derivatives_and_the_stability_factor(cli):
+    status, out, _ = cli("verify", "bicycle", "N_r", "(a^2 C_F + b^2 C_R)/V")
+    assert status == 0 and "EQUAL" in out
+    status, out, _ = cli("verify", "bicycle", "K", "m (b C_R - a C_F)/((a+b)^2 C_F C_R)")
+    assert status == 1 and "SIGN" in out
+    status, out, _ = cli("verify", "bicycle", "Y_r", "(a C_F + b C_R)/V")
+    assert status == 1 and "NOT EQUAL" in out

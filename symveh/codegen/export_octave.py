@@ -1,0 +1,71 @@
+"""Export a model's state space and transfer functions as MATLAB/Octave function files.
+
+Two files, each one function of the parameters in declared order (see
+:mod:`symveh.codegen.export_c` for the shared plan and its single CSE pass)::
+
+    [A, B, C, D] = smd_state_space(m, c, k)
+    [den, num] = smd_tf_coefficients(m, c, k)
+
+``den`` is a row vector, highest power of ``s`` first; ``num(i, j, :)`` is the
+numerator of output ``i`` over input ``j``, zero-padded to ``den``'s length, so
+``tf(squeeze(num(i, j, :))', den)`` is one transfer function.
+"""
+
+from __future__ import annotations
+
+from sympy.printing.octave import OctaveCodePrinter
+
+from symveh.codegen.export_c import ExportPlan, plan
+from symveh.derivation import derive
+from symveh.model import Model
+
+
+def _index(flat: int, shape: tuple[int, ...]) -> str:
+    """1-based Octave subscripts of a row-major flat index."""
+    subs = []
+    for size in reversed(shape):
+        subs.append(flat % size + 1)
+        flat //= size
+    return ", ".join(str(i) for i in reversed(subs))
+
+
+def _zeros(shape: tuple[int, ...]) -> str:
+    dims = list(shape) if len(shape) > 1 else [1, shape[0]]
+    return f"zeros({', '.join(str(n) for n in dims)})"
+
+
+def render_octave_files(model: Model) -> dict[str, str]:
+    """File name -> source of the ``.m`` function files for ``model``.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> sorted(render_octave_files(load_model("smd")))
+    ['smd_state_space.m', 'smd_tf_coefficients.m']
+    """
+    p: ExportPlan = plan(derive(model))
+    printer = OctaveCodePrinter({"inline": True})
+    files = {}
+    for fn in p.functions:
+        name = f"{model.name}_{fn.name}"
+        outs = ", ".join(o.name for o in fn.outputs)
+        lines = [f"function [{outs}] = {name}({', '.join(p.params)})"]
+        lines += [f"  % {fn.summary}."] + [f"  % {line}".rstrip() for line in p.header_lines()]
+        lines += [f"  {lhs} = {printer.doprint(rhs)};" for lhs, rhs in fn.temporaries]
+        for o in fn.outputs:
+            lines.append(f"  {o.name} = {_zeros(o.shape)};")
+            for k, e in enumerate(o.entries):
+                if e != 0:
+                    sub = _index(k, o.shape) if len(o.shape) > 1 else f"1, {k + 1}"
+                    lines.append(f"  {o.name}({sub}) = {printer.doprint(e)};")
+        lines.append("end")
+        files[f"{name}.m"] = "\n".join(lines) + "\n"
+    return files
+
+
+def render_octave(model: Model) -> str:
+    """All function files in one text, each preceded by a ``%% file: NAME`` line (for printing)."""
+    return "\n".join(f"%% file: {name}\n{text}" for name, text in render_octave_files(model).items())
+
+
+

@@ -1,0 +1,59 @@
+"""``symveh export MODEL --lang octave|c|julia``: state space and transfer functions for other tools."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from symveh.cli_support import Parents, load_model_arg
+
+LANGUAGES = ("octave", "c", "julia")
+
+
+def render(model, lang: str) -> dict[str, str]:
+    """File name -> text of the export of ``model`` in ``lang``."""
+    if lang == "c":
+        from symveh.codegen.export_c import render_c
+
+        return {f"{model.name}.c": render_c(model)}
+    if lang == "julia":
+        from symveh.codegen.export_julia import render_julia
+
+        return {f"{model.name}.jl": render_julia(model)}
+    from symveh.codegen.export_octave import render_octave_files
+
+    return render_octave_files(model)
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    """Print the export, or write its file(s) into the folder ``--output``."""
+    from symveh.errors import SymvehError
+
+    files = render(load_model_arg(args), args.lang)
+    if not args.output:
+        for name, text in files.items():
+            if len(files) > 1:
+                sys.stdout.write(f"%% file: {name}\n")
+            sys.stdout.write(text)
+        return 0
+    folder = Path(args.output)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        for name, text in files.items():
+            (folder / name).write_text(text)
+    except OSError as exc:
+        raise SymvehError(f"cannot write into {folder}: {exc.strerror}; give a writable folder.") from None
+    for name in files:
+        print(f"wrote {folder / name}")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
+    """Add the ``export`` subcommand."""
+    p = sub.add_parser("export", parents=[parents.common],
+                       help="state-space and transfer-function functions in Octave/MATLAB, C or Julia")
+    p.add_argument("model", help="built-in model name or path to a model file")
+    p.add_argument("--lang", choices=LANGUAGES, required=True)
+    p.add_argument("--output", "-o", metavar="DIR", help="folder to write the file(s) into (default: print)")
+    p.set_defaults(func=cmd_export)

@@ -1,0 +1,36 @@
+"""``symveh verify MODEL TARGET EXPRESSION``: check hand algebra against the derivation.
+
+Exit status 0 when equal (or equal up to a factor for an equation or a
+characteristic polynomial), 1 when not, 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from symveh.cli_support import Parents, emit, load_model_arg
+
+
+def cmd_verify(args: argparse.Namespace) -> int:
+    """Compare the expression with the target; print the verdict."""
+    from symveh.verify import verify
+
+    verdict = verify(load_model_arg(args), args.target, args.expression, seed=args.seed)
+    emit(verdict.to_json(), args.json, verdict.describe())
+    return verdict.exit_code
+
+
+def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
+    """Add the ``verify`` subcommand."""
+    p = sub.add_parser(
+        "verify", parents=[parents.common, parents.as_json],
+        help="check a hand-derived expression against the derivation (exit 0 equal, 1 not)",
+        description="Targets: eom:Q, T, V, D, M|C|K|B0|B1|A|B|C_ss|D_ss[i,j], tf:IN->OUT, dc:IN->OUT, charpoly, "
+                    "wn, wn:i, zeta, wd, and model-specific ones. Write derivatives with primes (z_s', z_s''), "
+                    "s for the Laplace variable, ^ or ** for powers; implicit multiplication is allowed.",
+    )
+    p.add_argument("model", help="built-in model name or path to a model file")
+    p.add_argument("target", help="what to compare with, e.g. eom:z_s, K[0,1], tf:z_r->travel, charpoly, wn:0")
+    p.add_argument("expression", help="the expression as written by hand, e.g. \"-k_s\" or \"m_s z_s'' = ...\"")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random parameter points (default 0)")
+    p.set_defaults(func=cmd_verify)

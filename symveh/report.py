@@ -1,0 +1,387 @@
+"""The whole derivation of a model, step by step, as LaTeX, Markdown or HTML.
+
+:func:`report` builds one list of blocks (headings, paragraphs, display math,
+tables, preformatted text) and renders it in the chosen format:
+
+1. the model: title, description (its free-body sketch), parameters with units
+   and descriptions, coordinates, inputs and outputs;
+2. free-body forces on each body, as written in the model;
+3. the Newton equations;
+4. T, V, D and the generalized forces, the Lagrange terms of each coordinate
+   and the Lagrange equations; their agreement with the Newton form;
+5. the linear model M, C, K, B0, B1 about the static equilibrium;
+6. the state space A, B, C, D with its states;
+7. transfer functions in compact form over the common denominator;
+8. modes at the default parameters;
+9. every check with its result.
+
+Equations are in dotted notation (:func:`sympy.physics.vector.printing.vlatex`).
+LaTeX output is a complete document needing only ``amsmath`` and ``amssymb``;
+HTML output uses MathJax delimiters ``\\(..\\)`` and ``\\[..\\]`` and loads
+MathJax from a CDN.
+"""
+
+from __future__ import annotations
+
+import html
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.physics.vector.printing import vlatex
+
+from symveh.derivation import Derivation, derive
+from symveh.errors import SymvehError
+from symveh.model import Model, t
+from symveh.transfer import s
+
+#: Formats :func:`report` writes.
+FORMATS = ("latex", "markdown", "html")
+
+#: A transfer-function numerator coefficient with more operations than this is
+#: printed expanded (``factor`` on half_car_4dof's 16 numerators takes seconds).
+FACTOR_MAX_OPS = 40
+
+#: Polynomials with more terms (over all coefficients, expanded) are not typeset:
+#: the report names their size and the command that prints them.
+PRINT_MAX_TERMS = 150
+
+MATHJAX = "https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"
+
+
+@dataclass(frozen=True)
+class Block:
+    """One piece of a report.
+
+    ``kind`` is ``heading`` (``level``, ``text``), ``text`` (``text`` may hold
+    inline math ``$...$``), ``math`` (``text`` is one LaTeX display formula),
+    ``table`` (``header`` and ``rows``; a cell starting and ending with ``$``
+    is math) or ``pre`` (verbatim ``text``).
+    """
+
+    kind: str
+    text: str = ""
+    level: int = 2
+    header: tuple = ()
+    rows: tuple = ()
+
+
+def _math(expr: sp.Basic) -> str:
+    return vlatex(expr)
+
+
+def _plain_latex(expr: sp.Basic) -> str:
+    return sp.latex(expr)
+
+
+def _size(poly: sp.Poly) -> int:
+    return sum(len(sp.Add.make_args(c)) for c in poly.coeffs())
+
+
+def _compact_poly(poly: sp.Poly) -> sp.Expr:
+    """A polynomial in ``s`` with each coefficient factored when that is cheap."""
+    terms = []
+    for (k,), c in poly.terms():
+        c = sp.factor(c) if sp.count_ops(c) <= FACTOR_MAX_OPS else sp.factor_terms(c)
+        terms.append(c * s**k)
+    return sp.Add(*terms)
+
+
+def _lagrange_steps(d: Derivation) -> list[Block]:
+    m = d.model
+    T, V, D = m.kinetic, m.potential, m.dissipation
+    blocks = []
+    for q, Q, residual in zip(m.coordinates, m.generalized_forces, d.lagrange.residuals):
+        f = q.function
+        dT = sp.diff(T, f.diff(t))
+        lines = [
+            rf"\frac{{\partial T}}{{\partial {vlatex(f.diff(t))}}} &= {_math(dT)}",
+            rf"\frac{{d}}{{dt}}\frac{{\partial T}}{{\partial {vlatex(f.diff(t))}}} &= {_math(sp.expand(dT.diff(t)))}",
+            rf"\frac{{\partial T}}{{\partial {vlatex(f)}}} &= {_math(sp.expand(sp.diff(T, f)))}",
+            rf"\frac{{\partial V}}{{\partial {vlatex(f)}}} &= {_math(sp.expand(sp.diff(V, f)))}",
+            rf"\frac{{\partial D}}{{\partial {vlatex(f.diff(t))}}} &= {_math(sp.expand(sp.diff(D, f.diff(t))))}",
+            rf"Q_{{{vlatex(f)}}} &= {_math(Q)}",
+            rf"{_math(residual)} &= 0",
+        ]
+        blocks.append(Block("text", f"Coordinate ${vlatex(f)}$: "
+                            r"$\frac{d}{dt}\frac{\partial T}{\partial \dot q} - \frac{\partial T}{\partial q}"
+                            r" + \frac{\partial V}{\partial q} + \frac{\partial D}{\partial \dot q} = Q$ gives"))
+        blocks.append(Block("math", r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"))
+    return blocks
+
+
+def _modes_blocks(model: Model) -> list[Block]:
+    from symveh import numeric
+
+    try:
+        modes = numeric.modes(model)
+    except SymvehError as exc:  # no generated module for a loose model file
+        return [Block("text", f"Modes not computed: {exc}")]
+    rows = []
+    for wn, hz, shape in zip(modes.undamped_wn_rad_s, modes.undamped_wn_hz, modes.mode_shapes):
+        rows.append((f"{wn:.6g}", f"{hz:.5g}", ", ".join(f"{v:+.4g}" for v in shape)))
+    blocks = [
+        Block("text", "Undamped natural frequencies from $\\det(K - \\omega^2 M) = 0$ at the default parameters "
+                      f"(mode shapes in the coordinate order {', '.join(modes.coordinates)}, largest component +1):"),
+        Block("table", header=("omega_n [rad/s]", "f_n [Hz]", "mode shape"), rows=tuple(rows)),
+    ]
+    prow = tuple((f"{p.real:+.6g} {p.imag:+.6g}j", f"{wn:.6g}", f"{z:.4g}")
+                 for p, wn, z in zip(modes.poles, modes.wn_rad_s, modes.zeta))
+    blocks += [Block("text", "Poles (eigenvalues of A) with their natural frequency and damping ratio:"),
+               Block("table", header=("pole", "omega [rad/s]", "zeta"), rows=prow)]
+    return blocks
+
+
+def _transfer_blocks(d: Derivation) -> list[Block]:
+    m, tf = d.model, d.transfer
+    out = [Block("heading", "Transfer functions")]
+    out.append(Block("text", r"Exact, from the impedance matrix $Z(s) = M s^2 + C s + K$ by Cramer's rule, over "
+                             r"the common denominator"))
+    if _size(tf.den) <= PRINT_MAX_TERMS:
+        out.append(Block("math", rf"\Delta(s) = \det Z(s) = {_plain_latex(_compact_poly(tf.den))}"))
+    else:
+        out.append(Block("text", f"$\\Delta(s) = \\det Z(s)$, of degree {tf.den.degree()} in $s$ with "
+                                 f"{_size(tf.den)} terms in its coefficients (too long to typeset)."))
+    skipped = []
+    for u in m.inputs:
+        for y in m.outputs:
+            num = tf.num[(y.name, u.name)]
+            if _size(num) > PRINT_MAX_TERMS:
+                skipped.append(f"{y.name}/{u.name} ({_size(num)} terms)")
+                continue
+            body = "0" if num.is_zero else rf"\frac{{{_plain_latex(_compact_poly(num))}}}{{\Delta(s)}}"
+            out.append(Block("math", rf"\frac{{{_tex_name(y.name)}}}{{{_tex_name(u.name)}}}(s) = {body}"))
+    if skipped:
+        out.append(Block("text", f"Numerators too long to typeset (more than {PRINT_MAX_TERMS} terms): "
+                                 f"{', '.join(skipped)}; print one with `symveh tf {m.name} --input IN --output OUT`."))
+    return out
+
+
+def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: bool = True) -> list[Block]:
+    """The report's blocks for a derived model.
+
+    Parameters
+    ----------
+    d : Derivation
+    checks : bool
+        Run every check (:func:`symveh.checks.run_checks`) and list the results.
+    modes : bool
+        Compute the modes at the default parameters.
+    transfer : bool
+        Derive and typeset the transfer functions (the full car's 104 numerators
+        take about a minute to derive; those over :data:`PRINT_MAX_TERMS` terms
+        are then only named).
+
+    Returns
+    -------
+    list of Block
+    """
+    m, lin, ss = d.model, d.linear, d.state_space
+    out = [Block("heading", f"{m.name}: {m.title}", level=1)]
+    if m.description.strip():
+        out.append(Block("pre", m.description.strip("\n")))
+    out.append(Block("heading", "Parameters"))
+    out.append(Block("table", header=("symbol", "default", "unit", "constraint", "description"),
+                     rows=tuple((f"${_plain_latex(p.symbol)}$", f"{p.default:g}", p.unit, p.constraint, p.description)
+                                for p in m.params)))
+    out.append(Block("heading", "Signals"))
+    rows = [(f"${vlatex(q.function)}$", "coordinate", q.unit, q.description) for q in m.coordinates]
+    rows += [(f"${vlatex(u.function)}$", "input", u.unit, u.description) for u in m.inputs]
+    rows += [(y.name, f"output ${_math(y.expr)}$", y.unit, y.description) for y in m.outputs]
+    out.append(Block("table", header=("name", "kind", "unit", "description"), rows=tuple(rows)))
+
+    out.append(Block("heading", "Free-body forces"))
+    for eq in m.newton:
+        forces = sp.Add.make_args(eq.rhs)
+        out.append(Block("text", f"On the {eq.body} (coordinate ${vlatex(eq.coordinate)}$), "
+                                 f"{len(forces)} force term(s), from the model's equation (in sympy's term order):"))
+        out.append(Block("table", header=("#", "force"), rows=tuple((str(i + 1), f"${_math(f)}$")
+                                                                   for i, f in enumerate(forces))))
+    out.append(Block("heading", "Newton equations"))
+    out.append(Block("text", "Mass times acceleration equals the sum of the forces, one equation per body:"))
+    out += [Block("math", f"{_math(eq.lhs)} = {_math(eq.rhs)}") for eq in m.newton]
+
+    out.append(Block("heading", "Lagrange equations"))
+    parts = [("T", m.kinetic), ("V", m.potential), ("D", m.dissipation)]
+    out.append(Block("text", "Kinetic energy T, potential energy V and Rayleigh dissipation function D:"))
+    out += [Block("math", f"{name} = {_math(expr)}") for name, expr in parts]
+    out += _lagrange_steps(d)
+
+    out.append(Block("heading", "Agreement"))
+    out.append(Block("text", d.agreement.describe() if d.agreement.agree else
+                     f"The forms DISAGREE: {d.agreement.describe()}"))
+
+    out.append(Block("heading", "Linear model"))
+    point = ", ".join(f"${_plain_latex(k)} = {_plain_latex(v)}$" for k, v in lin.operating_point.items())
+    out.append(Block("text", r"About the static equilibrium (" + point + r"), "
+                     r"$M \ddot q + C \dot q + K q = B_0 u + B_1 \dot u$ with "
+                     f"$q = ({', '.join(vlatex(q.function) for q in m.coordinates)})$ and "
+                     f"$u = ({', '.join(vlatex(u.function) for u in m.inputs)})$; "
+                     f"the linearization is {'exact' if lin.exact else 'approximate'}:"))
+    for name, matrix in (("M", lin.M), ("C", lin.C), ("K", lin.K), ("B_0", lin.B0), ("B_1", lin.B1)):
+        out.append(Block("math", f"{name} = {_plain_latex(matrix)}"))
+
+    out.append(Block("heading", "State space"))
+    out.append(Block("text", r"$\dot x = A x + B u$, $y = C x + D u$ with the states:"))
+    out.append(Block("table", header=("state", "what it is"),
+                     rows=tuple((n, desc) for n, desc in zip(ss.states, ss.state_descriptions))))
+    out.append(Block("text", f"and the outputs {', '.join(ss.outputs)}:"))
+    for name, matrix in (("A", ss.A), ("B", ss.B), ("C", ss.C), ("D", ss.D)):
+        out.append(Block("math", f"{name} = {_plain_latex(matrix)}"))
+
+    if transfer:
+        out += _transfer_blocks(d)
+    if modes:
+        out.append(Block("heading", "Modes"))
+        out += _modes_blocks(m)
+
+    if checks:
+        from symveh.checks import run_checks
+
+        outcomes = run_checks(m)
+        failed = sum(not o.passed for o in outcomes)
+        out.append(Block("heading", "Checks"))
+        out.append(Block("text", f"{len(outcomes) - failed} of {len(outcomes)} checks pass."))
+        out.append(Block("table", header=("check", "result", "what", "detail"),
+                         rows=tuple((o.name, "PASS" if o.passed else "FAIL", o.description, o.detail)
+                                    for o in outcomes)))
+    return out
+
+
+def _tex_name(name: str) -> str:
+    """A signal name as LaTeX (``z_s`` -> ``z_{s}``, ``travel`` -> ``\\mathrm{travel}``)."""
+    return sp.latex(sp.Symbol(name)) if len(name.split("_")[0]) <= 2 else rf"\mathrm{{{_escape_tex(name)}}}"
+
+
+# ----------------------------------------------------------------------------- renderers
+
+_TEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
+                "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}"}
+
+
+def _escape_tex(text: str) -> str:
+    return "".join(_TEX_SPECIAL.get(ch, ch) for ch in text)
+
+
+def _split_inline(text: str) -> list[tuple[bool, str]]:
+    """``text`` split into (is_math, piece) at ``$`` delimiters."""
+    pieces = text.split("$")
+    if len(pieces) % 2 == 0:
+        raise ValueError(f"unbalanced $ in {text!r}")
+    return [(i % 2 == 1, p) for i, p in enumerate(pieces)]
+
+
+def _tex_text(text: str) -> str:
+    return "".join(f"${p}$" if is_math else _escape_tex(p) for is_math, p in _split_inline(text))
+
+
+def render_latex(blocks: list[Block]) -> str:
+    """A complete LaTeX document (``article``, ``amsmath``, ``amssymb``)."""
+    out = [r"\documentclass[10pt]{article}", r"\usepackage{amsmath}", r"\usepackage{amssymb}",
+           r"\setlength{\parindent}{0pt}", r"\allowdisplaybreaks", r"\begin{document}"]
+    for b in blocks:
+        if b.kind == "heading":
+            cmd = {1: "section*", 2: "subsection*"}.get(b.level, "subsubsection*")
+            out.append(rf"\{cmd}{{{_tex_text(b.text)}}}")
+        elif b.kind == "text":
+            out += [_tex_text(b.text), ""]
+        elif b.kind == "math":
+            out += [r"\begin{equation*}", b.text, r"\end{equation*}"]
+        elif b.kind == "pre":
+            out += [r"\begin{verbatim}", b.text.replace(r"\end{verbatim}", r"\end {verbatim}"), r"\end{verbatim}"]
+        elif b.kind == "table":
+            cols = len(b.header)
+            out += [r"\begin{tabular}{" + "l" * (cols - 1) + "p{0.45\\textwidth}}",
+                    " & ".join(_tex_text(h) for h in b.header) + r" \\ \hline"]
+            out += [" & ".join(_tex_text(c) for c in row) + r" \\" for row in b.rows]
+            out += [r"\end{tabular}", ""]
+    out.append(r"\end{document}")
+    return "\n".join(out) + "\n"
+
+
+def _md_cell(text: str) -> str:
+    return text.replace("|", r"\|").replace("\n", " ")
+
+
+def render_markdown(blocks: list[Block]) -> str:
+    """Markdown with ``$...$`` inline and ``$$...$$`` display math."""
+    out = []
+    for b in blocks:
+        if b.kind == "heading":
+            out += ["#" * b.level + " " + b.text, ""]
+        elif b.kind == "text":
+            out += [b.text, ""]
+        elif b.kind == "math":
+            out += ["$$", b.text, "$$", ""]
+        elif b.kind == "pre":
+            out += ["```", b.text, "```", ""]
+        elif b.kind == "table":
+            out.append("| " + " | ".join(_md_cell(h) for h in b.header) + " |")
+            out.append("|" + "---|" * len(b.header))
+            out += ["| " + " | ".join(_md_cell(c) for c in row) + " |" for row in b.rows]
+            out.append("")
+    return "\n".join(out)
+
+
+def _html_text(text: str) -> str:
+    return "".join(rf"\({html.escape(p)}\)" if is_math else html.escape(p) for is_math, p in _split_inline(text))
+
+
+def render_html(blocks: list[Block], title: str = "symveh report") -> str:
+    """A standalone HTML page; math in MathJax delimiters, MathJax from a CDN."""
+    out = ["<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
+           f"<title>{html.escape(title)}</title>",
+           f'<script id="MathJax-script" async src="{MATHJAX}"></script>',
+           "<style>body{font-family:sans-serif;max-width:70em;margin:auto;padding:1em}"
+           "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}"
+           ".math{overflow-x:auto}</style>",
+           "</head>", "<body>"]
+    for b in blocks:
+        if b.kind == "heading":
+            out.append(f"<h{b.level}>{html.escape(b.text)}</h{b.level}>")
+        elif b.kind == "text":
+            out.append(f"<p>{_html_text(b.text)}</p>")
+        elif b.kind == "math":
+            out.append(f'<div class="math">\\[{html.escape(b.text)}\\]</div>')
+        elif b.kind == "pre":
+            out.append(f"<pre>{html.escape(b.text)}</pre>")
+        elif b.kind == "table":
+            out.append("<table>")
+            out.append("<tr>" + "".join(f"<th>{_html_text(h)}</th>" for h in b.header) + "</tr>")
+            out += ["<tr>" + "".join(f"<td>{_html_text(c)}</td>" for c in row) + "</tr>" for row in b.rows]
+            out.append("</table>")
+    out += ["</body>", "</html>"]
+    return "\n".join(out) + "\n"
+
+
+def report(model: Model, fmt: str = "markdown", *, checks: bool = True, modes: bool = True,
+           transfer: bool = True) -> str:
+    """The whole derivation of ``model`` as one document.
+
+    Parameters
+    ----------
+    model : Model
+    fmt : str
+        ``latex``, ``markdown`` or ``html``.
+    checks, modes, transfer : bool
+        Include the checks' results, the modes (both need the generated
+        module) and the transfer functions.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> text = report(load_model("smd"), "markdown", checks=False, modes=False)
+    >>> "## Newton equations" in text
+    True
+    """
+    if fmt not in FORMATS:
+        raise SymvehError(f"report format {fmt!r} is unknown; use one of {', '.join(FORMATS)}.")
+    blocks = build(derive(model), checks=checks, modes=modes, transfer=transfer)
+    if fmt == "latex":
+        return render_latex(blocks)
+    if fmt == "html":
+        return render_html(blocks, f"{model.name}: {model.title}")
+    return render_markdown(blocks)
