@@ -58,13 +58,19 @@ def minor_expansion(rows: list[list], zero: Any, one: Any) -> Any:
     return layer.get((1 << n) - 1, zero)
 
 
+def _ring_determinant(matrix: sp.Matrix) -> tuple[Any, Any]:
+    """The determinant as an element of the matrix's own sympy domain, and that domain."""
+    dm = DomainMatrix.from_Matrix(matrix)
+    ring = dm.domain
+    return minor_expansion(dm.to_list(), ring.zero, ring.one), ring
+
+
 def determinant(matrix: sp.Matrix) -> sp.Expr:
     """Exact, expanded determinant of a polynomial matrix (see :func:`minor_expansion`)."""
     if matrix.rows == 0:
         return sp.S.One
-    dm = DomainMatrix.from_Matrix(matrix)
-    ring = dm.domain
-    return sp.expand(ring.to_sympy(minor_expansion(dm.to_list(), ring.zero, ring.one)))
+    value, ring = _ring_determinant(matrix)
+    return sp.expand(ring.to_sympy(value))
 
 
 def determinant_poly(matrix: sp.Matrix) -> sp.Poly:
@@ -76,9 +82,7 @@ def determinant_poly(matrix: sp.Matrix) -> sp.Poly:
     """
     if matrix.rows == 0:
         return sp.Poly(1, s)
-    dm = DomainMatrix.from_Matrix(matrix)
-    ring = dm.domain
-    value = minor_expansion(dm.to_list(), ring.zero, ring.one)
+    value, ring = _ring_determinant(matrix)
     gens = getattr(ring, "symbols", ())
     if s not in gens or not hasattr(value, "terms"):
         return sp.Poly(sp.expand(ring.to_sympy(value)), s)

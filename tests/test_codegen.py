@@ -20,6 +20,7 @@ from hypothesis import strategies as st
 from symveh import derive, load_model
 from symveh.codegen import files
 from symveh.codegen.files import check_generated, load_generated
+from symveh.codegen.numeric_tf import EXPANDED_TF_MAX_DOF
 
 
 def _symbolic(d):
@@ -35,7 +36,7 @@ def _close(got, want, rtol=1e-11):
     return np.all(np.abs(np.asarray(got) - want) <= rtol * max(float(np.max(np.abs(want), initial=0.0)), 1e-300))
 
 
-LARGE = [n for n in MODEL_NAMES if len(load_model(n).coordinates) > 4]
+LARGE = [n for n in MODEL_NAMES if len(load_model(n).coordinates) > EXPANDED_TF_MAX_DOF]
 SMALL = [n for n in MODEL_NAMES if n not in LARGE]
 
 
@@ -67,8 +68,9 @@ def _compare_generated_with_symbolic(name, scale):
     assert _close(mod.tf_den(**point), den)
     num = mod.tf_num(**point)
     # Large models: the numerators of the first input (each costs a 7x7 symbolic determinant).
-    inputs = model.inputs if d.linear.dof <= 4 else model.inputs[:1]
-    outputs = model.outputs if d.linear.dof <= 4 else model.outputs[:3]
+    small = d.linear.dof <= EXPANDED_TF_MAX_DOF
+    inputs = model.inputs if small else model.inputs[:1]
+    outputs = model.outputs if small else model.outputs[:3]
     for k, y in enumerate(outputs):
         for j, u in enumerate(inputs):
             coeffs = [float(c.xreplace(subs).evalf(20)) for c in d.transfer.num[(y.name, u.name)].all_coeffs()]
@@ -224,4 +226,3 @@ def test_stale_file_is_not_used_for_numbers(project_copy, capsys):
     mod = load_generated(model, project_copy)
     assert mod.DEFAULTS["m_s"] == 230.0
     assert "out of date" in capsys.readouterr().err
-    assert sp.Symbol("m_s") is not None
