@@ -196,8 +196,11 @@ def frequency_response(
     j, k = model.input_index(input), model.output_index(output)
     mod = load_generated(model)
     values, _ = batch_parameters(model, params)
-    den = np.asarray(mod.tf_den(**values), dtype=float)
-    num_all = np.asarray(mod.tf_num(**values), dtype=float)[..., k, j, :]
+    if hasattr(mod, "tf_pair"):  # large models: one pair is one determinant, not all of them
+        num_all, den = (np.asarray(x, dtype=float) for x in mod.tf_pair(output, input, **values))
+    else:
+        den = np.asarray(mod.tf_den(**values), dtype=float)
+        num_all = np.asarray(mod.tf_num(**values), dtype=float)[..., k, j, :]
     degree = mod.NUM_DEGREE[k][j]
     num = num_all[..., num_all.shape[-1] - degree - 1:]
     w = np.logspace(-1, 3, 1000) if w is None else np.asarray(w, dtype=float)
