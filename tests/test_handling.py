@@ -187,3 +187,16 @@ def test_verify_knows_the_derivatives_and_the_stability_factor(cli):
     assert status == 1 and "SIGN" in out
     status, out, _ = cli("verify", "bicycle", "Y_r", "(a C_F + b C_R)/V")
     assert status == 1 and "NOT EQUAL" in out
+
+
+def test_step_steer_from_the_command_line(cli, tmp_path):
+    png = tmp_path / "step.png"
+    status, out, _ = cli("steady", "bicycle", "--speed", "0:10:5", "--step-steer", str(png), "--t-end", "6",
+                         "--set", "C_F=-400 N/deg", "--json")
+    data = json.loads(out)
+    assert status == 0 and png.stat().st_size > 10_000
+    # V = 0 has no dynamics and is left out; the runs settle to the steady yaw rate for a 1 degree step.
+    assert [r["V"] for r in data["step_steer"]] == [5.0, 10.0]
+    steady = {r["V"]: r["r_per_delta"] for r in data["results"]}
+    for run in data["step_steer"]:
+        assert run["final"]["r"] == pytest.approx(steady[run["V"]] * DEG, rel=1e-2)

@@ -91,6 +91,19 @@ def cmd_steady(args: argparse.Namespace) -> int:
 
         plot_curvature_response(sweeps, labels, args.plot)
         text += f"\nwrote {args.plot}"
+    if args.step_steer:
+        from symveh.handling.plots import plot_step_steer
+        from symveh.handling.transient import step_steer
+
+        moving = [v for v in speeds if v > 0]
+        if not moving:
+            raise SymvehError("--step-steer needs a speed above 0; give --speed 10 or a sweep.")
+        runs = step_steer(model, moving, delta=to_si(args.delta, "rad", "--delta"), t_end=args.t_end,
+                          overrides=overrides, convention=args.convention)
+        plot_step_steer(runs, args.step_steer)
+        text += f"\nwrote {args.step_steer}"
+        data = {**data, "step_steer": [{"V": r.V, "final": {k: float(v[-1]) for k, v in r.outputs.items()}}
+                                       for r in runs]}
     emit(data, args.json, text)
     return 0
 
@@ -128,6 +141,9 @@ def register(sub, parents: Parents) -> None:
                    help="sign of the cornering stiffnesses given with --set (default: derivative, negative)")
     p.add_argument("--vary", metavar="NAME=F1,F2,...", help="repeat for the parameter scaled by each factor")
     p.add_argument("--plot", metavar="PNG", help="write the curvature response against speed")
+    p.add_argument("--step-steer", metavar="PNG", help="write the step-steer (corner entry) response at each speed")
+    p.add_argument("--delta", default="1 deg", help="steer step for --step-steer (default 1 deg)")
+    p.add_argument("--t-end", type=float, default=3.0, help="duration of the step-steer run [s] (default 3)")
     p.set_defaults(func=cmd_steady)
     p = sub.add_parser("derivatives", parents=[parents.common, parents.as_json],
                        help="the six stability and control derivatives of a handling model")

@@ -60,3 +60,29 @@ def plot_curvature_response(
     if path is not None:
         fig.savefig(path, dpi=120, bbox_inches="tight")
     return fig
+
+
+def plot_step_steer(runs: Sequence, path: str | None = None) -> matplotlib.figure.Figure:
+    """Corner entry: beta, r, a_y and the front and rear tyre forces over time, one line per speed.
+
+    ``runs`` are :class:`symveh.handling.transient.StepSteer` results.
+    """
+    import matplotlib
+
+    if path is not None:
+        matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    names = [("beta", "sideslip beta [rad]"), ("r", "yaw rate r [rad/s]"), ("a_y", "lateral acceleration [m/s^2]"),
+             ("F_yf", "front axle force [N]"), ("F_yr", "rear axle force [N]")]
+    fig, axes = plt.subplots(len(names), 1, sharex=True, figsize=(7, 9))
+    for run in runs:
+        for ax, (name, label) in zip(axes, names):
+            ax.plot(run.t, run.outputs[name], label=f"V = {run.V:g} m/s")
+            ax.set_ylabel(label, fontsize=8)
+    axes[0].legend(fontsize=8)
+    axes[0].set_title(f"Step steer ({runs[0].convention} convention inputs)")
+    axes[-1].set_xlabel("t [s]")
+    if path is not None:
+        fig.savefig(path, dpi=110, bbox_inches="tight")
+    return fig
