@@ -102,6 +102,15 @@ def _needed(exprs, replacements) -> list[tuple[sp.Symbol, sp.Expr]]:
     return [(lhs, rhs) for lhs, rhs in replacements if lhs in needed]
 
 
+def one_based_index(flat: int, shape: tuple[int, ...]) -> str:
+    """1-based subscripts (Octave, Julia) of a row-major flat index, e.g. ``"2, 3"``."""
+    subs = []
+    for size in reversed(shape):
+        subs.append(flat % size + 1)
+        flat //= size
+    return ", ".join(str(i) for i in reversed(subs))
+
+
 def plan(d: Derivation) -> ExportPlan:
     """The export plan of a derived model: one CSE over the state space and all transfer-function coefficients."""
     model, ss, tf = d.model, d.state_space, d.transfer

@@ -15,17 +15,9 @@ from __future__ import annotations
 
 from sympy.printing.julia import JuliaCodePrinter
 
-from symveh.codegen.export_c import plan
+from symveh.codegen.export_c import one_based_index, plan
 from symveh.derivation import derive
 from symveh.model import Model
-
-
-def _index(flat: int, shape: tuple[int, ...]) -> str:
-    subs = []
-    for size in reversed(shape):
-        subs.append(flat % size + 1)
-        flat //= size
-    return ", ".join(str(i) for i in reversed(subs))
 
 
 def module_name(model: Model) -> str:
@@ -53,7 +45,7 @@ def render_julia(model: Model) -> str:
             lines.append(f"    {o.name} = zeros({', '.join(str(n) for n in o.shape)})")
             for k, e in enumerate(o.entries):
                 if e != 0:
-                    lines.append(f"    {o.name}[{_index(k, o.shape)}] = {printer.doprint(e)}")
+                    lines.append(f"    {o.name}[{one_based_index(k, o.shape)}] = {printer.doprint(e)}")
         lines += [f"    return {', '.join(o.name for o in fn.outputs)}", "end", ""]
     lines += ["end # module", ""]
     return "\n".join(lines)

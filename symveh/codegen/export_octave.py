@@ -15,18 +15,9 @@ from __future__ import annotations
 
 from sympy.printing.octave import OctaveCodePrinter
 
-from symveh.codegen.export_c import ExportPlan, plan
+from symveh.codegen.export_c import ExportPlan, one_based_index, plan
 from symveh.derivation import derive
 from symveh.model import Model
-
-
-def _index(flat: int, shape: tuple[int, ...]) -> str:
-    """1-based Octave subscripts of a row-major flat index."""
-    subs = []
-    for size in reversed(shape):
-        subs.append(flat % size + 1)
-        flat //= size
-    return ", ".join(str(i) for i in reversed(subs))
 
 
 def _zeros(shape: tuple[int, ...]) -> str:
@@ -56,7 +47,7 @@ def render_octave_files(model: Model) -> dict[str, str]:
             lines.append(f"  {o.name} = {_zeros(o.shape)};")
             for k, e in enumerate(o.entries):
                 if e != 0:
-                    sub = _index(k, o.shape) if len(o.shape) > 1 else f"1, {k + 1}"
+                    sub = one_based_index(k, o.shape) if len(o.shape) > 1 else f"1, {k + 1}"
                     lines.append(f"  {o.name}({sub}) = {printer.doprint(e)};")
         lines.append("end")
         files[f"{name}.m"] = "\n".join(lines) + "\n"
