@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from bicycle.py; do not edit by hand.
-# model-sha256: 212d8ae02078fb62bd8eeddc712a81ae1b42b05d127c9d84a1faee663e1d971c
+# model-sha256: 8735af0afa3a39b67a37e9003a38e36b5949e212951604985c661a4a2ec5aaac
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: a4304403d4cc1ddbc1484c94f334c437ad3df5b2c9c95cf0694355f31a4ef7df

@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from full_car.py; do not edit by hand.
-# model-sha256: c4a8f53575bbd1421600e0071763e7c44bd8c34af43a72a06dd9234de29eee5f
+# model-sha256: c9ad3f09a99522eda7bf1751cdfa11f76f9ebaab450df45d4eaa9c66b7315f47
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: b03d8e3921f463d6dd339420f79c48ea2fd0a8bfafed47a4189b0782ece29d96

@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from full_car_nl.py; do not edit by hand.
-# model-sha256: 0195a65121378fa15b698a3b55f3a847fa33e44c2dfeb98b9d2bd165d70f0994
+# model-sha256: 19e120794f9905033d4c365f3b023b1768e411fbc55c9848eda3cde612ce5558
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: 9a13a5383a0c83b2af798ec17dd72924a000963f2dec71962ec36d6f76949149

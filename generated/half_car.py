@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from half_car.py; do not edit by hand.
-# model-sha256: b7e39872946458dafc3e50841f2f8d865ffb59ccb8d3fe01b4c79dcf44cdb918
+# model-sha256: 6c1af186f4dc1e4f139066ed2c23b2c5a7980abcc32fb6aad5b7d8379a01c72b
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: 64f9574546eda66104b2d9e7cb94b7d8089435b55725941e09e122f8270f5285

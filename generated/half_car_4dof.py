@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from half_car_4dof.py; do not edit by hand.
-# model-sha256: d7748275a97024ca6ae4d77831ed596d1a2390f46fab7235e738a17e54b9876d
+# model-sha256: 20b6e30c58df527a80f601c812a35ad2fd363ec729ce60f71d8d0e447673881e
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: 46e5da9cabeec374bd3346902bd1b7b6c35ff2bbe77a8fe6f07c8f560c925b52

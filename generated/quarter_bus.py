@@ -1,8 +1,8 @@
 # symveh-generated: written by `symveh generate` from quarter_bus.py; do not edit by hand.
-# model-sha256: 8f3b32971a6119d9eb1cb003d5d13287ad16b40815e3126aa9facfbfdfa4651f
+# model-sha256: 6f60a0d3c9197dbf846c6a9af7c05f4a5feda71ea692bd6d25308c528d89f529
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 75906f7abb0bf8ade49c75dd917d55bd143c9ac17df0f6d08e043355a85968a6
+# body-sha256: 777f2b1c96fbb7154f97dd91badd1b59fd4d0f9b16c4fedeaf5720315642e696
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -17,10 +17,10 @@ UNITS = {'M1': 'kg', 'M2': 'kg', 'K1': 'N/m', 'K2': 'N/m', 'B1': 'N*s/m', 'B2': 
 DEFAULTS = {'M1': 2500.0, 'M2': 320.0, 'K1': 80000.0, 'K2': 500000.0, 'B1': 350.0, 'B2': 15020.0}
 COORDINATES = ('X1', 'X2')
 INPUTS = ('U', 'W')
-OUTPUTS = ('X1', 'X2', 'Y1')
+OUTPUTS = ('X1', 'X2', 'Y1', 'tyre_deflection', 'body_acceleration')
 STATES = ('X1', 'X2', 'X1_dot', 'p_X2')
 NONLINEAR_STATES = ('X1', 'X2', 'X1_dot', 'X2_dot')
-NUM_DEGREE = ((2, 2), (2, 3), (2, 3))
+NUM_DEGREE = ((2, 2), (2, 3), (2, 3), (2, 4), (4, 4))
 OPERATING_POINT = 'closed form'
 
 
@@ -324,7 +324,7 @@ def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=
 
     Returns
     -------
-    C : numpy.ndarray, shape (..., 3, 4)
+    C : numpy.ndarray, shape (..., 5, 4)
     """
     M1 = numpy.asarray(M1, dtype=float)
     M2 = numpy.asarray(M2, dtype=float)
@@ -333,12 +333,20 @@ def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=
     B1 = numpy.asarray(B1, dtype=float)
     B2 = numpy.asarray(B2, dtype=float)
     shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
-    _C = numpy.zeros((12,) + shape)
+    _c4 = M1**(-1.0)
+    _c5 = K1*_c4
+    _c7 = B1*_c4
+    _C = numpy.zeros((20,) + shape)
     _C[0] = 1
     _C[5] = 1
     _C[8] = 1
     _C[9] = -1
-    _C = numpy.moveaxis(_C.reshape((3, 4) + shape), (0, 1), (-2, -1))
+    _C[13] = 1
+    numpy.negative(_c5, out=_C[16:17])
+    _C[17] = _c5
+    numpy.negative(_c7, out=_C[18:19])
+    _C[19] = _c7
+    _C = numpy.moveaxis(_C.reshape((5, 4) + shape), (0, 1), (-2, -1))
     return _C
 
 
@@ -362,7 +370,7 @@ def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
 
     Returns
     -------
-    D : numpy.ndarray, shape (..., 3, 2)
+    D : numpy.ndarray, shape (..., 5, 2)
     """
     M1 = numpy.asarray(M1, dtype=float)
     M2 = numpy.asarray(M2, dtype=float)
@@ -371,8 +379,15 @@ def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
     B1 = numpy.asarray(B1, dtype=float)
     B2 = numpy.asarray(B2, dtype=float)
     shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
-    _D = numpy.zeros((6,) + shape)
-    _D = numpy.moveaxis(_D.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    _c4 = M1**(-1.0)
+    _c7 = B1*_c4
+    _c9 = M2**(-1.0)
+    _c14 = B2*_c9
+    _D = numpy.zeros((10,) + shape)
+    _D[7] = -1
+    _D[8] = _c4
+    numpy.multiply(_c14, _c7, out=_D[9:10])
+    _D = numpy.moveaxis(_D.reshape((5, 2) + shape), (0, 1), (-2, -1))
     return _D
 
 
@@ -398,8 +413,8 @@ def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
     -------
     A : numpy.ndarray, shape (..., 4, 4)
     B : numpy.ndarray, shape (..., 4, 2)
-    C : numpy.ndarray, shape (..., 3, 4)
-    D : numpy.ndarray, shape (..., 3, 2)
+    C : numpy.ndarray, shape (..., 5, 4)
+    D : numpy.ndarray, shape (..., 5, 2)
     """
     M1 = numpy.asarray(M1, dtype=float)
     M2 = numpy.asarray(M2, dtype=float)
@@ -412,16 +427,19 @@ def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
     _c3 = K1 + K2
     _c4 = M1**(-1.0)
     _c5 = K1*_c4
+    _c6 = -_c5
     _c7 = B1*_c4
+    _c8 = -_c7
     _c9 = M2**(-1.0)
     _c14 = B2*_c9
+    _c15 = _c14*_c7
     _c17 = B1*B2
     _A = numpy.zeros((16,) + shape)
     _A[2] = 1
     _A[7] = 1
-    numpy.negative(_c5, out=_A[8:9])
+    _A[8] = _c6
     _A[9] = _c5
-    numpy.negative(_c7, out=_A[10:11])
+    _A[10] = _c8
     _A[11] = _c7
     numpy.multiply(_c9, K1, out=_A[12:13])
     numpy.multiply(-_c3, _c9, out=_A[13:14])
@@ -431,18 +449,26 @@ def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
     _B = numpy.zeros((8,) + shape)
     _B[3] = _c14
     _B[4] = _c4
-    numpy.multiply(_c14, _c7, out=_B[5:6])
+    _B[5] = _c15
     numpy.negative(_c9, out=_B[6:7])
     numpy.multiply(M2**(-2.0), -B2**2 + K2*M2 - _c17, out=_B[7:8])
     _B = numpy.moveaxis(_B.reshape((4, 2) + shape), (0, 1), (-2, -1))
-    _C = numpy.zeros((12,) + shape)
+    _C = numpy.zeros((20,) + shape)
     _C[0] = 1
     _C[5] = 1
     _C[8] = 1
     _C[9] = -1
-    _C = numpy.moveaxis(_C.reshape((3, 4) + shape), (0, 1), (-2, -1))
-    _D = numpy.zeros((6,) + shape)
-    _D = numpy.moveaxis(_D.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    _C[13] = 1
+    _C[16] = _c6
+    _C[17] = _c5
+    _C[18] = _c8
+    _C[19] = _c7
+    _C = numpy.moveaxis(_C.reshape((5, 4) + shape), (0, 1), (-2, -1))
+    _D = numpy.zeros((10,) + shape)
+    _D[7] = -1
+    _D[8] = _c4
+    _D[9] = _c15
+    _D = numpy.moveaxis(_D.reshape((5, 2) + shape), (0, 1), (-2, -1))
     return _A, _B, _C, _D
 
 
@@ -597,7 +623,7 @@ def outputs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=5
 
     Returns
     -------
-    y : numpy.ndarray, shape (..., 3)
+    y : numpy.ndarray, shape (..., 5)
     """
     M1 = numpy.asarray(M1, dtype=float)
     M2 = numpy.asarray(M2, dtype=float)
@@ -617,11 +643,16 @@ def outputs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=5
     U__dot = input_rates[..., 0]
     W__dot = input_rates[..., 1]
     shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2), numpy.shape(X1), numpy.shape(X2), numpy.shape(X1__dot), numpy.shape(X2__dot), numpy.shape(U), numpy.shape(W), numpy.shape(U__dot), numpy.shape(W__dot))
-    _y = numpy.zeros((3,) + shape)
+    _c4 = M1**(-1.0)
+    _c19 = -B1*X1__dot + B1*X2__dot - K1*X1 + K1*X2 + U
+    _c21 = -X2
+    _y = numpy.zeros((5,) + shape)
     _y[0] = X1
     _y[1] = X2
-    numpy.add(X1, -X2, out=_y[2:3])
-    _y = numpy.moveaxis(_y.reshape((3,) + shape), (0,), (-1,))
+    numpy.add(_c21, X1, out=_y[2:3])
+    numpy.add(-_c21, -W, out=_y[3:4])
+    numpy.multiply(_c19, _c4, out=_y[4:5])
+    _y = numpy.moveaxis(_y.reshape((5,) + shape), (0,), (-1,))
     return _y
 
 
@@ -655,13 +686,15 @@ def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
     B2 = numpy.asarray(B2, dtype=float)
     shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
     _c17 = B1*B2
-    _c20 = B2*M1
-    _c21 = K2*M1
-    _c22 = _c17 + _c21
+    _c23 = B2*M1
+    _c24 = B1*M1 + B1*M2
+    _c25 = K2*M1
+    _c26 = _c17 + _c25
+    _c27 = K1*M1 + K1*M2
     _den = numpy.zeros((5,) + shape)
     numpy.multiply(M1, M2, out=_den[0:1])
-    numpy.add(B1*M1 + _c20, B1*M2, out=_den[1:2])
-    numpy.add(K1*M1 + _c22, K1*M2, out=_den[2:3])
+    numpy.add(_c23, _c24, out=_den[1:2])
+    numpy.add(_c26, _c27, out=_den[2:3])
     numpy.add(B1*K2, B2*K1, out=_den[3:4])
     numpy.multiply(K1, K2, out=_den[4:5])
     _den = numpy.moveaxis(_den.reshape((5,) + shape), (0,), (-1,))
@@ -688,7 +721,7 @@ def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
 
     Returns
     -------
-    num : numpy.ndarray, shape (..., 3, 2, 5)
+    num : numpy.ndarray, shape (..., 5, 2, 5)
 
     Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :].
     """
@@ -700,26 +733,40 @@ def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
     B2 = numpy.asarray(B2, dtype=float)
     shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
     _c17 = B1*B2
-    _c20 = B2*M1
-    _c21 = K2*M1
-    _c23 = B1*K2 + B2*K1
-    _c24 = K1*K2
-    _num = numpy.zeros((30,) + shape)
+    _c22 = M1*M2
+    _c23 = B2*M1
+    _c24 = B1*M1 + B1*M2
+    _c25 = K2*M1
+    _c27 = K1*M1 + K1*M2
+    _c28 = B1*K2 + B2*K1
+    _c29 = K1*K2
+    _c30 = -M1
+    _num = numpy.zeros((50,) + shape)
     _num[2] = M2
     _num[3] = B2
     _num[4] = K2
     _num[7] = _c17
-    _num[8] = _c23
-    _num[9] = _c24
-    numpy.negative(M1, out=_num[12:13])
-    _num[16] = _c20
-    numpy.add(_c17, _c21, out=_num[17:18])
-    _num[18] = _c23
-    _num[19] = _c24
+    _num[8] = _c28
+    _num[9] = _c29
+    _num[12] = _c30
+    _num[16] = _c23
+    numpy.add(_c17, _c25, out=_num[17:18])
+    _num[18] = _c28
+    _num[19] = _c29
     numpy.add(M1, M2, out=_num[22:23])
     _num[23] = B2
     _num[24] = K2
-    numpy.negative(_c20, out=_num[26:27])
-    numpy.negative(_c21, out=_num[27:28])
-    _num = numpy.moveaxis(_num.reshape((3, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
+    numpy.negative(_c23, out=_num[26:27])
+    numpy.negative(_c25, out=_num[27:28])
+    _num[32] = _c30
+    numpy.negative(_c22, out=_num[35:36])
+    numpy.negative(_c24, out=_num[36:37])
+    numpy.negative(_c27, out=_num[37:38])
+    _num[40] = M2
+    _num[41] = B2
+    _num[42] = K2
+    _num[45] = _c17
+    _num[46] = _c28
+    _num[47] = _c29
+    _num = numpy.moveaxis(_num.reshape((5, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num

@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from quarter_car.py; do not edit by hand.
-# model-sha256: 5b0d42d2afaf2526f103cd7daee6171344dde47e73634dabd1162e620106c023
+# model-sha256: 81744f72649845cfc99f5afc4596d136109f3aa70c5b58349be77a2a020fa578
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: a2d0e42b5b97d93a8eeae81df3cf1ed314f3d674d2330a13a67313c5a92ddf18

@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from smd.py; do not edit by hand.
-# model-sha256: add2ee594a0da8909298fa5e667c815f08f1f49ebd3c791089ed2fd807ab2988
+# model-sha256: 6f3ee13d29149238acb82400d7e34e92d3f2f8dda08b126f8361ad7acbca8efd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: 7f01c6f4140faeb63ee1f3ebf57c0a361afab6ece850dc119d17502c0213269c

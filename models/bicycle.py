@@ -67,6 +67,12 @@ spec.output("alpha_r", alpha_r, "rad", "rear slip angle")
 spec.output("F_yf", F_yf, "N", "front axle lateral force")
 spec.output("F_yr", F_yr, "N", "rear axle lateral force")
 
+# Roles: a handling model in y and psi at the speed V, two axles, the front one steered.
+spec.speed(V)
+spec.handling(lateral=y, yaw=psi, side_force=F_y, yaw_moment=M_z)
+spec.axle("front", a, C_F, slip_angle="alpha_f", lateral_force="F_yf", steer=delta)
+spec.axle("rear", -b, C_R, slip_angle="alpha_r", lateral_force="F_yr")
+
 spec.newton(y, m * y.diff(t, 2), F_yf + F_yr + F_y, body="vehicle, lateral: m V (beta' + r)")
 spec.newton(psi, I_z * psi.diff(t, 2), a * F_yf - b * F_yr + M_z, body="vehicle, yaw about the CG")
 
@@ -80,30 +86,24 @@ for q in (y, psi):
 
 
 @spec.check("derivatives_rcvd", "the six derived derivatives equal RCVD's closed forms (REFERENCE conventions)")
-def _derivatives(derivation):
-    from symveh.handling.derivatives import handling_model
-
+def _derivatives(context):
     want = {"Y_beta": C_F + C_R, "Y_r": (a * C_F - b * C_R) / V, "Y_delta": -C_F,
             "N_beta": a * C_F - b * C_R, "N_r": (a**2 * C_F + b**2 * C_R) / V, "N_delta": -a * C_F}
-    got = handling_model(derivation.model).derivatives
+    got = context.handling().derivatives
     bad = [k for k in want if sp.simplify(got[k] - want[k]) != 0]
     return not bad, "all six equal" if not bad else f"differ: {', '.join(bad)}"
 
 
 @spec.check("stability_factor_forms", "K from (1/R)/delta = (1/l)/(1 + K V^2) equals the weights and derivative forms")
-def _stability_factor(derivation):
-    from symveh.handling.steady import steady_forms
-
-    f = steady_forms(derivation.model)
+def _stability_factor(context):
+    f = context.steady_forms()
     ok = sp.simplify(f.K - f.K_weights) == 0 and sp.simplify(f.K - f.K_derivatives) == 0
     return ok, f"K = {f.K}"
 
 
 @spec.check("neutral_steer", "with N_beta = 0: r/delta = V/l, beta/delta = b/l + m a V^2/(l^2 C_R), r/F_y = 0")
-def _neutral_steer(derivation):
-    from symveh.handling.steady import steady_forms
-
-    g = steady_forms(derivation.model).gains
+def _neutral_steer(context):
+    g = context.steady_forms().gains
     neutral = {C_R: a * C_F / b}
     l = a + b
     checks = [
@@ -116,12 +116,10 @@ def _neutral_steer(derivation):
 
 
 @spec.check("steady_vs_transfer_function", "steady r/delta of the (beta, r) reduction equals the DC gain of the pipeline's r/delta")
-def _steady_vs_tf(derivation):
-    from symveh.handling.steady import steady_forms
-
-    num, den = derivation.transfer.get("delta", "r")
+def _steady_vs_tf(context):
+    num, den = context.transfer.get("delta", "r")
     dc = sp.limit(sp.cancel(num.as_expr() / den.as_expr()), sp.Symbol("s"), 0)
-    ok = sp.simplify(dc - steady_forms(derivation.model).gains[("r", "delta")]) == 0
+    ok = sp.simplify(dc - context.steady_forms().gains[("r", "delta")]) == 0
     return ok, f"DC gain {sp.factor(dc)}"
 
 

@@ -31,7 +31,7 @@ import numpy as np
 import scipy.linalg
 import sympy as sp
 
-from symveh import ModelSpec, numeric, t
+from symveh import ModelSpec, t
 
 spec = ModelSpec("full_car", "Full car 7-DOF ride model: heave, pitch, roll and four wheels", __doc__)
 
@@ -76,6 +76,9 @@ for c, (x, y, k) in CORNERS.items():
                 body=f"wheel {c}")
     spec.output(f"travel_{c}", corner - wheel[c], "m", f"suspension travel at corner {c}, extension positive")
     spec.output(f"tyre_{c}", wheel[c] - road[c], "m", f"tyre deflection at corner {c}, extension positive")
+    spec.road_contact(c, road[c], x, y, track="left" if c.endswith("l") else "right")
+    spec.tyre(c, f"tyre_{c}", k_t, c_t)
+    spec.suspension(c, f"travel_{c}", k, c_s)
     # Lagrange: elements, and the virtual work of the active force on both of its ends.
     spec.mass(m_u, D(wheel[c]))
     spec.spring(k, corner - wheel[c])
@@ -92,29 +95,31 @@ spec.kinetic(I_pitch * D(theta) ** 2 / 2 + I_roll * D(phi) ** 2 / 2)
 spec.output("body_acceleration", D(D(z)), "m/s**2", "body heave acceleration at the CG")
 spec.output("seat_acceleration", D(D(z + x_d * theta + y_d * phi)), "m/s**2",
             "vertical acceleration at the driver seat (x_d, y_d)")
+spec.measurement_point("body", "body_acceleration")
+spec.measurement_point("seat", "seat_acceleration")
 
 
 @spec.check("roll_decouples", "left/right symmetry: roll couples neither to heave nor to pitch, and the roll mode is pure")
-def _roll_decouples(derivation):
-    lin = derivation.linear
+def _roll_decouples(context):
+    lin = context.linear
     body = [0, 1]
     structural = all(M[i, 2] == 0 and M[2, i] == 0 for M in (lin.M, lin.C, lin.K) for i in body)
-    modes = numeric.modes(derivation.model)
+    modes = context.modes()
     roll = int(np.argmax(np.abs(modes.mode_shapes[:, 2])))
     leak = float(np.max(np.abs(modes.mode_shapes[roll, :2])))
     return bool(structural and leak < 1e-12), f"structural zeros {structural}; heave/pitch in the roll mode {leak:.1e}"
 
 
 @spec.check("stiff_tyres_body_modes", "with tyres x 1e4 the body modes approach the half car (2 k per axle) and the roll rate")
-def _stiff_tyres(derivation):
-    p = derivation.model.defaults
+def _stiff_tyres(context):
+    p = context.defaults
     kf, kr, l1, l2 = 2 * p["k_sf"], 2 * p["k_sr"], p["a"], p["b"]
     M = np.diag([p["m_s"], p["I_pitch"]])
     K = np.array([[kf + kr, kf * l1 - kr * l2], [kf * l1 - kr * l2, kf * l1**2 + kr * l2**2]])
     half = np.sqrt(np.sort(scipy.linalg.eigvalsh(K, M)))
     roll = np.sqrt((p["k_sf"] + p["k_sr"]) * p["track"] ** 2 / 2 / p["I_roll"])
     want = np.sort(np.append(half, roll))
-    got = numeric.modes(derivation.model, {"k_t": p["k_t"] * 1e4}).undamped_wn_rad_s[:3]
+    got = context.modes({"k_t": p["k_t"] * 1e4}).undamped_wn_rad_s[:3]
     ok = np.allclose(got, want, rtol=1e-3)
     return bool(ok), f"closed form {np.round(want, 4).tolist()} rad/s vs stiff-tyre full car {np.round(got, 4).tolist()}"
 

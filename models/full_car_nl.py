@@ -139,6 +139,9 @@ for c, (x, y, k, d_s0, d_t0) in CORNERS.items():
                 f"tyre extension at corner {c} from the design position (contact lost past d_t)")
     spec.output(f"tyre_force_{c}", elastic, "N",
                 f"elastic tyre force at corner {c} (the contact force less its damping part; zero in the air)")
+    spec.road_contact(c, road[c], x, y, track="left" if c.endswith("l") else "right")
+    spec.tyre(c, f"tyre_{c}", k_t, c_t)
+    spec.suspension(c, f"travel_{c}", k, c_s)
     # Lagrange: the one-sided and piecewise laws enter by virtual work, F d(travel)/dq and N d(tyre)/dq.
     spec.mass(m_u, D(wheel[c]))
     spec.potential(m_u * g * wheel[c])
@@ -153,16 +156,14 @@ spec.potential(m_s * g * z)
 spec.output("body_acceleration", D(D(z)), "m/s**2", "body heave acceleration at the CG")
 spec.output("seat_acceleration", D(D(height(x_d, y_d))), "m/s**2",
             "vertical acceleration at the driver seat (x_d, y_d)")
-
+spec.measurement_point("body", "body_acceleration")
+spec.measurement_point("seat", "seat_acceleration")
 
 
 @spec.check("design_position_linearizes_to_full_car",
             "at the defaults the car rests at its design position and linearizes to full_car (compression damping)")
-def _design_position(derivation):
-    from symveh import load_model
-    from symveh.codegen.files import load_generated
-
-    mod, linear = load_generated(derivation.model), load_generated(load_model("full_car"))
+def _design_position(context):
+    mod, linear = context.generated(), context.generated("full_car")
     rest = float(np.max(np.abs(mod.static_equilibrium())))
     gap = max(float(np.max(np.abs(getattr(mod, f)() - getattr(linear, f)())) / np.max(np.abs(getattr(linear, f)())))
               for f in ("mass_matrix", "damping_matrix", "stiffness_matrix", "input_matrix", "input_rate_matrix"))
@@ -170,10 +171,8 @@ def _design_position(derivation):
 
 
 @spec.check("tyres_carry_the_weight", "with 20 % more body mass the tyre forces at the new equilibrium sum to the weight")
-def _weight(derivation):
-    from symveh.codegen.files import load_generated
-
-    mod, p = load_generated(derivation.model), dict(derivation.model.defaults)
+def _weight(context):
+    mod, p = context.generated(), context.defaults
     p["m_s"] *= 1.2
     q = mod.static_equilibrium(**p)
     zero = np.zeros(len(road) + len(force))

@@ -38,7 +38,7 @@ import numpy as np
 import scipy.linalg
 import sympy as sp
 
-from symveh import ModelSpec, numeric, s, t
+from symveh import ModelSpec, s, t
 
 spec = ModelSpec("half_car", "Half car in heave and pitch on front and rear road inputs", __doc__)
 
@@ -62,6 +62,13 @@ spec.output("front_deflection", z + a * theta - y_f, "m", "front suspension defl
 spec.output("rear_deflection", z - b * theta - y_r, "m", "rear suspension deflection z - b theta - y_r, extension positive")
 spec.output("z_front", z + a * theta, "m", "body height over the front axle, up")
 spec.output("z_rear", z - b * theta, "m", "body height over the rear axle, up")
+
+# Roles: the road contacts at the axles (the rear one l/V behind), and the springs to the road
+# as suspension units. No body acceleration: with dampers to the road it would need y'.
+spec.road_contact("front", y_f, x=a)
+spec.road_contact("rear", y_r, x=-b)
+spec.suspension("front", "front_deflection", k_f, c_f)
+spec.suspension("rear", "rear_deflection", k_r, c_r)
 
 # Newton: the spring and damper forces on the body, up, at each axle.
 F_f = -k_f * (z + a * theta - y_f) - c_f * (z.diff(t) + a * theta.diff(t) - y_f.diff(t))
@@ -96,8 +103,8 @@ def _gillespie(p):
 
 @spec.check("bounce_pitch_frequencies",
             "Gillespie's closed-form roots of det(K - w^2 M) = 0 and Z/Theta ratios against the derived modes")
-def _bounce_pitch(derivation):
-    lin = derivation.linear
+def _bounce_pitch(context):
+    lin = context.linear
     # Symbolic: Gillespie's two w^2 have the sum and product of the roots of det(K - lam M).
     alpha, beta, gamma = (k_f + k_r) / m, (k_r * b - k_f * a) / m, (k_f * a**2 + k_r * b**2) / J_y
     char = sp.Poly((lin.K - lam * lin.M).det(), lam)
@@ -106,9 +113,9 @@ def _bounce_pitch(derivation):
     ok_sum = sp.simplify(-c1 / c2 - (alpha + gamma)) == 0
     ok_prod = sp.simplify(c0 / c2 - ((alpha + gamma) ** 2 / 4 - disc)) == 0
     # Numeric, at the defaults: frequencies and shapes from numeric.modes.
-    p = derivation.model.defaults
+    p = context.defaults
     w2, ratio = _gillespie(p)
-    modes = numeric.modes(derivation.model)
+    modes = context.modes()
     got_wn = modes.undamped_wn_rad_s
     got_ratio = modes.mode_shapes[:, 0] / modes.mode_shapes[:, 1]
     ok_wn = np.allclose(got_wn, np.sqrt(w2), rtol=1e-9)
@@ -122,8 +129,8 @@ def _bounce_pitch(derivation):
 
 @spec.check("contact_coordinates",
             "front/rear contact coordinates: T^T M T, T^T K T give the same frequencies and mode shapes T^-1 v")
-def _contact_coordinates(derivation):
-    lin = derivation.linear
+def _contact_coordinates(context):
+    lin = context.linear
     T = T_CONTACT
     Mc = (T.T * lin.M * T).applyfunc(sp.simplify)
     Kc = (T.T * lin.K * T).applyfunc(sp.simplify)
@@ -133,13 +140,13 @@ def _contact_coordinates(derivation):
     # det(K' - lam M') = det(T)^2 det(K - lam M) identically in lam: the same frequencies.
     ok_det = sp.simplify((Kc - lam * Mc).det() - T.det() ** 2 * (lin.K - lam * lin.M).det()) == 0
     # Numeric at the defaults.
-    p = derivation.model.defaults
+    p = context.defaults
     subs = {sym: p[sym.name] for sym in (m, J_y, k_f, k_r, c_f, c_r, a, b)}
     Mn, Kn = (np.array(X.xreplace(subs), dtype=float) for X in (Mc, Kc))
     lam_c, vec_c = scipy.linalg.eig(Kn, Mn)
     order = np.argsort(lam_c.real)
     wn_c = np.sqrt(lam_c.real[order])
-    modes = numeric.modes(derivation.model)
+    modes = context.modes()
     ok_wn = np.allclose(wn_c, modes.undamped_wn_rad_s, rtol=1e-9)
     # Mode shape in contact coordinates = T^-1 (heave/pitch shape), up to scale.
     S = np.array(S_CONTACT.xreplace(subs), dtype=float)
@@ -159,8 +166,8 @@ def _contact_coordinates(derivation):
 
 
 @spec.check("static_gains", "heave and pitch per unit road: Z/y_f = b/l, Theta/y_f = 1/l, Z/y_r = a/l, Theta/y_r = -1/l")
-def _static_gains(derivation):
-    tf = derivation.transfer
+def _static_gains(context):
+    tf = context.transfer
     l_ = a + b
     want = {("y_f", "z"): b / l_, ("y_f", "theta"): 1 / l_, ("y_r", "z"): a / l_, ("y_r", "theta"): -1 / l_}
     bad = []

@@ -50,7 +50,7 @@ modes lie near sqrt((k_f + k_tf)/m_uf) and sqrt((k_r + k_tr)/m_ur) (body held st
 import numpy as np
 import sympy as sp
 
-from symveh import ModelSpec, numeric, t
+from symveh import ModelSpec, t
 
 spec = ModelSpec(
     "half_car_4dof",
@@ -92,6 +92,15 @@ spec.output("rear_tyre_deflection", z_ur - y_r, "m",
             "rear tyre deflection z_ur - y_r, extension positive (negative is compression)")
 spec.output("body_acceleration", z.diff(t, 2), "m/s**2", "body heave acceleration at the CG, up")
 spec.output("pitch_acceleration", theta.diff(t, 2), "rad/s**2", "body pitch acceleration, nose-up")
+
+# Roles: what the parts are (metrics and road delays read these, not the names).
+spec.road_contact("front", y_f, x=a)
+spec.road_contact("rear", y_r, x=-b)
+spec.tyre("front", "front_tyre_deflection", k_tf, c_tf)
+spec.tyre("rear", "rear_tyre_deflection", k_tr, c_tr)
+spec.suspension("front", "front_travel", k_f, c_f)
+spec.suspension("rear", "rear_travel", k_r, c_r)
+spec.measurement_point("body", "body_acceleration")
 
 # Newton: the suspension forces on the body (up) and the tyre forces on the axles (up);
 # each suspension force acts on its axle with the opposite sign.
@@ -142,11 +151,11 @@ def _body_w2(p):
 
 @spec.check("rigid_tyre_body_modes",
             "with the tyres 1e4 x stiffer the two body frequencies approach half_car's closed-form bounce and pitch")
-def _rigid_tyre_body_modes(derivation):
-    p = derivation.model.defaults
+def _rigid_tyre_body_modes(context):
+    p = context.defaults
     stiff = {"k_tf": STIFF_TYRE_FACTOR * p["k_tf"], "k_tr": STIFF_TYRE_FACTOR * p["k_tr"]}
     want = np.sqrt(_body_w2(p))
-    got = numeric.modes(derivation.model, stiff).undamped_wn_rad_s[:2]
+    got = context.modes(stiff).undamped_wn_rad_s[:2]
     ok = np.allclose(got, want, rtol=1e-3)
     return bool(ok), (
         f"closed form (body on k_f, k_r) {want.round(5).tolist()} rad/s vs derived with k_tf, k_tr x "
@@ -157,8 +166,8 @@ def _rigid_tyre_body_modes(derivation):
 @spec.check("static_body_stiffness",
             "Schur complement of K over z_uf, z_ur equals half_car's K with the series rates "
             "k_f k_tf/(k_f + k_tf), k_r k_tr/(k_r + k_tr)")
-def _static_body_stiffness(derivation):
-    K = derivation.linear.K
+def _static_body_stiffness(context):
+    K = context.linear.K
     Kbb, Kbu, Kub, Kuu = K[:2, :2], K[:2, 2:], K[2:, :2], K[2:, 2:]
     schur = (Kbb - Kbu * Kuu.inv() * Kub).applyfunc(sp.simplify)
     want = _half_car_stiffness(k_f * k_tf / (k_f + k_tf), k_r * k_tr / (k_r + k_tr))

@@ -45,6 +45,14 @@ W = spec.input("W", "m", "road height under the tyre, up")
 spec.output("X1", X1, "m", "body position, up")
 spec.output("X2", X2, "m", "axle position, up")
 spec.output("Y1", X1 - X2, "m", "suspension deflection X1 - X2, extension positive")
+spec.output("tyre_deflection", X2 - W, "m", "tyre deflection X2 - W, extension positive")
+spec.output("body_acceleration", X1.diff(t, 2), "m/s**2", "body acceleration, up")
+
+# Roles: what the parts are (metrics and road inputs read these, not the names).
+spec.road_contact("wheel", W)
+spec.tyre("wheel", "tyre_deflection", K2, B2)
+spec.suspension("wheel", "Y1", K1, B1)
+spec.measurement_point("body", "body_acceleration")
 
 spec.newton(X1, M1 * X1.diff(t, 2), -B1 * (X1.diff(t) - X2.diff(t)) - K1 * (X1 - X2) + U, body="body")
 spec.newton(
@@ -70,8 +78,8 @@ G1_NUM = (M1 + M2) * s**2 + B2 * s + K2
 G2_NUM = -M1 * B2 * s**3 - M1 * K2 * s**2
 
 
-def _same_ratio(derivation, input_name, num_ref):
-    num, den = derivation.transfer.get(input_name, "Y1")
+def _same_ratio(context, input_name, num_ref):
+    num, den = context.transfer.get(input_name, "Y1")
     cross = sp.expand(num.as_expr() * DELTA - den.as_expr() * num_ref)
     same_den = sp.expand(den.as_expr() - DELTA) == 0
     same_num = sp.expand(num.as_expr() - num_ref) == 0
@@ -83,18 +91,18 @@ def _same_ratio(derivation, input_name, num_ref):
 
 
 @spec.check("G1_force", "Y1/U equals ((M1 + M2) s^2 + B2 s + K2) / Delta, Delta the expanded det")
-def _g1(derivation):
-    return _same_ratio(derivation, "U", G1_NUM)
+def _g1(context):
+    return _same_ratio(context, "U", G1_NUM)
 
 
 @spec.check("G2_road", "Y1/W equals (-M1 B2 s^3 - M1 K2 s^2) / Delta, Delta the expanded det")
-def _g2(derivation):
-    return _same_ratio(derivation, "W", G2_NUM)
+def _g2(context):
+    return _same_ratio(context, "W", G2_NUM)
 
 
 @spec.check("static_force_gain", "Y1/U at s = 0 is 1/K1: the force only stretches the suspension spring")
-def _static_gain(derivation):
-    num, den = derivation.transfer.get("U", "Y1")
+def _static_gain(context):
+    num, den = context.transfer.get("U", "Y1")
     gain = sp.cancel(num.as_expr().subs(s, 0) / den.as_expr().subs(s, 0))
     return sp.simplify(gain - 1 / K1) == 0, f"Y1/U(0) = {gain}"
 

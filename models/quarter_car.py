@@ -23,7 +23,7 @@
 import numpy as np
 import sympy as sp
 
-from symveh import ModelSpec, numeric, t
+from symveh import ModelSpec, t
 
 spec = ModelSpec("quarter_car", "Quarter car (dual spring-mass-damper) on a road input", __doc__)
 
@@ -44,6 +44,12 @@ spec.output("travel", z_s - z_u, "m", "suspension travel, extension positive")
 spec.output("tyre_deflection", z_u - z_r, "m", "tyre deflection, extension positive (negative is compression)")
 spec.output("body_acceleration", z_s.diff(t, 2), "m/s**2", "sprung-mass acceleration, up")
 
+# Roles: what the parts are (metrics and road inputs read these, not the names).
+spec.road_contact("wheel", z_r)
+spec.tyre("wheel", "tyre_deflection", k_t, c_t)
+spec.suspension("wheel", "travel", k_s, c_s)
+spec.measurement_point("body", "body_acceleration")
+
 spec.newton(z_s, m_s * z_s.diff(t, 2), k_s * (z_u - z_s) + c_s * (z_u.diff(t) - z_s.diff(t)), body="sprung mass")
 spec.newton(
     z_u,
@@ -61,20 +67,20 @@ spec.damper(c_t, z_u.diff(t) - z_r.diff(t))
 
 
 @spec.check("coupled_modes", "undamped modes against the closed-form roots of det(K - w^2 M) = 0")
-def _coupled_modes(derivation):
-    p = derivation.model.defaults
+def _coupled_modes(context):
+    p = context.defaults
     a = p["m_s"] * p["m_u"]
     b = p["k_s"] * p["m_u"] + (p["k_s"] + p["k_t"]) * p["m_s"]
     c = p["k_s"] * p["k_t"]
     w2 = np.array([(b - np.sqrt(b * b - 4 * a * c)) / (2 * a), (b + np.sqrt(b * b - 4 * a * c)) / (2 * a)])
-    got = numeric.modes(derivation.model).undamped_wn_rad_s
+    got = context.modes().undamped_wn_rad_s
     ok = np.allclose(got, np.sqrt(w2), rtol=1e-9)
     return bool(ok), f"closed form {np.sqrt(w2).round(4).tolist()} rad/s vs derived {np.round(got, 4).tolist()}"
 
 
 @spec.check("ride_rate", "static body rate 1/(K^-1)[z_s, z_s] equals the series rate k_s k_t/(k_s + k_t)")
-def _ride_rate(derivation):
-    K = derivation.linear.K
+def _ride_rate(context):
+    K = context.linear.K
     rate = sp.simplify(1 / K.inv()[0, 0])
     ok = sp.simplify(rate - k_s * k_t / (k_s + k_t)) == 0
     return bool(ok), f"derived ride rate {rate}"

@@ -18,7 +18,7 @@
 import numpy as np
 import sympy as sp
 
-from symveh import ModelSpec, numeric, t
+from symveh import ModelSpec, t
 
 spec = ModelSpec("smd", "Single spring-mass-damper driven by a force", __doc__)
 
@@ -42,20 +42,20 @@ spec.generalized_force(x, F)
 
 
 @spec.check("omega_n_zeta", "natural frequency sqrt(k/m) and damping ratio c/(2 sqrt(k m)) against the modes")
-def _omega_n_zeta(derivation):
-    p = derivation.model.defaults
+def _omega_n_zeta(context):
+    p = context.defaults
     wn = np.sqrt(p["k"] / p["m"])
     zeta = p["c"] / (2 * np.sqrt(p["k"] * p["m"]))
-    modes = numeric.modes(derivation.model)
+    modes = context.modes()
     ok = np.isclose(modes.undamped_wn_rad_s[0], wn, rtol=1e-9) and np.allclose(modes.zeta, zeta, rtol=1e-9)
     return bool(ok), f"omega_n {wn:.6g} rad/s vs {modes.undamped_wn_rad_s[0]:.6g}; zeta {zeta:.6g} vs {modes.zeta[0]:.6g}"
 
 
 @spec.check("frequency_response", "|G| = 1/sqrt((k - m w^2)^2 + (c w)^2) and phase -atan2(c w, k - m w^2) of x/F")
-def _frequency_response(derivation):
-    p = derivation.model.defaults
+def _frequency_response(context):
+    p = context.defaults
     w = np.geomspace(0.1, 10.0, 25) * np.sqrt(p["k"] / p["m"])
-    num, den = numeric.tf_coefficients(derivation.model, "F", "x")
+    num, den = context.tf_coefficients("F", "x")
     g = np.polyval(num, 1j * w) / np.polyval(den, 1j * w)
     gain = 1 / np.sqrt((p["k"] - p["m"] * w**2) ** 2 + (p["c"] * w) ** 2)
     phase = -np.arctan2(p["c"] * w, p["k"] - p["m"] * w**2)
@@ -64,8 +64,8 @@ def _frequency_response(derivation):
 
 
 @spec.check("critical_damping", "the characteristic polynomial has a double root at c = 2 sqrt(k m)")
-def _critical_damping(derivation):
-    den = derivation.transfer.den.as_expr()
+def _critical_damping(context):
+    den = context.transfer.den.as_expr()
     disc = sp.discriminant(den, sp.Symbol("s"))
     ok = sp.simplify(disc.subs(c, 2 * sp.sqrt(k * m))) == 0
     return bool(ok), f"discriminant {sp.factor(disc)} vanishes at c_crit = 2 sqrt(k m)"

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from symveh.check_context import CheckContext
 from symveh.codegen.files import load_generated
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
@@ -182,7 +183,9 @@ def run_checks(model: Model) -> list[CheckOutcome]:
     checks = list(BUILTIN)
     if _is_linear(d):
         checks.insert(1, ("linearization_exact", "linearization of the linear model is exact", check_linearization))
-    checks += [(c.name, c.description, c.run) for c in model.checks]
+    context = CheckContext(d)
+    # The model's own checks get a context that hands them numbers (they import only the model layer).
+    checks += [(c.name, c.description, lambda _d, run=c.run: run(context)) for c in model.checks]
     outcomes = []
     for name, description, run in checks:
         try:

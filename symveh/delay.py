@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from symveh import numeric
+from symveh.analysis.contacts import lateral_spread, road_delays
 from symveh.errors import SymvehError
 from symveh.model import Model
 
@@ -47,29 +48,44 @@ class DelayedTransfer:
 
 def wheelbase_delays(model: Model, speed: float, front: str, rear: str,
                      params: Mapping[str, float | str] | None = None) -> dict[str, float]:
-    """``{front: 0, rear: (a + b) / V}`` from the model's own wheelbase parameters ``a`` and ``b``."""
+    """``{front: 0, rear: l / V}``, ``l`` the distance between the two declared road contacts.
+
+    Parameters
+    ----------
+    model : Model
+        A model that declares the road contacts of ``front`` and ``rear``.
+    speed : float
+        Forward speed [m/s], > 0.
+    front, rear : str
+        The two road inputs.
+    params : mapping, optional
+        Parameter values (for the contacts' positions).
+
+    Returns
+    -------
+    dict
+        Input name -> delay [s].
+    """
     if speed <= 0:
         raise SymvehError(f"speed {speed:g} m/s must be positive for a wheelbase delay; give V > 0.")
-    values = numeric.parameter_values(model, params)
-    if "a" not in values or "b" not in values:
-        raise SymvehError(f"model {model.name!r} has no parameters a and b for the wheelbase; give the delays directly.")
-    return {front: 0.0, rear: (values["a"] + values["b"]) / speed}
+    return road_delays(model, speed, numeric.parameter_values(model, params), inputs=(front, rear))
 
 
 def contact_delays(model: Model, speed: float, params: Mapping[str, float | str] | None = None,
-                   angle: float = 0.0, corners: tuple[str, str, str, str] | None = None) -> dict[str, float]:
-    """Delays of the four corner road inputs when crossing a feature, possibly obliquely.
+                   angle: float = 0.0, corners: tuple[str, ...] | None = None) -> dict[str, float]:
+    """Delays of the declared road contacts when crossing a feature, possibly obliquely.
 
     The feature (a bump's crest, a step's edge) lies across the road at
     ``angle`` [rad] from the lateral axis; for a positive angle the left
     wheels meet it first and the right ones ``track tan(angle) / V`` later (a
     negative angle: the right ones first).  The rear wheels follow their front
-    wheels by ``(a + b) / V``.  The earliest contact has delay 0.
+    wheels by ``l / V``.  The earliest contact has delay 0.  Positions come
+    from the model's road contacts (:func:`symveh.analysis.contacts.road_delays`).
 
     Parameters
     ----------
     model : Model
-        A model with parameters ``a``, ``b`` and ``track`` and four road inputs.
+        A model that declares its road contacts.
     speed : float
         Forward speed [m/s], > 0.
     params : mapping, optional
@@ -77,8 +93,7 @@ def contact_delays(model: Model, speed: float, params: Mapping[str, float | str]
     angle : float, default 0
         Obliqueness of the feature [rad], |angle| < pi/2.
     corners : tuple of str, optional
-        The road inputs in the order front-left, front-right, rear-left,
-        rear-right; default: the model's inputs in metres, in declared order.
+        The road inputs to place; default: every declared road contact.
 
     Returns
     -------
@@ -87,22 +102,11 @@ def contact_delays(model: Model, speed: float, params: Mapping[str, float | str]
     """
     if speed <= 0:
         raise SymvehError(f"speed {speed:g} m/s must be positive for road delays; give V > 0.")
-    if not abs(angle) < np.pi / 2:
-        raise SymvehError(f"obstacle angle {angle:g} rad must lie strictly between -pi/2 and pi/2 (-90 and 90 deg).")
     values = numeric.parameter_values(model, params)
-    missing = [p for p in ("a", "b", "track") if p not in values]
-    if missing:
-        raise SymvehError(f"model {model.name!r} has no parameter(s) {', '.join(missing)} for four-corner road "
-                          "delays; give the delays directly.")
-    if corners is None:
-        corners = tuple(u.name for u in model.inputs if u.unit == "m")
-    if len(corners) != 4:
-        raise SymvehError(f"model {model.name!r} needs four road inputs (fl, fr, rl, rr) for four-corner delays; "
-                          f"it has {len(corners)}.")
-    lateral = values["track"] * np.tan(angle) / speed
-    left, right = max(0.0, -lateral), max(0.0, lateral)
-    rear = (values["a"] + values["b"]) / speed
-    return dict(zip(corners, (left, right, left + rear, right + rear)))
+    if angle and lateral_spread(model, values, corners) == 0:
+        raise SymvehError(f"an oblique crossing needs road contacts on both tracks (the four road inputs of a "
+                          f"full car); the contacts of model {model.name!r} lie on one line.")
+    return road_delays(model, speed, values, angle, corners)
 
 
 def _check(model: Model, output: str, delays: Mapping[str, float]) -> None:

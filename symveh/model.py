@@ -19,6 +19,16 @@ import sympy as sp
 from sympy.physics.mechanics import dynamicsymbols
 
 from symveh.errors import SymvehError
+from symveh.roles import (
+    TRACKS,
+    Axle,
+    HandlingCoordinates,
+    MeasurementPoint,
+    RoadContact,
+    Roles,
+    SuspensionUnit,
+    Tyre,
+)
 
 #: The time symbol shared by every model (sympy.physics.mechanics' own).
 t = dynamicsymbols._t
@@ -129,7 +139,8 @@ class NewtonEquation:
 class Check:
     """A closed-form check a model carries.
 
-    ``run`` receives the model's :class:`symveh.derivation.Derivation` and returns
+    ``run`` receives a :class:`symveh.check_context.CheckContext` (the derivation,
+    and modes, coefficients and generated code on request) and returns
     ``(passed, detail)``, where ``detail`` is one line saying what was compared.
     """
 
@@ -155,6 +166,7 @@ class Model:
     dissipation: sp.Expr
     generalized_forces: tuple[sp.Expr, ...]
     checks: tuple[Check, ...] = ()
+    roles: Roles = Roles()
     source: str = ""
     path: Path | None = field(default=None, compare=False)
 
@@ -245,6 +257,13 @@ class ModelSpec:
         self._forces: dict[sp.Expr, sp.Expr] = {}
         self._checks: list[Check] = []
         self._names: set[str] = set()
+        self._contacts: list[RoadContact] = []
+        self._tyres: list[Tyre] = []
+        self._suspensions: list[SuspensionUnit] = []
+        self._speed: sp.Symbol | None = None
+        self._points: list[MeasurementPoint] = []
+        self._axles: list[Axle] = []
+        self._handling: HandlingCoordinates | None = None
 
     def _claim(self, name: str) -> None:
         if not name.isidentifier() or keyword.iskeyword(name) or "__" in name or name.startswith("_"):
@@ -353,8 +372,137 @@ class ModelSpec:
         """Element: a linear damper adds ``c rate^2 / 2`` to D."""
         self.dissipation(c * rate**2 / 2)
 
+    # -- Roles: what the parts of the model are (see symveh.roles) ---------------------------
+
+    def road_contact(self, name: str, input: sp.Expr, x: sp.Expr = 0, y: sp.Expr = 0, track: str = "centre") -> None:
+        """Role: ``input`` is the road height under the contact point ``name``.
+
+        Parameters
+        ----------
+        name : str
+            The corner or axle (``"fl"``, ``"front"``); tyres and delays refer to it.
+        input : sympy.Expr
+            The road input, as returned by :meth:`input` (unit m).
+        x, y : sympy.Expr, default 0
+            Position of the contact ahead of and left of the CG, in parameters.
+            Delays between contacts follow from ``x`` (and from ``y`` on an
+            oblique crossing) and the speed.
+        track : str, default "centre"
+            ``"left"``, ``"right"`` or ``"centre"``.
+        """
+        if track not in TRACKS:
+            raise SymvehError(f"track {track!r} of road contact {name!r} is unknown; use one of {', '.join(TRACKS)}.")
+        if name in {c.name for c in self._contacts}:
+            raise SymvehError(f"road contact {name!r} is declared twice in model {self.name!r}; rename one.")
+        self._contacts.append(RoadContact(name, _signal_name(input), sp.sympify(x), sp.sympify(y), track))
+
+    def tyre(self, name: str, deflection: str, stiffness: sp.Symbol, damping: sp.Symbol | None = None,
+             contact: str | None = None) -> None:
+        """Role: a tyre whose deflection output, stiffness and damping give the dynamic tyre load.
+
+        Parameters
+        ----------
+        name : str
+            The corner or axle (``"fl"``, ``"front"``).
+        deflection : str
+            Name of the output measuring the tyre deflection, extension positive [m].
+        stiffness : sympy.Symbol
+            The tyre's vertical stiffness parameter.
+        damping : sympy.Symbol, optional
+            The tyre's vertical damping parameter.
+        contact : str, optional
+            The road contact under the tyre (default: the contact called ``name``, if any).
+        """
+        self._tyres.append(Tyre(name, deflection, stiffness, damping, contact))
+
+    def suspension(self, name: str, travel: str, spring: sp.Expr, damper: sp.Expr | None = None) -> None:
+        """Role: a suspension unit with its travel output, spring and damper.
+
+        Parameters
+        ----------
+        name : str
+            The corner or axle (``"fl"``, ``"front"``).
+        travel : str
+            Name of the output measuring the suspension travel, extension positive [m].
+        spring, damper : sympy.Expr
+            The unit's spring rate and damping coefficient parameters.
+        """
+        self._suspensions.append(SuspensionUnit(name, travel, sp.sympify(spring),
+                                                None if damper is None else sp.sympify(damper)))
+
+    def speed(self, parameter: sp.Symbol) -> None:
+        """Role: ``parameter`` is the forward speed [m/s] (a handling model's ``V``)."""
+        if self._speed is not None:
+            raise SymvehError(f"model {self.name!r} declares its speed twice; keep one spec.speed(...).")
+        self._speed = parameter
+
+    def measurement_point(self, name: str, acceleration: str, weighting: str = "Wk") -> None:
+        """Role: an output that is the vertical (``Wk``) or horizontal (``Wd``) acceleration at a point.
+
+        Ride comfort metrics (RMS and ISO 2631-1 weighted acceleration) are computed at every
+        measurement point.
+
+        Parameters
+        ----------
+        name : str
+            ``"body"``, ``"seat"``, ...
+        acceleration : str
+            Name of the acceleration output [m/s^2].
+        weighting : str, default "Wk"
+            ISO 2631-1 frequency weighting: ``"Wk"`` or ``"Wd"``.
+        """
+        if weighting not in ("Wk", "Wd"):
+            raise SymvehError(f"weighting {weighting!r} of measurement point {name!r} is unknown; use Wk or Wd.")
+        self._points.append(MeasurementPoint(name, acceleration, weighting))
+
+    def handling(self, lateral: sp.Expr, yaw: sp.Expr, side_force: sp.Expr | None = None,
+                 yaw_moment: sp.Expr | None = None) -> None:
+        """Role: the model is a handling model in the coordinates ``lateral`` (y, m) and ``yaw`` (psi, rad).
+
+        The (beta, r) reduction uses ``beta = y'/V - psi`` and ``r = psi'`` with
+        the speed of :meth:`speed`; declare the axles with :meth:`axle`.
+
+        Parameters
+        ----------
+        lateral, yaw : sympy.Expr
+            The coordinates, as returned by :meth:`coordinate`.
+        side_force, yaw_moment : sympy.Expr, optional
+            Inputs of an external side force at the CG and a yaw moment: the
+            steady-state responses to them are reported too.
+        """
+        self._handling = HandlingCoordinates(_signal_name(lateral), _signal_name(yaw),
+                                             None if side_force is None else _signal_name(side_force),
+                                             None if yaw_moment is None else _signal_name(yaw_moment))
+
+    def axle(self, name: str, x: sp.Expr, cornering_stiffness: sp.Symbol, slip_angle: str | None = None,
+             lateral_force: str | None = None, steer: sp.Expr | None = None, tyres: int = 2) -> None:
+        """Role: an axle of a handling model (declare the front axle first).
+
+        Parameters
+        ----------
+        name : str
+            ``"front"``, ``"rear"``.
+        x : sympy.Expr
+            Position ahead of the CG (``a`` for the front axle, ``-b`` for the rear).
+        cornering_stiffness : sympy.Symbol
+            The axle's cornering stiffness parameter.
+        slip_angle, lateral_force : str, optional
+            Names of the outputs of the axle's slip angle and lateral force.
+        steer : sympy.Expr, optional
+            The steer input acting on the axle.
+        tyres : int, default 2
+            Tyres the axle lumps.
+        """
+        self._axles.append(Axle(name, sp.sympify(x), cornering_stiffness, slip_angle, lateral_force,
+                                None if steer is None else _signal_name(steer), int(tyres)))
+
     def check(self, name: str, description: str) -> Callable:
-        """Decorator registering a closed-form check ``f(derivation) -> (ok, detail)``."""
+        """Decorator registering a closed-form check ``f(context) -> (ok, detail)``.
+
+        ``context`` is a :class:`symveh.check_context.CheckContext`: ``context.linear``,
+        ``context.transfer``, ``context.defaults``, ``context.modes(params)``,
+        ``context.tf_coefficients(input, output)``, ``context.generated()``, ...
+        """
 
         def register(func: Callable[[Any], tuple[bool, str]]) -> Callable:
             self._checks.append(Check(name, description, func))
@@ -397,7 +545,92 @@ class ModelSpec:
             dissipation=self._D,
             generalized_forces=tuple(self._forces.get(q, sp.S.Zero) for q in coords),
             checks=tuple(self._checks),
+            roles=self._roles(),
         )
+
+    def _roles(self) -> Roles:
+        """Validate the declared roles against the declarations and freeze them."""
+        inputs = {u.name: u for u in self._inputs}
+        coords = {q.name: q for q in self._coords}
+        outputs = {y.name: y for y in self._outputs}
+        params = {p.symbol for p in self._params}
+
+        def where(role: str) -> str:
+            return f"{role} in model {self.name!r}"
+
+        def need_output(name: str, unit: str, role: str) -> None:
+            if name not in outputs:
+                raise SymvehError(f"{where(role)} names output {name!r}, which is not declared; "
+                                  f"declare it with spec.output(...) (outputs: {', '.join(outputs) or 'none'}).")
+            if unit and _unit(outputs[name].unit) != _unit(unit):
+                raise SymvehError(f"{where(role)} needs output {name!r} in {unit}; it is in {outputs[name].unit}.")
+
+        def need_params(expr: sp.Expr, role: str) -> None:
+            stray = sp.sympify(expr).free_symbols - params
+            if stray:
+                raise SymvehError(f"{where(role)} uses {', '.join(sorted(map(str, stray)))}, which is not a declared "
+                                  "parameter; write it in the model's parameters.")
+
+        for c in self._contacts:
+            if c.input not in inputs:
+                raise SymvehError(f"{where(f'road contact {c.name!r}')} names input {c.input!r}, which is not declared.")
+            if _unit(inputs[c.input].unit) != "m":
+                raise SymvehError(f"{where(f'road contact {c.name!r}')} needs a road height in m; "
+                                  f"input {c.input!r} is in {inputs[c.input].unit}.")
+            need_params(c.x, f"road contact {c.name!r}")
+            need_params(c.y, f"road contact {c.name!r}")
+        if len({c.input for c in self._contacts}) != len(self._contacts):
+            raise SymvehError(f"model {self.name!r} declares one input as two road contacts; give each its own input.")
+        contact_names = {c.name for c in self._contacts}
+        tyres = []
+        for ty in self._tyres:
+            role = f"tyre {ty.name!r}"
+            need_output(ty.deflection, "m", role)
+            for value in (ty.stiffness, ty.damping):
+                if value is not None and value not in params:
+                    raise SymvehError(f"{where(role)} needs its stiffness and damping as parameters; "
+                                      f"{value} is not one (declare it with spec.param(...)).")
+            contact = ty.contact if ty.contact is not None else (ty.name if ty.name in contact_names else None)
+            if contact is not None and contact not in contact_names:
+                raise SymvehError(f"{where(role)} stands on road contact {contact!r}, which is not declared.")
+            tyres.append(Tyre(ty.name, ty.deflection, ty.stiffness, ty.damping, contact))
+        for su in self._suspensions:
+            need_output(su.travel, "m", f"suspension {su.name!r}")
+            need_params(su.spring, f"suspension {su.name!r}")
+            if su.damper is not None:
+                need_params(su.damper, f"suspension {su.name!r}")
+        if self._speed is not None:
+            need_params(self._speed, "the speed")
+            unit = next(p.unit for p in self._params if p.symbol == self._speed)
+            if _unit(unit) != "m/s":
+                raise SymvehError(f"{where('the speed')} needs a parameter in m/s; {self._speed} is in {unit}.")
+        for pt in self._points:
+            need_output(pt.acceleration, "m/s**2", f"measurement point {pt.name!r}")
+        for ax in self._axles:
+            role = f"axle {ax.name!r}"
+            need_params(ax.x, role)
+            need_params(ax.cornering_stiffness, role)
+            for out in (ax.slip_angle, ax.lateral_force):
+                if out is not None:
+                    need_output(out, "", role)
+            if ax.steer is not None and ax.steer not in inputs:
+                raise SymvehError(f"{where(role)} is steered by {ax.steer!r}, which is not a declared input.")
+        if self._handling is not None:
+            for name in (self._handling.lateral, self._handling.yaw):
+                if name not in coords:
+                    raise SymvehError(f"{where('the handling role')} names coordinate {name!r}, which is not declared.")
+            for name in (self._handling.side_force, self._handling.yaw_moment):
+                if name is not None and name not in inputs:
+                    raise SymvehError(f"{where('the handling role')} names input {name!r}, which is not declared.")
+            if self._speed is None:
+                raise SymvehError(f"handling model {self.name!r} needs its forward speed; declare spec.speed(V).")
+        for group, label in ((self._tyres, "tyre"), (self._suspensions, "suspension"), (self._points, "measurement point"),
+                             (self._axles, "axle")):
+            names = [g.name for g in group]
+            if len(set(names)) != len(names):
+                raise SymvehError(f"model {self.name!r} declares a {label} name twice; give each its own name.")
+        return Roles(tuple(self._contacts), tuple(tyres), tuple(self._suspensions), self._speed,
+                     tuple(self._points), tuple(self._axles), self._handling)
 
     def _check_symbols(self, coords: list[sp.Expr]) -> None:
         """Refuse expressions that use symbols the model never declared."""
@@ -416,3 +649,17 @@ class ModelSpec:
                 raise SymvehError(
                     f"model {self.name!r} uses undeclared signal(s) {names}; declare them with spec.coordinate or spec.input."
                 )
+
+
+def _signal_name(signal: sp.Expr | str) -> str:
+    """The name of a signal given as ``z_r(t)`` or as ``"z_r"``."""
+    if isinstance(signal, str):
+        return signal
+    if isinstance(signal, sp.core.function.AppliedUndef):
+        return signal.func.__name__
+    raise SymvehError(f"{signal} is not a declared signal; pass what spec.input(...) or spec.coordinate(...) returned.")
+
+
+def _unit(text: str) -> str:
+    """A unit string in one canonical spelling (``m/s^2`` and ``m/s**2`` alike, no spaces)."""
+    return text.replace(" ", "").replace("^", "**")

@@ -35,9 +35,8 @@ MODEL_SOURCE = textwrap.dedent('''
 
 
     @spec.check("static_stretch", "a steady force F stretches spring 2 by F/k2")
-    def _static(derivation):
-        from symveh import numeric
-        num, den = numeric.tf_coefficients(derivation.model, "F", "stretch")
+    def _static(context):
+        num, den = context.tf_coefficients("F", "stretch")
         gain = num[-1] / den[-1]
         return abs(gain - 1 / 50.0) < 1e-12, f"static stretch per newton {gain:g} m/N"
 

@@ -49,37 +49,51 @@ class Metric:
     damping: str | None = None
 
 
-def _tyre_params(model: Model, output: str) -> tuple[str, str | None]:
-    names = {p.name for p in model.params}
-    for prefix, suffix in (("front_", "f"), ("rear_", "r"), ("", "")):
-        if output.startswith(prefix) and f"k_t{suffix}" in names:
-            return f"k_t{suffix}", f"c_t{suffix}" if f"c_t{suffix}" in names else None
-    raise SymvehError(f"model {model.name!r} has no tyre stiffness (k_t, k_tf or k_tr) for {output}; "
-                      "use rms:OUTPUT instead.")
+def _tyre_metric(model: Model, text: str, output: str) -> Metric:
+    for tyre in model.roles.tyres:
+        if tyre.deflection == output:
+            return Metric(text, output, stiffness=tyre.stiffness.name,
+                          damping=None if tyre.damping is None else tyre.damping.name)
+    declared = ", ".join(t.deflection for t in model.roles.tyres) or "none"
+    raise SymvehError(f"output {output!r} of model {model.name!r} is not the deflection of a declared tyre, so it has "
+                      f"no tyre stiffness; use rms:{output}, or tyre_load: with a tyre deflection ({declared}).")
 
 
 def parse_metric(model: Model, text: str) -> Metric:
-    """``KIND:OUTPUT`` with KIND one of rms, wk, wd, tyre_load (e.g. ``wk:body_acceleration``)."""
+    """``KIND:OUTPUT`` with KIND one of rms, wk, wd, tyre_load (e.g. ``wk:body_acceleration``).
+
+    ``tyre_load`` needs the deflection output of a declared tyre
+    (:meth:`symveh.model.ModelSpec.tyre`), whose stiffness and damping turn it
+    into the dynamic tyre load.
+    """
     kind, sep, output = text.partition(":")
     if not sep or kind not in KINDS:
         raise SymvehError(f"metric {text!r} is not KIND:OUTPUT; KIND is one of {', '.join(KINDS)}, "
                           "e.g. wk:body_acceleration.")
     model.output_index(output)
     if kind == "tyre_load":
-        k, c = _tyre_params(model, output)
-        return Metric(text, output, stiffness=k, damping=c)
+        return _tyre_metric(model, text, output)
     return Metric(text, output, weighting={"wk": "Wk", "wd": "Wd"}.get(kind))
 
 
 def standard_metrics(model: Model) -> list[Metric]:
-    """RMS and Wk-weighted body acceleration, suspension working space, dynamic tyre load, where the outputs exist."""
-    names = [o.name for o in model.outputs]
+    """The ride metrics of every declared role, in this order.
+
+    - each measurement point: the RMS acceleration and its ISO 2631-1 weighted
+      RMS (``Wk`` vertical, ``Wd`` horizontal, as declared);
+    - each suspension unit: the RMS travel (suspension working space);
+    - each tyre: the RMS dynamic tyre load.
+
+    Nothing is found by name: a model (built-in or a user's) that declares its
+    roles gets all of them.
+    """
+    roles = model.roles
     out = []
-    if "body_acceleration" in names:
-        out += [Metric("rms:body_acceleration", "body_acceleration"),
-                Metric("wk:body_acceleration", "body_acceleration", "Wk")]
-    out += [Metric(f"rms:{n}", n) for n in names if n.endswith("travel")]
-    out += [parse_metric(model, f"tyre_load:{n}") for n in names if n.endswith("tyre_deflection")]
+    for point in roles.points:
+        out += [Metric(f"rms:{point.acceleration}", point.acceleration),
+                Metric(f"{point.weighting.lower()}:{point.acceleration}", point.acceleration, point.weighting)]
+    out += [Metric(f"rms:{unit.travel}", unit.travel) for unit in roles.suspensions]
+    out += [_tyre_metric(model, f"tyre_load:{tyre.deflection}", tyre.deflection) for tyre in roles.tyres]
     return out
 
 

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from symveh.analysis.contacts import lateral_spread, right_track_inputs, road_delays
 from symveh.analysis.road_psd import class_gd0, iso8608_psd
 from symveh.errors import SymvehError
 from symveh.model import Model
@@ -393,23 +394,12 @@ class InputSignals:
 
 
 def road_inputs(model: Model) -> list[str]:
-    """The model's road inputs: the inputs in metres, in declared order."""
-    return [u.name for u in model.inputs if u.unit == "m"]
-
-
-def wheelbase_delay(model: Model, params: Mapping[str, float], speed: float | None) -> float:
-    """``(a + b) / V`` [s], the time from the front to the rear contact point."""
-    if "a" not in params or "b" not in params:
-        raise SymvehError(f"model {model.name!r} has no parameters a and b for the wheelbase delay; "
-                          "drive one input with --input.")
-    if speed is None or speed <= 0:
-        raise SymvehError("the rear road input follows the front one by l/V, which needs the speed; "
-                          "add speed=V to the road (e.g. step:0.1,speed=10) or drive one input with --input.")
-    return (params["a"] + params["b"]) / speed
+    """The model's road inputs: those of its declared road contacts, in declaration order."""
+    return list(model.roles.road_inputs)
 
 
 def target_inputs(model: Model, input: str | None = None) -> list[str]:
-    """The inputs an excitation drives: ``input`` alone, else the model's road inputs (else its only input)."""
+    """The inputs an excitation drives: ``input`` alone, else the model's road contacts (else its only input)."""
     if input is not None:
         model.input_index(input)
         return [input]
@@ -418,9 +408,8 @@ def target_inputs(model: Model, input: str | None = None) -> list[str]:
         return [model.inputs[0].name]
     if not roads:
         names = ", ".join(u.name for u in model.inputs)
-        raise SymvehError(f"model {model.name!r} has no road input (an input in m); choose one with --input ({names}).")
-    if len(roads) not in (1, 2, 4):
-        raise SymvehError(f"model {model.name!r} has {len(roads)} road inputs; choose one with --input.")
+        raise SymvehError(f"model {model.name!r} declares no road contact; choose the input to drive with --input "
+                          f"({names}).")
     return roads
 
 
@@ -431,47 +420,45 @@ def apply_excitation(
     """Apply ``excitation`` to ``model``'s inputs.
 
     With ``input`` the excitation drives that input alone, undelayed.  Without
-    it, it drives the road input(s); with a front and a rear road input (a
-    half car) the rear one is the front one delayed by ``(a + b) / V``; with
-    four (a full car, declared fl, fr, rl, rr) both tracks get the same profile,
-    the rear pair ``(a + b) / V`` after the front pair, and with an ``angle``
-    the right track ``track tan(angle) / V`` after the left
-    (:func:`symveh.delay.contact_delays`).
+    it, it drives every declared road contact, each delayed by its distance
+    behind the first contact over the speed (a half car's rear axle ``l / V``
+    after the front one; a full car's rear pair ``l / V`` after the front
+    pair and, with an ``angle``, the right track ``track tan(angle) / V`` after
+    the left: :func:`symveh.analysis.contacts.road_delays`).  A random road
+    with a right track of its own drives the contacts declared on the right
+    track with that profile.
 
     Parameters
     ----------
     model : Model
     excitation : Excitation
     params : mapping
-        SI parameter values (for ``a`` and ``b``).
+        SI parameter values (for the contacts' positions).
     input : str, optional
         The one input to drive (a force, a steer angle, or one road input).
     angle : float, default 0
-        Obliqueness of the road feature [rad] (four-corner models only).
+        Obliqueness of the road feature [rad] (models with contacts on both tracks).
 
     Returns
     -------
     InputSignals
     """
-    from symveh.delay import contact_delays
-
     names = tuple(u.name for u in model.inputs)
     targets = target_inputs(model, input)
     right = excitation.right_track() if isinstance(excitation, RandomRoad) else None
-    if right is not None and len(targets) != 4:
-        raise SymvehError(f"a right track of its own (right_seed) needs the four road inputs of a full car; "
-                          f"model {model.name!r} is driven on {len(targets)} input(s).")
-    if angle and len(targets) != 4:
-        raise SymvehError(f"an oblique crossing (angle {angle:g} rad) needs the four road inputs of a full car; "
-                          f"model {model.name!r} is driven on {len(targets)} input(s).")
-    if len(targets) == 1:
-        return InputSignals(names, excitation, {targets[0]: 0.0})
-    delay = wheelbase_delay(model, params, excitation.speed)
-    if len(targets) == 2:
-        return InputSignals(names, excitation, {targets[0]: 0.0, targets[1]: delay})
-    # Four corners declared front-left, front-right, rear-left, rear-right.
-    delays = contact_delays(model, excitation.speed, params, angle, tuple(targets))
-    sources = {targets[1]: right, targets[3]: right} if right is not None else {}
+    on_roads = input is None and bool(model.roles.contacts)
+    right_inputs = right_track_inputs(model, targets) if on_roads else []
+    if right is not None and not right_inputs:
+        raise SymvehError(f"a right track of its own (right_seed) needs road contacts on the right track, like the "
+                          f"four road inputs of a full car; model {model.name!r} is driven on {len(targets)} input(s) "
+                          "with none on the right.")
+    if angle and (not on_roads or lateral_spread(model, params, targets) == 0):
+        raise SymvehError(f"an oblique crossing (angle {angle:g} rad) needs road contacts on both tracks, like the "
+                          f"four road inputs of a full car; model {model.name!r} has none side by side.")
+    if not on_roads or len(targets) == 1:
+        return InputSignals(names, excitation, {target: 0.0 for target in targets})
+    delays = road_delays(model, excitation.speed, params, angle, targets)
+    sources = {name: right for name in right_inputs} if right is not None else {}
     return InputSignals(names, excitation, delays, sources)
 
 

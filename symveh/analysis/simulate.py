@@ -24,6 +24,7 @@ import numpy as np
 import scipy.linalg
 from scipy.integrate import solve_ivp
 
+from symveh.analysis.contacts import position_parameters
 from symveh.analysis.roads import Excitation, InputSignals, apply_excitation
 from symveh.codegen.files import load_generated
 from symveh.errors import SymvehError
@@ -228,11 +229,11 @@ def _signals(model: Model, road: Excitation | InputSignals, values: Mapping, inp
     if isinstance(road, InputSignals):
         return road
     scalar = {k: float(np.mean(v)) for k, v in values.items()}
-    if input is None and len([u for u in model.inputs if u.unit == "m"]) == 2:
-        for name in ("a", "b"):
-            if name in values and np.ndim(values[name]) > 0 and np.ptp(values[name]) > 0:
-                raise SymvehError(f"{name} varies across the batch, so the wheelbase delay would too; "
-                                  "simulate the designs one by one or fix a and b.")
+    if input is None and len(model.roles.contacts) > 1:
+        for name in sorted(position_parameters(model)):
+            if np.ndim(values[name]) > 0 and np.ptp(values[name]) > 0:
+                raise SymvehError(f"{name} varies across the batch, so the delays between the road contacts would "
+                                  f"too; simulate the designs one by one or fix {name}.")
     return apply_excitation(model, road, scalar, input)
 
 

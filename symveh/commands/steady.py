@@ -73,10 +73,10 @@ def cmd_steady(args: argparse.Namespace) -> int:
     overrides = dict(split_assignment(s) for s in args.set)
     if args.vary:
         name, factors = _parse_vary(args.vary)
-        from symveh.handling.conventions import handling_parameters
+        from symveh.handling.conventions import handling_parameters, stiffness_names
 
         base = handling_parameters(model, overrides, args.convention)[model.param(name).name]
-        value = abs(base) if args.convention == "positive" and name in ("C_F", "C_R") else base
+        value = abs(base) if args.convention == "positive" and name in stiffness_names(model) else base
         sweeps = [steady_state(model, speeds, {**overrides, name: value * f}, args.convention) for f in factors]
         labels = [f"{name} x {f:g}" for f in factors]
         data = {"model": model.name, "convention": args.convention, "vary": name,

@@ -24,8 +24,9 @@ CONVENTIONS = {
     "positive": "positive cornering stiffnesses C_F, C_R (Gillespie, Wong); converted to RCVD signs inside",
 }
 
-#: Parameters whose sign depends on the convention.
-STIFFNESSES = ("C_F", "C_R")
+def stiffness_names(model: Model) -> tuple[str, ...]:
+    """The parameters whose sign depends on the convention: the declared axles' cornering stiffnesses."""
+    return tuple(axle.cornering_stiffness.name for axle in model.roles.axles)
 
 
 def check_convention(convention: str) -> str:
@@ -58,7 +59,7 @@ def handling_parameters(
     check_convention(convention)
     converted: dict[str, float | str] = dict(overrides or {})
     if convention == "positive":
-        for name in STIFFNESSES:
+        for name in stiffness_names(model):
             if name in converted:
                 raw = converted[name]
                 value = to_si(raw, model.param(name).unit, name) if isinstance(raw, str) else float(raw)
@@ -69,7 +70,7 @@ def handling_parameters(
                     )
                 converted[name] = -value
     else:
-        for name in STIFFNESSES:
+        for name in stiffness_names(model):
             raw = converted.get(name)
             value = None
             if isinstance(raw, str):

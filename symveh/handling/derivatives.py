@@ -65,6 +65,8 @@ class HandlingModel:
     C: sp.Matrix
     D: sp.Matrix
     outputs: tuple[str, ...]
+    mass: sp.Expr = sp.S.Zero
+    inertia: sp.Expr = sp.S.Zero
 
     @property
     def symbols(self) -> dict[str, sp.Symbol]:
@@ -80,27 +82,36 @@ class HandlingModel:
         return "\n".join(lines)
 
 
-def _require(model: Model) -> None:
-    names = [q.name for q in model.coordinates]
-    params = {p.name for p in model.params}
-    inputs = {u.name for u in model.inputs}
-    if names[:2] != ["y", "psi"] or "V" not in params or "delta" not in inputs:
+def _coordinates(model: Model) -> tuple[int, int]:
+    """Indices of the declared lateral and yaw coordinates (the handling role)."""
+    roles = model.roles
+    if roles.handling is None or roles.speed is None or roles.steer is None:
         raise SymvehError(
-            f"model {model.name!r} is not a handling model; it needs coordinates y and psi, a speed parameter V "
-            "and a steer input delta (see models/bicycle.py)."
+            f"model {model.name!r} is not a handling model; declare spec.handling(lateral=y, yaw=psi), "
+            "spec.speed(V) and its axles with spec.axle(..., steer=delta) (see models/bicycle.py)."
         )
+    names = [q.name for q in model.coordinates]
+    return names.index(roles.handling.lateral), names.index(roles.handling.yaw)
 
 
 @lru_cache(maxsize=8)
 def handling_model(model: Model) -> HandlingModel:
-    """Reduce ``model`` to the two-state handling model (cached)."""
-    _require(model)
+    """Reduce ``model`` to the two-state handling model (cached).
+
+    The lateral and yaw coordinates, the speed and the steer input are the
+    model's declared roles (:meth:`symveh.model.ModelSpec.handling`,
+    :meth:`~symveh.model.ModelSpec.speed`, :meth:`~symveh.model.ModelSpec.axle`).
+    """
+    i_y, i_psi = _coordinates(model)
+    if len(model.coordinates) != 2:
+        raise SymvehError(f"model {model.name!r} has {len(model.coordinates)} coordinates; the (beta, r) reduction "
+                          "needs exactly the lateral and the yaw coordinate.")
     d = derive(model)
     sym = d.symbols
-    V = model.param("V").symbol
+    V = model.roles.speed
     beta, r = sp.symbols("beta r", real=True)
-    y, psi = sym.q[0], sym.q[1]
-    rates = {sym.qd[0]: V * (beta + psi), sym.qd[1]: r}
+    y, psi = sym.q[i_y], sym.q[i_psi]
+    rates = {sym.qd[i_y]: V * (beta + psi), sym.qd[i_psi]: r}
     M = d.newton.mass_matrix
     if not M.is_diagonal() or M.has(*[q.function for q in model.coordinates]):
         raise SymvehError(f"model {model.name!r} needs a constant diagonal mass matrix for the handling reduction.")
@@ -110,9 +121,9 @@ def handling_model(model: Model) -> HandlingModel:
             f"the forces of model {model.name!r} depend on y or psi beyond beta = y'/V - psi; "
             "a handling model's forces may depend on sideslip and yaw rate only."
         )
-    Y, N = forcing
-    mass, inertia = M[0, 0], M[1, 1]
-    delta = sym.u[[u.name for u in model.inputs].index("delta")]
+    Y, N = forcing[i_y], forcing[i_psi]
+    mass, inertia = M[i_y, i_y], M[i_psi, i_psi]
+    delta = sym.u[model.input_index(model.roles.steer)]
     derivatives = {
         "Y_beta": sp.diff(Y, beta), "Y_r": sp.diff(Y, r), "Y_delta": sp.diff(Y, delta),
         "N_beta": sp.diff(N, beta), "N_r": sp.diff(N, r), "N_delta": sp.diff(N, delta),
@@ -122,12 +133,12 @@ def handling_model(model: Model) -> HandlingModel:
     rhs = sp.Matrix([Y / (mass * V) - r, N / inertia])
     A = rhs.jacobian(x).applyfunc(sp.cancel)
     B = rhs.jacobian(list(sym.u)).applyfunc(sp.cancel)
-    accel = {sym.qdd[0]: Y / mass, sym.qdd[1]: N / inertia}
+    accel = {sym.qdd[i_y]: Y / mass, sym.qdd[i_psi]: N / inertia}
     outs = sp.Matrix([sp.expand(sym.to_plain(o.expr).xreplace(accel).xreplace(rates)) for o in model.outputs])
     if outs.has(y) or outs.has(psi):
         raise SymvehError(f"an output of model {model.name!r} depends on y or psi; give outputs in beta and r terms.")
     return HandlingModel(
         model=model, beta=beta, r=r, derivatives=derivatives, lateral_force=Y, yaw_moment=N,
         A=A, B=B, C=outs.jacobian(x).applyfunc(sp.cancel), D=outs.jacobian(list(sym.u)).applyfunc(sp.cancel),
-        outputs=tuple(o.name for o in model.outputs),
+        outputs=tuple(o.name for o in model.outputs), mass=mass, inertia=inertia,
     )

@@ -65,8 +65,11 @@ class SteadyForms:
 def steady_forms(model: Model) -> SteadyForms:
     """Solve the steady state symbolically and derive K (cached)."""
     h: HandlingModel = handling_model(model)
-    p = h.symbols
-    V, m, a, b, C_F, C_R = (p[n] for n in ("V", "m", "a", "b", "C_F", "C_R"))
+    # Everything from the declared roles: the speed, the axles' positions and stiffnesses, the steer input.
+    front, rear = model.roles.front_and_rear()
+    V, m, a, b = model.roles.speed, h.mass, front.x, -rear.x
+    C_F, C_R = front.cornering_stiffness, rear.cornering_stiffness
+    steer = model.roles.steer
     l = a + b
     x_ss = (-h.A.LUsolve(h.B)).applyfunc(sp.factor)
     gains = {}
@@ -76,7 +79,7 @@ def steady_forms(model: Model) -> SteadyForms:
         gains[("r", u.name)] = r
         gains[("curvature", u.name)] = sp.factor(r / V)
         gains[("a_y", u.name)] = sp.factor(V * r)
-    K = sp.factor(sp.cancel(((V / l) / gains[("r", "delta")] - 1) / V**2))
+    K = sp.factor(sp.cancel(((V / l) / gains[("r", steer)] - 1) / V**2))
     Cf, Cr = -C_F, -C_R
     W_f, W_r = m * G * b / l, m * G * a / l
     K_weights = (W_f / Cf - W_r / Cr) / (G * l)
@@ -192,7 +195,9 @@ def steady_state(
     check_convention(convention)
     forms = steady_forms(model)
     h = handling_model(model)
-    base = handling_parameters(model, {k: v for k, v in (overrides or {}).items() if k != "V"}, convention)
+    speed = model.roles.speed.name
+    steer = model.roles.steer
+    base = handling_parameters(model, {k: v for k, v in (overrides or {}).items() if k != speed}, convention)
     K = _evaluate(forms.K, model, base)
     l = _evaluate(forms.wheelbase, model, base)
     nsp = _evaluate(forms.neutral_steer_point, model, base)
@@ -201,7 +206,7 @@ def steady_state(
     for V in np.atleast_1d(np.asarray(speeds, dtype=float)):
         if V < 0:
             raise SymvehError(f"speed {V:g} m/s is negative; give speeds of 0 or more.")
-        values = {**base, "V": float(V)}
+        values = {**base, speed: float(V)}
         margin = 1 + K * V**2
         critical = abs(margin) < CRITICAL_TOLERANCE
         if V == 0:
@@ -216,22 +221,22 @@ def steady_state(
         def gain(quantity, inp, values=values, critical=critical):
             return None if critical else _evaluate(forms.gains[(quantity, inp)], model, values)
 
-        has = {u.name for u in model.inputs}
+        side, moment = model.roles.handling.side_force, model.roles.handling.yaw_moment
         results.append(SteadyState(
             V=float(V), convention=convention,
             derivatives={k: _evaluate(e, model, values) for k, e in h.derivatives.items()},
             K=K, understeer_gradient_rad_per_g=ug, understeer_gradient_deg_per_g=math.degrees(ug),
-            r_per_delta=gain("r", "delta"), beta_per_delta=gain("beta", "delta"),
-            curvature_per_delta=gain("curvature", "delta"), ay_per_delta=gain("a_y", "delta"),
-            r_per_side_force=gain("r", "F_y") if "F_y" in has else None,
-            beta_per_side_force=gain("beta", "F_y") if "F_y" in has else None,
-            r_per_yaw_moment=gain("r", "M_z") if "M_z" in has else None,
-            beta_per_yaw_moment=gain("beta", "M_z") if "M_z" in has else None,
+            r_per_delta=gain("r", steer), beta_per_delta=gain("beta", steer),
+            curvature_per_delta=gain("curvature", steer), ay_per_delta=gain("a_y", steer),
+            r_per_side_force=gain("r", side) if side else None,
+            beta_per_side_force=gain("beta", side) if side else None,
+            r_per_yaw_moment=gain("r", moment) if moment else None,
+            beta_per_yaw_moment=gain("beta", moment) if moment else None,
             stable=stable, eigenvalues=eig, note=note,
         ))
     return SteadySweep(
         model=model.name, convention=convention, convention_meaning=CONVENTIONS[convention],
-        parameters={k: v for k, v in base.items() if k != "V"},
+        parameters={k: v for k, v in base.items() if k != speed},
         K=K, K_weights=_evaluate(forms.K_weights, model, base), K_derivatives=_evaluate(forms.K_derivatives, model, base),
         understeer_gradient_rad_per_g=ug, understeer_gradient_deg_per_g=math.degrees(ug),
         neutral_steer_point_m=nsp + 0.0, static_margin=-nsp / l + 0.0,

@@ -32,7 +32,7 @@ def two_state_matrices(
     if speed <= 0:
         raise SymvehError(f"speed {speed:g} m/s must be positive for the handling dynamics (they have 1/V terms).")
     h = handling_model(model)
-    values = {**handling_parameters(model, overrides, convention), "V": float(speed)}
+    values = {**handling_parameters(model, overrides, convention), model.roles.speed.name: float(speed)}
     return tuple(_numeric(M, model, values) for M in (h.A, h.B, h.C, h.D))
 
 
@@ -73,7 +73,7 @@ def step_steer(
     The hold is exact for a step (zero-order hold).
     """
     h = handling_model(model)
-    j = [u.name for u in model.inputs].index("delta")
+    j = model.input_index(model.roles.steer)
     t = np.arange(0.0, t_end + dt / 2, dt)
     runs = []
     for V in speeds:
