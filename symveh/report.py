@@ -186,7 +186,7 @@ def _nested_blocks(d: Derivation) -> list[Block]:
         for b, col in enumerate(nf.core):
             if b >= a and nf.S[a, b] != 0:
                 out.append(Block("math", rf"S_{{{sub(row)}\,{sub(col)}}}(s) = {_plain_latex(nf.S[a, b])}"))
-    shown = [(u.name, q) for u in m.inputs if u.unit == "m" for q in nf.core if q in {y.name for y in m.outputs}]
+    shown = [(u, q) for u in m.roles.road_inputs for q in nf.core if q in {y.name for y in m.outputs}]
     for u, y in shown[:len(nf.core)]:
         out.append(Block("math", rf"\frac{{{_tex_name(y)}}}{{{_tex_name(u)}}}(s) = {_plain_latex(nf.transfer(u, y))}"))
     out.append(Block("text", f"Any other pair, nested: `symveh tf {m.name} --input IN --output OUT --nested`; "
