@@ -97,6 +97,11 @@ def standard_metrics(model: Model) -> list[Metric]:
     return out
 
 
+def metric_unit(model: Model, metric: Metric) -> str:
+    """SI unit of a metric's value: the output's unit, or N for a dynamic tyre load."""
+    return "N" if metric.stiffness else model.outputs[model.output_index(metric.output)].unit
+
+
 def _signals(model: Model, road: RandomRoad, values: Mapping, input: str | None) -> InputSignals:
     scalar = {k: float(np.mean(v)) for k, v in values.items()}
     return apply_excitation(model, road, scalar, input)

@@ -103,12 +103,37 @@ def mode_shapes(modes) -> Figure:
     return fig
 
 
-def sweep(values: np.ndarray, metrics: dict[str, np.ndarray], param: str, unit: str = "") -> Figure:
-    """Each metric against the swept parameter, one panel per metric."""
-    fig, axes = _figure(len(metrics))
-    for ax, (name, y) in zip(axes, metrics.items()):
-        ax.plot(values, y, marker=".")
-        ax.set_ylabel(name, fontsize="small")
+def sweep(values: np.ndarray, metrics: dict[str, np.ndarray], param: str, unit: str = "",
+          units: dict[str, str] | None = None) -> Figure:
+    """Metrics against the swept parameter: one panel per kind and unit, one line per metric.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        The swept parameter's values.
+    metrics : dict
+        Metric name (``KIND:OUTPUT``) -> values at each point.
+    param, unit : str
+        The swept parameter's name and unit (the x axis).
+    units : dict, optional
+        Metric name -> unit of its value; metrics of one kind and unit share a panel.
+    """
+    units = units or {}
+    panels: dict[tuple[str, str], list[str]] = {}
+    for name in metrics:
+        panels.setdefault((name.partition(":")[0], units.get(name, "")), []).append(name)
+    fig, axes = _figure(len(panels), height=2.6)
+    for ax, ((kind, u), names) in zip(axes, panels.items()):
+        for name in names:
+            ax.plot(values, metrics[name], marker=".", label=name.partition(":")[2])
+        label = {"wk": "Wk-weighted RMS", "wd": "Wd-weighted RMS", "tyre_load": "RMS dynamic tyre load"}.get(kind, "RMS")
+        ax.set_ylabel(f"{label} [{_pretty(u)}]" if u else label, fontsize="small")
+        ax.legend(fontsize="x-small", ncol=2)
         ax.grid(True, alpha=0.3)
-    axes[-1].set_xlabel(f"{param} [{unit}]" if unit else param)
+    axes[-1].set_xlabel(f"{param} [{_pretty(unit)}]" if unit else param)
     return fig
+
+
+def _pretty(unit: str) -> str:
+    """A pint-syntax unit as it is printed on an axis (``m/s**2`` -> ``m/s²``, ``N*s/m`` -> ``N·s/m``)."""
+    return unit.replace("**2", "²").replace("**3", "³").replace("*", "·")

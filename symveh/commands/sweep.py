@@ -104,7 +104,8 @@ def cmd_sweep(args) -> int:
         if len(names) > 1:
             raise SymvehError("--plot draws metrics against one swept parameter; sweep one --param to plot.")
         unit = model.param(names[0]).unit
-        data["plot"] = str(plots.save(plots.sweep(combos[:, 0], results, names[0], unit), args.plot))
+        units = {m.name: metrics.metric_unit(model, m) for m in chosen}
+        data["plot"] = str(plots.save(plots.sweep(combos[:, 0], results, names[0], unit, units), args.plot))
         lines.append(f"wrote {data['plot']}")
     emit(data, args.json, "\n".join(lines))
     return 0
