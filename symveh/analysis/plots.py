@@ -125,10 +125,11 @@ def sweep(values: np.ndarray, metrics: dict[str, np.ndarray], param: str, unit: 
     fig, axes = _figure(len(panels), height=2.6)
     for ax, ((kind, u), names) in zip(axes, panels.items()):
         for name in names:
-            ax.plot(values, metrics[name], marker=".", label=name.partition(":")[2])
+            ax.plot(values, metrics[name], marker=".", label=name.partition(":")[2] or name)
         label = {"wk": "Wk-weighted RMS", "wd": "Wd-weighted RMS", "tyre_load": "RMS dynamic tyre load"}.get(kind, "RMS")
         ax.set_ylabel(f"{label} [{_pretty(u)}]" if u else label, fontsize="small")
-        ax.legend(fontsize="x-small", ncol=2)
+        if len(names) > 1 or ":" in names[0]:
+            ax.legend(fontsize="x-small", ncol=2)
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel(f"{param} [{_pretty(unit)}]" if unit else param)
     return fig
