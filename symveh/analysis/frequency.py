@@ -13,12 +13,16 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from symveh.codegen.files import load_generated
 from symveh.errors import SymvehError
 from symveh.model import Model
+
+if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
+    import control
 
 
 @dataclass(frozen=True)
@@ -87,6 +91,32 @@ class FrequencyResponse:
         if self.num.ndim != 1:
             raise SymvehError("resonances are for one design; pick one from the batch first.")
         return resonances(self.num, self.den)
+
+    def to_control(self) -> control.FrequencyResponseData | list[control.FrequencyResponseData]:
+        """This response as a :class:`control.FrequencyResponseData` (``ct.bode_plot`` takes it).
+
+        Returns
+        -------
+        control.FrequencyResponseData or list of it
+            SISO, input and output named after the model's signals, frequencies
+            ``omega`` in rad/s (python-control's unit; ``w`` here is rad/s too).
+            A batch of designs gives a list, one per design in C order of the
+            batch axes: an FRD has no trace axis.
+
+        Examples
+        --------
+        >>> from symveh import load_model
+        >>> G = frequency_response(load_model("smd"), "F", "x", [1.0, 10.0]).to_control()
+        >>> G.input_labels, G.output_labels
+        (['F'], ['x'])
+        """
+        from symveh.analysis.results import frd
+
+        name = f"{self.model}:{self.input}->{self.output}"
+        if self.H.ndim == 1:
+            return frd(self.H[None, None], self.w, [self.input], [self.output], name)
+        rows = self.H.reshape(-1, self.H.shape[-1])
+        return [frd(h[None, None], self.w, [self.input], [self.output], f"{name}[{i}]") for i, h in enumerate(rows)]
 
     def to_json(self) -> dict:
         """The JSON contract of ``symveh bode`` (one design)."""

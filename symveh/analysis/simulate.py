@@ -24,6 +24,7 @@ import numpy as np
 import scipy.linalg
 from scipy.integrate import solve_ivp
 
+from symveh.analysis.results import TimeResultMixin, TimeSignals
 from symveh.analysis.roads import Excitation, InputSignals, apply_excitation
 from symveh.codegen.files import load_generated
 from symveh.errors import SymvehError
@@ -33,8 +34,13 @@ from symveh.units import to_si
 
 
 @dataclass(frozen=True)
-class TimeResponse:
+class TimeResponse(TimeResultMixin):
     """Outputs of a simulation on a uniform time grid.
+
+    ``to_control()`` gives a :class:`control.TimeResponseData` (one trace per
+    design of a batch), ``to_pandas()`` a DataFrame with ``name [unit]``
+    columns, ``plot()`` a figure; in Jupyter it shows min, max and rms of each
+    output (see :mod:`symveh.analysis.results`).
 
     Attributes
     ----------
@@ -52,6 +58,12 @@ class TimeResponse:
         ``"solve_ivp:METHOD"`` (the continuous input).
     description : str
         What drove the model.
+    input_units : tuple of str
+        SI units of the inputs (empty when not recorded).
+    states : numpy.ndarray or None, shape (n_t, len(state_names))
+        The states, where the simulation keeps them (the nonlinear one: absolute
+        ``[q, q']``, not deviations).
+    state_names, state_units : tuple of str
     """
 
     model: str
@@ -63,6 +75,18 @@ class TimeResponse:
     output_units: tuple[str, ...]
     hold: str
     description: str = ""
+    input_units: tuple[str, ...] = ()
+    states: np.ndarray | None = None
+    state_names: tuple[str, ...] = ()
+    state_units: tuple[str, ...] = ()
+
+    def signals(self) -> TimeSignals:
+        """Every signal with its name and unit (the source of the conversions)."""
+        hold = "zero-order hold" if self.hold == "zoh" else self.hold
+        title = f"{self.model}: {self.description} ({hold})" if self.description else f"{self.model} ({hold})"
+        return TimeSignals(self.t, self.outputs, self.output_names, self.output_units, self.inputs,
+                           self.input_names, self.input_units, self.states, self.state_names, self.state_units,
+                           title, self.model)
 
     def output(self, name: str) -> np.ndarray:
         """One output's samples, shape ``(..., n_t)``."""
@@ -75,6 +99,16 @@ class TimeResponse:
         if name not in self.input_names:
             raise SymvehError(f"unknown input {name!r}; known: {', '.join(self.input_names)}.")
         return self.inputs[:, self.input_names.index(name)]
+
+
+def _input_units(model: Model, signals: InputSignals) -> tuple[str, ...]:
+    units = {u.name: u.unit for u in model.inputs}
+    return tuple(units.get(name, "") for name in signals.input_names)
+
+
+def _state_units(model: Model) -> tuple[str, ...]:
+    """Units of the nonlinear states ``[q, q']``."""
+    return tuple(q.unit for q in model.coordinates) + tuple(f"{q.unit}/s" for q in model.coordinates)
 
 
 # --------------------------------------------------------------------------- parameters
@@ -289,7 +323,8 @@ def simulate_linear(
     idx = _select(model, outputs)
     y = zoh_recurrence(Ad, Bd, C[..., idx, :], D[..., idx, :], u)
     return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
-                        tuple(model.outputs[i].unit for i in idx), "zoh", signals.describe())
+                        tuple(model.outputs[i].unit for i in idx), "zoh", signals.describe(),
+                        input_units=_input_units(model, signals))
 
 
 # --------------------------------------------------------------------------- nonlinear
@@ -398,7 +433,9 @@ def simulate_nonlinear(
     zero = np.zeros(len(model.inputs))
     y = (mod.outputs(states, u, signals.rate(t), **values) - mod.outputs(x0, zero, zero, **values))[:, idx]
     return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
-                        tuple(model.outputs[i].unit for i in idx), f"solve_ivp:{method}", signals.describe())
+                        tuple(model.outputs[i].unit for i in idx), f"solve_ivp:{method}", signals.describe(),
+                        input_units=_input_units(model, signals), states=states,
+                        state_names=tuple(mod.NONLINEAR_STATES), state_units=_state_units(model))
 
 
 def parse_time(text: str, name: str) -> float:

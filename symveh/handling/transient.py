@@ -8,12 +8,13 @@ exact for a step input.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
 import sympy as sp
 
+from symveh.analysis.results import TimeResultMixin, TimeSignals
 from symveh.errors import SymvehError
 from symveh.handling.conventions import handling_parameters
 from symveh.handling.derivatives import handling_model
@@ -37,8 +38,14 @@ def two_state_matrices(
 
 
 @dataclass(frozen=True)
-class StepSteer:
+class StepSteer(TimeResultMixin):
     """Response to a step of road-wheel steer at one speed.
+
+    ``to_control()`` gives a :class:`control.TimeResponseData` (input
+    ``delta``, every output, states ``beta`` and ``r``), ``to_pandas()`` a
+    DataFrame with ``name [unit]`` columns, ``plot()`` a figure;
+    :func:`symveh.analysis.results.time_traces` stacks the runs at several
+    speeds into one response with a trace per speed.
 
     Attributes
     ----------
@@ -49,12 +56,36 @@ class StepSteer:
     outputs : dict
         Output name (``beta``, ``r``, ``a_y``, ``F_yf``, ``F_yr``, ...) -> array.
     convention : str
+    units : dict
+        Output name -> SI unit.
+    delta : float
+        Height of the steer step [rad].
+    states : numpy.ndarray or None, shape (len(t), 2)
+        ``beta`` [rad] and ``r`` [rad/s].
+    model : str
     """
 
     V: float
     t: np.ndarray
     outputs: dict
     convention: str
+    units: dict = field(default_factory=dict)
+    delta: float = float("nan")
+    states: np.ndarray | None = None
+    model: str = ""
+
+    def signals(self) -> TimeSignals:
+        """Every signal with its name and unit (the source of the conversions)."""
+        names = tuple(self.outputs)
+        y = np.stack([np.asarray(self.outputs[n]) for n in names], axis=-1)
+        u = np.full((self.t.size, 1), self.delta)
+        label = f"V = {self.V:g} m/s"
+        return TimeSignals(
+            self.t, y, names, tuple(self.units.get(n, "") for n in names), u, ("delta",), ("rad",),
+            self.states, ("beta", "r"), ("rad", "rad/s"),
+            f"{self.model or 'handling'}: step steer {np.degrees(self.delta):g} deg at {label}", self.model,
+            (label,),
+        )
 
 
 def step_steer(
@@ -75,6 +106,7 @@ def step_steer(
     h = handling_model(model)
     j = [u.name for u in model.inputs].index("delta")
     t = np.arange(0.0, t_end + dt / 2, dt)
+    units = {o.name: o.unit for o in model.outputs}
     runs = []
     for V in speeds:
         A, B, C, D = two_state_matrices(model, V, overrides, convention)
@@ -87,7 +119,7 @@ def step_steer(
         for k in range(1, t.size):
             x[k] = Ad @ x[k - 1] + Bd
         y = x @ C.T + D[:, j] * delta
-        runs.append(StepSteer(float(V), t, dict(zip(h.outputs, y.T)), convention))
+        runs.append(StepSteer(float(V), t, dict(zip(h.outputs, y.T)), convention, units, float(delta), x, model.name))
     return runs
 
 
