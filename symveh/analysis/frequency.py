@@ -39,6 +39,10 @@ class Resonance:
 class FrequencyResponse:
     """``H(jw)`` of one input/output pair at frequencies ``w``.
 
+    ``to_control()`` gives a :class:`control.FrequencyResponseData` for
+    ``ct.bode_plot``; :func:`symveh.analysis.results.frequency_response_data`
+    builds one for many pairs at once.
+
     Attributes
     ----------
     model, input, output : str

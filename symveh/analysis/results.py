@@ -34,6 +34,7 @@ from symveh.errors import SymvehError
 
 if TYPE_CHECKING:
     import control
+    import pandas
     from matplotlib.figure import Figure
 
     from symveh.model import Model
@@ -151,13 +152,13 @@ def _pandas():
     return pandas
 
 
-def to_dataframe(signals: TimeSignals):
+def to_dataframe(signals: TimeSignals) -> pandas.DataFrame:
     """A :class:`pandas.DataFrame`: ``time [s]``, inputs, outputs, states, units in the column names.
 
     One design gives one row per sample; a batch gives one row per sample and
     design with a ``trace`` column first (long format).
     """
-    pandas = _pandas()
+    pd = _pandas()
     unit = signals.units
     batch = signals.batch
     n = int(np.prod(batch, dtype=int)) if batch else 1
@@ -175,7 +176,7 @@ def to_dataframe(signals: TimeSignals):
             if column in data:  # an output named like an input: keep both
                 column = with_unit(f"{name} (output)", unit[name])
             data[column] = values[:, i]
-    return pandas.DataFrame(data)
+    return pd.DataFrame(data)
 
 
 def _rms(x: np.ndarray) -> np.ndarray:
@@ -271,7 +272,7 @@ class TimeResultMixin:
         """
         return to_time_response_data(self.signals(), units)
 
-    def to_pandas(self):
+    def to_pandas(self) -> pandas.DataFrame:
         """A :class:`pandas.DataFrame` with ``time [s]`` and ``name [unit]`` columns (see :func:`to_dataframe`).
 
         Raises
@@ -326,7 +327,10 @@ def time_traces(results: Sequence[TimeResultMixin], trace_labels: Sequence[str] 
     labels = tuple(trace_labels) if trace_labels is not None else tuple(p.trace_labels[0] if p.trace_labels
                                                                         else f"design[{i}]"
                                                                         for i, p in enumerate(parts))
-    stack = lambda name: None if getattr(first, name) is None else np.stack([getattr(p, name) for p in parts])  # noqa: E731
+
+    def stack(name):
+        return None if getattr(first, name) is None else np.stack([getattr(p, name) for p in parts])
+
     combined = TimeSignals(
         first.t, stack("outputs"), first.output_names, first.output_units, stack("inputs"), first.input_names,
         first.input_units, stack("states"), first.state_names, first.state_units, first.title, first.sysname, labels,
