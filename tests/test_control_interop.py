@@ -110,6 +110,11 @@ def test_step_steer_converts_and_stacks_over_speeds(steer_runs, bicycle):
         time_traces([steer_runs[0], step_steer(bicycle, [10.0], t_end=1.0, dt=1e-2)[0]])
 
 
+def test_time_traces_refuses_batches(batch_run, step_run):
+    with pytest.raises(SymvehError, match="batched"):
+        time_traces([step_run, batch_run])
+
+
 def test_to_pandas_names_columns_with_units(step_run, batch_run):
     pytest.importorskip("pandas")
     df = step_run.to_pandas()

@@ -317,13 +317,13 @@ def time_traces(results: Sequence[TimeResultMixin], trace_labels: Sequence[str] 
         raise SymvehError("no results to stack; give at least one.")
     parts = [r.signals() for r in results]
     first = parts[0]
+    if any(p.batch for p in parts):
+        raise SymvehError("a batched result already has one trace per design; call its to_control() instead.")
     for p in parts[1:]:
-        if p.batch or p.t.shape != first.t.shape or not np.allclose(p.t, first.t) \
+        if p.t.shape != first.t.shape or not np.allclose(p.t, first.t) \
                 or p.output_names != first.output_names or p.input_names != first.input_names:
-            raise SymvehError("the results differ in time grid, signals or are batches; "
+            raise SymvehError("the results differ in time grid or signals; "
                               "stack one-design results of the same run settings.")
-    if first.batch:
-        raise SymvehError("a batched result already has one trace per design; call its to_control().")
     labels = tuple(trace_labels) if trace_labels is not None else tuple(p.trace_labels[0] if p.trace_labels
                                                                         else f"design[{i}]"
                                                                         for i, p in enumerate(parts))
