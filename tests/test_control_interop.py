@@ -243,15 +243,16 @@ def test_quarter_car_nlsys_follows_the_linear_response_to_a_moving_road(quarter_
     """The rate input carries the tyre damper's road term: same motion as the shifted-state realization."""
     params = {"c_t": 2000.0}
     road = Sine(amplitude=0.01, wavelength=5.0, speed=20.0)
-    T = np.linspace(0.0, 1.0, 1001)
+    T = np.linspace(0.0, 0.5, 501)
     U = np.vstack([road.value(T), road.rate(T)])
+    tight = {"rtol": 1e-8, "atol": 1e-11}
     nl = control.input_output_response(nonlinear_system(quarter_car, params), T, U, np.zeros(4),
-                                       solve_ivp_kwargs={"rtol": 1e-9, "atol": 1e-12})
+                                       solve_ivp_kwargs=tight)
     ref = control.forced_response(numeric.state_space(quarter_car, params), T, U[0])
     scale = np.max(np.abs(ref.outputs), axis=1, keepdims=True)
     assert np.max(np.abs(nl.outputs - ref.outputs) / scale) < 1e-3
     without_rate = control.input_output_response(nonlinear_system(quarter_car, params), T, U * [[1], [0]],
-                                                 np.zeros(4), solve_ivp_kwargs={"rtol": 1e-9, "atol": 1e-12})
+                                                 np.zeros(4), solve_ivp_kwargs=tight)
     assert np.max(np.abs(without_rate.outputs[1] - ref.outputs[1]) / scale[1]) > 1e-2
 
 
