@@ -1,0 +1,495 @@
+"""Symbolic and numeric comparison of a hand-derived expression with its target, and the verdict.
+
+:func:`verify` proves equality symbolically when it can, falls back to random
+physical parameter points when simplification is inconclusive, and reports a
+factor, a differing point and the missing, extra or differing terms.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from symveh.derivation import Derivation, derive
+from symveh.model import Model
+from symveh.transfer import s
+from symveh.verify.parse import _show, parse_expression
+from symveh.verify.targets import LAMBDA, Target, resolve_target
+
+#: Expressions with more operations than this skip ``simplify`` (it can take minutes);
+#: their equality then rests on ``expand``/``cancel`` or on the numeric check.
+SIMPLIFY_MAX_OPS = 600
+
+#: Random physical points the numeric check uses.
+NUMERIC_POINTS = 6
+
+#: Relative size below which a numeric difference counts as zero (30-digit arithmetic).
+NUMERIC_TOL = 1e-12
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The outcome of :func:`verify`.
+
+    Attributes
+    ----------
+    model, target, description, text : str
+        The model's name, the target (normalized), what it is, the expression as typed.
+    status : str
+        ``equal``, ``factor`` (equal up to :attr:`factor`) or ``not_equal``.
+    proof : str
+        ``symbolic`` or ``numeric`` (symbolic simplification was inconclusive and
+        the numeric check at random physical points decided).
+    yours, derived : sympy.Expr
+        The parsed expression and the derived one (for an equation, ``lhs - rhs``).
+    factor : sympy.Expr or None
+        ``yours / derived`` when it is free of the target's variables.
+    difference : sympy.Expr or None
+        ``yours - derived`` simplified (when not equal).
+    point : dict or None
+        Parameter (and signal, ``s``) values where the two differ.
+    values : tuple or None
+        ``(yours, derived)`` at :attr:`point`.
+    terms : tuple of str
+        Missing, extra and differing terms.
+    notes : tuple of str
+        What the check could not do, or how it decided.
+    scale_free : bool
+        True when the target is unchanged by a nonzero factor (then ``factor``
+        still exits 0).
+    kind : str
+        The target's kind (see :class:`Target`).
+    """
+
+    model: str
+    target: str
+    description: str
+    text: str
+    status: str
+    proof: str
+    yours: sp.Expr
+    derived: sp.Expr
+    factor: sp.Expr | None = None
+    difference: sp.Expr | None = None
+    point: dict | None = None
+    values: tuple | None = None
+    terms: tuple = ()
+    notes: tuple = ()
+    scale_free: bool = False
+    kind: str = "expression"
+
+    @property
+    def equal(self) -> bool:
+        """True when equal, or equal up to a factor for a scale-free target."""
+        return self.status == "equal" or (self.status == "factor" and self.scale_free)
+
+    @property
+    def exit_code(self) -> int:
+        """0 when :attr:`equal`, else 1 (the command line's status)."""
+        return 0 if self.equal else 1
+
+    def describe(self) -> str:
+        """A few lines for people."""
+        head = f"{self.model} {self.target}: {self.description}"
+        lines = [head]
+        how = "proved symbolically" if self.proof == "symbolic" else \
+            f"numerically, at {NUMERIC_POINTS} random physical parameter points"
+        if self.status == "equal":
+            lines.append(f"EQUAL ({how}).")
+        elif self.status == "factor":
+            name = _factor_name(self.factor)
+            same = " (the same equation)" if self.scale_free else ""
+            lines.append(f"EQUAL UP TO {name}{same} ({how}): yours = ({_show(self.factor)}) x derived.")
+        else:
+            lines.append("NOT EQUAL.")
+            if self.kind != "frequency":
+                lines.append(f"  derived:              {_short(self.derived)}")
+            lines.append(f"  yours:                {_short(self.yours)}")
+            if self.difference is not None:
+                lines.append(f"  yours - derived:      {_short(self.difference)}")
+            if self.point is not None and self.values is not None:
+                pt = ", ".join(f"{k}={_num(v)}" for k, v in self.point.items())
+                a, b = self.values
+                lines.append(f"  at {pt}: yours {_num(a)}, derived {_num(b)}, difference {_num(a - b)}")
+            lines += [f"  {_short(t)}" for t in self.terms]
+        lines += [f"note: {n}" for n in self.notes]
+        return "\n".join(lines)
+
+    def to_json(self) -> dict:
+        """JSON-ready data (expressions in sympy syntax)."""
+        return {
+            "model": self.model, "target": self.target, "description": self.description, "expression": self.text,
+            "status": self.status, "equal": self.equal, "proof": self.proof,
+            "yours": _show(self.yours), "derived": _show(self.derived),
+            "factor": None if self.factor is None else _show(self.factor),
+            "difference": None if self.difference is None else _show(self.difference),
+            "point": None if self.point is None else {k: _jsonable(v) for k, v in self.point.items()},
+            "values": None if self.values is None else [_jsonable(v) for v in self.values],
+            "terms": list(self.terms), "notes": list(self.notes),
+        }
+
+
+def _short(thing: object, limit: int = 300) -> str:
+    text = _show(thing)
+    return text if len(text) <= limit else text[:limit] + f" ... ({len(text)} characters)"
+
+
+def _jsonable(v: complex) -> float | list[float]:
+    v = complex(v)
+    return v.real if v.imag == 0 else [v.real, v.imag]
+
+
+def _num(v: complex) -> str:
+    v = complex(v)
+    if v.imag == 0:
+        return f"{v.real:.6g}"
+    return f"({v.real:.6g}{v.imag:+.6g}j)"
+
+
+def _factor_name(factor: sp.Expr) -> str:
+    if factor == -1:
+        return "A SIGN (factor -1)"
+    if factor.is_number:
+        return f"A NUMERIC FACTOR {factor}"
+    return f"A FACTOR {factor}"
+
+
+def _is_zero(expr: sp.Expr) -> bool | None:
+    """True or False when symbolic algebra decides, None when inconclusive.
+
+    ``cancel`` decides for rational functions of the symbols; beyond them
+    (square roots, functions) a ``simplify`` that does not reach zero proves
+    nothing, and one that is skipped for size neither.
+    """
+    e = sp.expand(expr)
+    if e == 0:
+        return True
+    e = sp.cancel(sp.together(e))
+    if e == 0:
+        return True
+    if e.is_rational_function():
+        return False
+    if sp.count_ops(e) > SIMPLIFY_MAX_OPS:
+        return None
+    return True if sp.simplify(e) == 0 else None
+
+
+def _simplified(expr: sp.Expr) -> sp.Expr:
+    e = sp.cancel(sp.together(sp.expand(expr)))
+    if sp.count_ops(e) <= SIMPLIFY_MAX_OPS:
+        e = sp.simplify(e)
+    return sp.factor_terms(e)
+
+
+def _random_values(model: Model, variables: tuple, rng: np.random.Generator) -> dict:
+    """A physical point: parameters within [0.5, 2] x their default (sign by constraint), 3 digits."""
+    point: dict = {}
+    for p in model.params:
+        scale = abs(p.default) if p.default != 0 else 1.0
+        value = float(f"{scale * rng.uniform(0.5, 2.0):.3g}")
+        point[p.symbol] = -value if p.constraint == "negative" else value
+    for v in variables:
+        if v == s:
+            point[v] = complex(float(f"{rng.uniform(0.2, 2.0):.3g}"), float(f"{rng.uniform(1.0, 20.0):.3g}"))
+        elif v != LAMBDA:
+            point[v] = float(f"{rng.normal():.3g}")
+    return point
+
+
+def _exact(value: float | complex) -> sp.Expr:
+    value = complex(value)
+    re_, im_ = sp.Rational(repr(value.real)), sp.Rational(repr(value.imag))
+    return re_ + sp.I * im_ if im_ else re_
+
+
+def _evaluate(expr: sp.Expr, point: dict) -> complex:
+    sub = {k: _exact(v) for k, v in point.items()}
+    return complex(sp.N(expr.xreplace(sub), 30))
+
+
+def _close(a: complex, b: complex) -> bool:
+    return abs(a - b) <= NUMERIC_TOL * max(abs(a), abs(b), 1e-300) or (a == 0 and b == 0)
+
+
+def _variables(model: Model, *exprs: sp.Expr) -> tuple:
+    """The non-parameter symbols of ``exprs`` (signals, ``s``), sorted by name."""
+    params = {p.symbol for p in model.params}
+    free = set().union(*(e.free_symbols for e in exprs))
+    return tuple(sorted(free - params, key=str))
+
+
+def _numeric_equal(model: Model, yours: sp.Expr, derived: sp.Expr, variables: tuple, seed: int) -> tuple[bool, dict, tuple]:
+    """Compare at random physical points; return (all equal, a differing point, its values)."""
+    rng = np.random.default_rng(seed)
+    first = None
+    for _ in range(NUMERIC_POINTS):
+        point = _random_values(model, variables, rng)
+        a, b = _evaluate(yours, point), _evaluate(derived, point)
+        if not np.isfinite(a) or not np.isfinite(b):
+            continue
+        if not _close(a, b):
+            return False, point, (a, b)
+        first = first or (point, (a, b))
+    return True, first[0] if first else {}, first[1] if first else ()
+
+
+def _named_point(point: dict) -> dict:
+    return {_show(k): v for k, v in point.items()}
+
+
+def _free_of(expr: sp.Expr, variables: tuple) -> bool:
+    return not (expr.free_symbols & set(variables))
+
+
+def _coefficients(expr: sp.Expr, group_by: tuple) -> dict | None:
+    expr = sp.expand(expr)
+    gens = [g for g in group_by]
+    if not gens:
+        return None
+    try:
+        poly = sp.Poly(expr, *gens)
+    except sp.PolynomialError:
+        return None
+    if not all(c.free_symbols.isdisjoint(gens) for c in poly.coeffs()):
+        return None
+    return {sp.Mul(*[g**k for g, k in zip(gens, monom)]): sp.expand(c) for monom, c in poly.terms()}
+
+
+def _term_split(expr: sp.Expr) -> dict:
+    out: dict = {}
+    for term in sp.Add.make_args(sp.expand(expr)):
+        coeff, rest = term.as_coeff_Mul()
+        out[rest] = out.get(rest, 0) + coeff
+    return {k: v for k, v in out.items() if v != 0}
+
+
+def _term_report(yours: sp.Expr, derived: sp.Expr, group_by: tuple, label: str = "") -> list[str]:
+    """Missing, extra and differing terms, by monomial in ``group_by`` when polynomial in it."""
+    prefix = f"{label}: " if label else ""
+    cy, cd = _coefficients(yours, group_by), _coefficients(derived, group_by)
+    if cy is None or cd is None:
+        cy, cd = _term_split(yours), _term_split(derived)
+        if len(cy) <= 1 and len(cd) <= 1:
+            return []  # one term each: the difference above says it all
+        lines = [prefix + line for line in _plain_terms(cy, cd)]
+        if len(lines) > 10 or any(len(line) > 300 for line in lines):
+            return [f"{prefix}the terms differ too much to list one by one; see the difference"]
+        return lines
+    lines = []
+    for mono in sorted(set(cy) | set(cd), key=lambda x: sp.default_sort_key(x), reverse=True):
+        a, b = cy.get(mono, sp.S.Zero), cd.get(mono, sp.S.Zero)
+        if sp.expand(a - b) == 0:
+            continue
+        where = "constant term" if mono == 1 else f"term in {_show(mono)}"
+        if a == 0:
+            lines.append(f"{prefix}missing {where}: {_show(b * mono)}")
+        elif b == 0:
+            lines.append(f"{prefix}extra {where}: {_show(a * mono)}")
+        elif sp.expand(a + b) == 0:
+            lines.append(f"{prefix}{where} has the wrong sign: yours {_show(a * mono)}, derived {_show(b * mono)}")
+        else:
+            inner = _plain_terms(_term_split(a), _term_split(b))
+            lines.append(f"{prefix}{where}: coefficient yours {_show(a)}, derived {_show(b)}"
+                         + (f" ({'; '.join(inner)})" if inner and len(inner) <= 4 else ""))
+    return lines
+
+
+def _plain_terms(cy: dict, cd: dict) -> list[str]:
+    lines = []
+    for rest in sorted(set(cy) | set(cd), key=sp.default_sort_key):
+        a, b = cy.get(rest, 0), cd.get(rest, 0)
+        if a == b:
+            continue
+        if a == 0:
+            lines.append(f"missing term {_show(b * rest)}")
+        elif b == 0:
+            lines.append(f"extra term {_show(a * rest)}")
+        elif a == -b:
+            lines.append(f"term {_show(b * rest)} has the wrong sign")
+        else:
+            lines.append(f"term {_show(b * rest)}: yours has {_show(a * rest)}")
+    return lines
+
+
+def _align(yours: sp.Expr, derived: sp.Expr, group_by: tuple) -> sp.Expr | None:
+    """The factor that makes most of ``yours``' coefficients match (for scale-free targets)."""
+    cy, cd = _coefficients(yours, group_by), _coefficients(derived, group_by)
+    if not cy or not cd:
+        return None
+    counts: dict = {}
+    for mono in set(cy) & set(cd):
+        r = sp.cancel(cy[mono] / cd[mono])
+        if _free_of(r, group_by):
+            counts[r] = counts.get(r, 0) + 1
+    if not counts:
+        return None
+    best = max(counts.items(), key=lambda kv: (kv[1], -sp.count_ops(kv[0])))[0]
+    return None if best == 1 else best
+
+
+def verify(model: Model, target: str, text: str, *, seed: int = 0) -> Verdict:
+    """Compare a hand-derived expression with what symveh derives.
+
+    Parameters
+    ----------
+    model : Model
+    target : str
+        What to compare with (see the module docstring): ``eom:z_s``,
+        ``K[0,1]``, ``tf:z_r->travel``, ``charpoly``, ``wn:0``, ...
+    text : str
+        The expression as a student types it.
+    seed : int
+        Seed of the random physical points (results are reproducible).
+
+    Returns
+    -------
+    Verdict
+
+    Raises
+    ------
+    SymvehError
+        An unknown target or a malformed or unsafe expression.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> v = verify(load_model("smd"), "wn", "sqrt(k/m)")
+    >>> v.status, v.proof
+    ('equal', 'symbolic')
+    """
+    d = derive(model)
+    tgt = resolve_target(d, target)
+    yours = parse_expression(text, tgt.namespace, equation=tgt.scale_free)
+    if tgt.kind == "frequency":
+        return _verify_frequency(d, tgt, text, yours, seed)
+    derived = tgt.expr
+    base = dict(model=model.name, target=tgt.name, description=tgt.description, text=text,
+                yours=yours, derived=derived, scale_free=tgt.scale_free, kind=tgt.kind)
+    variables = _variables(model, yours, derived)
+    notes: list[str] = []
+
+    if tgt.kind == "rational":
+        ny, dy = sp.fraction(sp.together(yours))
+        nd, dd = sp.fraction(sp.together(derived))
+        zero = _is_zero(ny * dd - dy * nd)
+    else:
+        zero = _is_zero(yours - derived)
+    if zero:
+        return Verdict(status="equal", proof="symbolic", **base)
+
+    factor = _factor(yours, derived, variables, parameters_allowed=bool(tgt.group_by))
+    if factor is not None:
+        if tgt.scale_free:
+            notes.append("an equation or characteristic polynomial multiplied by a nonzero factor is unchanged")
+        return Verdict(status="factor", proof="symbolic", factor=factor, notes=tuple(notes), **base)
+
+    same, point, values = _numeric_equal(model, yours, derived, variables, seed)
+    if same and zero is None:
+        notes.append("symbolic simplification was inconclusive; the two agree at "
+                     f"{NUMERIC_POINTS} random physical parameter points to {NUMERIC_TOL:g} relative")
+        return Verdict(status="equal", proof="numeric", notes=tuple(notes), **base)
+    if zero is None:
+        notes.append("symbolic simplification was inconclusive; the numeric check found a point where they differ")
+    if same:
+        notes.append(f"the difference is nonzero but below {NUMERIC_TOL:g} relative at every random point tried")
+        point, values = None, None
+
+    terms: list[str] = []
+    if tgt.kind == "rational":
+        terms = _rational_terms(yours, derived)
+    elif tgt.scale_free:
+        k = _align(yours, derived, tgt.group_by)
+        if k is not None:
+            notes.append(f"terms compared after dividing yours by {k}, which makes most coefficients match")
+            terms = _term_report(sp.expand(yours / k), derived, tgt.group_by)
+        else:
+            terms = _term_report(yours, derived, tgt.group_by)
+    else:
+        terms = _term_report(yours, derived, tgt.group_by)
+    if point is not None:
+        mine = values[0]
+        terms += [f"yours equals {label} at this point" for label, alt in tgt.alternatives
+                  if _close(mine, _evaluate(alt, point))]
+    return Verdict(status="not_equal", proof="symbolic" if zero is False else "numeric",
+                   difference=_simplified(yours - derived), point=None if point is None else _named_point(point),
+                   values=values,
+                   terms=tuple(terms), notes=tuple(notes), **base)
+
+
+def _factor(yours: sp.Expr, derived: sp.Expr, variables: tuple, *, parameters_allowed: bool) -> sp.Expr | None:
+    """``yours / derived`` when it is a nonzero number, or parameter-only and ``parameters_allowed``.
+
+    For a target in parameters only (a matrix entry) any two expressions have
+    a parameter-only ratio, so only a number counts there as "a factor".
+    """
+    if derived == 0 or yours == 0:
+        return None
+    ratio = sp.cancel(sp.together(yours / derived))
+    if ratio == 0 or not _free_of(ratio, variables):
+        return None
+    if ratio.is_number:
+        return ratio
+    if not parameters_allowed:
+        return None
+    return sp.factor(ratio) if sp.count_ops(ratio) <= SIMPLIFY_MAX_OPS else ratio
+
+
+def _rational_terms(yours: sp.Expr, derived: sp.Expr) -> list[str]:
+    ny, dy = (sp.expand(x) for x in sp.fraction(sp.together(yours)))
+    nd, dd = (sp.expand(x) for x in sp.fraction(sp.together(derived)))
+    k = sp.cancel(dy / dd)
+    if _free_of(k, (s,)):
+        lines = ["denominators agree" + ("" if k == 1 else f" up to the factor {k}; numerators compared after "
+                                         "dividing yours by it")]
+        return lines + _term_report(sp.expand(ny / k), nd, (s,), "numerator")
+    lines = []
+    kd = _align(dy, dd, (s,))
+    if kd is not None:
+        lines.append(f"denominators compared after dividing yours by {kd}")
+        dy, ny = sp.expand(dy / kd), sp.expand(ny / kd)
+    lines += _term_report(dy, dd, (s,), "denominator")
+    lines += _term_report(ny, nd, (s,), "numerator")
+    lines.append("(if you cancelled a common factor of numerator and denominator, compare the ratios, not the terms)")
+    return lines
+
+
+def _verify_frequency(d: Derivation, tgt: Target, text: str, yours: sp.Expr, seed: int) -> Verdict:
+    """A natural frequency: a root of det(K - w^2 M); its rank checked at random points."""
+    model = d.model
+    base = dict(model=model.name, target=tgt.name, description=tgt.description, text=text,
+                yours=yours, derived=tgt.expr, scale_free=False, kind=tgt.kind)
+    residual = tgt.expr.xreplace({LAMBDA: yours**2})
+    root = _is_zero(residual)
+    rng = np.random.default_rng(seed)
+    notes = []
+    params = [p.symbol for p in model.params]
+    M = sp.lambdify(params, d.linear.M, "numpy")
+    K = sp.lambdify(params, d.linear.K, "numpy")
+    import scipy.linalg
+
+    for _ in range(NUMERIC_POINTS):
+        point = _random_values(model, (), rng)
+        args = [point[p] for p in params]
+        w = np.sort(np.sqrt(np.clip(scipy.linalg.eigvals(np.asarray(K(*args), float), np.asarray(M(*args), float)).real,
+                                    0, None)))
+        mine = _evaluate(yours, point)
+        hits = [i for i, wi in enumerate(w) if abs(mine - wi) <= 1e-9 * max(abs(wi), 1e-300)]
+        want = hits and (tgt.index is None or tgt.index in hits)
+        if not want:
+            i = int(np.argmin(np.abs(w - mine))) if tgt.index is None else tgt.index
+            terms = [f"the natural frequencies at this point are {', '.join(f'{x:.6g}' for x in w)} rad/s"]
+            if hits:
+                terms.append(f"yours is natural frequency number {hits[0]}, not {tgt.index}")
+            return Verdict(status="not_equal", proof="numeric", point=_named_point(point), values=(mine, w[i]),
+                           terms=tuple(terms), notes=tuple(notes), **base)
+    if root:
+        if tgt.index is not None:
+            notes.append(f"proved symbolically to be a root of det(K - w^2 M) = 0; its rank ({tgt.index}) "
+                         f"checked at {NUMERIC_POINTS} random physical points")
+        return Verdict(status="equal", proof="symbolic", notes=tuple(notes), **base)
+    notes.append("symbolic simplification was inconclusive; the value matches at "
+                 f"{NUMERIC_POINTS} random physical parameter points")
+    return Verdict(status="equal", proof="numeric", notes=tuple(notes), **base)
+
