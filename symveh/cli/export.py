@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from symveh.cli_support import Parents, load_model_arg
+from symveh.cli.support import Parents, load_model_arg
 
 LANGUAGES = ("octave", "c", "julia")
 

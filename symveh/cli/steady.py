@@ -7,7 +7,7 @@ import re
 
 import numpy as np
 
-from symveh.cli_support import Parents, emit, load_model_arg
+from symveh.cli.support import Parents, emit, load_model_arg
 from symveh.errors import SymvehError
 from symveh.units import split_assignment, to_si
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from symveh.cli_support import emit, load_model_arg
+from symveh.cli.support import emit, load_model_arg
 from symveh.errors import SymvehError
 
 

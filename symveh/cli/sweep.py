@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 
-from symveh.cli_support import emit, load_model_arg
+from symveh.cli.support import emit, load_model_arg
 from symveh.errors import SymvehError
 
 

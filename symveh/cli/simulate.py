@@ -6,7 +6,7 @@ import argparse
 
 import numpy as np
 
-from symveh.cli_support import emit, load_model_arg
+from symveh.cli.support import emit, load_model_arg
 
 
 def register(sub, parents) -> None:

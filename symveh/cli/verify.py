@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 
-from symveh.cli_support import Parents, emit, load_model_arg
+from symveh.cli.support import Parents, emit, load_model_arg
 
 
 def cmd_verify(args: argparse.Namespace) -> int:

@@ -1,0 +1,14 @@
+"""The ``symveh`` command line, every command in one place.
+
+:mod:`symveh.cli.main` builds the parser and dispatches; :mod:`symveh.cli.support`
+holds what commands share (common options, model loading, output).  Every other
+module here is one command (``list_models`` is ``symveh list``) and defines
+``register(sub, parents)``, which adds its subcommand(s) to the parser;
+:data:`symveh.cli.main.COMMANDS` lists them in help order.  A command's function
+takes the parsed arguments and returns the exit status; it raises
+:class:`symveh.SymvehError` for bad input.
+"""
+
+from symveh.cli.main import build_parser, main
+
+__all__ = ["build_parser", "main"]

@@ -1,0 +1,78 @@
+"""The ``symveh`` command line: the parser, the dispatch to a command, and errors as exit status 2.
+
+Commands and their JSON keys are a contract scripts rely on; see README.md.
+Bad input prints one line naming the problem and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from symveh.cli import (
+    bode,
+    check,
+    export,
+    generate,
+    list_models,
+    modes,
+    report,
+    show,
+    simulate,
+    steady,
+    sweep,
+    tf,
+    verify,
+)
+from symveh.cli.support import make_parents
+from symveh.errors import SymvehError
+
+#: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
+COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, sweep, verify)
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line and exit status 2."""
+
+    def error(self, message: str):  # noqa: D102 - argparse hook
+        self.exit(2, f"symveh: error: {message} (see {self.prog} --help)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``symveh`` command."""
+    parents = make_parents()
+    parser = _Parser(prog="symveh", description="Vehicle-dynamics models from free-body equations to numeric code.")
+    parser.add_argument("--version", action="version", version=f"symveh {_version()}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for command in COMMANDS:
+        command.register(sub, parents)
+    return parser
+
+
+def _version() -> str:
+    from symveh import __version__
+
+    return __version__
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except SymvehError as exc:
+        print(f"symveh: error: {exc}", file=sys.stderr)
+        return 2
+    except RuntimeError as exc:
+        # Generated modules (plain numpy, no symveh import) raise their own EquilibriumError.
+        if type(exc).__name__ != "EquilibriumError":
+            raise
+        print(f"symveh: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # e.g. piped into head
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,30 @@
+"""``symveh show MODEL``: parameters, both forms of the equations, their agreement and the matrices."""
+
+from __future__ import annotations
+
+import sys
+
+from symveh.cli.support import Parents, emit, load_model_arg
+
+
+def cmd_show(args) -> int:
+    """Show parameters, both forms of the equations, their agreement and the matrices."""
+    from symveh import display
+    from symveh.derivation import derive
+
+    d = derive(load_model_arg(args))
+    if args.json:
+        emit(display.show_json(d), True, "")
+    else:
+        render = {"text": display.show_text, "latex": display.show_latex, "markdown": display.show_markdown}
+        sys.stdout.write(render[args.format](d))
+    return 0
+
+
+def register(sub, parents: Parents) -> None:
+    """Add ``show`` to the command line."""
+    p = sub.add_parser("show", parents=[parents.common, parents.as_json],
+                       help="equations, agreement and matrices of a model")
+    p.add_argument("model", help="built-in model name or path to a model file")
+    p.add_argument("--format", choices=["text", "latex", "markdown"], default="text")
+    p.set_defaults(func=cmd_show)
