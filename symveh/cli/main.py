@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from symveh.cli import (
     bode,
     check,
+    derivatives,
     export,
     generate,
     list_models,
@@ -29,7 +30,8 @@ from symveh.cli.support import make_parents
 from symveh.errors import SymvehError
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
-COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, sweep, verify)
+COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
+            sweep, verify)
 
 
 class _Parser(argparse.ArgumentParser):
