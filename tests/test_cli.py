@@ -105,6 +105,8 @@ BAD_INPUT = [
     (("tf", "quarter_car", "--input", "z_r"), "required"),
     (("show", "quarter_car", "--format", "pdf"), "invalid choice"),
     (("frobnicate",), "invalid choice"),
+    (("report", "smd", "--no-checks", "--no-modes", "--no-transfer", "--output", "no_such_folder/smd.md"),
+     "cannot write the report to no_such_folder/smd.md: No such file"),
 ]
 
 

@@ -44,6 +44,7 @@ def render(model, lang: str) -> dict[str, str]:
 
 def cmd_export(args: argparse.Namespace) -> int:
     """Print the export, or write its file(s) into the folder ``--output``."""
+    from symveh.codegen.files import atomic_write
     from symveh.errors import SymvehError
 
     files = render(load_model_arg(args), args.lang)
@@ -57,7 +58,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     try:
         folder.mkdir(parents=True, exist_ok=True)
         for name, text in files.items():
-            (folder / name).write_text(text)
+            atomic_write(folder / name, text)
     except OSError as exc:
         raise SymvehError(f"cannot write into {folder}: {exc.strerror}; give a writable folder.") from None
     for name in files:
