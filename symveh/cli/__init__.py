@@ -4,7 +4,7 @@
 holds what commands share (common options, model loading, output).  Every other
 module here is one command (``list_models`` is ``symveh list``) and defines
 ``register(sub, parents)``, which adds its subcommand(s) to the parser;
-:data:`symveh.cli.main.COMMANDS` lists them in help order.  A command's function
+``COMMANDS`` in :mod:`symveh.cli.main` lists them in help order (add a new one there).  A command's function
 takes the parsed arguments and returns the exit status; it raises
 :class:`symveh.SymvehError` for bad input.
 """
