@@ -221,3 +221,16 @@ def test_a_wrong_role_is_refused_with_the_fix(declare, words):
 def test_a_model_without_handling_roles_is_not_a_handling_model():
     with pytest.raises(SymvehError, match="spec.handling"):
         steady_state(load_model("quarter_car"), [10.0])
+
+
+def test_verify_targets_follow_from_roles(user_models):
+    """ride_rate for any model with one suspension unit over one tyre; derivatives and K for any handling model."""
+    from symveh.verify import model_targets, verify
+
+    assert verify(load_model("quarter_bus"), "ride_rate", "K1 K2/(K1 + K2)").status == "equal"
+    assert verify(load_model("quarter_bus"), "ride_rate", "K1").status == "not_equal"
+    track = user_models[1]
+    assert verify(track, "N_r", "(x_front^2 K_front + x_back^2 K_back)/u_x").status == "equal"
+    assert verify(track, "Y_delta", "K_front").status == "factor"  # RCVD: Y_delta = -C_F
+    assert "ride_rate" not in model_targets(user_models[0])  # two units: no single ride rate
+    assert "K" not in model_targets(load_model("half_car"))

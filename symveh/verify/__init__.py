@@ -79,13 +79,14 @@ from symveh.verify.targets import (
     TARGETS,
     Target,
     expression_target,
+    model_targets,
     register_target,
     resolve_target,
     target_help,
 )
 
 __all__ = [
-    "LAMBDA", "MATH_NAMES", "MAX_LENGTH", "MODEL_TARGETS", "NUMERIC_POINTS", "NUMERIC_TOL", "Namespace",
+    "LAMBDA", "MATH_NAMES", "MAX_LENGTH", "MODEL_TARGETS", "model_targets", "NUMERIC_POINTS", "NUMERIC_TOL", "Namespace",
     "SIMPLIFY_MAX_OPS", "TARGETS", "Target", "Verdict", "expression_target", "namespace", "parse_expression",
     "register_target", "resolve_target", "target_help", "verify",
 ]

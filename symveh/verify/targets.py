@@ -17,6 +17,8 @@ import sympy as sp
 
 from symveh.derivation import Derivation
 from symveh.errors import SymvehError
+from symveh.handling.derivatives import DERIVATIVES, handling_model
+from symveh.handling.steady import steady_forms
 from symveh.model import Model
 from symveh.transfer import s
 from symveh.verify.parse import Namespace, _show, namespace
@@ -246,10 +248,12 @@ MODEL_TARGETS: dict[str, dict[str, Callable[[Derivation], Target]]] = {}
 
 
 def register_target(model_name: str, target_name: str, resolver: Callable[[Derivation], Target]) -> None:
-    """Add a target only one model has (a bicycle's ``N_r``, a stability factor ``K``).
+    """Add a target only the model called ``model_name`` has.
 
-    A model-specific name takes precedence over the generic patterns, so a
-    bicycle model can claim ``K`` for its stability factor.
+    Targets that follow from declared roles (``ride_rate``, a handling model's
+    derivatives and ``K``) need no registration (:func:`model_targets`).  A
+    model-specific name takes precedence over the generic patterns, so a
+    handling model claims ``K`` for its stability factor.
 
     Parameters
     ----------
@@ -269,22 +273,22 @@ def expression_target(d: Derivation, name: str, description: str, expr: sp.Expr,
 
 
 def _ride_rate(d: Derivation) -> Target:
-    i = [q.name for q in d.model.coordinates].index("z_s")
-    rate = sp.cancel(1 / d.linear.K.inv()[i, i])
-    return expression_target(d, "ride_rate", "ride rate: static body stiffness 1/(K^-1)[z_s, z_s] (springs in series)",
-                             rate)
-
-
-register_target("quarter_car", "ride_rate", _ride_rate)
+    """The static stiffness at the body over the one suspension unit and tyre, from K."""
+    roles = d.model.roles
+    unit, tyre = roles.suspensions[0], roles.tyres[0]
+    lin, model = d.linear, d.model
+    # travel + tyre deflection is the body's height over the road: that row of the output map
+    # selects the body point, and 1 / (e^T K^-1 e) is the static stiffness felt there.
+    e = lin.Cq.row(model.output_index(unit.travel)) + lin.Cq.row(model.output_index(tyre.deflection))
+    rate = sp.cancel(1 / (e * lin.K.inv() * e.T)[0, 0])
+    return expression_target(d, "ride_rate", "ride rate: static stiffness of the body over suspension and tyre "
+                             "1/(e^T K^-1 e), e the body point (springs in series)", rate)
 
 
 def _handling_target(name: str) -> Callable[[Derivation], Target]:
     """A stability derivative or the stability factor of a handling model (see :mod:`symveh.handling`)."""
 
     def resolve(d: Derivation) -> Target:
-        from symveh.handling.derivatives import DERIVATIVES, handling_model
-        from symveh.handling.steady import steady_forms
-
         if name == "K":
             return expression_target(d, "K", "stability factor K in (1/R)/delta = (1/l)/(1 + K V^2) [s^2/m^2]",
                                      steady_forms(d.model).K)
@@ -293,22 +297,37 @@ def _handling_target(name: str) -> Callable[[Derivation], Target]:
     return resolve
 
 
-for _name in ("Y_beta", "Y_r", "Y_delta", "N_beta", "N_r", "N_delta", "K"):
-    register_target("bicycle", _name, _handling_target(_name))
+def model_targets(model: Model) -> dict[str, Callable[[Derivation], Target]]:
+    """The targets a model's declared roles give it, then those registered for it by name.
+
+    - one suspension unit over one tyre (a quarter car): ``ride_rate``;
+    - a handling model (:meth:`symveh.model.ModelSpec.handling`): the six
+      stability and control derivatives ``Y_beta`` ... ``N_delta`` and the
+      stability factor ``K``.
+    """
+    roles = model.roles
+    found: dict[str, Callable[[Derivation], Target]] = {}
+    if len(roles.suspensions) == 1 and len(roles.tyres) == 1:
+        found["ride_rate"] = _ride_rate
+    if roles.handling is not None:
+        for name in (*DERIVATIVES, "K"):
+            found[name] = _handling_target(name)
+    return {**found, **MODEL_TARGETS.get(model.name, {})}
 
 
 def target_help(model: Model | None = None) -> str:
     """The target forms, one per line (and the model's own targets when given)."""
     lines = [h for _, _, h in TARGETS]
-    if model is not None and model.name in MODEL_TARGETS:
-        lines.append("model-specific: " + ", ".join(MODEL_TARGETS[model.name]))
+    own = model_targets(model) if model is not None else {}
+    if own:
+        lines.append("model-specific: " + ", ".join(own))
     return "; ".join(lines)
 
 
 def resolve_target(d: Derivation, target: str) -> Target:
     """Turn a target string into a :class:`Target`, or raise naming the forms."""
     text = target.strip()
-    own = MODEL_TARGETS.get(d.model.name, {})
+    own = model_targets(d.model)
     if text in own:
         return own[text](d)
     for pattern, resolver, _ in TARGETS:
