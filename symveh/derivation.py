@@ -4,6 +4,11 @@ Both give ``M(q) q'' = f(q, q', u, u')``.  The Newton form is the model's
 free-body equations as written; the Lagrange form comes from T, V, the Rayleigh
 function D and the generalized forces through
 :class:`sympy.physics.mechanics.LagrangesMethod`.
+
+Internal states ``w`` (a Maxwell damper's displacement, an actuator lag) enter
+both forms as functions of time in the forces, ``f(q, q', w, u, u')``; their
+first-order equations ``E(.) w' = g(q, q', w, u, u')`` are common to both forms
+(:func:`first_order_equations`).
 """
 
 from __future__ import annotations
@@ -46,6 +51,34 @@ def _split(method: str, residuals: sp.Matrix, model: Model) -> EquationsOfMotion
     mass = residuals.jacobian(qdd)
     forcing = (mass * sp.Matrix(qdd) - residuals).applyfunc(sp.expand)
     return EquationsOfMotion(method, residuals, mass, forcing)
+
+
+@dataclass(frozen=True)
+class FirstOrderEquations:
+    """``E w' = g(q, q', w, u, u')``: the internal states' equations, in dynamic-symbol form.
+
+    Attributes
+    ----------
+    residuals : sympy.Matrix
+        One expression per state, zero along every motion (``E w' - g``).
+    rate_matrix : sympy.Matrix
+        ``E``, the Jacobian of the residuals in the states' rates.
+    forcing : sympy.Matrix
+        ``g``.
+    """
+
+    residuals: sp.Matrix
+    rate_matrix: sp.Matrix
+    forcing: sp.Matrix
+
+
+def first_order_equations(model: Model) -> FirstOrderEquations:
+    """The model's first-order equations, one per internal state, in declared order (empty without states)."""
+    residuals = sp.Matrix([sp.expand(eq.residual) for eq in model.first_order]) if model.first_order else sp.zeros(0, 1)
+    wd = [w.function.diff(t) for w in model.states]
+    rate = residuals.jacobian(wd) if wd else sp.zeros(0, 0)
+    forcing = (rate * sp.Matrix(wd) - residuals).applyfunc(sp.expand) if wd else sp.zeros(0, 1)
+    return FirstOrderEquations(residuals, rate, forcing)
 
 
 def newton_equations(model: Model) -> EquationsOfMotion:
@@ -155,6 +188,11 @@ class Derivation:
     def newton(self) -> EquationsOfMotion:
         """The Newton (free-body) form."""
         return newton_equations(self.model)
+
+    @cached_property
+    def first_order(self) -> FirstOrderEquations:
+        """The internal states' first-order equations (common to both forms)."""
+        return first_order_equations(self.model)
 
     @cached_property
     def lagrange(self) -> EquationsOfMotion:

@@ -10,6 +10,14 @@ states ``x = [q; p]`` with ``p = q' - M^-1 B1 u``::
 sympy's own linearizer refuses derivatives of specified inputs, so the
 Jacobians are taken here directly, with ``u'`` as a variable of its own.
 
+Internal states ``w`` add ``Kw w`` to the left and their own first-order
+equations ``E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'``.  The state vector is
+then ``x = [q; p; r]`` with ``r = w - E^-1 Hd u`` (``r = w`` unless an internal
+state is driven by an input's rate), and with ``N = M^-1 B1``, ``Nw = E^-1 Hd``::
+
+    A = [[0, I, 0], [-M^-1 K, -M^-1 C, -M^-1 Kw], [E^-1 Gq, E^-1 Gv, E^-1 Gw]]
+    B = [[N], [M^-1 (B0 - C N - Kw Nw)], [E^-1 (Gv N + Gw Nw + Hu)]]
+
 The operating point is the static equilibrium: the origin, a closed-form
 solution, or (for equations at rest that are not linear in ``q``) the symbols
 ``<coordinate>__eq`` standing for a point the generated code solves
@@ -28,10 +36,13 @@ from symveh.model import Model
 
 @dataclass(frozen=True)
 class LinearModel:
-    """``M q'' + C q' + K q = B0 u + B1 u'`` and the output map.
+    """``M q'' + C q' + K q + Kw w = B0 u + B1 u'``, the internal states' equations and the output map.
 
-    Outputs are ``y = Cq q + Cv q' + Ca q'' + Du u + Dd u'`` (deviations from
-    the operating point).  All matrices are in plain parameter symbols.
+    The internal states obey ``E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'``
+    (every block with zero rows or columns for a model without them).
+    Outputs are ``y = Cq q + Cv q' + Ca q'' + Cw w + Cwd w' + Du u + Dd u'``
+    (deviations from the operating point).  All matrices are in plain
+    parameter symbols.
     """
 
     M: sp.Matrix
@@ -44,6 +55,15 @@ class LinearModel:
     Ca: sp.Matrix
     Du: sp.Matrix
     Dd: sp.Matrix
+    Kw: sp.Matrix
+    E: sp.Matrix
+    Gq: sp.Matrix
+    Gv: sp.Matrix
+    Gw: sp.Matrix
+    Hu: sp.Matrix
+    Hd: sp.Matrix
+    Cw: sp.Matrix
+    Cwd: sp.Matrix
     operating_point: dict
     exact: bool
     equilibrium_residual: sp.Matrix | None = None
@@ -52,6 +72,30 @@ class LinearModel:
     def dof(self) -> int:
         """Number of generalized coordinates."""
         return self.M.shape[0]
+
+    @property
+    def n_states(self) -> int:
+        """Number of internal states."""
+        return self.E.shape[0]
+
+    @property
+    def size(self) -> int:
+        """Coordinates plus internal states: the size of the impedance matrix."""
+        return self.dof + self.n_states
+
+    def extended(self) -> ExtendedModel:
+        """The coordinates and internal states as one second-order system (see :class:`ExtendedModel`)."""
+        if not self.n_states:
+            return ExtendedModel(self.M, self.C, self.K, self.B0, self.B1, self.Cq, self.Cv, self.Ca, self.Du, self.Dd)
+        n, m = self.dof, self.n_states
+        return ExtendedModel(
+            M=sp.diag(self.M, sp.zeros(m, m)),
+            C=sp.Matrix(sp.BlockMatrix([[self.C, sp.zeros(n, m)], [-self.Gv, self.E]])),
+            K=sp.Matrix(sp.BlockMatrix([[self.K, self.Kw], [-self.Gq, -self.Gw]])),
+            B0=self.B0.col_join(self.Hu), B1=self.B1.col_join(self.Hd),
+            Cq=self.Cq.row_join(self.Cw), Cv=self.Cv.row_join(self.Cwd), Ca=self.Ca.row_join(sp.zeros(self.Ca.rows, m)),
+            Du=self.Du, Dd=self.Dd,
+        )
 
     @property
     def numeric_equilibrium(self) -> bool:
@@ -69,6 +113,29 @@ class LinearModel:
         return tuple(self.operating_point.values()) if self.numeric_equilibrium else ()
 
 
+@dataclass(frozen=True)
+class ExtendedModel:
+    """Coordinates and internal states ``[q; w]`` as one system ``M s^2 + C s + K``.
+
+    ``M = diag(M, 0)``, ``C = [[C, 0], [-Gv, E]]``, ``K = [[K, Kw], [-Gq, -Gw]]``,
+    input columns ``[B0; Hu] + [B1; Hd] s`` and output maps ``[Cq, Cw]``,
+    ``[Cv, Cwd]``, ``[Ca, 0]``: its impedance is again a polynomial matrix, so
+    Cramer's rule and the bordered determinants apply unchanged.  Without
+    internal states it is the linear model's own matrices.
+    """
+
+    M: sp.Matrix
+    C: sp.Matrix
+    K: sp.Matrix
+    B0: sp.Matrix
+    B1: sp.Matrix
+    Cq: sp.Matrix
+    Cv: sp.Matrix
+    Ca: sp.Matrix
+    Du: sp.Matrix
+    Dd: sp.Matrix
+
+
 def _at(matrix: sp.Matrix, point: dict) -> sp.Matrix:
     return matrix.xreplace(point).applyfunc(sp.expand) if point else matrix.applyfunc(sp.expand)
 
@@ -79,11 +146,22 @@ def equilibrium_symbol(q: sp.Symbol) -> sp.Symbol:
 
 
 def at_rest(derivation) -> sp.Matrix:
-    """The equations with every rate, acceleration and input zero: ``f(q, 0, 0)``, in plain symbols."""
+    """The equations with every rate, acceleration and input zero: ``f(q, 0, 0)``, in plain symbols.
+
+    With internal states, their first-order equations at rest follow the
+    coordinates' (unknowns ``q`` and ``w``, see :func:`rest_unknowns`).
+    """
     sym = derivation.symbols
     residual = derivation.newton.residuals.applyfunc(sym.to_plain)
-    rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.udd)}
+    if sym.w:
+        residual = residual.col_join(derivation.first_order.residuals.applyfunc(sym.to_plain))
+    rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.udd, *sym.wd)}
     return residual.xreplace(rest)
+
+
+def rest_unknowns(derivation) -> tuple[sp.Symbol, ...]:
+    """The unknowns of :func:`at_rest`: the coordinates, then the internal states."""
+    return (*derivation.symbols.q, *derivation.symbols.w)
 
 
 def static_equilibrium(derivation) -> dict:
@@ -97,18 +175,28 @@ def static_equilibrium(derivation) -> dict:
     """
     sym = derivation.symbols
     at_rest_eqs = at_rest(derivation)
-    origin = {q: 0 for q in sym.q}
+    unknowns = rest_unknowns(derivation)
+    origin = {q: 0 for q in unknowns}
     if all(sp.simplify(e.xreplace(origin)) == 0 for e in at_rest_eqs):
         return origin
-    if not all(e.is_polynomial(*sym.q) and sp.Poly(e, *sym.q).total_degree() <= 1 for e in at_rest_eqs):
+    if not all(e.is_polynomial(*unknowns) and sp.Poly(e, *unknowns).total_degree() <= 1 for e in at_rest_eqs):
+        if sym.w:
+            raise SymvehError(
+                f"model {derivation.model.name!r} has internal states and equations at rest that are not linear, "
+                "which symveh cannot solve numerically yet; measure its coordinates and states from equilibrium."
+            )
         return {q: equilibrium_symbol(q) for q in sym.q}
-    solutions = sp.solve(list(at_rest_eqs), list(sym.q), dict=True)
+    solutions = sp.solve(list(at_rest_eqs), list(unknowns), dict=True)
     if not solutions:
         raise SymvehError(
             f"model {derivation.model.name!r} has no static equilibrium symveh can solve for; "
             "measure its coordinates from equilibrium or give an operating point."
         )
     return solutions[0]
+
+
+def _is_numeric_point(point: dict) -> bool:
+    return bool(point) and all(v == equilibrium_symbol(q) for q, v in point.items())
 
 
 def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
@@ -135,9 +223,11 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
             "only inputs and their first derivatives can be realized."
         )
     point = dict(static_equilibrium(derivation) if operating_point is None else operating_point)
-    rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud)}
+    # Solutions leave out unknowns they do not fix; a state the equations at rest do not pin is taken at zero.
+    point.update({w: 0 for w in sym.w if w not in point})
+    rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.wd)}
     op = {**point, **rest}
-    numeric_point = bool(point) and all(v == equilibrium_symbol(q) for q, v in point.items())
+    numeric_point = _is_numeric_point(point)
 
     # A Jacobian in some variables at the operating point needs only those variables
     # free: every other variable is independent of them, so its value can go in first.
@@ -158,8 +248,24 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
     linear = M * sp.Matrix(sym.qdd) + C * sp.Matrix(sym.qd) + K * dq
     if sym.u:
         linear -= B0 * sp.Matrix(sym.u) + B1 * sp.Matrix(sym.ud)
+    blocks = _first_order_blocks(derivation, jacobian, point, rest)
+    if sym.w:
+        dw = sp.Matrix([w - point.get(w, 0) for w in sym.w])
+        linear += blocks["Kw"] * dw
     base = residual.xreplace(op)
     exact = not numeric_point and all(sp.expand(e) == 0 for e in residual - linear - base)
+    if sym.w:
+        fo = derivation.first_order.residuals.applyfunc(sym.to_plain)
+        fo_linear = blocks["E"] * sp.Matrix(sym.wd) - blocks["Gq"] * dq - blocks["Gv"] * sp.Matrix(sym.qd)
+        fo_linear -= blocks["Gw"] * dw
+        if sym.u:
+            fo_linear -= blocks["Hu"] * sp.Matrix(sym.u) + blocks["Hd"] * sp.Matrix(sym.ud)
+        exact = exact and all(sp.expand(e) == 0 for e in fo - fo_linear - fo.xreplace(op))
+        if blocks["E"].det() == 0:
+            raise SymvehError(
+                f"the first-order equations of model {model.name!r} do not determine the states' rates "
+                "(their rate matrix E is singular); give each state's rate a nonzero coefficient."
+            )
 
     outputs = sp.Matrix([sym.to_plain(y.expr) for y in model.outputs]) if model.outputs else sp.zeros(0, 1)
     if outputs.shape[0] and any(outputs.has(x) for x in sym.udd):
@@ -173,9 +279,34 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
         M=M, C=C, K=K, B0=B0, B1=B1,
         Cq=jac(sym.q, len(sym.q)), Cv=jac(sym.qd, len(sym.q)), Ca=jac(sym.qdd, len(sym.q)),
         Du=jac(sym.u, n_in), Dd=jac(sym.ud, n_in),
+        Cw=jac(sym.w, len(sym.w)), Cwd=jac(sym.wd, len(sym.w)), **blocks,
         operating_point=point, exact=exact,
         equilibrium_residual=still.xreplace(point) if numeric_point else None,
     )
+
+
+def _first_order_blocks(derivation, jacobian, point: dict, rest: dict) -> dict[str, sp.Matrix]:
+    """``Kw`` of the coordinates' equations and ``E, Gq, Gv, Gw, Hu, Hd`` of the states' (empty without states)."""
+    sym = derivation.symbols
+    n, m, nu = len(sym.q), len(sym.w), len(sym.u)
+    if not m:
+        return {"Kw": sp.zeros(n, 0), "E": sp.zeros(0, 0), "Gq": sp.zeros(0, n), "Gv": sp.zeros(0, n),
+                "Gw": sp.zeros(0, 0), "Hu": sp.zeros(0, nu), "Hd": sp.zeros(0, nu)}
+    residual = derivation.newton.residuals.applyfunc(sym.to_plain)
+    fo = derivation.first_order.residuals.applyfunc(sym.to_plain)
+    if any(fo.has(x) for x in sym.udd):
+        raise SymvehError(f"a first-order equation of model {derivation.model.name!r} uses the second derivative "
+                          "of an input; only inputs and their first derivatives can be realized.")
+    still = fo.xreplace(rest)
+    return {
+        "Kw": _at(residual.xreplace(rest).jacobian(sym.w), point),
+        "E": jacobian(fo, sym.wd),
+        "Gq": -_at(still.jacobian(sym.q), point),
+        "Gv": -jacobian(fo, sym.qd),
+        "Gw": -_at(still.jacobian(sym.w), point),
+        "Hu": -jacobian(fo, sym.u) if nu else sp.zeros(m, 0),
+        "Hd": -jacobian(fo, sym.ud) if nu else sp.zeros(m, 0),
+    }
 
 
 def inverse(M: sp.Matrix) -> sp.Matrix:
@@ -207,6 +338,26 @@ class StateSpaceModel:
     state_descriptions: tuple[str, ...]
 
 
+def _with_internal_states(lin: LinearModel, Minv, N, MiK, MiC, tidy):
+    """``A, B, C, D``, the improper part of the outputs and ``Nw`` for ``x = [q; p; w - Nw u]`` (module docstring)."""
+    n, m = lin.dof, lin.n_states
+    Einv = inverse(lin.E)
+    Nw = (Einv * lin.Hd).applyfunc(tidy)
+    MiKw = (Minv * lin.Kw).applyfunc(tidy)
+    acc = (-MiK).row_join(-MiC).row_join(-MiKw)                  # rows of p'
+    rate = (Einv * lin.Gq).row_join(Einv * lin.Gv).row_join(Einv * lin.Gw).applyfunc(tidy)   # rows of w'
+    A = sp.zeros(n, n).row_join(sp.eye(n)).row_join(sp.zeros(n, m)).col_join(acc).col_join(rate)
+    B_acc = (Minv * (lin.B0 - lin.C * N - lin.Kw * Nw)).applyfunc(tidy)
+    B_rate = (Einv * (lin.Gv * N + lin.Gw * Nw + lin.Hu)).applyfunc(tidy)
+    B = N.col_join(B_acc).col_join(B_rate)
+    # y = Cq q + Cv q' + Ca q'' + Cw w + Cwd w' + Du u + Dd u' with q' = p + N u, w = r + Nw u,
+    # q'' = p' + N u' and w' = r' + Nw u'.
+    Cx = lin.Cq.row_join(lin.Cv).row_join(lin.Cw) + lin.Ca * acc + lin.Cwd * rate
+    D = lin.Cv * N + lin.Ca * B_acc + lin.Cw * Nw + lin.Cwd * B_rate + lin.Du
+    improper = (lin.Dd + lin.Ca * N + lin.Cwd * Nw).applyfunc(sp.cancel)
+    return A, B, Cx, D, improper, Nw
+
+
 def state_space(lin: LinearModel, model: Model) -> StateSpaceModel:
     """Exact realization of the linear model (see the module docstring).
 
@@ -226,14 +377,19 @@ def state_space(lin: LinearModel, model: Model) -> StateSpaceModel:
     A = sp.zeros(n, n).row_join(sp.eye(n)).col_join((-MiK).row_join(-MiC))
     B = N.col_join((Minv * (lin.B0 - lin.C * N)).applyfunc(tidy))
 
-    Cx = (lin.Cq - lin.Ca * MiK).row_join(lin.Cv - lin.Ca * MiC)
-    D = lin.Cv * N + lin.Ca * Minv * (lin.B0 - lin.C * N) + lin.Du
-    improper = (lin.Dd + lin.Ca * N).applyfunc(sp.cancel)
+    if lin.n_states:
+        A, B, Cx, D, improper, Nw = _with_internal_states(lin, Minv, N, MiK, MiC, tidy)
+    else:
+        Nw = sp.zeros(0, len(model.inputs))
+        Cx = (lin.Cq - lin.Ca * MiK).row_join(lin.Cv - lin.Ca * MiC)
+        D = lin.Cv * N + lin.Ca * Minv * (lin.B0 - lin.C * N) + lin.Du
+        improper = (lin.Dd + lin.Ca * N).applyfunc(sp.cancel)
     for k, j in ((k, j) for k in range(improper.rows) for j in range(improper.cols)):
         if improper[k, j] != 0:
             raise SymvehError(
                 f"output {model.outputs[k].name!r} of model {model.name!r} needs the derivative of input "
-                f"{model.inputs[j].name!r} (it is improper); drop that output or the damper on that input."
+                f"{model.inputs[j].name!r} (it is improper); drop that output or the damper on that input"
+                + (" (or the input's rate in the internal states' equations)." if lin.n_states else ".")
             )
 
     names, descriptions = [], []
@@ -248,6 +404,14 @@ def state_space(lin: LinearModel, model: Model) -> StateSpaceModel:
         else:
             names.append(f"p_{q.name}")
             descriptions.append(f"{q.name}' - ({shift}): velocity state free of the input's derivative")
+    for i, w in enumerate(model.states):
+        shift = sum((Nw[i, j] * sp.Symbol(u.name) for j, u in enumerate(model.inputs)), sp.S.Zero)
+        if shift == 0:
+            names.append(w.name)
+            descriptions.append(w.description)
+        else:
+            names.append(f"{w.name}_shifted")
+            descriptions.append(f"{w.name} - ({shift}): internal state free of the input's derivative")
     return StateSpaceModel(
         A=A, B=B,
         C=Cx.applyfunc(tidy), D=D.applyfunc(tidy),

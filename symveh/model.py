@@ -126,6 +126,25 @@ class NewtonEquation:
 
 
 @dataclass(frozen=True)
+class FirstOrderEquation:
+    """The first-order equation of an internal state, written as by hand: ``lhs = rhs``.
+
+    ``lhs`` is linear in the state's rate (``c * w'``); ``rhs`` is any
+    expression of coordinates, their rates, internal states and inputs.
+    """
+
+    state: sp.Expr
+    lhs: sp.Expr
+    rhs: sp.Expr
+    element: str
+
+    @property
+    def residual(self) -> sp.Expr:
+        """``lhs - rhs``, zero along every motion."""
+        return self.lhs - self.rhs
+
+
+@dataclass(frozen=True)
 class Check:
     """A closed-form check a model carries.
 
@@ -155,6 +174,8 @@ class Model:
     dissipation: sp.Expr
     generalized_forces: tuple[sp.Expr, ...]
     checks: tuple[Check, ...] = ()
+    states: tuple[Signal, ...] = ()
+    first_order: tuple[FirstOrderEquation, ...] = ()
     source: str = ""
     path: Path | None = field(default=None, compare=False)
 
@@ -245,6 +266,8 @@ class ModelSpec:
         self._forces: dict[sp.Expr, sp.Expr] = {}
         self._checks: list[Check] = []
         self._names: set[str] = set()
+        self._states: list[Signal] = []
+        self._first_order: list[FirstOrderEquation] = []
 
     def _claim(self, name: str) -> None:
         if not name.isidentifier() or keyword.iskeyword(name) or "__" in name or name.startswith("_"):
@@ -302,6 +325,89 @@ class ModelSpec:
         u = dynamicsymbols(name)
         self._inputs.append(Signal(u, description, unit))
         return u
+
+    # ----------------------------------------------------------------- internal states
+
+    def state(self, name: str, unit: str, description: str) -> sp.Expr:
+        """Declare an internal state governed by a first-order equation and return it as ``name(t)``.
+
+        The evolutionary variable of a hysteretic damper, an actuator lag, a
+        filter or an integrator: give its equation with :meth:`first_order`.
+        The coordinates' Newton equations, the generalized forces and the
+        outputs may use the state (the outputs also its rate).
+        """
+        self._claim(name)
+        w = dynamicsymbols(name)
+        self._states.append(Signal(w, description, unit))
+        return w
+
+    def first_order(self, state: sp.Expr, lhs: sp.Expr, rhs: sp.Expr, element: str = "") -> FirstOrderEquation:
+        """Declare the equation ``lhs = rhs`` of an internal state.
+
+        ``lhs`` is linear in the state's rate (``c * w.diff(t)``); ``rhs`` is
+        any expression of coordinates, their rates, internal states and
+        inputs (no accelerations).  ``element`` names what the equation
+        describes (``"Maxwell damper"``).
+        """
+        eq = FirstOrderEquation(state, sp.sympify(lhs), sp.sympify(rhs), element or str(getattr(state, "func", state)))
+        self._first_order.append(eq)
+        return eq
+
+    def _check_states(self) -> None:
+        """One first-order equation per state, with that state's rate in it, and no rate where none belongs."""
+        states = [w.function for w in self._states]
+        for eq in self._first_order:
+            if eq.state not in states:
+                raise SymvehError(
+                    f"first-order equation for {eq.state} in model {self.name!r}: it is not a declared state; "
+                    "declare it with spec.state(...)."
+                )
+        governed = [eq.state for eq in self._first_order]
+        for w in self._states:
+            if governed.count(w.function) != 1:
+                raise SymvehError(
+                    f"model {self.name!r} needs exactly one first-order equation for state {w.name!r}; "
+                    f"found {governed.count(w.function)} (add spec.first_order({w.name}, ...))."
+                )
+        rates = {w.function.diff(t) for w in self._states}
+        for eq in self._first_order:
+            w = eq.state
+            residual = sp.expand(eq.residual)
+            if not residual.has(w.diff(t)):
+                raise SymvehError(
+                    f"the first-order equation of state {w.func.__name__!r} in model {self.name!r} does not contain "
+                    f"its rate {w.func.__name__}'; write it as lhs = rhs with lhs linear in {w}.diff(t)."
+                )
+            if any(sp.diff(residual, r).has(*rates) for r in rates if residual.has(r)):
+                raise SymvehError(
+                    f"the first-order equation of state {w.func.__name__!r} in model {self.name!r} is not linear "
+                    "in the states' rates; write it as lhs = rhs with lhs linear in the rates."
+                )
+            if any(x.derivative_count > 1 for x in residual.atoms(sp.Derivative)):
+                raise SymvehError(
+                    f"the first-order equation of state {w.func.__name__!r} in model {self.name!r} uses a second "
+                    "derivative; only coordinates, their rates, states, inputs and their rates may appear."
+                )
+        for eq in self._newton:
+            if any(eq.residual.has(r) for r in rates):
+                raise SymvehError(
+                    f"the Newton equation of {eq.coordinate} in model {self.name!r} uses the rate of an internal "
+                    "state; write the state's force with the state itself (its rate follows from its equation)."
+                )
+        for y in self._outputs:
+            if any(y.expr.has(r.diff(t)) for r in rates):
+                raise SymvehError(
+                    f"output {y.name!r} of model {self.name!r} uses the second derivative of an internal state; "
+                    "use the state or its rate."
+                )
+        lagrange = [self._T, self._V, self._D, *self._forces.values()]
+        if any(part.has(r) for part in lagrange for r in rates):
+            raise SymvehError(
+                f"the Lagrange form of model {self.name!r} uses the rate of an internal state; "
+                "write the state's force as a generalized force in the state itself."
+            )
+
+    # ----------------------------------------------------------------- outputs
 
     def output(self, name: str, expr: sp.Expr, unit: str, description: str) -> None:
         """Declare a named output, any expression of coordinates, rates and inputs.
@@ -377,9 +483,10 @@ class ModelSpec:
         extra = [q for q in self._forces if q not in coords]
         if extra:
             raise SymvehError(f"generalized force on {extra[0]} in model {self.name!r}: it is not a declared coordinate.")
-        for thing in (*self._params, *self._coords, *self._inputs, *self._outputs):
+        for thing in (*self._params, *self._coords, *self._inputs, *self._states, *self._outputs):
             if not thing.description.strip() or not thing.unit.strip():
                 raise SymvehError(f"{thing.name!r} in model {self.name!r} needs a description and a unit.")
+        self._check_states()
         self._check_symbols(coords)
         order = {q: i for i, q in enumerate(coords)}
         newton = tuple(sorted(self._newton, key=lambda eq: order[eq.coordinate]))
@@ -397,13 +504,17 @@ class ModelSpec:
             dissipation=self._D,
             generalized_forces=tuple(self._forces.get(q, sp.S.Zero) for q in coords),
             checks=tuple(self._checks),
+            states=tuple(self._states),
+            first_order=tuple(sorted(self._first_order, key=lambda eq: [w.function for w in self._states].index(eq.state))),
         )
 
     def _check_symbols(self, coords: list[sp.Expr]) -> None:
         """Refuse expressions that use symbols the model never declared."""
         known_syms = {p.symbol for p in self._params} | {t}
         known_funcs = {q.func for q in coords} | {u.function.func for u in self._inputs}
+        known_funcs |= {w.function.func for w in self._states}
         exprs = [eq.residual for eq in self._newton] + [y.expr for y in self._outputs]
+        exprs += [eq.residual for eq in self._first_order]
         exprs += [self._T, self._V, self._D, *self._forces.values()]
         for expr in exprs:
             stray = expr.free_symbols - known_syms
@@ -414,5 +525,5 @@ class ModelSpec:
             if funcs:
                 names = ", ".join(sorted(str(f) for f in funcs))
                 raise SymvehError(
-                    f"model {self.name!r} uses undeclared signal(s) {names}; declare them with spec.coordinate or spec.input."
+                    f"model {self.name!r} uses undeclared signal(s) {names}; declare them with spec.coordinate, spec.input or spec.state."
                 )

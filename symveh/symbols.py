@@ -16,7 +16,7 @@ from symveh.model import Model, t
 
 @dataclass(frozen=True)
 class PlainSymbols:
-    """Ordinary symbols for ``q``, ``q'``, ``q''``, ``u`` and ``u'`` of a model.
+    """Ordinary symbols for ``q``, ``q'``, ``q''``, ``u``, ``u'`` and the internal states ``w``, ``w'`` of a model.
 
     Names are the signal names with ``__dot`` / ``__ddot`` appended; model
     names cannot contain ``__``, so these never collide with a parameter.
@@ -29,6 +29,8 @@ class PlainSymbols:
     ud: tuple[sp.Symbol, ...]
     udd: tuple[sp.Symbol, ...]
     mapping: dict
+    w: tuple[sp.Symbol, ...] = ()
+    wd: tuple[sp.Symbol, ...] = ()
 
     @classmethod
     def of(cls, model: Model) -> PlainSymbols:
@@ -47,7 +49,8 @@ class PlainSymbols:
 
         q, qd, qdd = make(model.coordinates, ("", "__dot", "__ddot"))
         u, ud, udd = make(model.inputs, ("", "__dot", "__ddot"))
-        return cls(q, qd, qdd, u, ud, udd, mapping)
+        w, wd = make(model.states, ("", "__dot"))
+        return cls(q, qd, qdd, u, ud, udd, mapping, w, wd)
 
     def to_plain(self, expr: sp.Expr) -> sp.Expr:
         """Replace signals and their derivatives by plain symbols.

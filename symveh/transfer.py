@@ -8,7 +8,10 @@ with ``y = c_k(s)^T q + d_kj(s) u`` (``c_k = Cq + Cv s + Ca s^2``,
     det [[Z, r_j], [-c_k^T, d_kj]] = det Z * (d_kj + c_k^T Z^-1 r_j)
 
 so every transfer function is a ratio of two determinants: Cramer's rule for
-any output, not just a coordinate.  Coefficients are polynomials in the
+any output, not just a coordinate.  Internal states extend ``Z`` to the
+polynomial matrix ``[[M s^2 + C s + K, Kw], [-(Gq + Gv s), E s - Gw]]`` of
+``[q; w]``, with input column ``[B0 + B1 s; Hu + Hd s]``
+(:meth:`symveh.linear.LinearModel.extended`); everything else is unchanged.  Coefficients are polynomials in the
 parameters, kept exactly as this route gives them: no common factor is
 cancelled and nothing is normalized.  Pairs are derived when first asked for.
 """
@@ -95,16 +98,24 @@ def determinant_poly(matrix: sp.Matrix) -> sp.Poly:
 
 
 def impedance(lin: LinearModel) -> sp.Matrix:
-    """``Z(s) = M s^2 + C s + K``."""
-    return (lin.M * s**2 + lin.C * s + lin.K).applyfunc(sp.expand)
+    """``Z(s) = M s^2 + C s + K``, of the coordinates and internal states (see the module docstring)."""
+    x = lin.extended()
+    return (x.M * s**2 + x.C * s + x.K).applyfunc(sp.expand)
+
+
+def input_column(lin: LinearModel, input_index: int) -> sp.Matrix:
+    """``r_j(s) = B0[:, j] + B1[:, j] s`` (with the internal states' rows ``Hu + Hd s``)."""
+    x = lin.extended()
+    return (x.B0[:, input_index] + x.B1[:, input_index] * s).applyfunc(sp.expand)
 
 
 def bordered(lin: LinearModel, output_index: int, input_index: int) -> sp.Matrix:
     """``[[Z, r_j], [-c_k^T, d_kj]]``, whose determinant is the numerator of ``y_k / u_j``."""
     Z = impedance(lin)
-    r = (lin.B0[:, input_index] + lin.B1[:, input_index] * s).applyfunc(sp.expand)
-    c = (lin.Cq[output_index, :] + lin.Cv[output_index, :] * s + lin.Ca[output_index, :] * s**2)
-    d = lin.Du[output_index, input_index] + lin.Dd[output_index, input_index] * s
+    x = lin.extended()
+    r = input_column(lin, input_index)
+    c = (x.Cq[output_index, :] + x.Cv[output_index, :] * s + x.Ca[output_index, :] * s**2)
+    d = x.Du[output_index, input_index] + x.Dd[output_index, input_index] * s
     return Z.row_join(r).col_join((-c).row_join(sp.Matrix([[d]])))
 
 
@@ -149,7 +160,7 @@ class TransferFunctions:
 
     @cached_property
     def den(self) -> sp.Poly:
-        """``det(M s^2 + C s + K)``."""
+        """``det(M s^2 + C s + K)`` (of the extended impedance with internal states)."""
         return determinant_poly(impedance(self.linear))
 
     def get(self, input_name: str, output_name: str) -> tuple[sp.Poly, sp.Poly]:
@@ -165,7 +176,7 @@ class TransferFunctions:
         """Cramer numerator of a coordinate: ``det Z`` with its column replaced by ``r_j``."""
         i, j = self.coordinates.index(coordinate), self.inputs.index(input_name)
         Z = impedance(self.linear)
-        Z[:, i] = (self.linear.B0[:, j] + self.linear.B1[:, j] * s).applyfunc(sp.expand)
+        Z[:, i] = input_column(self.linear, j)
         return determinant_poly(Z)
 
 

@@ -120,12 +120,23 @@ def _tf_num(params):
 '''
 
 
+def template(internal_states: bool) -> str:
+    """The template's source; with internal states the impedance comes from the extended matrices of [q; w]."""
+    if not internal_states:
+        return TEMPLATE
+    return (TEMPLATE
+            .replace("mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)",
+                     "impedance_matrices(**params)")
+            .replace("input_matrix(**params), input_rate_matrix(**params)", "*impedance_input_matrices(**params)"))
+
+
 def constants(lin: LinearModel, params: list[sp.Symbol], n_out: int, n_in: int, width: int) -> tuple[list[str], tuple]:
     """The module constants the template needs (patterns and masks), as source lines."""
     Z = impedance(lin)
-    R = lin.B0 + lin.B1 * s
-    Cmap = lin.Cq + lin.Cv * s + lin.Ca * s**2
-    D = lin.Du + lin.Dd * s
+    x = lin.extended()
+    R = x.B0 + x.B1 * s
+    Cmap = x.Cq + x.Cv * s + x.Ca * s**2
+    D = x.Du + x.Dd * s
     den_mask, num_mask = structural_masks(lin, params, n_out, n_in, width)
     # Leading structural zeros of det Z are not part of the polynomial.
     first = den_mask.index(1) if 1 in den_mask else len(den_mask) - 1

@@ -72,8 +72,10 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
 
     newton = d.newton
     qdd = (inverse(newton.mass_matrix) * newton.forcing).applyfunc(sym.to_plain)
-    rhs = sp.Matrix([*sym.qd, *qdd])
-    states = sp.Matrix([*sym.q, *sym.qd])
+    first = d.first_order
+    wd = (inverse(first.rate_matrix) * first.forcing).applyfunc(sym.to_plain) if sym.w else sp.zeros(0, 1)
+    rhs = sp.Matrix([*sym.qd, *qdd, *wd])
+    states = sp.Matrix([*sym.q, *sym.qd, *sym.w])
     nu, ny = len(model.inputs), len(model.outputs)
 
     def one(name, summary, label, matrix, shape=None, **kw):
@@ -94,13 +96,17 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
             "State space A, B, C, D in one call (shared subexpressions computed once)",
             [("A", ss.A, ss.A.shape), ("B", ss.B, ss.B.shape), ("C", ss.C, ss.C.shape), ("D", ss.D, ss.D.shape)],
         ),
-        one("rhs", "Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form)", "xdot",
-            rhs, (2 * n,), state_args=True),
+        one("rhs", "Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form)" if not sym.w else
+            "Nonlinear right-hand side x' = F(x, u, u') with x = [q, q', w] (Newton form and the internal "
+            "states' first-order equations)", "xdot", rhs, (2 * n + len(sym.w),), state_args=True),
         one("rhs_jacobian", "Jacobian dF/dx of the nonlinear right-hand side", "jacobian",
             rhs.jacobian(states), state_args=True),
     ]
+    if sym.w:
+        functions[5:5] = _internal_functions(lin)
     if ny:
         outputs = sp.Matrix([sym.to_plain(y.expr) for y in model.outputs]).xreplace(dict(zip(sym.qdd, qdd)))
+        outputs = outputs.xreplace(dict(zip(sym.wd, wd)))
         functions.append(one("outputs", "Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs)",
                              "y", outputs, (ny,), state_args=True))
     if lin.numeric_equilibrium:
@@ -113,12 +119,15 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
         ]
     if expanded:
         functions += [
-            one("tf_den", "Denominator det(M s^2 + C s + K), highest power of s first", "den",
+            one("tf_den", "Denominator det(M s^2 + C s + K), highest power of s first"
+                + (" (Z of the coordinates and internal states, see state_coupling_matrix)" if sym.w else ""), "den",
                 sp.Matrix([den]), (width,)),
             one("tf_num", "Numerators of every output/input pair, highest power first, zero-padded to the "
                 "denominator's length", "num", num, (ny, nu, width),
                 extra_doc="Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :]."),
         ]
+    elif sym.w:
+        functions += _extended_functions(lin)
     else:
         functions.append(Function(
             "output_maps",
@@ -127,6 +136,37 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
              ("Du", lin.Du, lin.Du.shape), ("Dd", lin.Dd, lin.Dd.shape)],
         ))
     return functions
+
+
+def _internal_functions(lin) -> list[Function]:
+    """The internal states' blocks, one function each (a model with internal states only)."""
+    lead = "(M q'' + C q' + K q + Kw w = B0 u + B1 u', E w' = Gq q + Gv q' + Gw w + Hu u + Hd u')"
+    specs = [
+        ("state_coupling_matrix", "Coupling Kw of the internal states into the coordinates' equations", "Kw", lin.Kw),
+        ("state_rate_matrix", "Rate matrix E of the internal states' first-order equations", "E", lin.E),
+        ("state_coordinate_matrix", "Coordinate matrix Gq of the internal states' equations", "Gq", lin.Gq),
+        ("state_velocity_matrix", "Velocity matrix Gv of the internal states' equations", "Gv", lin.Gv),
+        ("state_self_matrix", "Matrix Gw of the internal states in their own equations", "Gw", lin.Gw),
+        ("state_equation_input_matrix", "Input matrix Hu of the internal states' equations", "Hu", lin.Hu),
+        ("state_equation_input_rate_matrix", "Input-rate matrix Hd of the internal states' equations", "Hd", lin.Hd),
+    ]
+    return [Function(name, f"{summary} {lead}", [(label, matrix, matrix.shape)]) for name, summary, label, matrix in specs]
+
+
+def _extended_functions(lin) -> list[Function]:
+    """The impedance of coordinates and internal states [q; w] as one system, for the numeric transfer functions."""
+    x = lin.extended()
+    return [
+        Function("impedance_matrices", "Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states "
+                 "[q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]]",
+                 [("M", x.M, x.M.shape), ("C", x.C, x.C.shape), ("K", x.K, x.K.shape)]),
+        Function("impedance_input_matrices", "Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal "
+                 "states [q; w]", [("B0", x.B0, x.B0.shape), ("B1", x.B1, x.B1.shape)]),
+        Function("output_maps", "Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] "
+                 "(used for the transfer functions)",
+                 [("Cq", x.Cq, x.Cq.shape), ("Cv", x.Cv, x.Cv.shape), ("Ca", x.Ca, x.Ca.shape),
+                  ("Du", x.Du, x.Du.shape), ("Dd", x.Dd, x.Dd.shape)]),
+    ]
 
 
 def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
@@ -172,13 +212,16 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
         f"INPUTS = {tuple(u.name for u in model.inputs)!r}",
         f"OUTPUTS = {tuple(y.name for y in model.outputs)!r}",
         f"STATES = {d.state_space.states!r}",
-        f"NONLINEAR_STATES = {tuple(q.name for q in model.coordinates) + tuple(q.name + '_dot' for q in model.coordinates)!r}",
+        f"NONLINEAR_STATES = {_nonlinear_states(model)!r}",
     ]
+    if model.states:
+        lines.insert(lines.index(f"OUTPUTS = {tuple(y.name for y in model.outputs)!r}") + 1,
+                     f"INTERNAL_STATES = {tuple(w.name for w in model.states)!r}")
     if expanded:
         degree = tuple(tuple(d.transfer.num[(y.name, u.name)].degree() for u in model.inputs) for y in model.outputs)
     else:
         consts, num_mask = numeric_tf.constants(d.linear, [p.symbol for p in model.params], len(model.outputs),
-                                                len(model.inputs), 2 * d.linear.dof + 1)
+                                                len(model.inputs), 2 * d.linear.dof + d.linear.n_states + 1)
         lines += consts
         degree = numeric_tf.degrees(num_mask)
     point = "static equilibrium, solved numerically" if d.linear.numeric_equilibrium else "closed form"
@@ -190,9 +233,15 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
     if eq_symbols:
         lines += equilibrium.solver(model, signature, _param_doc(model))
     if not expanded:
-        lines += numeric_tf.TEMPLATE.splitlines()
+        lines += numeric_tf.template(bool(model.states)).splitlines()
         lines += numeric_tf.wrappers(model, signature, _param_doc(model), bool(eq_symbols))
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _nonlinear_states(model) -> tuple[str, ...]:
+    """Names of the nonlinear state [q, q', w]."""
+    return (tuple(q.name for q in model.coordinates) + tuple(q.name + "_dot" for q in model.coordinates)
+            + tuple(w.name for w in model.states))
 
 
 def _ufunc_form(expr: sp.Expr) -> tuple[str, list[str]] | None:
@@ -251,7 +300,7 @@ def _header(fn, model, signature, eq_symbols, at_equilibrium) -> list[str]:
         args = "*, " + signature + (", equilibrium=None" if eq_symbols else "")
     lines = ["", f"def {fn.name}({args}):", f'    """{fn.summary}.', "", "    Parameters", "    ----------"]
     if fn.state_args:
-        names = [q.name for q in model.coordinates] + [q.name + "_dot" for q in model.coordinates]
+        names = list(_nonlinear_states(model))
         lines += [
             f"    state : array_like, shape (..., {len(names)})",
             f"        [{', '.join(names)}] (SI)",
@@ -290,11 +339,14 @@ def _arguments(fn, model, sym, eq_symbols, at_equilibrium) -> list[str]:
             lines.append(f"    {q.name} = state[..., {i}]")
         for i, q in enumerate(sym.qd):
             lines.append(f"    {q.name} = state[..., {len(sym.q) + i}]")
+        for i, w in enumerate(sym.w):
+            lines.append(f"    {w.name} = state[..., {2 * len(sym.q) + i}]")
         for i, u in enumerate(sym.u):
             lines.append(f"    {u.name} = inputs[..., {i}]")
         for i, u in enumerate(sym.ud):
             lines.append(f"    {u.name} = input_rates[..., {i}]")
         batch += [q.name for q in sym.q] + [q.name for q in sym.qd] + [u.name for u in sym.u] + [u.name for u in sym.ud]
+        batch += [w.name for w in sym.w]
     if fn.coordinate_args or at_equilibrium:
         if fn.coordinate_args:
             lines.append("    _q = numpy.asarray(coordinates, dtype=float)")

@@ -109,17 +109,18 @@ def structural_masks(
     n_out, n_in : int
         Numbers of outputs and inputs.
     width : int
-        Coefficients per polynomial (``2 * dof + 1``).
+        Coefficients per polynomial (``2 * dof + internal states + 1``).
     seed : int
         Seed of the random points (the masks are deterministic).
     """
     rng = random.Random(seed)
     atoms: dict = {}
-    names = ("M", "C", "K", "B0", "B1", "Cq", "Cv", "Ca", "Du", "Dd")
+    names = ("M", "C", "K", "B0", "B1", "Cq", "Cv", "Ca", "Du", "Dd", "Kw", "E", "Gq", "Gv", "Gw", "Hu", "Hd", "Cw", "Cwd")
     lin = dataclasses.replace(lin, **{name: _generic(getattr(lin, name), atoms) for name in names})
     symbols = [*params, *lin.equilibrium_symbols, *atoms.values()]
-    blocks = (impedance(lin), lin.B0 + lin.B1 * s, lin.Cq + lin.Cv * s + lin.Ca * s**2, lin.Du + lin.Dd * s)
-    n = lin.dof
+    x = lin.extended()
+    blocks = (impedance(lin), x.B0 + x.B1 * s, x.Cq + x.Cv * s + x.Ca * s**2, x.Du + x.Dd * s)
+    n = lin.size
     xs = list(range(1, width + 1))
     den = [0] * width
     num = [[[0] * width for _ in range(n_in)] for _ in range(n_out)]
