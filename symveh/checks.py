@@ -6,8 +6,9 @@ Built in, for every model:
 - ``linearization_exact``: for a model whose equations are linear, the
   linear model reproduces them exactly;
 - ``cramer_vs_state_space``: every transfer function from the impedance
-  matrix equals ``C (sI - A)^-1 B + D`` (symbolically up to 3 degrees of
-  freedom, at random complex ``s`` and parameter points beyond);
+  matrix (extended by the internal states) equals ``C (sI - A)^-1 B + D``
+  (symbolically up to 3 coordinates and internal states, at random complex
+  ``s`` and parameter points beyond);
 - ``generated_vs_symbolic``: the generated module reproduces the symbolic
   matrices and polynomials at two parameter sets.
 """
@@ -81,7 +82,7 @@ def _random_points(model: Model, rng: np.random.Generator, count: int) -> list[d
 def check_cramer_vs_state_space(d: Derivation) -> tuple[bool, str]:
     """Impedance-matrix transfer functions equal ``C (sI - A)^-1 B + D``."""
     model, ss = d.model, d.state_space
-    if d.linear.dof <= SYMBOLIC_TF_CHECK_MAX_DOF:
+    if d.linear.size <= SYMBOLIC_TF_CHECK_MAX_DOF:
         tf = d.transfer
         for j, u in enumerate(model.inputs):
             ss_num, ss_den = state_space_transfer(ss, j)
@@ -122,11 +123,17 @@ def check_generated_code(d: Derivation) -> tuple[bool, str]:
         "input_matrix": lin.B0, "input_rate_matrix": lin.B1,
         "state_matrix": ss.A, "state_input_matrix": ss.B, "output_matrix": ss.C, "feedthrough_matrix": ss.D,
     }
+    if lin.n_states:
+        functions.update({
+            "state_coupling_matrix": lin.Kw, "state_rate_matrix": lin.E, "state_coordinate_matrix": lin.Gq,
+            "state_velocity_matrix": lin.Gv, "state_self_matrix": lin.Gw, "state_equation_input_matrix": lin.Hu,
+            "state_equation_input_rate_matrix": lin.Hd,
+        })
     # Numerators: every pair for small models, the first input's first outputs beyond; none at a
     # numerically solved operating point, whose symbolic polynomials are not worth expanding
     # (its generated coefficients are checked against its generated state space instead).
     pairs = [(k, j) for k in range(len(model.outputs)) for j in range(len(model.inputs))]
-    if d.linear.dof > SYMBOLIC_TF_CHECK_MAX_DOF:
+    if d.linear.size > SYMBOLIC_TF_CHECK_MAX_DOF:
         pairs = [(k, 0) for k in range(min(3, len(model.outputs)))]
     if lin.numeric_equilibrium:
         pairs = []

@@ -14,12 +14,22 @@ from symveh.derivation import Derivation
 
 def _matrices(d: Derivation) -> list[tuple[str, str, sp.Matrix]]:
     lin, ss = d.linear, d.state_space
+    internal = [
+        ("Kw", "internal-state coupling (M q'' + C q' + K q + Kw w = B0 u + B1 u')", lin.Kw),
+        ("E", "rate matrix of the internal states (E w' = Gq q + Gv q' + Gw w + Hu u + Hd u')", lin.E),
+        ("Gq", "coordinate matrix of the internal states' equations", lin.Gq),
+        ("Gv", "velocity matrix of the internal states' equations", lin.Gv),
+        ("Gw", "internal states in their own equations", lin.Gw),
+        ("Hu", "input matrix of the internal states' equations", lin.Hu),
+        ("Hd", "input-rate matrix of the internal states' equations", lin.Hd),
+    ] if lin.n_states else []
     return [
         ("M", "mass matrix", lin.M),
         ("C", "damping matrix", lin.C),
         ("K", "stiffness matrix", lin.K),
         ("B0", "input matrix (M q'' + C q' + K q = B0 u + B1 u')", lin.B0),
         ("B1", "input-rate matrix", lin.B1),
+        *internal,
         ("A", "state matrix", ss.A),
         ("B", "state input matrix", ss.B),
         ("C_out", "output matrix C of y = C x + D u", ss.C),
@@ -29,8 +39,10 @@ def _matrices(d: Derivation) -> list[tuple[str, str, sp.Matrix]]:
 
 def _signals(d: Derivation) -> list[tuple[str, list[tuple[str, str, str]]]]:
     m = d.model
+    internal = [("Internal states", [(w.name, w.unit, w.description) for w in m.states])] if m.states else []
     return [
         ("Coordinates", [(q.name, q.unit, q.description) for q in m.coordinates]),
+        *internal,
         ("Inputs", [(u.name, u.unit, u.description) for u in m.inputs]),
         ("Outputs", [(y.name, y.unit, f"{y.description}: {vsprint(y.expr)}") for y in m.outputs]),
         ("States", [(n, "", desc) for n, desc in zip(d.state_space.states, d.state_space.state_descriptions)]),
@@ -58,6 +70,9 @@ def show_text(d: Derivation) -> str:
     out += ["", "Newton form (free-body equations as written)"]
     for eq in m.newton:
         out.append(f"  [{eq.body}] {vsprint(eq.lhs)} = {vsprint(eq.rhs)}")
+    if m.first_order:
+        out += ["", "First-order equations of the internal states (common to both forms)"]
+        out += [f"  [{eq.element}] {vsprint(eq.lhs)} = {vsprint(eq.rhs)}" for eq in m.first_order]
     out += ["", "Lagrange form"]
     out += [f"  {name} = {vsprint(expr)}" for name, expr in _lagrange_parts(d)]
     for q, r in zip(m.coordinates, d.lagrange.residuals):
@@ -85,6 +100,9 @@ def show_latex(d: Derivation) -> str:
         out.append(rf"${sp.latex(p.symbol)}$ & {p.default:g} & \verb|{p.unit}| & {p.description} \\")
     out += [r"\end{tabular}", "", r"Newton form:", r"\begin{align*}"]
     out += [rf"{vlatex(eq.lhs)} &= {vlatex(eq.rhs)} \\" for eq in m.newton]
+    if m.first_order:
+        out += [r"\end{align*}", r"First-order equations of the internal states:", r"\begin{align*}"]
+        out += [rf"{vlatex(eq.lhs)} &= {vlatex(eq.rhs)} \\" for eq in m.first_order]
     out += [r"\end{align*}", r"Lagrange form:", r"\begin{align*}"]
     out += [rf"{name} &= {vlatex(expr)} \\" for name, expr in _lagrange_parts(d)]
     out += [rf"{vlatex(r)} &= 0 \\" for r in d.lagrange.residuals]
@@ -103,6 +121,9 @@ def show_markdown(d: Derivation) -> str:
         out += ["", f"**{title}**: " + ", ".join(f"`{n}` ({desc})" for n, _, desc in rows)]
     out += ["", "## Newton form", ""]
     out += [f"$${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$$" for eq in m.newton]
+    if m.first_order:
+        out += ["", "## First-order equations of the internal states", ""]
+        out += [f"$${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$$" for eq in m.first_order]
     out += ["", "## Lagrange form", ""]
     out += [f"$${name} = {vlatex(expr)}$$" for name, expr in _lagrange_parts(d)]
     out += [f"$${vlatex(r)} = 0$$" for r in d.lagrange.residuals]
@@ -118,7 +139,7 @@ def _matrix_json(matrix: sp.Matrix) -> list[list[str]]:
 def show_json(d: Derivation) -> dict:
     """Everything ``show`` prints, as JSON-ready data (expressions in sympy syntax)."""
     m, lin, ss = d.model, d.linear, d.state_space
-    return {
+    data = {
         "model": m.name,
         "title": m.title,
         "parameters": [
@@ -148,3 +169,9 @@ def show_json(d: Derivation) -> dict:
             "A": _matrix_json(ss.A), "B": _matrix_json(ss.B), "C": _matrix_json(ss.C), "D": _matrix_json(ss.D),
         },
     }
+    if m.states:  # keys of their own, so models without internal states keep their JSON unchanged
+        data["internal_states"] = [{"name": w.name, "unit": w.unit, "description": w.description} for w in m.states]
+        data["first_order"] = [{"state": str(eq.state.func), "element": eq.element, "lhs": str(eq.lhs),
+                                "rhs": str(eq.rhs)} for eq in m.first_order]
+        data["linear"].update({name: _matrix_json(getattr(lin, name)) for name in ("Kw", "E", "Gq", "Gv", "Gw", "Hu", "Hd")})
+    return data

@@ -6,7 +6,7 @@ tables, preformatted text) and renders it in the chosen format:
 1. the model: title, description (its free-body sketch), parameters with units
    and descriptions, coordinates, inputs and outputs;
 2. free-body forces on each body, as written in the model;
-3. the Newton equations;
+3. the Newton equations, and the first-order equations of internal states;
 4. T, V, D and the generalized forces, the Lagrange terms of each coordinate
    and the Lagrange equations; their agreement with the Newton form;
 5. the linear model M, C, K, B0, B1 about the static equilibrium;
@@ -144,8 +144,13 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
     if d.linear.dof > EXPANDED_TF_MAX_DOF:
         return out + _nested_blocks(d)
     tf = d.transfer
-    out.append(Block("text", r"Exact, from the impedance matrix $Z(s) = M s^2 + C s + K$ by Cramer's rule, over "
-                             r"the common denominator"))
+    if d.linear.n_states:
+        out.append(Block("text", r"Exact, by Cramer's rule from the impedance matrix of the coordinates and internal "
+                                 r"states $Z(s) = \begin{bmatrix} M s^2 + C s + K & K_w \\ -(G_q + G_v s) & E s - G_w "
+                                 r"\end{bmatrix}$, over the common denominator"))
+    else:
+        out.append(Block("text", r"Exact, from the impedance matrix $Z(s) = M s^2 + C s + K$ by Cramer's rule, over "
+                                 r"the common denominator"))
     if _size(tf.den) <= PRINT_MAX_TERMS:
         out.append(Block("math", rf"\Delta(s) = \det Z(s) = {_plain_latex(_compact_poly(tf.den))}"))
     else:
@@ -224,6 +229,7 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
                                 for p in m.params)))
     out.append(Block("heading", "Signals"))
     rows = [(f"${vlatex(q.function)}$", "coordinate", q.unit, q.description) for q in m.coordinates]
+    rows += [(f"${vlatex(w.function)}$", "internal state", w.unit, w.description) for w in m.states]
     rows += [(f"${vlatex(u.function)}$", "input", u.unit, u.description) for u in m.inputs]
     rows += [(y.name, f"output ${_math(y.expr)}$", y.unit, y.description) for y in m.outputs]
     out.append(Block("table", header=("name", "kind", "unit", "description"), rows=tuple(rows)))
@@ -238,6 +244,12 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
     out.append(Block("heading", "Newton equations"))
     out.append(Block("text", "Mass times acceleration equals the sum of the forces, one equation per body:"))
     out += [Block("math", f"{_math(eq.lhs)} = {_math(eq.rhs)}") for eq in m.newton]
+    if m.first_order:
+        out.append(Block("heading", "First-order equations"))
+        out.append(Block("text", "Each internal state follows its own first-order equation, common to the Newton and "
+                                 "the Lagrange form (where its force enters as a generalized force):"))
+        out += [Block("math", rf"\text{{{_escape_tex(eq.element)}}}: \quad {_math(eq.lhs)} = {_math(eq.rhs)}")
+                for eq in m.first_order]
 
     out.append(Block("heading", "Lagrange equations"))
     parts = [("T", m.kinetic), ("V", m.potential), ("D", m.dissipation)]
@@ -258,6 +270,13 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
                      f"the linearization is {'exact' if lin.exact else 'approximate'}:"))
     for name, matrix in (("M", lin.M), ("C", lin.C), ("K", lin.K), ("B_0", lin.B0), ("B_1", lin.B1)):
         out.append(Block("math", f"{name} = {_plain_latex(matrix)}"))
+    if lin.n_states:
+        out.append(Block("text", r"The internal states $w = (" + ", ".join(vlatex(w.function) for w in m.states)
+                         + r")$ add $K_w w$ to the left and follow "
+                         r"$E \dot w = G_q q + G_v \dot q + G_w w + H_u u + H_d \dot u$ with"))
+        for name, matrix in (("K_w", lin.Kw), ("E", lin.E), ("G_q", lin.Gq), ("G_v", lin.Gv), ("G_w", lin.Gw),
+                             ("H_u", lin.Hu), ("H_d", lin.Hd)):
+            out.append(Block("math", f"{name} = {_plain_latex(matrix)}"))
 
     out.append(Block("heading", "State space"))
     out.append(Block("text", r"$\dot x = A x + B u$, $y = C x + D u$ with the states:"))

@@ -9,7 +9,7 @@ once, then runs the recurrence ``x[k+1] = Ad x[k] + Bd u[k]`` in blocks (see
 hold); on a short bump the two differ by about 1 % of the peak.
 
 :func:`simulate_nonlinear` integrates the model's generated right-hand side
-``x' = F(x, u, u')`` (states ``[q, q']``) with ``scipy.integrate.solve_ivp``
+``x' = F(x, u, u')`` (states ``[q, q', w]``, ``w`` the internal states) with ``scipy.integrate.solve_ivp``
 and the generated Jacobian.  Its maximum step is tied to the input's time
 scale and it integrates piecewise between the input's breakpoints, so it can
 never step over a bump.
@@ -326,7 +326,8 @@ def simulate_nonlinear(
     a bump) the step is left to the error control.
     A step in an input that acts through a damper (``B1 != 0``) makes the
     velocities jump by ``M^-1 B1 du`` (from the linear model's ``M`` and
-    ``B1``), which is applied at the step.  Implicit methods (``"Radau"``,
+    ``B1``), and internal states driven by the input's rate by ``E^-1 Hd du``;
+    both are applied at the step.  Implicit methods (``"Radau"``,
     ``"BDF"``, ``"LSODA"``) get the generated Jacobian; the default Radau suits
     the stiff wheel-hop mode.
 
@@ -357,6 +358,10 @@ def simulate_nonlinear(
     M, B1 = mod.mass_matrix(**values), mod.input_rate_matrix(**values)
     MinvB1 = np.linalg.solve(M, B1)
     nq = M.shape[0]
+    nw = len(getattr(mod, "INTERNAL_STATES", ()))
+    # Internal states driven by an input's rate jump with it, like the velocities.
+    EinvHd = (np.linalg.solve(mod.state_rate_matrix(**values), mod.state_equation_input_rate_matrix(**values))
+              if nw else np.zeros((0, len(model.inputs))))
 
     def fun(time, x):
         return mod.rhs(x, signals.value(time), signals.rate(time), **values)
@@ -370,13 +375,14 @@ def simulate_nonlinear(
     jumps = dict(signals.jumps())
     # Start at rest at the static equilibrium (the origin for models measured from it).
     rest = mod.static_equilibrium(**values) if hasattr(mod, "static_equilibrium") else np.zeros(nq)
-    x = np.concatenate([rest, np.zeros(nq)])
+    x = np.concatenate([rest, np.zeros(nq + nw)])
     x0 = x.copy()
-    states = np.zeros((t.size, 2 * nq))
+    states = np.zeros((t.size, 2 * nq + nw))
     for lo, hi in zip(edges[:-1], edges[1:]):
         if lo in jumps:
             x = x.copy()
-            x[nq:] += MinvB1 @ jumps[lo]
+            x[nq:2 * nq] += MinvB1 @ jumps[lo]
+            x[2 * nq:] += EinvHd @ jumps[lo]
         if hi <= lo:
             continue
         mask = (t >= lo) & ((t <= hi) if hi == edges[-1] else (t < hi))
