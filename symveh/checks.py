@@ -49,8 +49,8 @@ class CheckOutcome:
 
 def _is_linear(d: Derivation) -> bool:
     sym = d.symbols
-    variables = [*sym.q, *sym.qd, *sym.qdd, *sym.u, *sym.ud]
-    for e in d.newton.residuals:
+    variables = [*sym.q, *sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.w, *sym.wd]
+    for e in [*d.newton.residuals, *d.first_order.residuals]:
         expr = sym.to_plain(e)
         if not expr.is_polynomial(*variables) or sp.Poly(expr, *variables).total_degree() > 1:
             return False

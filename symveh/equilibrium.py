@@ -13,7 +13,7 @@ solver.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.optimize
@@ -21,7 +21,7 @@ import sympy as sp
 
 from symveh.derivation import Derivation
 from symveh.errors import SymvehError
-from symveh.linear import at_rest
+from symveh.linear import at_rest, rest_unknowns
 from symveh.numeric import parameter_values
 
 
@@ -37,12 +37,13 @@ def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
     params : mapping, optional
         Parameter overrides (units allowed, as for :func:`symveh.numeric.parameter_values`).
     guess : mapping, optional
-        Coordinate name -> starting value; default all zero (the model's reference position).
+        Coordinate (or internal state) name -> starting value; default all zero
+        (the model's reference position).
 
     Returns
     -------
     dict
-        Coordinate name -> value (SI).
+        Coordinate name -> value (SI), then internal state name -> value.
 
     Raises
     ------
@@ -57,11 +58,12 @@ def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
         # of the equations at rest there.
         variables, residual, stiffness = lin.equilibrium_symbols, lin.equilibrium_residual, lin.K
     else:
-        variables, residual = sym.q, at_rest(d)
-        stiffness = residual.jacobian(sym.q)
+        variables, residual = rest_unknowns(d), at_rest(d)
+        stiffness = residual.jacobian(variables)
     f = sp.lambdify([variables], list(residual.xreplace(numbers)), "numpy")
     jac = sp.lambdify([variables], stiffness.xreplace(numbers), "numpy")
-    x0 = np.array([float((guess or {}).get(q.name, 0.0)) for q in model.coordinates])
+    signals = (*model.coordinates, *(model.states if not lin.numeric_equilibrium else ()))
+    x0 = np.array([float((guess or {}).get(q.name, 0.0)) for q in signals])
     sol = scipy.optimize.root(lambda x: np.asarray(f(x), dtype=float), x0,
                               jac=lambda x: np.asarray(jac(x), dtype=float), method="hybr", tol=1e-13)
     # hybr's test is relative to |x|, which fails at an equilibrium at zero: judge by the
@@ -70,12 +72,16 @@ def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
     if not (sol.success or np.max(np.abs(step)) < 1e-10):
         raise SymvehError(f"static equilibrium of {model.name!r} not found ({sol.message}); "
                           "check the loads and springs or give a starting guess.")
-    return {q.name: float(v) for q, v in zip(model.coordinates, sol.x)}
+    return {q.name: float(v) for q, v in zip(signals, sol.x)}
 
 
 @dataclass(frozen=True)
 class NumericLinearModel:
-    """``M q'' + C q' + K q = B0 u + B1 u'`` in numbers, about the static equilibrium ``point``."""
+    """``M q'' + C q' + K q + Kw w = B0 u + B1 u'`` in numbers, about the static equilibrium ``point``.
+
+    ``internal`` holds the internal states' blocks ``Kw, E, Gq, Gv, Gw, Hu,
+    Hd`` by name (empty for a model without them).
+    """
 
     M: np.ndarray
     C: np.ndarray
@@ -83,14 +89,25 @@ class NumericLinearModel:
     B0: np.ndarray
     B1: np.ndarray
     point: dict[str, float]
+    internal: dict[str, np.ndarray] = field(default_factory=dict)
 
     def state_matrices(self) -> tuple[np.ndarray, np.ndarray]:
-        """``A, B`` of the exact realization ``x = [q, q' - M^-1 B1 u]``."""
+        """``A, B`` of the exact realization ``x = [q, q' - M^-1 B1 u, w - E^-1 Hd u]`` (see :mod:`symveh.linear`)."""
         n = self.M.shape[0]
         N = np.linalg.solve(self.M, self.B1)
-        A = np.block([[np.zeros((n, n)), np.eye(n)],
-                      [-np.linalg.solve(self.M, self.K), -np.linalg.solve(self.M, self.C)]])
-        B = np.vstack([N, np.linalg.solve(self.M, self.B0 - self.C @ N)])
+        if not self.internal:
+            A = np.block([[np.zeros((n, n)), np.eye(n)],
+                          [-np.linalg.solve(self.M, self.K), -np.linalg.solve(self.M, self.C)]])
+            B = np.vstack([N, np.linalg.solve(self.M, self.B0 - self.C @ N)])
+            return A, B
+        b = self.internal
+        m = b["E"].shape[0]
+        Nw = np.linalg.solve(b["E"], b["Hd"])
+        A = np.block([[np.zeros((n, n)), np.eye(n), np.zeros((n, m))],
+                      [np.linalg.solve(self.M, -np.hstack([self.K, self.C, b["Kw"]]))],
+                      [np.linalg.solve(b["E"], np.hstack([b["Gq"], b["Gv"], b["Gw"]]))]])
+        B = np.vstack([N, np.linalg.solve(self.M, self.B0 - self.C @ N - b["Kw"] @ Nw),
+                       np.linalg.solve(b["E"], b["Gv"] @ N + b["Gw"] @ Nw + b["Hu"])])
         return A, B
 
 
@@ -107,11 +124,12 @@ def linearize(d: Derivation, params: Mapping[str, float | str] | None = None) ->
     numbers = {p.symbol: values[p.name] for p in model.params}
     point = solve(d, values) if lin.numeric_equilibrium else {
         q.name: float(sp.sympify(lin.operating_point[s]).xreplace(numbers)) for q, s in
-        zip(model.coordinates, d.symbols.q)}
+        zip((*model.coordinates, *model.states), rest_unknowns(d))}
     if lin.numeric_equilibrium:
         numbers.update({e: point[q.name] for q, e in zip(model.coordinates, lin.equilibrium_symbols)})
 
     def num(matrix: sp.Matrix) -> np.ndarray:
         return np.array(matrix.xreplace(numbers).evalf(), dtype=float).reshape(matrix.shape)
 
-    return NumericLinearModel(num(lin.M), num(lin.C), num(lin.K), num(lin.B0), num(lin.B1), point)
+    internal = {name: num(getattr(lin, name)) for name in ("Kw", "E", "Gq", "Gv", "Gw", "Hu", "Hd")} if lin.n_states else {}
+    return NumericLinearModel(num(lin.M), num(lin.C), num(lin.K), num(lin.B0), num(lin.B1), point, internal)
