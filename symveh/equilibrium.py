@@ -50,7 +50,7 @@ def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
     SymvehError
         When the solver does not converge.
     """
-    model, sym, lin = d.model, d.symbols, d.linear
+    model, lin = d.model, d.linear
     values = parameter_values(model, params)
     numbers = {p.symbol: values[p.name] for p in model.params}
     if lin.numeric_equilibrium:

@@ -352,4 +352,4 @@ def test_an_output_needing_the_input_rate_through_a_state_is_refused(tmp_path):
     text = BASE_MAXWELL.replace("{extra}", 'spec.output("node_rate", w.diff(t), "m/s", "rate of the node")')
     model = _build(tmp_path, "bad_base", text)
     with pytest.raises(SymvehError, match=r"output 'node_rate' .* derivative of input 'r' .*improper"):
-        derive(model).state_space
+        _ = derive(model).state_space
