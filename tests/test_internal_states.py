@@ -353,3 +353,74 @@ def test_an_output_needing_the_input_rate_through_a_state_is_refused(tmp_path):
     model = _build(tmp_path, "bad_base", text)
     with pytest.raises(SymvehError, match=r"output 'node_rate' .* derivative of input 'r' .*improper"):
         _ = derive(model).state_space
+
+
+# ----------------------------------------------------------------------------- a nonlinear internal state
+
+BOUC_WEN = '''
+    """A mass on a Bouc-Wen hysteretic spring: alpha k x + (1 - alpha) k z with z' = A x' - beta |x'| z - gamma x' |z|."""
+
+    import sympy as sp
+
+    from symveh import ModelSpec, t
+
+    spec = ModelSpec("bouc_wen", "Mass on a Bouc-Wen hysteretic spring", __doc__)
+    m = spec.param("m", 1.0, "kg", "mass")
+    k = spec.param("k", 1000.0, "N/m", "initial stiffness")
+    alpha = spec.param("alpha", 0.5, "dimensionless", "share of the linear spring")
+    A = spec.param("A", 1.0, "dimensionless", "Bouc-Wen A")
+    beta = spec.param("beta", 30.0, "1/m", "Bouc-Wen beta")
+    gamma = spec.param("gamma", 20.0, "1/m", "Bouc-Wen gamma")
+    x = spec.coordinate("x", "m", "position of the mass")
+    z = spec.state("z", "m", "hysteretic displacement")
+    F = spec.input("F", "N", "force on the mass")
+    spec.output("x", x, "m", "position of the mass")
+    spec.output("z", z, "m", "hysteretic displacement")
+    v = x.diff(t)
+    spec.newton(x, m * x.diff(t, 2), F - alpha * k * x - (1 - alpha) * k * z, body="mass")
+    spec.first_order(z, z.diff(t), A * v - beta * sp.Abs(v) * z - gamma * v * sp.Abs(z), element="Bouc-Wen")
+    spec.mass(m, v)
+    spec.spring(alpha * k, x)
+    spec.generalized_force(x, F - (1 - alpha) * k * z)
+    MODEL = spec.build()
+'''
+
+
+@pytest.fixture(scope="module")
+def bouc_wen(folder):
+    (folder / "bouc_wen.py").write_text(textwrap.dedent(BOUC_WEN))
+    return load_model(str(folder / "bouc_wen.py"))
+
+
+def test_bouc_wen_linearizes_to_its_initial_stiffness(bouc_wen):
+    d = derive(bouc_wen)
+    p = _symbols(bouc_wen)
+    assert d.agreement.agree and not d.linear.exact
+    assert d.linear.Gv == sp.Matrix([[p["A"]]]) and d.linear.Gw == sp.zeros(1, 1)
+    # z = A x at small motion: the two springs add up to alpha k + (1 - alpha) k A.
+    num, den = d.transfer.get("F", "x")
+    want = 1 / (p["m"] * s**2 + p["alpha"] * p["k"] + (1 - p["alpha"]) * p["k"] * p["A"])
+    assert _equal(num.as_expr() / den.as_expr(), want)
+
+
+def test_bouc_wen_generated_jacobian_and_hysteresis(bouc_wen):
+    from symveh.analysis.roads import Sine
+    from symveh.codegen.files import load_generated
+
+    mod = load_generated(bouc_wen)
+    x0 = np.array([0.01, -0.3, 0.004])
+    jac = mod.rhs_jacobian(x0, [2.0], [0.0])
+    h = 1e-7
+    numeric_jac = np.column_stack([(mod.rhs(x0 + h * e, [2.0], [0.0]) - mod.rhs(x0 - h * e, [2.0], [0.0])) / (2 * h)
+                                   for e in np.eye(3)])
+    assert np.allclose(jac, numeric_jac, rtol=1e-6, atol=1e-6)
+    # Driven hard at 1 Hz, z saturates at A / (beta + gamma) and never passes it (n = 1).
+    z_max = 1.0 / (30.0 + 20.0)
+    big = simulate_nonlinear(bouc_wen, Sine(amplitude=100.0, wavelength=1.0, speed=1.0), 3.0, 1e-3, input="F",
+                             outputs=["z"])
+    assert 0.9 * z_max < np.max(np.abs(big.output("z"))) <= z_max * (1 + 1e-6)
+    # Driven gently, it is the linear model.
+    gentle = Sine(amplitude=1e-3, wavelength=1.0, speed=1.0)
+    small = simulate_nonlinear(bouc_wen, gentle, 1.0, 1e-3, input="F", outputs=["x"], rtol=1e-10, atol=1e-14)
+    linear = simulate_linear(bouc_wen, gentle, 1.0, 1e-3, input="F", outputs=["x"])
+    assert np.max(np.abs(small.output("x") - linear.output("x"))) < 1e-2 * np.max(np.abs(linear.output("x")))
