@@ -88,13 +88,14 @@ class NestedForm:
         """``output/input`` as ``c~^T adj(S) r~ / det S + d + sum_j c_j r_j / z_j`` (nested, exact)."""
         lin, model = self.lin, self.model
         j_in, k_out = model.input_index(input), model.output_index(output)
-        names = [q.name for q in model.coordinates]
+        names = [q.name for q in (*model.coordinates, *model.states)]   # internal states extend Z
         core = [names.index(c) for c in self.core]
         leaves = [names.index(c) for c in self.leaves]
         Z = impedance(lin)
-        r = lin.B0[:, j_in] + lin.B1[:, j_in] * s
-        c = lin.Cq[k_out, :] + lin.Cv[k_out, :] * s + lin.Ca[k_out, :] * s**2
-        d = lin.Du[k_out, j_in] + lin.Dd[k_out, j_in] * s
+        x = lin.extended()
+        r = x.B0[:, j_in] + x.B1[:, j_in] * s
+        c = x.Cq[k_out, :] + x.Cv[k_out, :] * s + x.Ca[k_out, :] * s**2
+        d = x.Du[k_out, j_in] + x.Dd[k_out, j_in] * s
         zs = [self.z[names[j]] for j in leaves]
         r_t = sp.Matrix([r[i] - sum((Z[i, j] * r[j] / zj for j, zj in zip(leaves, zs)), sp.S.Zero) for i in core])
         c_t = sp.Matrix([[c[i] - sum((c[j] * Z[j, i] / zj for j, zj in zip(leaves, zs)), sp.S.Zero) for i in core]])
@@ -138,7 +139,7 @@ def nested_form(lin: LinearModel, model: Model) -> NestedForm:
         When no coordinate can be eliminated (every coordinate couples to every other).
     """
     Z = impedance(lin)
-    names = [q.name for q in model.coordinates]
+    names = [q.name for q in (*model.coordinates, *model.states)]
     leaves = leaf_coordinates(Z)
     if not leaves:
         raise SymvehError(f"model {model.name!r} has no coordinate that couples only to the others; "

@@ -141,7 +141,7 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
         return out + [Block("text", "The linear model sits at a static equilibrium solved numerically for each "
                                     "parameter set, so its transfer functions are given in numbers: print one with "
                                     f"`symveh tf {m.name} --input IN --output OUT --set NAME=VALUE`.")]
-    if d.linear.dof > EXPANDED_TF_MAX_DOF:
+    if d.linear.size > EXPANDED_TF_MAX_DOF:
         return out + _nested_blocks(d)
     tf = d.transfer
     if d.linear.n_states:

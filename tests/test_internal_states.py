@@ -275,6 +275,18 @@ def test_quarter_car_with_a_maxwell_damper(quarter):
     assert den.degree() == 5
 
 
+def test_nested_form_eliminates_the_internal_state(quarter):
+    from symveh.nested import nested_form
+
+    d = derive(quarter)
+    nf = nested_form(d.linear, quarter)
+    assert nf.leaves == ("w",) and nf.core == ("z_s", "z_u")
+    assert _equal(nf.characteristic(), d.transfer.den.as_expr())
+    for y in ("z_s", "travel", "mount_force"):
+        num, den = d.transfer.get("z_r", y)
+        assert _equal(nf.transfer("z_r", y), num.as_expr() / den.as_expr())
+
+
 def test_symveh_check_passes_on_the_quarter_car_file(cli, folder, quarter):
     status, out, _ = cli("check", str(folder / "quarter_maxwell.py"), "--json")
     results = json.loads(out)

@@ -178,10 +178,11 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
     expanded_tf : bool, optional
         Generate transfer-function coefficients as expanded expressions (True)
         or by numeric minor expansion (False, see :mod:`symveh.codegen.numeric_tf`).
-        Default: expanded up to ``EXPANDED_TF_MAX_DOF`` degrees of freedom.
+        Default: expanded up to ``EXPANDED_TF_MAX_DOF`` coordinates and internal states.
     """
     model, sym = d.model, d.symbols
-    expanded = d.linear.dof <= EXPANDED_TF_MAX_DOF if expanded_tf is None else expanded_tf
+    # The expanded coefficients grow with the impedance's size: coordinates plus internal states.
+    expanded = d.linear.size <= EXPANDED_TF_MAX_DOF if expanded_tf is None else expanded_tf
     functions = _functions(d, expanded)
     shapes = {}
     exprs: list[sp.Expr] = []
