@@ -128,6 +128,7 @@ def check_generated_code(d: Derivation) -> tuple[bool, str]:
             "state_coupling_matrix": lin.Kw, "state_rate_matrix": lin.E, "state_coordinate_matrix": lin.Gq,
             "state_velocity_matrix": lin.Gv, "state_self_matrix": lin.Gw, "state_equation_input_matrix": lin.Hu,
             "state_equation_input_rate_matrix": lin.Hd,
+            "internal_states_at_rest": sp.Matrix([lin.operating_point.get(w, 0) for w in d.symbols.w]),
         })
     # Numerators: every pair for small models, the first input's first outputs beyond; none at a
     # numerically solved operating point, whose symbolic polynomials are not worth expanding

@@ -13,7 +13,8 @@ Jacobians are taken here directly, with ``u'`` as a variable of its own.
 Internal states ``w`` add ``Kw w`` to the left and their own first-order
 equations ``E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'``.  The state vector is
 then ``x = [q; p; r]`` with ``r = w - E^-1 Hd u`` (``r = w`` unless an internal
-state is driven by an input's rate), and with ``N = M^-1 B1``, ``Nw = E^-1 Hd``::
+state is driven by an input's rate; then the state is named ``<w>_shifted``),
+and with ``N = M^-1 B1``, ``Nw = E^-1 Hd``::
 
     A = [[0, I, 0], [-M^-1 K, -M^-1 C, -M^-1 Kw], [E^-1 Gq, E^-1 Gv, E^-1 Gw]]
     B = [[N], [M^-1 (B0 - C N - Kw Nw)], [E^-1 (Gv N + Gw Nw + Hu)]]

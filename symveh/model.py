@@ -74,7 +74,7 @@ class Param:
 
 @dataclass(frozen=True)
 class Signal:
-    """A coordinate or an input: a function of time with a unit.
+    """A coordinate, an input or an internal state: a function of time with a unit.
 
     Attributes
     ----------
@@ -98,7 +98,7 @@ class Signal:
 
 @dataclass(frozen=True)
 class Output:
-    """A named output: any expression of coordinates, their rates and inputs."""
+    """A named output: any expression of coordinates, their rates, internal states, their rates and inputs."""
 
     name: str
     expr: sp.Expr

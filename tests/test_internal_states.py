@@ -257,6 +257,23 @@ def test_commands_run_on_the_maxwell_file(cli, folder):
     assert status == 0 and "## First-order equations" in out and "4 of 4 checks pass" in out
 
 
+def test_a_state_at_rest_away_from_the_origin(tmp_path):
+    text = (MAXWELL.replace('F = spec.input', 'g = spec.param("g", 9.81, "m/s**2", "gravity")\n    F = spec.input')
+            .replace("F - k1 * x - k * (x - w), body", "F - k1 * x - k * (x - w) - m * g, body")
+            .replace("spec.spring(k1, x)", "spec.spring(k1, x)\n    spec.potential(m * g * x)"))
+    model = _build(tmp_path, "heavy_maxwell", text)
+    d = derive(model)
+    p = _symbols(model)
+    x0 = -p["m"] * p["g"] / p["k1"]  # the spring k1 carries the weight; the Maxwell branch carries nothing
+    sym = d.symbols
+    assert d.agreement.agree and d.linear.exact
+    assert d.linear.operating_point == {sym.q[0]: x0, sym.w[0]: x0}
+    assert d.linear.K == sp.Matrix([[p["k"] + p["k1"]]]) and d.linear.Gw == sp.Matrix([[-p["k"]]])
+    from symveh.codegen.files import load_generated
+
+    assert load_generated(model).internal_states_at_rest()[0] == pytest.approx(-10.0 * 9.81 / 1000.0, rel=1e-14)
+
+
 # ----------------------------------------------------------------------------- quarter car
 
 
@@ -292,7 +309,7 @@ def test_symveh_check_passes_on_the_quarter_car_file(cli, folder, quarter):
     results = json.loads(out)
     assert status == 0 and len(results) == 4 and all(r["passed"] for r in results)
     generated = next(r for r in results if r["check"] == "generated_vs_symbolic")
-    assert "17 functions and 3 numerators" in generated["detail"]
+    assert "18 functions and 3 numerators" in generated["detail"]
 
 
 # ----------------------------------------------------------------------------- driven through the damper

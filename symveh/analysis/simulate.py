@@ -346,7 +346,8 @@ def simulate_nonlinear(
     -------
     TimeResponse
         ``hold == "solve_ivp:METHOD"``: the continuous input.  The run starts
-        at rest at the static equilibrium; outputs come from the generated
+        at rest at the static equilibrium (internal states at
+        ``internal_states_at_rest``); outputs come from the generated
         nonlinear ``outputs`` function and are reported as deviations from
         their values at rest, like the linear responses.
     """
@@ -375,7 +376,8 @@ def simulate_nonlinear(
     jumps = dict(signals.jumps())
     # Start at rest at the static equilibrium (the origin for models measured from it).
     rest = mod.static_equilibrium(**values) if hasattr(mod, "static_equilibrium") else np.zeros(nq)
-    x = np.concatenate([rest, np.zeros(nq + nw)])
+    rest_w = mod.internal_states_at_rest(**values) if nw else np.zeros(0)
+    x = np.concatenate([rest, np.zeros(nq), rest_w])
     x0 = x.copy()
     states = np.zeros((t.size, 2 * nq + nw))
     for lo, hi in zip(edges[:-1], edges[1:]):

@@ -103,7 +103,7 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
             rhs.jacobian(states), state_args=True),
     ]
     if sym.w:
-        functions[5:5] = _internal_functions(lin)
+        functions[5:5] = _internal_functions(lin, sym)
     if ny:
         outputs = sp.Matrix([sym.to_plain(y.expr) for y in model.outputs]).xreplace(dict(zip(sym.qdd, qdd)))
         outputs = outputs.xreplace(dict(zip(sym.wd, wd)))
@@ -138,8 +138,8 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
     return functions
 
 
-def _internal_functions(lin) -> list[Function]:
-    """The internal states' blocks, one function each (a model with internal states only)."""
+def _internal_functions(lin, sym) -> list[Function]:
+    """The internal states' blocks, one function each, and their values at rest (a model with internal states only)."""
     lead = "(M q'' + C q' + K q + Kw w = B0 u + B1 u', E w' = Gq q + Gv q' + Gw w + Hu u + Hd u')"
     specs = [
         ("state_coupling_matrix", "Coupling Kw of the internal states into the coordinates' equations", "Kw", lin.Kw),
@@ -150,7 +150,11 @@ def _internal_functions(lin) -> list[Function]:
         ("state_equation_input_matrix", "Input matrix Hu of the internal states' equations", "Hu", lin.Hu),
         ("state_equation_input_rate_matrix", "Input-rate matrix Hd of the internal states' equations", "Hd", lin.Hd),
     ]
-    return [Function(name, f"{summary} {lead}", [(label, matrix, matrix.shape)]) for name, summary, label, matrix in specs]
+    functions = [Function(name, f"{summary} {lead}", [(label, matrix, matrix.shape)])
+                 for name, summary, label, matrix in specs]
+    rest = sp.Matrix([lin.operating_point.get(w, 0) for w in sym.w])
+    return functions + [Function("internal_states_at_rest", "The internal states at the static equilibrium "
+                                 "(the linear model's operating point)", [("w", rest, (len(sym.w),))])]
 
 
 def _extended_functions(lin) -> list[Function]:
