@@ -140,7 +140,7 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
 
 def _internal_functions(lin, sym) -> list[Function]:
     """The internal states' blocks, one function each, and their values at rest (a model with internal states only)."""
-    lead = "(M q'' + C q' + K q + Kw w = B0 u + B1 u', E w' = Gq q + Gv q' + Gw w + Hu u + Hd u')"
+    lead = "M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'."
     specs = [
         ("state_coupling_matrix", "Coupling Kw of the internal states into the coordinates' equations", "Kw", lin.Kw),
         ("state_rate_matrix", "Rate matrix E of the internal states' first-order equations", "E", lin.E),
@@ -150,7 +150,7 @@ def _internal_functions(lin, sym) -> list[Function]:
         ("state_equation_input_matrix", "Input matrix Hu of the internal states' equations", "Hu", lin.Hu),
         ("state_equation_input_rate_matrix", "Input-rate matrix Hd of the internal states' equations", "Hd", lin.Hd),
     ]
-    functions = [Function(name, f"{summary} {lead}", [(label, matrix, matrix.shape)])
+    functions = [Function(name, summary, [(label, matrix, matrix.shape)], extra_doc=lead)
                  for name, summary, label, matrix in specs]
     rest = sp.Matrix([lin.operating_point.get(w, 0) for w in sym.w])
     return functions + [Function("internal_states_at_rest", "The internal states at the static equilibrium "
