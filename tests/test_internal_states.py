@@ -453,3 +453,14 @@ def test_bouc_wen_generated_jacobian_and_hysteresis(bouc_wen):
     small = simulate_nonlinear(bouc_wen, gentle, 1.0, 1e-3, input="F", outputs=["x"], rtol=1e-10, atol=1e-14)
     linear = simulate_linear(bouc_wen, gentle, 1.0, 1e-3, input="F", outputs=["x"])
     assert np.max(np.abs(small.output("x") - linear.output("x"))) < 1e-2 * np.max(np.abs(linear.output("x")))
+
+
+def test_a_wrong_generalized_force_of_a_state_is_named(tmp_path):
+    model = _build(tmp_path, "wrong_maxwell", MAXWELL.replace("spec.generalized_force(x, F - k * (x - w))",
+                                                             "spec.generalized_force(x, F + k * (x - w))"))
+    agreement = derive(model).agreement
+    assert not agreement.agree
+    assert [d.coordinate for d in agreement.disagreements] == ["x"]
+    x, w = (q.function for q in (*model.coordinates, *model.states))
+    # Newton has -k (x - w) on the right, the wrong Lagrange form +k (x - w): they differ by 2 k (x - w).
+    assert sp.expand(agreement.disagreements[0].difference - 2 * _symbols(model)["k"] * (x - w)) == 0
