@@ -84,7 +84,7 @@ def show_text(d: Derivation) -> str:
         from symveh.codegen.files import load_generated
 
         rest = load_generated(m).static_equilibrium()
-        at = ", ".join(f"{q.name} = {v:.6g}" for q, v in zip(m.coordinates, rest))
+        at = ", ".join(f"{q.name} = {v:.6g}" for q, v in zip((*m.coordinates, *m.states), rest))
         out.append("  The equilibrium is solved numerically for each parameter set (generated static_equilibrium); "
                    f"at the defaults {at}.")
     for name, what, matrix in _matrices(d):

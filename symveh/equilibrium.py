@@ -57,12 +57,14 @@ def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
         # The linear model already holds both: K at the operating point is the Jacobian
         # of the equations at rest there.
         variables, residual, stiffness = lin.equilibrium_symbols, lin.equilibrium_residual, lin.K
+        if lin.n_states:  # K covers the coordinates only; the states' equations at rest join them
+            stiffness = residual.jacobian(variables)
     else:
         variables, residual = rest_unknowns(d), at_rest(d)
         stiffness = residual.jacobian(variables)
     f = sp.lambdify([variables], list(residual.xreplace(numbers)), "numpy")
     jac = sp.lambdify([variables], stiffness.xreplace(numbers), "numpy")
-    signals = (*model.coordinates, *(model.states if not lin.numeric_equilibrium else ()))
+    signals = (*model.coordinates, *model.states)
     x0 = np.array([float((guess or {}).get(q.name, 0.0)) for q in signals])
     sol = scipy.optimize.root(lambda x: np.asarray(f(x), dtype=float), x0,
                               jac=lambda x: np.asarray(jac(x), dtype=float), method="hybr", tol=1e-13)
@@ -126,7 +128,7 @@ def linearize(d: Derivation, params: Mapping[str, float | str] | None = None) ->
         q.name: float(sp.sympify(lin.operating_point[s]).xreplace(numbers)) for q, s in
         zip((*model.coordinates, *model.states), rest_unknowns(d))}
     if lin.numeric_equilibrium:
-        numbers.update({e: point[q.name] for q, e in zip(model.coordinates, lin.equilibrium_symbols)})
+        numbers.update({e: point[q.name] for q, e in zip((*model.coordinates, *model.states), lin.equilibrium_symbols)})
 
     def num(matrix: sp.Matrix) -> np.ndarray:
         return np.array(matrix.xreplace(numbers).evalf(), dtype=float).reshape(matrix.shape)

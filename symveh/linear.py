@@ -103,14 +103,15 @@ class LinearModel:
         """True when the operating point is a static equilibrium solved numerically.
 
         The matrices are then functions of the parameters *and* of the
-        operating-point symbols ``<coordinate>__eq``; ``equilibrium_residual``
-        (the equations at rest, in those symbols) vanishes at the equilibrium.
+        operating-point symbols ``<coordinate>__eq`` (and ``<state>__eq``);
+        ``equilibrium_residual`` (the equations at rest, in those symbols, the
+        internal states' after the coordinates') vanishes at the equilibrium.
         """
         return self.equilibrium_residual is not None
 
     @property
     def equilibrium_symbols(self) -> tuple[sp.Symbol, ...]:
-        """The operating-point symbols, in coordinate order (empty for a closed-form point)."""
+        """The operating-point symbols, coordinates then internal states (empty for a closed-form point)."""
         return tuple(self.operating_point.values()) if self.numeric_equilibrium else ()
 
 
@@ -174,19 +175,13 @@ def static_equilibrium(derivation) -> dict:
     and otherwise the operating-point symbols of :func:`equilibrium_symbol`,
     whose values the generated code solves for numerically at each parameter set.
     """
-    sym = derivation.symbols
     at_rest_eqs = at_rest(derivation)
     unknowns = rest_unknowns(derivation)
     origin = {q: 0 for q in unknowns}
     if all(sp.simplify(e.xreplace(origin)) == 0 for e in at_rest_eqs):
         return origin
     if not all(e.is_polynomial(*unknowns) and sp.Poly(e, *unknowns).total_degree() <= 1 for e in at_rest_eqs):
-        if sym.w:
-            raise SymvehError(
-                f"model {derivation.model.name!r} has internal states and equations at rest that are not linear, "
-                "which symveh cannot solve numerically yet; measure its coordinates and states from equilibrium."
-            )
-        return {q: equilibrium_symbol(q) for q in sym.q}
+        return {q: equilibrium_symbol(q) for q in unknowns}
     solutions = sp.solve(list(at_rest_eqs), list(unknowns), dict=True)
     if not solutions:
         raise SymvehError(
@@ -282,7 +277,8 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
         Du=jac(sym.u, n_in), Dd=jac(sym.ud, n_in),
         Cw=jac(sym.w, len(sym.w)), Cwd=jac(sym.wd, len(sym.w)), **blocks,
         operating_point=point, exact=exact,
-        equilibrium_residual=still.xreplace(point) if numeric_point else None,
+        equilibrium_residual=at_rest(derivation).xreplace(point) if numeric_point and sym.w else
+        still.xreplace(point) if numeric_point else None,
     )
 
 

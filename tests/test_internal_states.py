@@ -464,3 +464,68 @@ def test_a_wrong_generalized_force_of_a_state_is_named(tmp_path):
     x, w = (q.function for q in (*model.coordinates, *model.states))
     # Newton has -k (x - w) on the right, the wrong Lagrange form +k (x - w): they differ by 2 k (x - w).
     assert sp.expand(agreement.disagreements[0].difference - 2 * _symbols(model)["k"] * (x - w)) == 0
+
+
+# ----------------------------------------------------------------------------- a numerically solved equilibrium
+
+HEAVY_PROGRESSIVE = '''
+    """A mass with gravity on a progressive spring, and a Maxwell element to ground: the rest point has no closed form."""
+
+    from symveh import ModelSpec, t
+    from symveh.laws import progressive_spring
+
+    spec = ModelSpec("heavy_progressive", "Mass on a progressive spring with a Maxwell element", __doc__)
+    m = spec.param("m", 10.0, "kg", "mass")
+    k1 = spec.param("k1", 2000.0, "N/m", "spring rate at its reference deflection")
+    d0 = spec.param("d0", 0.02, "m", "reference deflection")
+    n = spec.param("n", 1.5, "dimensionless", "nonlinear coefficient")
+    k = spec.param("k", 4000.0, "N/m", "spring of the Maxwell element")
+    c = spec.param("c", 200.0, "N*s/m", "damper of the Maxwell element")
+    g = spec.param("g", 9.81, "m/s**2", "gravity")
+    x = spec.coordinate("x", "m", "position of the mass, up from the spring's free length less d0")
+    w = spec.state("w", "m", "node between the Maxwell spring and its damper, up")
+    F = spec.input("F", "N", "force on the mass, up")
+    spec.output("x", x, "m", "position of the mass")
+    spring = progressive_spring(k1, d0, n, d0 - x)
+    spec.newton(x, m * x.diff(t, 2), F + spring - k * (x - w) - m * g, body="mass")
+    spec.first_order(w, c * w.diff(t), k * (x - w), element="Maxwell node")
+    spec.mass(m, x.diff(t))
+    spec.potential(m * g * x)
+    spec.generalized_force(x, F + spring - k * (x - w))
+    MODEL = spec.build()
+'''
+
+
+@pytest.fixture(scope="module")
+def heavy(folder):
+    (folder / "heavy_progressive.py").write_text(textwrap.dedent(HEAVY_PROGRESSIVE))
+    return load_model(str(folder / "heavy_progressive.py"))
+
+
+def test_internal_states_at_a_numerically_solved_equilibrium(heavy):
+    from symveh import equilibrium
+    from symveh.codegen.files import load_generated
+
+    d = derive(heavy)
+    assert d.linear.numeric_equilibrium and len(d.linear.equilibrium_symbols) == 2
+    # At rest the Maxwell branch carries nothing (w = x) and the spring the weight:
+    # (k1 d0 / n) (delta / d0)^n = m g.
+    m, k1, d0, n, k = 10.0, 2000.0, 0.02, 1.5, 4000.0
+    delta = d0 * (n * m * 9.81 / (k1 * d0)) ** (1 / n)
+    mod = load_generated(heavy)
+    assert np.allclose(mod.static_equilibrium(), [d0 - delta, d0 - delta], rtol=1e-12)
+    assert equilibrium.solve(d) == pytest.approx({"x": d0 - delta, "w": d0 - delta}, rel=1e-9)
+    # The spring's rate there is k1 (delta / d0)^(n - 1); the Maxwell spring adds k.
+    rate = k1 * (delta / d0) ** (n - 1)
+    assert mod.stiffness_matrix()[0, 0] == pytest.approx(rate + k, rel=1e-12)
+    A_numeric, _ = equilibrium.linearize(d).state_matrices()
+    assert np.allclose(mod.state_matrix(), A_numeric, rtol=1e-12)
+    assert np.isclose(numeric.modes(heavy).undamped_wn_rad_s[0], np.sqrt((rate + k) / m))
+    assert all(o.passed for o in run_checks(heavy)), [o.detail for o in run_checks(heavy)]
+    # Left alone, the nonlinear run stays at rest; a small force gives the linear response.
+    still = simulate_nonlinear(heavy, Step(height=0.0), 0.5, 1e-3, input="F", rtol=1e-10, atol=1e-13)
+    assert np.max(np.abs(still.output("x"))) < 1e-12
+    step = Step(height=0.1)
+    nonlinear = simulate_nonlinear(heavy, step, 1.0, 1e-3, input="F", rtol=1e-10, atol=1e-13)
+    linear = simulate_linear(heavy, step, 1.0, 1e-3, input="F")
+    assert np.max(np.abs(nonlinear.output("x") - linear.output("x"))) < 1e-2 * np.max(np.abs(linear.output("x")))

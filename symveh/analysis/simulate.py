@@ -376,7 +376,9 @@ def simulate_nonlinear(
     jumps = dict(signals.jumps())
     # Start at rest at the static equilibrium (the origin for models measured from it).
     rest = mod.static_equilibrium(**values) if hasattr(mod, "static_equilibrium") else np.zeros(nq)
-    rest_w = mod.internal_states_at_rest(**values) if nw else np.zeros(0)
+    # A numerically solved equilibrium holds the internal states after the coordinates.
+    rest_w = rest[nq:] if rest.shape[-1] > nq else mod.internal_states_at_rest(**values) if nw else np.zeros(0)
+    rest = rest[:nq]
     x = np.concatenate([rest, np.zeros(nq), rest_w])
     x0 = x.copy()
     states = np.zeros((t.size, 2 * nq + nw))

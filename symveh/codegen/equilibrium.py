@@ -87,8 +87,9 @@ def solver(model, signature: str, param_doc: list[str]) -> list[str]:
     """Source lines of ``static_equilibrium`` for ``model``."""
     names = ", ".join(f"{p.name}={p.name}" for p in model.params)
     angles = [i for i, q in enumerate(model.coordinates) if q.unit == "rad"]
+    unknowns = (*model.coordinates, *model.states)  # internal states rest with the coordinates
     text = TEMPLATE.format(
-        signature=signature, param_doc="\n".join(param_doc), n=len(model.coordinates), angles=angles,
-        coordinates=", ".join(q.name for q in model.coordinates), names=names, model=model.name,
+        signature=signature, param_doc="\n".join(param_doc), n=len(unknowns), angles=angles,
+        coordinates=", ".join(q.name for q in unknowns), names=names, model=model.name,
     )
     return text.splitlines()

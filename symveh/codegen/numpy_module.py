@@ -113,7 +113,7 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
         residual = lin.equilibrium_residual
         functions += [
             one("static_residual", "Equations at rest f(q, 0, 0) (zero at the static equilibrium)", "residual",
-                residual, (n,), coordinate_args=True),
+                residual, (residual.rows,), coordinate_args=True),
             one("static_jacobian", "Jacobian df/dq of the equations at rest", "jacobian",
                 residual.jacobian(lin.equilibrium_symbols), coordinate_args=True),
         ]
@@ -316,8 +316,8 @@ def _header(fn, model, signature, eq_symbols, at_equilibrium) -> list[str]:
         ]
     if fn.coordinate_args:
         lines += [
-            f"    coordinates : array_like, shape (..., {len(model.coordinates)})",
-            f"        [{', '.join(q.name for q in model.coordinates)}] (SI), every rate and input zero",
+            f"    coordinates : array_like, shape (..., {len(model.coordinates) + len(model.states)})",
+            f"        [{', '.join(q.name for q in (*model.coordinates, *model.states))}] (SI), every rate and input zero",
         ]
     lines += _param_doc(model)
     if eq_symbols and not (fn.state_args or fn.coordinate_args):
