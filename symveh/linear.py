@@ -169,11 +169,12 @@ def rest_unknowns(derivation) -> tuple[sp.Symbol, ...]:
 def static_equilibrium(derivation) -> dict:
     """The operating point with all rates and inputs zero: ``f(q, 0, 0) = 0``.
 
-    Returns a mapping of plain coordinate symbols to values: all zero when the
-    origin is an equilibrium (every model measured from static equilibrium),
-    the closed-form solution when the equations at rest are linear in ``q``,
-    and otherwise the operating-point symbols of :func:`equilibrium_symbol`,
-    whose values the generated code solves for numerically at each parameter set.
+    Returns a mapping of plain coordinate symbols (and internal-state symbols,
+    see :func:`rest_unknowns`) to values: all zero when the origin is an
+    equilibrium (every model measured from static equilibrium), the
+    closed-form solution when the equations at rest are linear in ``q``, and
+    otherwise the operating-point symbols of :func:`equilibrium_symbol`, whose
+    values the generated code solves for numerically at each parameter set.
     """
     at_rest_eqs = at_rest(derivation)
     unknowns = rest_unknowns(derivation)
