@@ -102,8 +102,9 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
         one("rhs_jacobian", "Jacobian dF/dx of the nonlinear right-hand side", "jacobian",
             rhs.jacobian(states), state_args=True),
     ]
-    if sym.w:
-        functions[5:5] = _internal_functions(lin, sym)
+    if sym.w:  # the internal states' blocks follow B0 and B1
+        at = [fn.name for fn in functions].index("input_rate_matrix") + 1
+        functions[at:at] = _internal_functions(lin, sym)
     if ny:
         outputs = sp.Matrix([sym.to_plain(y.expr) for y in model.outputs]).xreplace(dict(zip(sym.qdd, qdd)))
         outputs = outputs.xreplace(dict(zip(sym.wd, wd)))
