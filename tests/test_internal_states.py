@@ -529,3 +529,12 @@ def test_internal_states_at_a_numerically_solved_equilibrium(heavy):
     nonlinear = simulate_nonlinear(heavy, step, 1.0, 1e-3, input="F", rtol=1e-10, atol=1e-13)
     linear = simulate_linear(heavy, step, 1.0, 1e-3, input="F")
     assert np.max(np.abs(nonlinear.output("x") - linear.output("x"))) < 1e-2 * np.max(np.abs(linear.output("x")))
+
+
+def test_verify_reads_internal_states_and_their_first_order_equations(maxwell):
+    """Hand algebra may name an internal state: in a coordinate's equation and in its own first-order equation."""
+    from symveh.verify import verify
+
+    assert verify(maxwell, "eom:x", "m x'' = F - k1 x - k (x - w)").status == "equal"
+    assert verify(maxwell, "eom:w", "c w' = k (x - w)").status == "equal"
+    assert verify(maxwell, "eom:w", "c w' = k (w - x)").status == "not_equal"

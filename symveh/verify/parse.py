@@ -77,8 +77,8 @@ def namespace(model: Model, *, signals: bool = False, laplace: bool = False) -> 
     ----------
     model : Model
     signals : bool
-        Include coordinates and inputs (time domain), with prime notation for
-        their derivatives.
+        Include coordinates, internal states and inputs (time domain), with
+        prime notation for their derivatives.
     laplace : bool
         Include the Laplace variable ``s``.
     """
@@ -94,7 +94,10 @@ def namespace(model: Model, *, signals: bool = False, laplace: bool = False) -> 
         for j, u in enumerate(model.inputs):
             names[u.name] = sym.u[j]
             primes[u.name] = (sym.ud[j],)
-        what = "parameters, coordinates and inputs"
+        for k, w in enumerate(model.states):
+            names[w.name] = sym.w[k]
+            primes[w.name] = (sym.wd[k],)
+        what = "parameters, coordinates, internal states and inputs" if model.states else "parameters, coordinates and inputs"
     if laplace:
         names["s"] = s
         what = "parameters and the Laplace variable s"

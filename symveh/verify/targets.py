@@ -116,11 +116,26 @@ def _matrix_target(d: Derivation, m: re.Match) -> Target:
 def _coordinate(d: Derivation, name: str) -> int:
     names = [q.name for q in d.model.coordinates]
     if name not in names:
-        raise SymvehError(f"eom:{name}: {name!r} is not a coordinate of {d.model.name!r}; coordinates: {', '.join(names)}.")
+        states = [w.name for w in d.model.states]
+        also = f"; internal states: {', '.join(states)}" if states else ""
+        raise SymvehError(f"eom:{name}: {name!r} is not a coordinate of {d.model.name!r}; coordinates: "
+                          f"{', '.join(names)}{also}.")
     return names.index(name)
 
 
+def _first_order_target(d: Derivation, name: str) -> Target:
+    """The first-order equation of internal state ``name``, as written in the model."""
+    sym = d.symbols
+    eq = next(e for e in d.model.first_order if e.state.func.__name__ == name)
+    residual = sp.expand(sym.to_plain(eq.residual))
+    return Target(f"eom:{name}", f"first-order equation of {name} ({eq.element or 'internal state'}): "
+                  f"{_show(sym.to_plain(eq.lhs))} = {_show(sym.to_plain(eq.rhs))}",
+                  residual, "equation", namespace(d.model, signals=True), _signal_symbols(d))
+
+
 def _eom_target(d: Derivation, m: re.Match) -> Target:
+    if m["q"] in {w.name for w in d.model.states}:
+        return _first_order_target(d, m["q"])
     i = _coordinate(d, m["q"])
     sym = d.symbols
     residual = sp.expand(sym.to_plain(d.newton.residuals[i]))
@@ -132,7 +147,7 @@ def _eom_target(d: Derivation, m: re.Match) -> Target:
 
 def _signal_symbols(d: Derivation) -> tuple:
     sym = d.symbols
-    return (*sym.q, *sym.qd, *sym.qdd, *sym.u, *sym.ud)
+    return (*sym.q, *sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.w, *sym.wd)
 
 
 def _energy_target(d: Derivation, m: re.Match) -> Target:
