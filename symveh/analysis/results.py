@@ -251,6 +251,7 @@ class TimeResultMixin:
     """
 
     def signals(self) -> TimeSignals:  # pragma: no cover - defined by each result
+        """The result's time, signals, names and units (each result class defines it)."""
         raise NotImplementedError
 
     def to_control(self, units: bool = False) -> control.TimeResponseData:
