@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from symveh import SymvehError, load_model, numeric
-from symveh.analysis.frequency import frequency_response
+from symveh.analysis.frequency import frequency_response, frequency_response_data
 from symveh.analysis.nonlinear_system import nonlinear_system, rate_inputs, rest_state
-from symveh.analysis.results import frequency_response_data, time_traces
+from symveh.analysis.results import time_traces
 from symveh.analysis.roads import Bump, Sine, Step
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
 from symveh.codegen.files import load_generated

@@ -11,12 +11,13 @@ state space).  Resonance peaks are the exact stationary points of
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from symveh.analysis.results import frd
 from symveh.codegen.files import load_generated
 from symveh.errors import SymvehError
 from symveh.model import Model
@@ -40,7 +41,7 @@ class FrequencyResponse:
     """``H(jw)`` of one input/output pair at frequencies ``w``.
 
     ``to_control()`` gives a :class:`control.FrequencyResponseData` for
-    ``ct.bode_plot``; :func:`symveh.analysis.results.frequency_response_data`
+    ``ct.bode_plot``; :func:`frequency_response_data`
     builds one for many pairs at once.
 
     Attributes
@@ -114,8 +115,6 @@ class FrequencyResponse:
         >>> G.input_labels, G.output_labels
         (['F'], ['x'])
         """
-        from symveh.analysis.results import frd
-
         name = f"{self.model}:{self.input}->{self.output}"
         if self.H.ndim == 1:
             return frd(self.H[None, None], self.w, [self.input], [self.output], name)
@@ -255,3 +254,60 @@ def transmissibility(model: Model, input: str, output: str, w: np.ndarray | None
                           f"{model.outputs[k].unit} and {input} in {model.inputs[j].unit}; pick an output in "
                           f"{model.inputs[j].unit}.")
     return frequency_response(model, input, output, w, params, hz).magnitude
+
+
+def frequency_response_data(
+    model: Model,
+    inputs: Sequence[str] | None = None,
+    outputs: Sequence[str] | None = None,
+    w: np.ndarray | None = None,
+    params: Mapping[str, object] | None = None,
+    hz: bool = False,
+) -> control.FrequencyResponseData:
+    """A MIMO :class:`control.FrequencyResponseData` from the model's exact transfer functions.
+
+    Every pair ``output/input`` is evaluated by
+    :func:`symveh.analysis.frequency.frequency_response` (the exact
+    impedance-matrix coefficients, no state-space inversion).
+
+    Parameters
+    ----------
+    model : Model
+    inputs, outputs : sequence of str, optional
+        The pairs' inputs and outputs (default all of the model's).
+    w : array_like, optional
+        Frequencies in rad/s (in Hz with ``hz=True``); default 1000 points
+        log-spaced from 0.1 to 1000 rad/s.
+    params : mapping, optional
+        Parameter overrides (one design: scalars only).
+    hz : bool
+        Whether ``w`` is given in Hz.
+
+    Returns
+    -------
+    control.FrequencyResponseData
+        Response of shape ``(len(outputs), len(inputs), len(w))``, frequencies
+        ``omega`` always in rad/s, signals named after the model's.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> G = frequency_response_data(load_model("quarter_car"), outputs=["z_s", "travel"], w=[1.0, 10.0])
+    >>> G.output_labels, G.input_labels
+    (['z_s', 'travel'], ['z_r'])
+    """
+    ins = list(inputs) if inputs is not None else [u.name for u in model.inputs]
+    outs = list(outputs) if outputs is not None else [y.name for y in model.outputs]
+    if not ins or not outs:
+        raise SymvehError("no input/output pairs were asked for; give at least one input and one output.")
+    H, omega = None, None
+    for k, out in enumerate(outs):
+        for j, inp in enumerate(ins):
+            r = frequency_response(model, inp, out, w, params, hz)
+            if r.H.ndim != 1:
+                raise SymvehError("frequency_response_data is for one design; give scalar parameter values.")
+            if H is None:
+                omega = r.w
+                H = np.empty((len(outs), len(ins), omega.size), dtype=complex)
+            H[k, j] = r.H
+    return frd(H, omega, ins, outs, model.name)

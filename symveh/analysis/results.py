@@ -23,7 +23,7 @@ same way.  Frequency results convert to :class:`control.FrequencyResponseData`
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from html import escape
 from typing import TYPE_CHECKING
@@ -37,7 +37,6 @@ if TYPE_CHECKING:
     import pandas
     from matplotlib.figure import Figure
 
-    from symveh.model import Model
 
 
 @dataclass(frozen=True)
@@ -349,62 +348,3 @@ def frd(H: np.ndarray, w: np.ndarray, inputs: Sequence[str], outputs: Sequence[s
 
     return control.frd(np.asarray(H, dtype=complex), np.asarray(w, dtype=float), inputs=list(inputs),
                        outputs=list(outputs), name=name)
-
-
-def frequency_response_data(
-    model: Model,
-    inputs: Sequence[str] | None = None,
-    outputs: Sequence[str] | None = None,
-    w: np.ndarray | None = None,
-    params: Mapping[str, object] | None = None,
-    hz: bool = False,
-) -> control.FrequencyResponseData:
-    """A MIMO :class:`control.FrequencyResponseData` from the model's exact transfer functions.
-
-    Every pair ``output/input`` is evaluated by
-    :func:`symveh.analysis.frequency.frequency_response` (the exact
-    impedance-matrix coefficients, no state-space inversion).
-
-    Parameters
-    ----------
-    model : Model
-    inputs, outputs : sequence of str, optional
-        The pairs' inputs and outputs (default all of the model's).
-    w : array_like, optional
-        Frequencies in rad/s (in Hz with ``hz=True``); default 1000 points
-        log-spaced from 0.1 to 1000 rad/s.
-    params : mapping, optional
-        Parameter overrides (one design: scalars only).
-    hz : bool
-        Whether ``w`` is given in Hz.
-
-    Returns
-    -------
-    control.FrequencyResponseData
-        Response of shape ``(len(outputs), len(inputs), len(w))``, frequencies
-        ``omega`` always in rad/s, signals named after the model's.
-
-    Examples
-    --------
-    >>> from symveh import load_model
-    >>> G = frequency_response_data(load_model("quarter_car"), outputs=["z_s", "travel"], w=[1.0, 10.0])
-    >>> G.output_labels, G.input_labels
-    (['z_s', 'travel'], ['z_r'])
-    """
-    from symveh.analysis.frequency import frequency_response
-
-    ins = list(inputs) if inputs is not None else [u.name for u in model.inputs]
-    outs = list(outputs) if outputs is not None else [y.name for y in model.outputs]
-    if not ins or not outs:
-        raise SymvehError("no input/output pairs were asked for; give at least one input and one output.")
-    H, omega = None, None
-    for k, out in enumerate(outs):
-        for j, inp in enumerate(ins):
-            r = frequency_response(model, inp, out, w, params, hz)
-            if r.H.ndim != 1:
-                raise SymvehError("frequency_response_data is for one design; give scalar parameter values.")
-            if H is None:
-                omega = r.w
-                H = np.empty((len(outs), len(ins), omega.size), dtype=complex)
-            H[k, j] = r.H
-    return frd(H, omega, ins, outs, model.name)
