@@ -57,8 +57,8 @@ def cmd_tf(args) -> int:
     import sympy as sp
 
     from symveh import numeric
-    from symveh.codegen.numeric_tf import EXPANDED_TF_MAX_DOF
     from symveh.derivation import derive
+    from symveh.transfer_policy import tf_policy
 
     model = load_model_arg(args)
     model.input_index(args.input)
@@ -72,7 +72,7 @@ def cmd_tf(args) -> int:
         from symveh.nested import describe, nested_form
 
         head, data["nested"] = describe(nested_form(d.linear, model), args.input, args.output)
-    elif d.linear.numeric_equilibrium and d.linear.dof > EXPANDED_TF_MAX_DOF:
+    elif not tf_policy(d.linear).symbolic:
         # Symbolic polynomials at a numerically solved equilibrium are not expanded (see Derivation.transfer).
         data.update(num_symbolic=None, den_symbolic=None, operating_point="static equilibrium, solved numerically")
         head = [f"{args.output}/{args.input} of {model.name} at its static equilibrium (solved numerically; "
@@ -202,7 +202,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _version() -> str:
-    from symveh import __version__
+    from symveh.version import __version__
 
     return __version__
 

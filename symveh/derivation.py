@@ -17,6 +17,7 @@ from sympy.physics.mechanics import LagrangesMethod, Point, ReferenceFrame
 from symveh.errors import SymvehError
 from symveh.model import Model, t
 from symveh.symbols import PlainSymbols
+from symveh.transfer_policy import tf_policy
 
 
 @dataclass(frozen=True)
@@ -192,10 +193,9 @@ class Derivation:
             power terms of the operating point) are not worth expanding; its
             generated code evaluates the same determinants numerically.
         """
-        from symveh.codegen.numeric_tf import EXPANDED_TF_MAX_DOF
         from symveh.transfer import transfer_functions
 
-        if self.linear.numeric_equilibrium and self.linear.dof > EXPANDED_TF_MAX_DOF:
+        if not tf_policy(self.linear).symbolic:
             raise SymvehError(
                 f"model {self.model.name!r} is linearized at a numerically solved equilibrium, so its "
                 f"{self.linear.dof}-DOF transfer functions exist only in numbers; use symveh.numeric.transfer_function "

@@ -34,6 +34,7 @@ from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model, t
 from symveh.transfer import s
+from symveh.transfer_policy import tf_policy
 
 #: Formats :func:`report` writes.
 FORMATS = ("latex", "markdown", "html")
@@ -133,15 +134,14 @@ def _modes_blocks(model: Model) -> list[Block]:
 
 
 def _transfer_blocks(d: Derivation) -> list[Block]:
-    from symveh.codegen.numeric_tf import EXPANDED_TF_MAX_DOF
-
     m = d.model
     out = [Block("heading", "Transfer functions")]
-    if d.linear.numeric_equilibrium and d.linear.dof > EXPANDED_TF_MAX_DOF:
+    policy = tf_policy(d.linear)
+    if not policy.symbolic:
         return out + [Block("text", "The linear model sits at a static equilibrium solved numerically for each "
                                     "parameter set, so its transfer functions are given in numbers: print one with "
                                     f"`symveh tf {m.name} --input IN --output OUT --set NAME=VALUE`.")]
-    if d.linear.dof > EXPANDED_TF_MAX_DOF:
+    if policy.nested_report:
         return out + _nested_blocks(d)
     tf = d.transfer
     out.append(Block("text", r"Exact, from the impedance matrix $Z(s) = M s^2 + C s + K$ by Cramer's rule, over "
