@@ -49,7 +49,7 @@ from symveh import load_model, numeric
 from symveh.analysis.frequency import frequency_response
 from symveh.analysis.roads import Bump, apply_excitation
 from symveh.analysis.simulate import simulate_linear
-from symveh.codegen.files import load_generated
+from symveh.numeric.loader import load_generated
 
 ROOT = Path(__file__).resolve().parent.parent
 CASES = {

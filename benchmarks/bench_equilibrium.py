@@ -51,9 +51,9 @@ import sympy as sp
 from sympy.physics.mechanics import dynamicsymbols, msubs
 
 from symveh import equilibrium, load_model, numeric
-from symveh.codegen.files import load_generated
 from symveh.derivation import Derivation, lagranges_method
 from symveh.model import t
+from symveh.numeric.loader import load_generated
 
 
 def symveh_route(model, params):

@@ -70,10 +70,11 @@ import numpy as np
 import sympy as sp
 
 from symveh import load_model
-from symveh.codegen.files import load_generated, render_file
+from symveh.codegen.files import render_file
 from symveh.derivation import derive
 from symveh.loader import builtin_names
 from symveh.model import Model
+from symveh.numeric.loader import load_generated
 
 SEED = 12345
 ZERO_SCALE = 100.0

@@ -2,7 +2,7 @@
 # model-sha256: 212d8ae02078fb62bd8eeddc712a81ae1b42b05d127c9d84a1faee663e1d971c
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: a4304403d4cc1ddbc1484c94f334c437ad3df5b2c9c95cf0694355f31a4ef7df
+# body-sha256: 7a8afb7f421055c1f9e39bea4a9f55ae9246022103b5f6a79f2a2a431386dc6e
 """Generated numeric code for the model 'bicycle': Bicycle (single-track) handling model: sideslip and yaw at constant speed.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,7 +24,11 @@ NUM_DEGREE = ((3, 3, 2), (3, 2, 3), (4, 4, 3), (3, 2, 3), (4, 3, 3), (3, 3, 3), 
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -43,6 +47,8 @@ def mass_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -63,7 +69,7 @@ def mass_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784
     return _M
 
 
-def damping_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def damping_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -82,6 +88,8 @@ def damping_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -118,7 +126,7 @@ def damping_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770
     return _C
 
 
-def stiffness_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def stiffness_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -137,6 +145,8 @@ def stiffness_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.467
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -159,7 +169,7 @@ def stiffness_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.467
     return _K
 
 
-def input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -178,6 +188,8 @@ def input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4677078
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -201,7 +213,7 @@ def input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4677078
     return _B0
 
 
-def input_rate_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def input_rate_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -220,6 +232,8 @@ def input_rate_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -238,7 +252,7 @@ def input_rate_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46
     return _B1
 
 
-def state_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def state_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -257,6 +271,8 @@ def state_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4677078
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -301,7 +317,7 @@ def state_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4677078
     return _A
 
 
-def state_input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def state_input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -320,6 +336,8 @@ def state_input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -345,7 +363,7 @@ def state_input_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4
     return _B
 
 
-def output_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def output_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -364,6 +382,8 @@ def output_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.467707
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -414,7 +434,7 @@ def output_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.467707
     return _C
 
 
-def feedthrough_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def feedthrough_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -433,6 +453,8 @@ def feedthrough_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -456,7 +478,7 @@ def feedthrough_matrix(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.4
     return _D
 
 
-def state_space(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def state_space(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -475,6 +497,8 @@ def state_space(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -720,6 +744,82 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482,
     return _jacobian
 
 
+def output_maps(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 8, 2)
+    Cv : numpy.ndarray, shape (..., 8, 2)
+    Ca : numpy.ndarray, shape (..., 8, 2)
+    Du : numpy.ndarray, shape (..., 8, 3)
+    Dd : numpy.ndarray, shape (..., 8, 3)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _c0 = V**(-1.0)
+    _c1 = C_F*_c0
+    _c2 = C_R*_c0
+    _c5 = _c2*b
+    _c18 = -C_F
+    _c43 = _c0*b
+    _Cq = numpy.zeros((16,) + shape)
+    _Cq[1] = -1
+    _Cq[9] = -1
+    _Cq[11] = -1
+    _Cq[13] = _c18
+    numpy.negative(C_R, out=_Cq[15:16])
+    _Cq = numpy.moveaxis(_Cq.reshape((8, 2) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((16,) + shape)
+    _Cv[0] = _c0
+    _Cv[3] = 1
+    _Cv[7] = _c0
+    _Cv[8] = _c0
+    numpy.multiply(_c0, a, out=_Cv[9:10])
+    _Cv[10] = _c0
+    numpy.negative(_c43, out=_Cv[11:12])
+    _Cv[12] = _c1
+    numpy.multiply(_c1, a, out=_Cv[13:14])
+    _Cv[14] = _c2
+    numpy.negative(_c5, out=_Cv[15:16])
+    _Cv = numpy.moveaxis(_Cv.reshape((8, 2) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((16,) + shape)
+    _Ca[4] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((8, 2) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((24,) + shape)
+    _Du[12] = -1
+    _Du[18] = _c18
+    _Du = numpy.moveaxis(_Du.reshape((8, 3) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((24,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((8, 3) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -792,7 +892,44 @@ def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, a=1.482, b=1.
     return _y
 
 
-def tf_den(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def static_equilibrium(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+    """Static equilibrium: the coordinates at rest (closed form).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    I_z = numpy.asarray(I_z, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    C_F = numpy.asarray(C_F, dtype=float)
+    C_R = numpy.asarray(C_R, dtype=float)
+    V = numpy.asarray(V, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(a), numpy.shape(b), numpy.shape(C_F), numpy.shape(C_R), numpy.shape(V))
+    _coordinates = numpy.zeros((2,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((2,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -811,6 +948,8 @@ def tf_den(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, 
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -849,7 +988,7 @@ def tf_den(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, 
     return _den
 
 
-def tf_num(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0):
+def tf_num(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -868,6 +1007,8 @@ def tf_num(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, 
         rear axle cornering stiffness, negative (RCVD) [N/rad]
     V : float or array_like, default 20.0
         forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -974,3 +1115,60 @@ def tf_num(*, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, 
     numpy.multiply(_c55, -C_R*_c59 + _c67, out=_num[117:118])
     _num = numpy.moveaxis(_num.reshape((8, 3, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'bicycle' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'bicycle' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m : float or array_like, default 1528.68
+        vehicle mass [kg]
+    I_z : float or array_like, default 6022.36
+        yaw moment of inertia about the CG [kg*m**2]
+    a : float or array_like, default 1.482
+        CG to front axle [m]
+    b : float or array_like, default 1.078
+        CG to rear axle [m]
+    C_F : float or array_like, default -34377.46770784939
+        front axle cornering stiffness, negative (RCVD) [N/rad]
+    C_R : float or array_like, default -34377.46770784939
+        rear axle cornering stiffness, negative (RCVD) [N/rad]
+    V : float or array_like, default 20.0
+        forward speed, constant [m/s]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m=m, I_z=I_z, a=a, b=b, C_F=C_F, C_R=C_R, V=V, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, I_z=I_z, a=a, b=b, C_F=C_F, C_R=C_R, V=V, equilibrium=equilibrium)

@@ -2,7 +2,7 @@
 # model-sha256: c4a8f53575bbd1421600e0071763e7c44bd8c34af43a72a06dd9234de29eee5f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: b03d8e3921f463d6dd339420f79c48ea2fd0a8bfafed47a4189b0782ece29d96
+# body-sha256: 18c701bc368c1a5a2c15d61ae3bc57ea3d4c3ebd49a6b99cf6fcec22166de270
 """Generated numeric code for the model 'full_car': Full car 7-DOF ride model: heave, pitch, roll and four wheels.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,13 +24,17 @@ _Z_PATTERN = ((1, 1, 0, 1, 1, 1, 1), (1, 1, 0, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1
 _R_PATTERN = ((0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (1, 0, 0, 0, 1, 0, 0, 0), (0, 1, 0, 0, 0, 1, 0, 0), (0, 0, 1, 0, 0, 0, 1, 0), (0, 0, 0, 1, 0, 0, 0, 1))
 _C_PATTERN = ((1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0), (1, 1, 1, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (1, 0, 0, 0, 0, 0, 0), (1, 1, 1, 0, 0, 0, 0))
 _D_PATTERN = ((0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (1, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0))
-DEN_MASK = (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
-NUM_MASK = (((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)))
+_DEN_MASK = (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
+_NUM_MASK = (((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)))
 NUM_DEGREE = ((12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (13, 12, 12, 12, 12, 12, 12, 12), (14, 11, 11, 11, 12, 11, 11, 11), (12, 13, 12, 12, 12, 12, 12, 12), (11, 14, 11, 11, 11, 12, 11, 11), (12, 12, 13, 12, 12, 12, 12, 12), (11, 11, 14, 11, 11, 11, 12, 11), (12, 12, 12, 13, 12, 12, 12, 12), (11, 11, 11, 14, 11, 11, 11, 12), (14, 14, 14, 14, 14, 14, 14, 14), (14, 14, 14, 14, 14, 14, 14, 14))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -63,6 +67,8 @@ def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -95,7 +101,7 @@ def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     return _M
 
 
-def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -128,6 +134,8 @@ def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -203,7 +211,7 @@ def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3
     return _C
 
 
-def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -236,6 +244,8 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -320,7 +330,7 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
     return _K
 
 
-def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -353,6 +363,8 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -401,7 +413,7 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     return _B0
 
 
-def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -434,6 +446,8 @@ def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -463,7 +477,7 @@ def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
     return _B1
 
 
-def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -496,6 +510,8 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -660,7 +676,7 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     return _A
 
 
-def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -693,6 +709,8 @@ def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -778,7 +796,7 @@ def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     return _B
 
 
-def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -811,6 +829,8 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -939,7 +959,7 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
     return _C
 
 
-def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -972,6 +992,8 @@ def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1047,7 +1069,7 @@ def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     return _D
 
 
-def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -1080,6 +1102,8 @@ def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1801,6 +1825,112 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitc
     return _jacobian
 
 
+def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 13, 7)
+    Cv : numpy.ndarray, shape (..., 13, 7)
+    Ca : numpy.ndarray, shape (..., 13, 7)
+    Du : numpy.ndarray, shape (..., 13, 8)
+    Dd : numpy.ndarray, shape (..., 13, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c16 = (1/2)*track
+    _c45 = -b
+    _c46 = -_c16
+    _Cq = numpy.zeros((91,) + shape)
+    _Cq[0] = 1
+    _Cq[8] = 1
+    _Cq[16] = 1
+    _Cq[21] = 1
+    _Cq[22] = a
+    _Cq[23] = _c16
+    _Cq[24] = -1
+    _Cq[31] = 1
+    _Cq[35] = 1
+    _Cq[36] = a
+    _Cq[37] = _c46
+    _Cq[39] = -1
+    _Cq[46] = 1
+    _Cq[49] = 1
+    _Cq[50] = _c45
+    _Cq[51] = _c16
+    _Cq[54] = -1
+    _Cq[61] = 1
+    _Cq[63] = 1
+    _Cq[64] = _c45
+    _Cq[65] = _c46
+    _Cq[69] = -1
+    _Cq[76] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((13, 7) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((91,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((13, 7) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((91,) + shape)
+    _Ca[77] = 1
+    _Ca[84] = 1
+    _Ca[85] = x_d
+    _Ca[86] = y_d
+    _Ca = numpy.moveaxis(_Ca.reshape((13, 7) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((104,) + shape)
+    _Du[32] = -1
+    _Du[49] = -1
+    _Du[66] = -1
+    _Du[83] = -1
+    _Du = numpy.moveaxis(_Du.reshape((13, 8) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((104,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((13, 8) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -1957,8 +2087,8 @@ def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=216
     return _y
 
 
-def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
-    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Static equilibrium: the coordinates at rest (closed form).
 
     Parameters
     ----------
@@ -1993,11 +2123,7 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
 
     Returns
     -------
-    Cq : numpy.ndarray, shape (..., 13, 7)
-    Cv : numpy.ndarray, shape (..., 13, 7)
-    Ca : numpy.ndarray, shape (..., 13, 7)
-    Du : numpy.ndarray, shape (..., 13, 8)
-    Dd : numpy.ndarray, shape (..., 13, 8)
+    coordinates : numpy.ndarray, shape (..., 7)
     """
     m_s = numpy.asarray(m_s, dtype=float)
     I_roll = numpy.asarray(I_roll, dtype=float)
@@ -2014,52 +2140,32 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
     shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
-    _c16 = (1/2)*track
-    _c45 = -b
-    _c46 = -_c16
-    _Cq = numpy.zeros((91,) + shape)
-    _Cq[0] = 1
-    _Cq[8] = 1
-    _Cq[16] = 1
-    _Cq[21] = 1
-    _Cq[22] = a
-    _Cq[23] = _c16
-    _Cq[24] = -1
-    _Cq[31] = 1
-    _Cq[35] = 1
-    _Cq[36] = a
-    _Cq[37] = _c46
-    _Cq[39] = -1
-    _Cq[46] = 1
-    _Cq[49] = 1
-    _Cq[50] = _c45
-    _Cq[51] = _c16
-    _Cq[54] = -1
-    _Cq[61] = 1
-    _Cq[63] = 1
-    _Cq[64] = _c45
-    _Cq[65] = _c46
-    _Cq[69] = -1
-    _Cq[76] = 1
-    _Cq = numpy.moveaxis(_Cq.reshape((13, 7) + shape), (0, 1), (-2, -1))
-    _Cv = numpy.zeros((91,) + shape)
-    _Cv = numpy.moveaxis(_Cv.reshape((13, 7) + shape), (0, 1), (-2, -1))
-    _Ca = numpy.zeros((91,) + shape)
-    _Ca[77] = 1
-    _Ca[84] = 1
-    _Ca[85] = x_d
-    _Ca[86] = y_d
-    _Ca = numpy.moveaxis(_Ca.reshape((13, 7) + shape), (0, 1), (-2, -1))
-    _Du = numpy.zeros((104,) + shape)
-    _Du[32] = -1
-    _Du[49] = -1
-    _Du[66] = -1
-    _Du[83] = -1
-    _Du = numpy.moveaxis(_Du.reshape((13, 8) + shape), (0, 1), (-2, -1))
-    _Dd = numpy.zeros((104,) + shape)
-    _Dd = numpy.moveaxis(_Dd.reshape((13, 8) + shape), (0, 1), (-2, -1))
-    return _Cq, _Cv, _Ca, _Du, _Dd
+    _coordinates = numpy.zeros((7,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((7,) + shape), (0,), (-1,))
+    return _coordinates
 
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'full_car' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'full_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
 
 
 def _polymul(a, b):
@@ -2125,7 +2231,7 @@ def _bordered_rows(Zrows, B0, B1, maps, k, j):
 
 def _tf_den(params):
     M, C, K = mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)
-    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), DEN_MASK)
+    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), _DEN_MASK)
 
 
 def _tf_pair(output, input, params):
@@ -2134,7 +2240,7 @@ def _tf_pair(output, input, params):
     Zrows = _impedance_rows(M, C, K)
     rows = _bordered_rows(Zrows, input_matrix(**params), input_rate_matrix(**params), output_maps(**params), k, j)
     shape = M.shape[:-2]
-    return _fit(_determinant(rows, shape), NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), DEN_MASK)
+    return _fit(_determinant(rows, shape), _NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), _DEN_MASK)
 
 
 def _tf_num(params):
@@ -2142,14 +2248,14 @@ def _tf_num(params):
     Zrows = _impedance_rows(M, C, K)
     B0, B1, maps = input_matrix(**params), input_rate_matrix(**params), output_maps(**params)
     shape = M.shape[:-2]
-    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(DEN_MASK)))
+    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(_DEN_MASK)))
     for k in range(len(OUTPUTS)):
         for j in range(len(INPUTS)):
-            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), NUM_MASK[k][j])
+            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), _NUM_MASK[k][j])
     return out
 
 
-def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first (numeric minor expansion).
 
     Parameters
@@ -2182,16 +2288,18 @@ def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
-    den : numpy.ndarray, shape (..., len(DEN_MASK))
+    den : numpy.ndarray, shape (..., denominator degree + 1)
     """
     params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
     return _tf_den(params)
 
 
-def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -2224,16 +2332,18 @@ def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
-    num : numpy.ndarray, shape (..., outputs, inputs, len(DEN_MASK))
+    num : numpy.ndarray, shape (..., outputs, inputs, denominator degree + 1)
     """
     params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
     return _tf_num(params)
 
 
-def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
 
     Parameters
@@ -2266,6 +2376,8 @@ def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------

@@ -1,8 +1,8 @@
 # symveh-generated: written by `symveh generate` from full_car_nl.py; do not edit by hand.
-# model-sha256: 0195a65121378fa15b698a3b55f3a847fa33e44c2dfeb98b9d2bd165d70f0994
+# model-sha256: a9d2613d420cf92abc53d1d4877589e9c3e3fd94c1ff03a54088e858c75e4ea9
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 9a13a5383a0c83b2af798ec17dd72924a000963f2dec71962ec36d6f76949149
+# body-sha256: c1a46c36ee38b6b1cf461e0a699d77b1e7fe42fd600f886ac553bb38b5b93ab1
 """Generated numeric code for the model 'full_car_nl': Full car 7-DOF, nonlinear: large angles, progressive springs, lift-off.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,11 +24,15 @@ _Z_PATTERN = ((1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1
 _R_PATTERN = ((0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (1, 0, 0, 0, 1, 0, 0, 0), (0, 1, 0, 0, 0, 1, 0, 0), (0, 0, 1, 0, 0, 0, 1, 0), (0, 0, 0, 1, 0, 0, 0, 1))
 _C_PATTERN = ((1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0), (1, 1, 1, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (1, 0, 0, 0, 0, 0, 0), (1, 1, 1, 0, 0, 0, 0))
 _D_PATTERN = ((0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (1, 0, 0, 0, 0, 0, 0, 0), (1, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0))
-DEN_MASK = (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
-NUM_MASK = (((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)))
+_DEN_MASK = (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
+_NUM_MASK = (((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)))
 NUM_DEGREE = ((12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (13, 12, 12, 12, 12, 12, 12, 12), (14, 11, 11, 11, 12, 11, 11, 11), (14, 11, 11, 11, 12, 11, 11, 11), (12, 13, 12, 12, 12, 12, 12, 12), (11, 14, 11, 11, 11, 12, 11, 11), (11, 14, 11, 11, 11, 12, 11, 11), (12, 12, 13, 12, 12, 12, 12, 12), (11, 11, 14, 11, 11, 11, 12, 11), (11, 11, 14, 11, 11, 11, 12, 11), (12, 12, 12, 13, 12, 12, 12, 12), (11, 11, 11, 14, 11, 11, 11, 12), (11, 11, 11, 14, 11, 11, 11, 12), (14, 14, 14, 14, 14, 14, 14, 14), (14, 14, 14, 14, 14, 14, 14, 14))
 OPERATING_POINT = 'static equilibrium, solved numerically'
 
+
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
 
 def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, n_s=1.5, d_sf=0.17285915322580644, d_sr=0.1311160759762309, c_s=1000.0, c_s_rebound=720.0, k_t=190000.0, n_t=1.25, d_tf=0.030341924946943974, d_tr=0.025659207947792865, c_t=10.0, a=1.4, b=1.7, track=3.0, g=9.80665, x_d=0.3, y_d=0.4, equilibrium=None):
     """Mass matrix M of the linear model.
@@ -3523,6 +3527,180 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitc
     return _jacobian
 
 
+def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, n_s=1.5, d_sf=0.17285915322580644, d_sr=0.1311160759762309, c_s=1000.0, c_s_rebound=720.0, k_t=190000.0, n_t=1.25, d_tf=0.030341924946943974, d_tr=0.025659207947792865, c_t=10.0, a=1.4, b=1.7, track=3.0, g=9.80665, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    I_yaw : float or array_like, default 2620.0
+        body yaw moment of inertia (enters at large angles; default I_roll + I_pitch, a flat body) [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension rate per corner at its reference deflection [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension rate per corner at its reference deflection [N/m]
+    n_s : float or array_like, default 1.5
+        suspension spring nonlinear coefficient (1 = linear) [dimensionless]
+    d_sf : float or array_like, default 0.17285915322580644
+        front suspension reference deflection (static at the defaults) [m]
+    d_sr : float or array_like, default 0.1311160759762309
+        rear suspension reference deflection (static at the defaults) [m]
+    c_s : float or array_like, default 1000.0
+        suspension damping in compression [N*s/m]
+    c_s_rebound : float or array_like, default 720.0
+        suspension damping in rebound [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre rate per corner at its reference deflection [N/m]
+    n_t : float or array_like, default 1.25
+        tyre spring nonlinear coefficient (1 = linear) [dimensionless]
+    d_tf : float or array_like, default 0.030341924946943974
+        front tyre reference deflection (static at the defaults) [m]
+    d_tr : float or array_like, default 0.025659207947792865
+        rear tyre reference deflection (static at the defaults) [m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    g : float or array_like, default 9.80665
+        gravitational acceleration [m/s**2]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, shape (..., coordinates), optional
+        The operating point; default: solved by static_equilibrium for these parameters.
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 17, 7)
+    Cv : numpy.ndarray, shape (..., 17, 7)
+    Ca : numpy.ndarray, shape (..., 17, 7)
+    Du : numpy.ndarray, shape (..., 17, 8)
+    Dd : numpy.ndarray, shape (..., 17, 8)
+
+    Evaluated at the static equilibrium of the given parameters (see static_equilibrium).
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    I_yaw = numpy.asarray(I_yaw, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    n_s = numpy.asarray(n_s, dtype=float)
+    d_sf = numpy.asarray(d_sf, dtype=float)
+    d_sr = numpy.asarray(d_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    c_s_rebound = numpy.asarray(c_s_rebound, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    n_t = numpy.asarray(n_t, dtype=float)
+    d_tf = numpy.asarray(d_tf, dtype=float)
+    d_tr = numpy.asarray(d_tr, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    g = numpy.asarray(g, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    _q = static_equilibrium(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, I_yaw=I_yaw, m_u=m_u, k_sf=k_sf, k_sr=k_sr, n_s=n_s, d_sf=d_sf, d_sr=d_sr, c_s=c_s, c_s_rebound=c_s_rebound, k_t=k_t, n_t=n_t, d_tf=d_tf, d_tr=d_tr, c_t=c_t, a=a, b=b, track=track, g=g, x_d=x_d, y_d=y_d) if equilibrium is None else numpy.asarray(equilibrium, dtype=float)
+    z__eq = _q[..., 0]
+    theta__eq = _q[..., 1]
+    phi__eq = _q[..., 2]
+    z_fl__eq = _q[..., 3]
+    z_fr__eq = _q[..., 4]
+    z_rl__eq = _q[..., 5]
+    z_rr__eq = _q[..., 6]
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(I_yaw), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(n_s), numpy.shape(d_sf), numpy.shape(d_sr), numpy.shape(c_s), numpy.shape(c_s_rebound), numpy.shape(k_t), numpy.shape(n_t), numpy.shape(d_tf), numpy.shape(d_tr), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(g), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(z__eq), numpy.shape(theta__eq), numpy.shape(phi__eq), numpy.shape(z_fl__eq), numpy.shape(z_fr__eq), numpy.shape(z_rl__eq), numpy.shape(z_rr__eq))
+    _c0 = numpy.cos(phi__eq)
+    _c3 = numpy.sin(phi__eq)
+    _c8 = numpy.cos(theta__eq)
+    _c9 = _c8*a
+    _c12 = _c8*b
+    _c24 = numpy.sin(theta__eq)
+    _c30 = _c24*_c3
+    _c31 = _c0*_c8
+    _c35 = (1/2)*track
+    _c36 = _c30*_c35
+    _c45 = _c31*_c35
+    _c49 = d_tf**(-1.0)
+    _c50 = -_c49*z_fl__eq + 1
+    _c56 = -_c49*z_fr__eq + 1
+    _c60 = d_tr**(-1.0)
+    _c61 = -_c60*z_rl__eq + 1
+    _c66 = -_c60*z_rr__eq + 1
+    _c176 = n_t - 1
+    _c177 = k_t*numpy.where((_c50) > 0, numpy.abs(_c50) ** (_c176), 0.0)
+    _c181 = k_t*numpy.where((_c56) > 0, numpy.abs(_c56) ** (_c176), 0.0)
+    _c185 = k_t*numpy.where((_c61) > 0, numpy.abs(_c61) ** (_c176), 0.0)
+    _c189 = k_t*numpy.where((_c66) > 0, numpy.abs(_c66) ** (_c176), 0.0)
+    _c193 = -_c36
+    _c198 = -_c45
+    _c406 = _c8*x_d
+    _c408 = _c30*y_d
+    _Cq = numpy.zeros((119,) + shape)
+    _Cq[0] = 1
+    _Cq[8] = 1
+    _Cq[16] = 1
+    _Cq[21] = 1
+    numpy.add(_c193, _c9, out=_Cq[22:23])
+    _Cq[23] = _c45
+    _Cq[24] = -1
+    _Cq[31] = 1
+    numpy.negative(_c177, out=_Cq[38:39])
+    _Cq[42] = 1
+    numpy.add(_c36, _c9, out=_Cq[43:44])
+    _Cq[44] = _c198
+    _Cq[46] = -1
+    _Cq[53] = 1
+    numpy.negative(_c181, out=_Cq[60:61])
+    _Cq[63] = 1
+    numpy.add(-_c12, -_c36, out=_Cq[64:65])
+    _Cq[65] = _c45
+    _Cq[68] = -1
+    _Cq[75] = 1
+    numpy.negative(_c185, out=_Cq[82:83])
+    _Cq[84] = 1
+    numpy.add(-_c12, -_c193, out=_Cq[85:86])
+    _Cq[86] = _c198
+    _Cq[90] = -1
+    _Cq[97] = 1
+    numpy.negative(_c189, out=_Cq[104:105])
+    _Cq = numpy.moveaxis(_Cq.reshape((17, 7) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((119,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((17, 7) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((119,) + shape)
+    _Ca[105] = 1
+    _Ca[112] = 1
+    numpy.add(_c406, -_c408, out=_Ca[113:114])
+    numpy.multiply(_c31, y_d, out=_Ca[114:115])
+    _Ca = numpy.moveaxis(_Ca.reshape((17, 7) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((136,) + shape)
+    _Du[32] = -1
+    _Du[40] = _c177
+    _Du[57] = -1
+    _Du[65] = _c181
+    _Du[82] = -1
+    _Du[90] = _c185
+    _Du[107] = -1
+    _Du[115] = _c189
+    _Du = numpy.moveaxis(_Du.reshape((17, 8) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((136,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((17, 8) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, n_s=1.5, d_sf=0.17285915322580644, d_sr=0.1311160759762309, c_s=1000.0, c_s_rebound=720.0, k_t=190000.0, n_t=1.25, d_tf=0.030341924946943974, d_tr=0.025659207947792865, c_t=10.0, a=1.4, b=1.7, track=3.0, g=9.80665, x_d=0.3, y_d=0.4):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -4214,184 +4392,6 @@ def static_jacobian(coordinates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_
     return _jacobian
 
 
-def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, n_s=1.5, d_sf=0.17285915322580644, d_sr=0.1311160759762309, c_s=1000.0, c_s_rebound=720.0, k_t=190000.0, n_t=1.25, d_tf=0.030341924946943974, d_tr=0.025659207947792865, c_t=10.0, a=1.4, b=1.7, track=3.0, g=9.80665, x_d=0.3, y_d=0.4, equilibrium=None):
-    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
-
-    Parameters
-    ----------
-    m_s : float or array_like, default 1500.0
-        sprung mass (body) [kg]
-    I_roll : float or array_like, default 460.0
-        body roll moment of inertia about the CG [kg*m**2]
-    I_pitch : float or array_like, default 2160.0
-        body pitch moment of inertia about the CG [kg*m**2]
-    I_yaw : float or array_like, default 2620.0
-        body yaw moment of inertia (enters at large angles; default I_roll + I_pitch, a flat body) [kg*m**2]
-    m_u : float or array_like, default 59.0
-        unsprung mass per corner [kg]
-    k_sf : float or array_like, default 35000.0
-        front suspension rate per corner at its reference deflection [N/m]
-    k_sr : float or array_like, default 38000.0
-        rear suspension rate per corner at its reference deflection [N/m]
-    n_s : float or array_like, default 1.5
-        suspension spring nonlinear coefficient (1 = linear) [dimensionless]
-    d_sf : float or array_like, default 0.17285915322580644
-        front suspension reference deflection (static at the defaults) [m]
-    d_sr : float or array_like, default 0.1311160759762309
-        rear suspension reference deflection (static at the defaults) [m]
-    c_s : float or array_like, default 1000.0
-        suspension damping in compression [N*s/m]
-    c_s_rebound : float or array_like, default 720.0
-        suspension damping in rebound [N*s/m]
-    k_t : float or array_like, default 190000.0
-        tyre rate per corner at its reference deflection [N/m]
-    n_t : float or array_like, default 1.25
-        tyre spring nonlinear coefficient (1 = linear) [dimensionless]
-    d_tf : float or array_like, default 0.030341924946943974
-        front tyre reference deflection (static at the defaults) [m]
-    d_tr : float or array_like, default 0.025659207947792865
-        rear tyre reference deflection (static at the defaults) [m]
-    c_t : float or array_like, default 10.0
-        tyre damping per corner [N*s/m]
-    a : float or array_like, default 1.4
-        CG to front axle [m]
-    b : float or array_like, default 1.7
-        CG to rear axle [m]
-    track : float or array_like, default 3.0
-        track width (left to right wheel centre) [m]
-    g : float or array_like, default 9.80665
-        gravitational acceleration [m/s**2]
-    x_d : float or array_like, default 0.3
-        driver seat position ahead of the CG [m]
-    y_d : float or array_like, default 0.4
-        driver seat position left of the CG [m]
-    equilibrium : array_like, shape (..., coordinates), optional
-        The operating point; default: solved by static_equilibrium for these parameters.
-
-    Returns
-    -------
-    Cq : numpy.ndarray, shape (..., 17, 7)
-    Cv : numpy.ndarray, shape (..., 17, 7)
-    Ca : numpy.ndarray, shape (..., 17, 7)
-    Du : numpy.ndarray, shape (..., 17, 8)
-    Dd : numpy.ndarray, shape (..., 17, 8)
-
-    Evaluated at the static equilibrium of the given parameters (see static_equilibrium).
-    """
-    m_s = numpy.asarray(m_s, dtype=float)
-    I_roll = numpy.asarray(I_roll, dtype=float)
-    I_pitch = numpy.asarray(I_pitch, dtype=float)
-    I_yaw = numpy.asarray(I_yaw, dtype=float)
-    m_u = numpy.asarray(m_u, dtype=float)
-    k_sf = numpy.asarray(k_sf, dtype=float)
-    k_sr = numpy.asarray(k_sr, dtype=float)
-    n_s = numpy.asarray(n_s, dtype=float)
-    d_sf = numpy.asarray(d_sf, dtype=float)
-    d_sr = numpy.asarray(d_sr, dtype=float)
-    c_s = numpy.asarray(c_s, dtype=float)
-    c_s_rebound = numpy.asarray(c_s_rebound, dtype=float)
-    k_t = numpy.asarray(k_t, dtype=float)
-    n_t = numpy.asarray(n_t, dtype=float)
-    d_tf = numpy.asarray(d_tf, dtype=float)
-    d_tr = numpy.asarray(d_tr, dtype=float)
-    c_t = numpy.asarray(c_t, dtype=float)
-    a = numpy.asarray(a, dtype=float)
-    b = numpy.asarray(b, dtype=float)
-    track = numpy.asarray(track, dtype=float)
-    g = numpy.asarray(g, dtype=float)
-    x_d = numpy.asarray(x_d, dtype=float)
-    y_d = numpy.asarray(y_d, dtype=float)
-    _q = static_equilibrium(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, I_yaw=I_yaw, m_u=m_u, k_sf=k_sf, k_sr=k_sr, n_s=n_s, d_sf=d_sf, d_sr=d_sr, c_s=c_s, c_s_rebound=c_s_rebound, k_t=k_t, n_t=n_t, d_tf=d_tf, d_tr=d_tr, c_t=c_t, a=a, b=b, track=track, g=g, x_d=x_d, y_d=y_d) if equilibrium is None else numpy.asarray(equilibrium, dtype=float)
-    z__eq = _q[..., 0]
-    theta__eq = _q[..., 1]
-    phi__eq = _q[..., 2]
-    z_fl__eq = _q[..., 3]
-    z_fr__eq = _q[..., 4]
-    z_rl__eq = _q[..., 5]
-    z_rr__eq = _q[..., 6]
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(I_yaw), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(n_s), numpy.shape(d_sf), numpy.shape(d_sr), numpy.shape(c_s), numpy.shape(c_s_rebound), numpy.shape(k_t), numpy.shape(n_t), numpy.shape(d_tf), numpy.shape(d_tr), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(g), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(z__eq), numpy.shape(theta__eq), numpy.shape(phi__eq), numpy.shape(z_fl__eq), numpy.shape(z_fr__eq), numpy.shape(z_rl__eq), numpy.shape(z_rr__eq))
-    _c0 = numpy.cos(phi__eq)
-    _c3 = numpy.sin(phi__eq)
-    _c8 = numpy.cos(theta__eq)
-    _c9 = _c8*a
-    _c12 = _c8*b
-    _c24 = numpy.sin(theta__eq)
-    _c30 = _c24*_c3
-    _c31 = _c0*_c8
-    _c35 = (1/2)*track
-    _c36 = _c30*_c35
-    _c45 = _c31*_c35
-    _c49 = d_tf**(-1.0)
-    _c50 = -_c49*z_fl__eq + 1
-    _c56 = -_c49*z_fr__eq + 1
-    _c60 = d_tr**(-1.0)
-    _c61 = -_c60*z_rl__eq + 1
-    _c66 = -_c60*z_rr__eq + 1
-    _c176 = n_t - 1
-    _c177 = k_t*numpy.where((_c50) > 0, numpy.abs(_c50) ** (_c176), 0.0)
-    _c181 = k_t*numpy.where((_c56) > 0, numpy.abs(_c56) ** (_c176), 0.0)
-    _c185 = k_t*numpy.where((_c61) > 0, numpy.abs(_c61) ** (_c176), 0.0)
-    _c189 = k_t*numpy.where((_c66) > 0, numpy.abs(_c66) ** (_c176), 0.0)
-    _c193 = -_c36
-    _c198 = -_c45
-    _c406 = _c8*x_d
-    _c408 = _c30*y_d
-    _Cq = numpy.zeros((119,) + shape)
-    _Cq[0] = 1
-    _Cq[8] = 1
-    _Cq[16] = 1
-    _Cq[21] = 1
-    numpy.add(_c193, _c9, out=_Cq[22:23])
-    _Cq[23] = _c45
-    _Cq[24] = -1
-    _Cq[31] = 1
-    numpy.negative(_c177, out=_Cq[38:39])
-    _Cq[42] = 1
-    numpy.add(_c36, _c9, out=_Cq[43:44])
-    _Cq[44] = _c198
-    _Cq[46] = -1
-    _Cq[53] = 1
-    numpy.negative(_c181, out=_Cq[60:61])
-    _Cq[63] = 1
-    numpy.add(-_c12, -_c36, out=_Cq[64:65])
-    _Cq[65] = _c45
-    _Cq[68] = -1
-    _Cq[75] = 1
-    numpy.negative(_c185, out=_Cq[82:83])
-    _Cq[84] = 1
-    numpy.add(-_c12, -_c193, out=_Cq[85:86])
-    _Cq[86] = _c198
-    _Cq[90] = -1
-    _Cq[97] = 1
-    numpy.negative(_c189, out=_Cq[104:105])
-    _Cq = numpy.moveaxis(_Cq.reshape((17, 7) + shape), (0, 1), (-2, -1))
-    _Cv = numpy.zeros((119,) + shape)
-    _Cv = numpy.moveaxis(_Cv.reshape((17, 7) + shape), (0, 1), (-2, -1))
-    _Ca = numpy.zeros((119,) + shape)
-    _Ca[105] = 1
-    _Ca[112] = 1
-    numpy.add(_c406, -_c408, out=_Ca[113:114])
-    numpy.multiply(_c31, y_d, out=_Ca[114:115])
-    _Ca = numpy.moveaxis(_Ca.reshape((17, 7) + shape), (0, 1), (-2, -1))
-    _Du = numpy.zeros((136,) + shape)
-    _Du[32] = -1
-    _Du[40] = _c177
-    _Du[57] = -1
-    _Du[65] = _c181
-    _Du[82] = -1
-    _Du[90] = _c185
-    _Du[107] = -1
-    _Du[115] = _c189
-    _Du = numpy.moveaxis(_Du.reshape((17, 8) + shape), (0, 1), (-2, -1))
-    _Dd = numpy.zeros((136,) + shape)
-    _Dd = numpy.moveaxis(_Dd.reshape((17, 8) + shape), (0, 1), (-2, -1))
-    return _Cq, _Cv, _Ca, _Du, _Dd
-
-
-
-class EquilibriumError(RuntimeError):
-    """No static equilibrium the car can rest in, for some parameter set."""
-
 
 def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, n_s=1.5, d_sf=0.17285915322580644, d_sr=0.1311160759762309, c_s=1000.0, c_s_rebound=720.0, k_t=190000.0, n_t=1.25, d_tf=0.030341924946943974, d_tr=0.025659207947792865, c_t=10.0, a=1.4, b=1.7, track=3.0, g=9.80665, x_d=0.3, y_d=0.4, tol=1e-12, max_iter=60):
     """Static equilibrium: the coordinates where the equations at rest vanish.
@@ -4563,7 +4563,7 @@ def _bordered_rows(Zrows, B0, B1, maps, k, j):
 
 def _tf_den(params):
     M, C, K = mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)
-    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), DEN_MASK)
+    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), _DEN_MASK)
 
 
 def _tf_pair(output, input, params):
@@ -4572,7 +4572,7 @@ def _tf_pair(output, input, params):
     Zrows = _impedance_rows(M, C, K)
     rows = _bordered_rows(Zrows, input_matrix(**params), input_rate_matrix(**params), output_maps(**params), k, j)
     shape = M.shape[:-2]
-    return _fit(_determinant(rows, shape), NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), DEN_MASK)
+    return _fit(_determinant(rows, shape), _NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), _DEN_MASK)
 
 
 def _tf_num(params):
@@ -4580,10 +4580,10 @@ def _tf_num(params):
     Zrows = _impedance_rows(M, C, K)
     B0, B1, maps = input_matrix(**params), input_rate_matrix(**params), output_maps(**params)
     shape = M.shape[:-2]
-    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(DEN_MASK)))
+    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(_DEN_MASK)))
     for k in range(len(OUTPUTS)):
         for j in range(len(INPUTS)):
-            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), NUM_MASK[k][j])
+            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), _NUM_MASK[k][j])
     return out
 
 
@@ -4643,7 +4643,7 @@ def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, 
 
     Returns
     -------
-    den : numpy.ndarray, shape (..., len(DEN_MASK))
+    den : numpy.ndarray, shape (..., denominator degree + 1)
     """
     params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, I_yaw=I_yaw, m_u=m_u, k_sf=k_sf, k_sr=k_sr, n_s=n_s, d_sf=d_sf, d_sr=d_sr, c_s=c_s, c_s_rebound=c_s_rebound, k_t=k_t, n_t=n_t, d_tf=d_tf, d_tr=d_tr, c_t=c_t, a=a, b=b, track=track, g=g, x_d=x_d, y_d=y_d)
     params["equilibrium"] = static_equilibrium(**params) if equilibrium is None else equilibrium
@@ -4706,7 +4706,7 @@ def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, 
 
     Returns
     -------
-    num : numpy.ndarray, shape (..., outputs, inputs, len(DEN_MASK))
+    num : numpy.ndarray, shape (..., outputs, inputs, denominator degree + 1)
     """
     params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, I_yaw=I_yaw, m_u=m_u, k_sf=k_sf, k_sr=k_sr, n_s=n_s, d_sf=d_sf, d_sr=d_sr, c_s=c_s, c_s_rebound=c_s_rebound, k_t=k_t, n_t=n_t, d_tf=d_tf, d_tr=d_tr, c_t=c_t, a=a, b=b, track=track, g=g, x_d=x_d, y_d=y_d)
     params["equilibrium"] = static_equilibrium(**params) if equilibrium is None else equilibrium

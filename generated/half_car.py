@@ -2,7 +2,7 @@
 # model-sha256: b7e39872946458dafc3e50841f2f8d865ffb59ccb8d3fe01b4c79dcf44cdb918
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 64f9574546eda66104b2d9e7cb94b7d8089435b55725941e09e122f8270f5285
+# body-sha256: 1f19d50033d44790236907aee3bf2b68efd83774ab922b448a95d15eebc720a9
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,7 +24,11 @@ NUM_DEGREE = ((3, 3), (3, 3), (4, 3), (3, 4), (3, 3), (3, 3))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -45,6 +49,8 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -66,7 +72,7 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
     return _M
 
 
-def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -87,6 +93,8 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -118,7 +126,7 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
     return _C
 
 
-def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -139,6 +147,8 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -170,7 +180,7 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
     return _K
 
 
-def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -191,6 +201,8 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -215,7 +227,7 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _B0
 
 
-def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -236,6 +248,8 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -260,7 +274,7 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
     return _B1
 
 
-def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -281,6 +295,8 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -330,7 +346,7 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _A
 
 
-def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -351,6 +367,8 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -401,7 +419,7 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _B
 
 
-def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -422,6 +440,8 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -452,7 +472,7 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
     return _C
 
 
-def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -473,6 +493,8 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -494,7 +516,7 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _D
 
 
-def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -515,6 +537,8 @@ def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -770,6 +794,73 @@ def rhs_jacobian(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.
     return _jacobian
 
 
+def output_maps(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 6, 2)
+    Cv : numpy.ndarray, shape (..., 6, 2)
+    Ca : numpy.ndarray, shape (..., 6, 2)
+    Du : numpy.ndarray, shape (..., 6, 2)
+    Dd : numpy.ndarray, shape (..., 6, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c50 = -b
+    _Cq = numpy.zeros((12,) + shape)
+    _Cq[0] = 1
+    _Cq[3] = 1
+    _Cq[4] = 1
+    _Cq[5] = a
+    _Cq[6] = 1
+    _Cq[7] = _c50
+    _Cq[8] = 1
+    _Cq[9] = a
+    _Cq[10] = 1
+    _Cq[11] = _c50
+    _Cq = numpy.moveaxis(_Cq.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((12,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((12,) + shape)
+    _Ca = numpy.moveaxis(_Ca.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((12,) + shape)
+    _Du[4] = -1
+    _Du[7] = -1
+    _Du = numpy.moveaxis(_Du.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((12,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -835,7 +926,47 @@ def outputs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_
     return _y
 
 
-def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def static_equilibrium(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Static equilibrium: the coordinates at rest (closed form).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _coordinates = numpy.zeros((2,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((2,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -856,6 +987,8 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -912,7 +1045,7 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     return _den
 
 
-def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -933,6 +1066,8 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1037,3 +1172,62 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     _num[59] = _c74
     _num = numpy.moveaxis(_num.reshape((6, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, equilibrium=equilibrium)

@@ -2,7 +2,7 @@
 # model-sha256: d7748275a97024ca6ae4d77831ed596d1a2390f46fab7235e738a17e54b9876d
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 46e5da9cabeec374bd3346902bd1b7b6c35ff2bbe77a8fe6f07c8f560c925b52
+# body-sha256: b403cf2eb9949296c06b9e19b8764d32617ce68b7a461792182187b283603a76
 """Generated numeric code for the model 'half_car_4dof': Half car in heave and pitch with unsprung masses and tyres at front and rear axles.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,7 +24,11 @@ NUM_DEGREE = ((6, 6), (6, 6), (7, 6), (6, 7), (8, 5), (5, 8), (8, 8), (8, 8))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -57,6 +61,8 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -86,7 +92,7 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
     return _M
 
 
-def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -119,6 +125,8 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -168,7 +176,7 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
     return _C
 
 
-def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -201,6 +209,8 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -250,7 +260,7 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
     return _K
 
 
-def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -283,6 +293,8 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -310,7 +322,7 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _B0
 
 
-def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -343,6 +355,8 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -370,7 +384,7 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
     return _B1
 
 
-def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -403,6 +417,8 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -485,7 +501,7 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _A
 
 
-def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -518,6 +534,8 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -565,7 +583,7 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _B
 
 
-def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -598,6 +616,8 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -670,7 +690,7 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
     return _C
 
 
-def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -703,6 +723,8 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -746,7 +768,7 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _D
 
 
-def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -779,6 +801,8 @@ def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1174,6 +1198,92 @@ def rhs_jacobian(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.
     return _jacobian
 
 
+def output_maps(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 8, 4)
+    Cv : numpy.ndarray, shape (..., 8, 4)
+    Ca : numpy.ndarray, shape (..., 8, 4)
+    Du : numpy.ndarray, shape (..., 8, 2)
+    Dd : numpy.ndarray, shape (..., 8, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Cq = numpy.zeros((32,) + shape)
+    _Cq[0] = 1
+    _Cq[5] = 1
+    _Cq[8] = 1
+    _Cq[9] = a
+    _Cq[10] = -1
+    _Cq[12] = 1
+    numpy.negative(b, out=_Cq[13:14])
+    _Cq[15] = -1
+    _Cq[18] = 1
+    _Cq[23] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((32,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((32,) + shape)
+    _Ca[24] = 1
+    _Ca[29] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((16,) + shape)
+    _Du[8] = -1
+    _Du[11] = -1
+    _Du = numpy.moveaxis(_Du.reshape((8, 2) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((16,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((8, 2) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -1281,7 +1391,65 @@ def outputs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_
     return _y
 
 
-def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def static_equilibrium(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+    """Static equilibrium: the coordinates at rest (closed form).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _coordinates = numpy.zeros((4,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((4,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -1314,6 +1482,8 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1585,7 +1755,7 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     return _den
 
 
-def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -1618,6 +1788,8 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -2059,3 +2231,74 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     _num[141] = _c392
     _num = numpy.moveaxis(_num.reshape((8, 2, 9) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car_4dof' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car_4dof' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, m_uf=m_uf, m_ur=m_ur, k_tf=k_tf, k_tr=k_tr, c_tf=c_tf, c_tr=c_tr, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, m_uf=m_uf, m_ur=m_ur, k_tf=k_tf, k_tr=k_tr, c_tf=c_tf, c_tr=c_tr, equilibrium=equilibrium)

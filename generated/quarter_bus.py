@@ -2,7 +2,7 @@
 # model-sha256: 8f3b32971a6119d9eb1cb003d5d13287ad16b40815e3126aa9facfbfdfa4651f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 75906f7abb0bf8ade49c75dd917d55bd143c9ac17df0f6d08e043355a85968a6
+# body-sha256: b42267bb94af5ae7c055336cd7dc77f3e8fefc10ec3727d116ca86797ccb710e
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,7 +24,11 @@ NUM_DEGREE = ((2, 2), (2, 3), (2, 3))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -41,6 +45,8 @@ def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -60,7 +66,7 @@ def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
     return _M
 
 
-def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -77,6 +83,8 @@ def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -99,7 +107,7 @@ def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2
     return _C
 
 
-def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -116,6 +124,8 @@ def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, 
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -138,7 +148,7 @@ def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, 
     return _K
 
 
-def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -155,6 +165,8 @@ def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -175,7 +187,7 @@ def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
     return _B0
 
 
-def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -192,6 +204,8 @@ def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0,
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -210,7 +224,7 @@ def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0,
     return _B1
 
 
-def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -227,6 +241,8 @@ def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -260,7 +276,7 @@ def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
     return _A
 
 
-def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -277,6 +293,8 @@ def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -304,7 +322,7 @@ def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
     return _B
 
 
-def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -321,6 +339,8 @@ def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -342,7 +362,7 @@ def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=
     return _C
 
 
-def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -359,6 +379,8 @@ def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -376,7 +398,7 @@ def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
     return _D
 
 
-def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -393,6 +415,8 @@ def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -571,6 +595,58 @@ def rhs_jacobian(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0,
     return _jacobian
 
 
+def output_maps(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 3, 2)
+    Cv : numpy.ndarray, shape (..., 3, 2)
+    Ca : numpy.ndarray, shape (..., 3, 2)
+    Du : numpy.ndarray, shape (..., 3, 2)
+    Dd : numpy.ndarray, shape (..., 3, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Cq = numpy.zeros((6,) + shape)
+    _Cq[0] = 1
+    _Cq[3] = 1
+    _Cq[4] = 1
+    _Cq[5] = -1
+    _Cq = numpy.moveaxis(_Cq.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((6,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((6,) + shape)
+    _Ca = numpy.moveaxis(_Ca.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((6,) + shape)
+    _Du = numpy.moveaxis(_Du.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((6,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((3, 2) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -625,7 +701,41 @@ def outputs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=5
     return _y
 
 
-def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def static_equilibrium(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Static equilibrium: the coordinates at rest (closed form).
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _coordinates = numpy.zeros((2,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((2,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -642,6 +752,8 @@ def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -668,7 +780,7 @@ def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
     return _den
 
 
-def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -685,6 +797,8 @@ def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -723,3 +837,58 @@ def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
     numpy.negative(_c21, out=_num[27:28])
     _num = numpy.moveaxis(_num.reshape((3, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_bus' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_bus' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(M1=M1, M2=M2, K1=K1, K2=K2, B1=B1, B2=B2, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(M1=M1, M2=M2, K1=K1, K2=K2, B1=B1, B2=B2, equilibrium=equilibrium)

@@ -2,7 +2,7 @@
 # model-sha256: 5b0d42d2afaf2526f103cd7daee6171344dde47e73634dabd1162e620106c023
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: a2d0e42b5b97d93a8eeae81df3cf1ed314f3d674d2330a13a67313c5a92ddf18
+# body-sha256: 092151bcdcb05066e61d70048bdaf2701fbeaa02f0b9ef4b48cfd2abceb9055b
 """Generated numeric code for the model 'quarter_car': Quarter car (dual spring-mass-damper) on a road input.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,7 +24,11 @@ NUM_DEGREE = ((2,), (3,), (3,), (4,), (4,))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -41,6 +45,8 @@ def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -60,7 +66,7 @@ def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c
     return _M
 
 
-def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -77,6 +83,8 @@ def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -99,7 +107,7 @@ def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0
     return _C
 
 
-def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -116,6 +124,8 @@ def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -138,7 +148,7 @@ def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000
     return _K
 
 
-def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -155,6 +165,8 @@ def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -173,7 +185,7 @@ def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
     return _B0
 
 
-def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -190,6 +202,8 @@ def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=35000
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -208,7 +222,7 @@ def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=35000
     return _B1
 
 
-def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -225,6 +239,8 @@ def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -258,7 +274,7 @@ def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
     return _A
 
 
-def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -275,6 +291,8 @@ def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -300,7 +318,7 @@ def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
     return _B
 
 
-def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -317,6 +335,8 @@ def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0,
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -346,7 +366,7 @@ def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0,
     return _C
 
 
-def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -363,6 +383,8 @@ def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -386,7 +408,7 @@ def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
     return _D
 
 
-def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -403,6 +425,8 @@ def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -585,6 +609,61 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=227.0, m_u=22.7, k_s=81000.0
     return _jacobian
 
 
+def output_maps(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 5, 2)
+    Cv : numpy.ndarray, shape (..., 5, 2)
+    Ca : numpy.ndarray, shape (..., 5, 2)
+    Du : numpy.ndarray, shape (..., 5, 1)
+    Dd : numpy.ndarray, shape (..., 5, 1)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Cq = numpy.zeros((10,) + shape)
+    _Cq[0] = 1
+    _Cq[3] = 1
+    _Cq[4] = 1
+    _Cq[5] = -1
+    _Cq[7] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((10,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((10,) + shape)
+    _Ca[8] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((5,) + shape)
+    _Du[3] = -1
+    _Du = numpy.moveaxis(_Du.reshape((5, 1) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((5,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((5, 1) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -642,7 +721,41 @@ def outputs(state, inputs, input_rates, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s
     return _y
 
 
-def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def static_equilibrium(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Static equilibrium: the coordinates at rest (closed form).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 2)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _coordinates = numpy.zeros((2,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((2,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -659,6 +772,8 @@ def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -687,7 +802,7 @@ def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
     return _den
 
 
-def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -704,6 +819,8 @@ def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -744,3 +861,58 @@ def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
     _num[22] = _c28
     _num = numpy.moveaxis(_num.reshape((5, 1, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_car' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m_s=m_s, m_u=m_u, k_s=k_s, c_s=c_s, k_t=k_t, c_t=c_t, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m_s=m_s, m_u=m_u, k_s=k_s, c_s=c_s, k_t=k_t, c_t=c_t, equilibrium=equilibrium)

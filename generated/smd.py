@@ -2,7 +2,7 @@
 # model-sha256: add2ee594a0da8909298fa5e667c815f08f1f49ebd3c791089ed2fd807ab2988
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 7f01c6f4140faeb63ee1f3ebf57c0a361afab6ece850dc119d17502c0213269c
+# body-sha256: 91f3f4279ecee62a4e0a6d1cdc3ce2b6467a854a97140981e5dd9ac58cadf331
 """Generated numeric code for the model 'smd': Single spring-mass-damper driven by a force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -24,7 +24,11 @@ NUM_DEGREE = ((0,), (1,), (2,))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m=1.0, c=4.0, k=400.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -35,6 +39,8 @@ def mass_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -50,7 +56,7 @@ def mass_matrix(*, m=1.0, c=4.0, k=400.0):
     return _M
 
 
-def damping_matrix(*, m=1.0, c=4.0, k=400.0):
+def damping_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -61,6 +67,8 @@ def damping_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -76,7 +84,7 @@ def damping_matrix(*, m=1.0, c=4.0, k=400.0):
     return _C
 
 
-def stiffness_matrix(*, m=1.0, c=4.0, k=400.0):
+def stiffness_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -87,6 +95,8 @@ def stiffness_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -102,7 +112,7 @@ def stiffness_matrix(*, m=1.0, c=4.0, k=400.0):
     return _K
 
 
-def input_matrix(*, m=1.0, c=4.0, k=400.0):
+def input_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -113,6 +123,8 @@ def input_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -128,7 +140,7 @@ def input_matrix(*, m=1.0, c=4.0, k=400.0):
     return _B0
 
 
-def input_rate_matrix(*, m=1.0, c=4.0, k=400.0):
+def input_rate_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -139,6 +151,8 @@ def input_rate_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -153,7 +167,7 @@ def input_rate_matrix(*, m=1.0, c=4.0, k=400.0):
     return _B1
 
 
-def state_matrix(*, m=1.0, c=4.0, k=400.0):
+def state_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -164,6 +178,8 @@ def state_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -182,7 +198,7 @@ def state_matrix(*, m=1.0, c=4.0, k=400.0):
     return _A
 
 
-def state_input_matrix(*, m=1.0, c=4.0, k=400.0):
+def state_input_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -193,6 +209,8 @@ def state_input_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -209,7 +227,7 @@ def state_input_matrix(*, m=1.0, c=4.0, k=400.0):
     return _B
 
 
-def output_matrix(*, m=1.0, c=4.0, k=400.0):
+def output_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -220,6 +238,8 @@ def output_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -239,7 +259,7 @@ def output_matrix(*, m=1.0, c=4.0, k=400.0):
     return _C
 
 
-def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0):
+def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -250,6 +270,8 @@ def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -266,7 +288,7 @@ def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0):
     return _D
 
 
-def state_space(*, m=1.0, c=4.0, k=400.0):
+def state_space(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -277,6 +299,8 @@ def state_space(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -395,6 +419,48 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1.0, c=4.0, k=400.0):
     return _jacobian
 
 
+def output_maps(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 3, 1)
+    Cv : numpy.ndarray, shape (..., 3, 1)
+    Ca : numpy.ndarray, shape (..., 3, 1)
+    Du : numpy.ndarray, shape (..., 3, 1)
+    Dd : numpy.ndarray, shape (..., 3, 1)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Cq = numpy.zeros((3,) + shape)
+    _Cq[0] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((3,) + shape)
+    _Cv[1] = 1
+    _Cv = numpy.moveaxis(_Cv.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((3,) + shape)
+    _Ca[2] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((3,) + shape)
+    _Du = numpy.moveaxis(_Du.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((3,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
 def outputs(state, inputs, input_rates, *, m=1.0, c=4.0, k=400.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
@@ -437,7 +503,32 @@ def outputs(state, inputs, input_rates, *, m=1.0, c=4.0, k=400.0):
     return _y
 
 
-def tf_den(*, m=1.0, c=4.0, k=400.0):
+def static_equilibrium(*, m=1.0, c=4.0, k=400.0):
+    """Static equilibrium: the coordinates at rest (closed form).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 1)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _coordinates = numpy.zeros((1,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((1,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -448,6 +539,8 @@ def tf_den(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -465,7 +558,7 @@ def tf_den(*, m=1.0, c=4.0, k=400.0):
     return _den
 
 
-def tf_num(*, m=1.0, c=4.0, k=400.0):
+def tf_num(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -476,6 +569,8 @@ def tf_num(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -493,3 +588,52 @@ def tf_num(*, m=1.0, c=4.0, k=400.0):
     _num[6] = 1
     _num = numpy.moveaxis(_num.reshape((3, 1, 3) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'smd' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'smd' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m=m, c=c, k=k, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, c=c, k=k, equilibrium=equilibrium)

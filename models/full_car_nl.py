@@ -160,7 +160,7 @@ spec.output("seat_acceleration", D(D(height(x_d, y_d))), "m/s**2",
             "at the defaults the car rests at its design position and linearizes to full_car (compression damping)")
 def _design_position(derivation):
     from symveh import load_model
-    from symveh.codegen.files import load_generated
+    from symveh.numeric.loader import load_generated
 
     mod, linear = load_generated(derivation.model), load_generated(load_model("full_car"))
     rest = float(np.max(np.abs(mod.static_equilibrium())))
@@ -171,7 +171,7 @@ def _design_position(derivation):
 
 @spec.check("tyres_carry_the_weight", "with 20 % more body mass the tyre forces at the new equilibrium sum to the weight")
 def _weight(derivation):
-    from symveh.codegen.files import load_generated
+    from symveh.numeric.loader import load_generated
 
     mod, p = load_generated(derivation.model), dict(derivation.model.defaults)
     p["m_s"] *= 1.2

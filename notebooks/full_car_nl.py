@@ -23,7 +23,7 @@ import sympy as sp
 from symveh import derive, equilibrium, load_model, numeric
 from symveh.analysis.roads import Bump
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
-from symveh.codegen.files import load_generated
+from symveh.numeric.loader import load_generated
 
 car = load_model("full_car_nl")
 d = derive(car)

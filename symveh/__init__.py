@@ -17,8 +17,7 @@ from symveh.errors import SymvehError
 from symveh.loader import load_model
 from symveh.model import Model, ModelSpec, Output, Param, Signal, t
 from symveh.transfer import s
-
-__version__ = "0.1.0"
+from symveh.version import __version__
 
 __all__ = [
     "Derivation",

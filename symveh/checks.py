@@ -20,14 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from symveh.codegen.files import load_generated
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model
+from symveh.numeric.loader import load_generated
 from symveh.transfer import state_space_transfer
-
-#: Up to this many degrees of freedom the Cramer/state-space check is symbolic.
-SYMBOLIC_TF_CHECK_MAX_DOF = 3
+from symveh.transfer_policy import tf_policy
 
 
 @dataclass(frozen=True)
@@ -81,7 +79,7 @@ def _random_points(model: Model, rng: np.random.Generator, count: int) -> list[d
 def check_cramer_vs_state_space(d: Derivation) -> tuple[bool, str]:
     """Impedance-matrix transfer functions equal ``C (sI - A)^-1 B + D``."""
     model, ss = d.model, d.state_space
-    if d.linear.dof <= SYMBOLIC_TF_CHECK_MAX_DOF:
+    if tf_policy(d.linear).symbolic_check:
         tf = d.transfer
         for j, u in enumerate(model.inputs):
             ss_num, ss_den = state_space_transfer(ss, j)
@@ -118,21 +116,23 @@ def check_generated_code(d: Derivation) -> tuple[bool, str]:
     model, lin, ss = d.model, d.linear, d.state_space
     mod = load_generated(model)
     functions = {
-        "mass_matrix": lin.M, "damping_matrix": lin.C, "stiffness_matrix": lin.K,
-        "input_matrix": lin.B0, "input_rate_matrix": lin.B1,
-        "state_matrix": ss.A, "state_input_matrix": ss.B, "output_matrix": ss.C, "feedthrough_matrix": ss.D,
+        "mass_matrix": (lin.M, mod.mass_matrix), "damping_matrix": (lin.C, mod.damping_matrix),
+        "stiffness_matrix": (lin.K, mod.stiffness_matrix), "input_matrix": (lin.B0, mod.input_matrix),
+        "input_rate_matrix": (lin.B1, mod.input_rate_matrix), "state_matrix": (ss.A, mod.state_matrix),
+        "state_input_matrix": (ss.B, mod.state_input_matrix), "output_matrix": (ss.C, mod.output_matrix),
+        "feedthrough_matrix": (ss.D, mod.feedthrough_matrix),
     }
     # Numerators: every pair for small models, the first input's first outputs beyond; none at a
     # numerically solved operating point, whose symbolic polynomials are not worth expanding
     # (its generated coefficients are checked against its generated state space instead).
     pairs = [(k, j) for k in range(len(model.outputs)) for j in range(len(model.inputs))]
-    if d.linear.dof > SYMBOLIC_TF_CHECK_MAX_DOF:
+    if not tf_policy(d.linear).symbolic_check:
         pairs = [(k, 0) for k in range(min(3, len(model.outputs)))]
     if lin.numeric_equilibrium:
         pairs = []
     else:
         tf = d.transfer
-        functions["tf_den"] = sp.Matrix([tf.den.all_coeffs()])
+        functions["tf_den"] = (sp.Matrix([tf.den.all_coeffs()]), mod.tf_den)
     points = [model.defaults, *_random_points(model, np.random.default_rng(1), 1)]
     # Exact substitution at each point (the symbolic side needs no code generation of its own);
     # the operating point, where it is solved numerically, comes from the generated solver,
@@ -148,9 +148,9 @@ def check_generated_code(d: Derivation) -> tuple[bool, str]:
             residual_worst = max(residual_worst, float(np.max(np.abs(rest))) / scale)
     worst = 0.0
     for point, subs in zip(points, exact):
-        for name, matrix in functions.items():
+        for matrix, generated in functions.values():
             want = np.array(matrix.xreplace(subs).evalf(17), dtype=float).reshape(matrix.shape)
-            got = np.asarray(getattr(mod, name)(**point)).reshape(matrix.shape)
+            got = np.asarray(generated(**point)).reshape(matrix.shape)
             # Norm-wise: relative to the matrix's largest entry, so a structural zero computed
             # as a cancellation residue (1e-11 N m/rad beside 1e5) does not count as an error.
             scale = max(float(np.max(np.abs(want), initial=0.0)), 1e-300)

@@ -66,7 +66,7 @@ def show_text(d: Derivation) -> str:
     point = ", ".join(f"{k} = {v}" for k, v in d.linear.operating_point.items())
     out.append(f"Linear model about the static equilibrium ({point}); exact: {d.linear.exact}")
     if d.linear.numeric_equilibrium:
-        from symveh.codegen.files import load_generated
+        from symveh.numeric.loader import load_generated
 
         rest = load_generated(m).static_equilibrium()
         at = ", ".join(f"{q.name} = {v:.6g}" for q, v in zip(m.coordinates, rest))

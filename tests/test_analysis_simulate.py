@@ -10,7 +10,7 @@ from scipy.integrate import solve_ivp
 from symveh import SymvehError, load_model, numeric
 from symveh.analysis.roads import Bump, RandomRoad, Sine, Step, apply_excitation
 from symveh.analysis.simulate import default_max_step, simulate_linear, simulate_nonlinear, zoh_discretize
-from symveh.codegen.files import load_generated
+from symveh.numeric.loader import load_generated
 from tests.conftest import ROOT
 
 BUMP = Bump(height=0.05, length=0.5, speed=10.0, start=0.3)  # 50 ms

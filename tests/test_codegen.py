@@ -19,8 +19,9 @@ from hypothesis import strategies as st
 
 from symveh import derive, load_model
 from symveh.codegen import files
-from symveh.codegen.files import check_generated, load_generated
-from symveh.codegen.numeric_tf import EXPANDED_TF_MAX_DOF
+from symveh.codegen.files import check_generated
+from symveh.numeric.loader import load_generated
+from symveh.transfer_policy import tf_policy
 
 
 def _symbolic(d):
@@ -39,7 +40,7 @@ def _close(got, want, rtol=1e-11):
 # Models linearized at a numerically solved equilibrium have no expanded symbolic TFs to compare
 # with; `symveh check` (generated_vs_symbolic) and tests/test_full_car_nl.py cover them.
 CLOSED_FORM = [n for n in MODEL_NAMES if load_generated(load_model(n)).OPERATING_POINT == "closed form"]
-LARGE = [n for n in CLOSED_FORM if len(load_model(n).coordinates) > EXPANDED_TF_MAX_DOF]
+LARGE = [n for n in CLOSED_FORM if not tf_policy(derive(load_model(n)).linear).expanded]
 SMALL = [n for n in CLOSED_FORM if n not in LARGE]
 
 
@@ -71,7 +72,7 @@ def _compare_generated_with_symbolic(name, scale):
     assert _close(mod.tf_den(**point), den)
     num = mod.tf_num(**point)
     # Large models: the numerators of the first input (each costs a 7x7 symbolic determinant).
-    small = d.linear.dof <= EXPANDED_TF_MAX_DOF
+    small = tf_policy(d.linear).expanded
     inputs = model.inputs if small else model.inputs[:1]
     outputs = model.outputs if small else model.outputs[:3]
     for k, y in enumerate(outputs):
@@ -110,7 +111,8 @@ def test_arguments_follow_the_declared_order_not_the_alphabet():
     assert declared != sorted(declared)
     assert list(mod.PARAMETERS) == declared
     for fname in ("stiffness_matrix", "state_space", "tf_num"):
-        assert list(inspect.signature(getattr(mod, fname)).parameters) == declared
+        # Then the operating point, which every matrix function takes (unused in closed form).
+        assert list(inspect.signature(getattr(mod, fname)).parameters) == [*declared, "equilibrium"]
     assert list(inspect.signature(mod.rhs).parameters)[:3] == ["state", "inputs", "input_rates"]
     assert list(mod.COORDINATES) == ["z_s", "z_u"] and list(mod.OUTPUTS)[:3] == ["z_s", "z_u", "travel"]
 

@@ -16,8 +16,8 @@ from symveh import load_model
 from symveh.codegen.export_c import plan, render_c
 from symveh.codegen.export_julia import module_name, render_julia
 from symveh.codegen.export_octave import render_octave_files
-from symveh.codegen.files import load_generated
 from symveh.derivation import derive
+from symveh.numeric.loader import load_generated
 
 MODELS = ["smd", "quarter_car", "quarter_bus", "half_car", "half_car_4dof"]
 RTOL = 1e-12

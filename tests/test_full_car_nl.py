@@ -7,8 +7,8 @@ import sympy as sp
 from symveh import equilibrium, load_model, numeric
 from symveh.analysis import roads
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
-from symveh.codegen.files import load_generated
 from symveh.derivation import derive
+from symveh.numeric.loader import load_generated
 
 G = 9.80665  # the model's default g
 CORNERS = ("fl", "fr", "rl", "rr")

@@ -43,7 +43,7 @@ def test_state_space_reproduces_the_second_order_response_in_time():
     model = load_model("quarter_car")
     params = {"c_t": 564.0}
     A, B, C, D = numeric.state_space_matrices(model, params)
-    gen = __import__("symveh.codegen", fromlist=["load_generated"]).load_generated(model)
+    gen = numeric.load_generated(model)
     values = numeric.parameter_values(model, params)
     road = lambda tt: 0.01 * np.sin(2 * np.pi * 3 * tt)  # noqa: E731
     road_rate = lambda tt: 0.01 * 2 * np.pi * 3 * np.cos(2 * np.pi * 3 * tt)  # noqa: E731

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from symveh import load_model, numeric
-from symveh.codegen.files import load_generated
+from symveh.numeric.loader import load_generated
 
 SOURCE = textwrap.dedent('''
     """Quarter car with gravity, progressive springs and a tyre that can leave the road."""

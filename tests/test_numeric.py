@@ -27,7 +27,7 @@ def test_R4_quarter_car_uncoupled_estimates_from_the_defaults():
 def test_R7_ride_rate_is_the_series_rate_of_suspension_and_tyre():
     model = load_model("quarter_car")
     p = numeric.parameter_values(model, {"k_s": 30000.0, "k_t": 200000.0})
-    from symveh.codegen import load_generated
+    from symveh.numeric import load_generated
 
     K = load_generated(model).stiffness_matrix(**p)
     ride_rate = 1.0 / np.linalg.inv(K)[0, 0]

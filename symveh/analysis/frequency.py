@@ -1,7 +1,7 @@
 """Frequency responses from the exact transfer-function coefficients.
 
 ``H(jw) = num(jw) / den(jw)`` is evaluated by Horner's rule on the generated
-coefficients (:func:`symveh.numeric.tf_coefficients`), vectorized over
+coefficients (:func:`symveh.numeric.coefficients`), vectorized over
 frequencies and over a batch of designs.  Written here for speed (measured in
 ``benchmarks/bench_analysis.py`` against ``control.frequency_response`` on the
 state space).  Resonance peaks are the exact stationary points of
@@ -16,9 +16,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from symveh.codegen.files import load_generated
 from symveh.errors import SymvehError
 from symveh.model import Model
+from symveh.numeric.coefficients import coefficients
+from symveh.numeric.parameters import ParameterSet
 
 
 @dataclass(frozen=True)
@@ -163,7 +164,7 @@ def frequency_response(
     input: str,
     output: str,
     w: np.ndarray | None = None,
-    params: Mapping[str, object] | None = None,
+    params: Mapping[str, object] | ParameterSet | None = None,
     hz: bool = False,
 ) -> FrequencyResponse:
     """``output/input`` of ``model`` at frequencies ``w`` from the exact TF coefficients.
@@ -175,7 +176,7 @@ def frequency_response(
     w : array_like, optional
         Frequencies, rad/s (or Hz with ``hz=True``); default 1000 points
         log-spaced from 0.1 to 1000 rad/s.
-    params : mapping, optional
+    params : mapping or ParameterSet, optional
         Overrides; an array value makes a batch (H gets leading axes).
     hz : bool
         Whether ``w`` is given in Hz.
@@ -191,18 +192,8 @@ def frequency_response(
     >>> float(r.magnitude[0])  # 1/k
     0.0025
     """
-    from symveh.analysis.simulate import batch_parameters
-
     j, k = model.input_index(input), model.output_index(output)
-    mod = load_generated(model)
-    values, _ = batch_parameters(model, params)
-    if hasattr(mod, "tf_pair"):  # large models: one pair is one determinant, not all of them
-        num_all, den = (np.asarray(x, dtype=float) for x in mod.tf_pair(output, input, **values))
-    else:
-        den = np.asarray(mod.tf_den(**values), dtype=float)
-        num_all = np.asarray(mod.tf_num(**values), dtype=float)[..., k, j, :]
-    degree = mod.NUM_DEGREE[k][j]
-    num = num_all[..., num_all.shape[-1] - degree - 1:]
+    num, den = coefficients(model, input, output, params)
     w = np.logspace(-1, 3, 1000) if w is None else np.asarray(w, dtype=float)
     if hz:
         w = 2 * np.pi * w

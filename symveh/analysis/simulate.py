@@ -25,10 +25,10 @@ import scipy.linalg
 from scipy.integrate import solve_ivp
 
 from symveh.analysis.roads import Excitation, InputSignals, apply_excitation
-from symveh.codegen.files import load_generated
 from symveh.errors import SymvehError
 from symveh.model import Model
-from symveh.numeric import parameter_values
+from symveh.numeric.loader import load_generated
+from symveh.numeric.parameters import ParameterSet
 from symveh.units import to_si
 
 
@@ -80,38 +80,28 @@ class TimeResponse:
 # --------------------------------------------------------------------------- parameters
 
 
-def batch_parameters(model: Model, params: Mapping[str, object] | None = None) -> tuple[dict[str, np.ndarray], tuple]:
+def batch_parameters(
+    model: Model, params: Mapping[str, object] | ParameterSet | None = None
+) -> tuple[ParameterSet, tuple]:
     """Parameter values where any may be an array: the batch of designs.
 
     Parameters
     ----------
     model : Model
-    params : mapping, optional
-        Name -> number, text with a unit, or array of SI numbers.
+    params : mapping or ParameterSet, optional
+        Name -> number, text with a unit, or array of SI numbers; a
+        ParameterSet of the model is used as it is.
 
     Returns
     -------
-    values : dict
-        Name -> float or array (SI), in declared order.
+    values : ParameterSet
+        Name -> float or array (SI), in declared order; it reads like a dict
+        and passes to every numeric function without a second check.
     shape : tuple
         Broadcast shape of the batch (``()`` for one design).
     """
-    scalars, arrays = {}, {}
-    for name, value in (params or {}).items():
-        if isinstance(value, str | int | float | np.floating | np.integer):
-            scalars[name] = value
-        else:
-            arrays[name] = np.asarray(value, dtype=float)
-    values: dict = parameter_values(model, scalars)
-    for name, arr in arrays.items():
-        param = model.param(name)
-        if not np.all(np.isfinite(arr)):
-            raise SymvehError(f"values for {name} are not all finite; give finite numbers.")
-        if not np.all(param.admits(arr)):
-            raise SymvehError(f"some values of {name} break its constraint ({param.constraint}); give {param.constraint} values.")
-        values[name] = arr
-    shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
-    return values, shape
+    values = ParameterSet.of(model, params)
+    return values, values.shape
 
 
 # --------------------------------------------------------------------------- ZOH
@@ -349,7 +339,7 @@ def simulate_nonlinear(
         nonlinear ``outputs`` function and are reported as deviations from
         their values at rest, like the linear responses.
     """
-    values = parameter_values(model, params)
+    values = ParameterSet.of(model, params).single("a nonlinear simulation")
     signals = _signals(model, road, values, input)
     t = time_grid(t_end, dt)
     mod = load_generated(model)
@@ -369,7 +359,7 @@ def simulate_nonlinear(
     edges = [0.0] + sorted(set(cuts)) + [float(t[-1])]
     jumps = dict(signals.jumps())
     # Start at rest at the static equilibrium (the origin for models measured from it).
-    rest = mod.static_equilibrium(**values) if hasattr(mod, "static_equilibrium") else np.zeros(nq)
+    rest = mod.static_equilibrium(**values)
     x = np.concatenate([rest, np.zeros(nq)])
     x0 = x.copy()
     states = np.zeros((t.size, 2 * nq))

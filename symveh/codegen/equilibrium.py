@@ -14,11 +14,27 @@ dominate the batch evaluation this module exists for.
 
 from __future__ import annotations
 
-TEMPLATE = '''
+#: Docstring lines of the ``equilibrium`` argument of a module with a numerically solved operating point.
+EQUILIBRIUM_DOC = [
+    "    equilibrium : array_like, shape (..., coordinates), optional",
+    "        The operating point; default: solved by static_equilibrium for these parameters.",
+]
+
+#: The same argument where the operating point is in closed form: taken, so every module's
+#: functions accept the same arguments, and not needed.
+CLOSED_FORM_DOC = [
+    "    equilibrium : array_like, optional",
+    "        Not used: the operating point is in closed form (see static_equilibrium).",
+]
+
+#: Every generated module defines the error, whether or not its equilibrium is solved numerically.
+ERROR_CLASS = '''
 
 class EquilibriumError(RuntimeError):
-    """No static equilibrium the car can rest in, for some parameter set."""
+    """No static equilibrium the model can rest in, for some parameter set."""
+'''
 
+TEMPLATE = '''
 
 def static_equilibrium(*, {signature}, tol=1e-12, max_iter=60):
     """Static equilibrium: the coordinates where the equations at rest vanish.

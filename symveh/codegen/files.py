@@ -1,27 +1,31 @@
-"""Writing, checking and loading generated modules.
+"""Writing and checking generated modules (loading them is :mod:`symveh.numeric.loader`).
 
 A generated file starts with a header recording the model file's SHA-256, the
 sympy and symveh versions, and the SHA-256 of the body below the header; the
 body hash is what tells a hand edit from a stale file.  Files are written to a
 temporary file in the same folder and renamed over the target, so a failure
-never leaves a half-written module.
+never leaves a half-written module.  Nothing is ever written into an installed
+package (its generated/ is what the wheel shipped).
 """
 
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import os
-import sys
 import tempfile
-import types
 from dataclasses import dataclass
 from pathlib import Path
 
 import sympy
 
+from symveh.codegen.numpy_module import render_module
 from symveh.derivation import derive
+from symveh.errors import SymvehError
 from symveh.model import Model
+from symveh.version import __version__
+
+#: The folder of the symveh package itself; in a wheel, generated/ and models/ live inside it.
+PACKAGE_DIR = Path(__file__).resolve().parent.parent
 
 HEADER_PREFIX = "# symveh-generated"
 
@@ -32,9 +36,6 @@ def _sha(text: str) -> str:
 
 def render_file(model: Model) -> str:
     """The full text of the generated file for ``model``: header and body."""
-    from symveh import __version__
-    from symveh.codegen.numpy_module import render_module
-
     body = render_module(derive(model))
     header = [
         f"{HEADER_PREFIX}: written by `symveh generate` from {model.name}.py; do not edit by hand.",
@@ -61,6 +62,38 @@ def read_header(text: str) -> dict[str, str]:
 
 def _body(text: str) -> str:
     return "".join(text.splitlines(keepends=True)[5:])
+
+
+def _hand_edited(text: str) -> bool:
+    header = read_header(text)
+    return not header or header.get("body-sha256") != _sha(_body(text))
+
+
+def header_problem(model: Model, text: str) -> str | None:
+    """Why a generated file's header says it is not ``model``'s current code, or None when it is.
+
+    Only the header is read (no rendering): a hand edit, a changed model
+    file or another sympy version.  A change of the code generator itself
+    shows only by rendering (:func:`check_generated`).
+    """
+    if _hand_edited(text):
+        return "it was edited by hand"
+    header = read_header(text)
+    if header.get("model-sha256") != model.source_hash:
+        return f"{model.name}.py changed since it was generated"
+    if header.get("sympy-version") != sympy.__version__:
+        return f"it was generated with sympy {header.get('sympy-version')}, this is {sympy.__version__}"
+    return None
+
+
+def installed(path: Path) -> bool:
+    """True when ``path`` lies in an installed package (inside symveh's own folder, or site-packages).
+
+    A checkout keeps generated/ beside the package, so only an installed copy
+    has it inside.
+    """
+    path = Path(path).resolve()
+    return path.is_relative_to(PACKAGE_DIR) or any(part in ("site-packages", "dist-packages") for part in path.parts)
 
 
 def output_dir(model: Model, root: Path | None = None) -> Path:
@@ -104,9 +137,17 @@ def generate(model: Model, root: Path | None = None, out_dir: Path | None = None
 
     The text is rendered completely before anything is written, so a model
     that fails to derive leaves the old file untouched.
+
+    Raises
+    ------
+    SymvehError
+        When the target lies in an installed package, which is never written to.
     """
-    text = render_file(model)
     path = (out_dir / f"{model.name}.py") if out_dir is not None else generated_path(model, root)
+    if installed(path):
+        raise SymvehError(f"{path.parent} belongs to an installed package, which symveh never writes into; "
+                          "run symveh generate in a project checkout (a folder with models/), or give --root.")
+    text = render_file(model)
     if not path.exists() or path.read_text() != text:
         atomic_write(path, text)
     return path
@@ -133,18 +174,11 @@ def check_generated(model: Model, root: Path | None = None) -> CheckResult:
     if not path.exists():
         return CheckResult(model.name, path, "missing", f"{path} is missing; run symveh generate {model.name}.")
     actual = path.read_text()
-    header = read_header(actual)
-    if not header or header.get("body-sha256") != _sha(_body(actual)):
+    if _hand_edited(actual):
         return CheckResult(model.name, path, "hand-edited", f"{path} was edited by hand; run symveh generate {model.name}.")
-    expected = render_file(model)
-    if actual == expected:
+    if actual == render_file(model):
         return CheckResult(model.name, path, "ok", f"{path} is up to date.")
-    if header.get("model-sha256") != model.source_hash:
-        why = f"{model.name}.py changed since it was generated"
-    elif header.get("sympy-version") != sympy.__version__:
-        why = f"it was generated with sympy {header.get('sympy-version')}, this is {sympy.__version__}"
-    else:
-        why = "the code generator changed since it was generated"
+    why = header_problem(model, actual) or "the code generator changed since it was generated"
     return CheckResult(model.name, path, "stale", f"{path} is stale ({why}); run symveh generate {model.name}.")
 
 
@@ -156,42 +190,3 @@ def orphans(root: Path, names: list[str]) -> list[CheckResult]:
         if path.stem not in names and path.name != "__init__.py":
             found.append(CheckResult(path.stem, path, "orphan", f"{path} has no model in models/; delete it."))
     return found
-
-
-def _exec_module(name: str, text: str, filename: str) -> types.ModuleType:
-    module = types.ModuleType(name)
-    module.__file__ = filename
-    exec(compile(text, filename, "exec"), module.__dict__)  # our own generated code, never user text
-    return module
-
-
-_CACHE: dict[tuple[str, str], types.ModuleType] = {}
-
-
-def load_generated(model: Model, root: Path | None = None) -> types.ModuleType:
-    """The generated module of ``model``: from its file when in sync, else built in memory.
-
-    A file whose header does not match the model's source and this sympy
-    version is not used (a note goes to stderr), so numbers always come from
-    code generated from the model as it is now.
-    """
-    key = (model.name, model.source_hash)
-    if key in _CACHE:
-        return _CACHE[key]
-    path = generated_path(model, root)
-    module = None
-    if path.exists():
-        text = path.read_text()
-        header = read_header(text)
-        fresh = header.get("model-sha256") == model.source_hash and header.get("sympy-version") == sympy.__version__
-        if fresh and header.get("body-sha256") == _sha(_body(text)):
-            spec = importlib.util.spec_from_file_location(f"symveh_generated_{model.name}", path)
-            module = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(module)
-        elif model.path is not None and (path.parent.parent / "models" / f"{model.name}.py") == model.path:
-            print(f"symveh: note: {path} is out of date; using freshly generated code (run symveh generate).",
-                  file=sys.stderr)
-    if module is None:
-        module = _exec_module(f"symveh_generated_{model.name}", render_file(model), f"<generated {model.name}>")
-    _CACHE[key] = module
-    return module

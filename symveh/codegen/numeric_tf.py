@@ -1,8 +1,8 @@
 """Transfer-function coefficients for large models, evaluated by numeric minor expansion.
 
-Up to :data:`EXPANDED_TF_MAX_DOF` degrees of freedom the generated module
-holds every coefficient as an expanded polynomial in the parameters.  Beyond
-that the expanded numerators run to thousands of terms each (the 7-DOF full
+Up to :data:`symveh.transfer_policy.EXPANDED_MAX_DOF` degrees of freedom
+the generated module holds every coefficient as an expanded polynomial in the
+parameters (:func:`symveh.transfer_policy.tf_policy` decides).  Beyond that the expanded numerators run to thousands of terms each (the 7-DOF full
 car's denominator alone has 2638), so the module instead evaluates the same
 determinants (``det Z`` and the bordered determinants of
 :mod:`symveh.transfer`) numerically: the impedance entries come from the
@@ -17,12 +17,10 @@ from __future__ import annotations
 
 import sympy as sp
 
+from symveh.codegen.equilibrium import CLOSED_FORM_DOC, EQUILIBRIUM_DOC
 from symveh.codegen.structural import structural_masks
 from symveh.linear import LinearModel
 from symveh.transfer import impedance, s
-
-#: Up to this many degrees of freedom TF coefficients are generated as expanded expressions.
-EXPANDED_TF_MAX_DOF = 4
 
 
 def pattern(matrix: sp.Matrix) -> tuple[tuple[int, ...], ...]:
@@ -95,7 +93,7 @@ def _bordered_rows(Zrows, B0, B1, maps, k, j):
 
 def _tf_den(params):
     M, C, K = mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)
-    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), DEN_MASK)
+    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), _DEN_MASK)
 
 
 def _tf_pair(output, input, params):
@@ -104,7 +102,7 @@ def _tf_pair(output, input, params):
     Zrows = _impedance_rows(M, C, K)
     rows = _bordered_rows(Zrows, input_matrix(**params), input_rate_matrix(**params), output_maps(**params), k, j)
     shape = M.shape[:-2]
-    return _fit(_determinant(rows, shape), NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), DEN_MASK)
+    return _fit(_determinant(rows, shape), _NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), _DEN_MASK)
 
 
 def _tf_num(params):
@@ -112,10 +110,10 @@ def _tf_num(params):
     Zrows = _impedance_rows(M, C, K)
     B0, B1, maps = input_matrix(**params), input_rate_matrix(**params), output_maps(**params)
     shape = M.shape[:-2]
-    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(DEN_MASK)))
+    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(_DEN_MASK)))
     for k in range(len(OUTPUTS)):
         for j in range(len(INPUTS)):
-            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), NUM_MASK[k][j])
+            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), _NUM_MASK[k][j])
     return out
 '''
 
@@ -136,8 +134,8 @@ def constants(lin: LinearModel, params: list[sp.Symbol], n_out: int, n_in: int, 
         f"_R_PATTERN = {pattern(R)!r}",
         f"_C_PATTERN = {pattern(Cmap)!r}",
         f"_D_PATTERN = {pattern(D)!r}",
-        f"DEN_MASK = {den_mask!r}",
-        f"NUM_MASK = {num_mask!r}",
+        f"_DEN_MASK = {den_mask!r}",
+        f"_NUM_MASK = {num_mask!r}",
     ], num_mask
 
 
@@ -152,22 +150,19 @@ def degrees(num_mask) -> tuple:
 def wrappers(model, signature: str, param_doc: list[str], at_equilibrium: bool = False) -> list[str]:
     """Public ``tf_den``, ``tf_num`` and ``tf_pair`` with the model's named, documented arguments.
 
-    With ``at_equilibrium`` they take the operating point too and solve it
-    once for all the matrices they read.
+    They take the operating point like every matrix function; with
+    ``at_equilibrium`` they solve it once for all the matrices they read.
     """
-    from symveh.codegen.numpy_module import EQUILIBRIUM_DOC
-
     names = ", ".join(f"{p.name}={p.name}" for p in model.params)
-    doc = ["    Parameters", "    ----------", *param_doc, *(EQUILIBRIUM_DOC if at_equilibrium else [])]
-    if at_equilibrium:
-        signature += ", equilibrium=None"
+    doc = ["    Parameters", "    ----------", *param_doc, *(EQUILIBRIUM_DOC if at_equilibrium else CLOSED_FORM_DOC)]
+    signature += ", equilibrium=None"
     point = (["    params[\"equilibrium\"] = static_equilibrium(**params) if equilibrium is None else equilibrium"]
              if at_equilibrium else [])
     specs = [
         ("tf_den", "", "Denominator det(M s^2 + C s + K), highest power of s first (numeric minor expansion)",
-         "den : numpy.ndarray, shape (..., len(DEN_MASK))", "_tf_den(params)"),
+         "den : numpy.ndarray, shape (..., denominator degree + 1)", "_tf_den(params)"),
         ("tf_num", "", "Numerators of every output/input pair, highest power first, zero-padded to the "
-         "denominator's length", "num : numpy.ndarray, shape (..., outputs, inputs, len(DEN_MASK))", "_tf_num(params)"),
+         "denominator's length", "num : numpy.ndarray, shape (..., outputs, inputs, denominator degree + 1)", "_tf_num(params)"),
         ("tf_pair", "output, input, ", "Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS)",
          "(num, den) : tuple of numpy.ndarray", "_tf_pair(output, input, params)"),
     ]

@@ -20,16 +20,11 @@ from dataclasses import dataclass, field
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from symveh.codegen import equilibrium, numeric_tf
-from symveh.codegen.numeric_tf import EXPANDED_TF_MAX_DOF
+from symveh.codegen import equilibrium, numeric_tf, uniform
+from symveh.codegen.equilibrium import CLOSED_FORM_DOC, EQUILIBRIUM_DOC
 from symveh.derivation import Derivation
 from symveh.linear import inverse
-
-#: Docstring lines of the ``equilibrium`` argument of a module with a numerically solved operating point.
-EQUILIBRIUM_DOC = [
-    "    equilibrium : array_like, shape (..., coordinates), optional",
-    "        The operating point; default: solved by static_equilibrium for these parameters.",
-]
+from symveh.transfer_policy import tf_policy
 
 _PRINTER = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
 
@@ -44,6 +39,7 @@ class Function:
     state_args: bool = False
     coordinate_args: bool = False
     extra_doc: str = ""
+    takes_point: bool = True  # the ``equilibrium=`` argument every matrix function accepts
     flat: list = field(default_factory=list)
 
 
@@ -99,6 +95,12 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
         one("rhs_jacobian", "Jacobian dF/dx of the nonlinear right-hand side", "jacobian",
             rhs.jacobian(states), state_args=True),
     ]
+    functions.append(Function(
+        "output_maps",
+        "Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions)",
+        [("Cq", lin.Cq, lin.Cq.shape), ("Cv", lin.Cv, lin.Cv.shape), ("Ca", lin.Ca, lin.Ca.shape),
+         ("Du", lin.Du, lin.Du.shape), ("Dd", lin.Dd, lin.Dd.shape)],
+    ))
     if ny:
         outputs = sp.Matrix([sym.to_plain(y.expr) for y in model.outputs]).xreplace(dict(zip(sym.qdd, qdd)))
         functions.append(one("outputs", "Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs)",
@@ -111,6 +113,10 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
             one("static_jacobian", "Jacobian df/dq of the equations at rest", "jacobian",
                 residual.jacobian(lin.equilibrium_symbols), coordinate_args=True),
         ]
+    else:
+        point = sp.Matrix([lin.operating_point.get(q, 0) for q in sym.q])
+        functions.append(one("static_equilibrium", "Static equilibrium: the coordinates at rest (closed form)",
+                             "coordinates", point, (n,), takes_point=False))
     if expanded:
         functions += [
             one("tf_den", "Denominator det(M s^2 + C s + K), highest power of s first", "den",
@@ -119,13 +125,6 @@ def _functions(d: Derivation, expanded: bool) -> list[Function]:
                 "denominator's length", "num", num, (ny, nu, width),
                 extra_doc="Index as num[..., OUTPUTS.index(y), INPUTS.index(u), :]."),
         ]
-    else:
-        functions.append(Function(
-            "output_maps",
-            "Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions)",
-            [("Cq", lin.Cq, lin.Cq.shape), ("Cv", lin.Cv, lin.Cv.shape), ("Ca", lin.Ca, lin.Ca.shape),
-             ("Du", lin.Du, lin.Du.shape), ("Dd", lin.Dd, lin.Dd.shape)],
-        ))
     return functions
 
 
@@ -138,10 +137,10 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
     expanded_tf : bool, optional
         Generate transfer-function coefficients as expanded expressions (True)
         or by numeric minor expansion (False, see :mod:`symveh.codegen.numeric_tf`).
-        Default: expanded up to ``EXPANDED_TF_MAX_DOF`` degrees of freedom.
+        Default: as :func:`symveh.transfer_policy.tf_policy` decides.
     """
     model, sym = d.model, d.symbols
-    expanded = d.linear.dof <= EXPANDED_TF_MAX_DOF if expanded_tf is None else expanded_tf
+    expanded = tf_policy(d.linear).expanded if expanded_tf is None else expanded_tf
     functions = _functions(d, expanded)
     shapes = {}
     exprs: list[sp.Expr] = []
@@ -185,13 +184,21 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
     lines += [f"NUM_DEGREE = {degree!r}", f"OPERATING_POINT = {point!r}", ""]
     signature = ", ".join(f"{p.name}={p.default!r}" for p in model.params)
     eq_symbols = d.linear.equilibrium_symbols
+    lines += equilibrium.ERROR_CLASS.splitlines()
     for fn in functions:
         lines += _render_function(fn, model, sym, signature, reduced, replacements, depends, shapes, eq_symbols)
+    # Every module has the same functions: those that do not apply to this model say so when called.
     if eq_symbols:
         lines += equilibrium.solver(model, signature, _param_doc(model))
+    else:
+        lines += uniform.closed_form_stubs(model)
+    if not model.outputs:
+        lines += uniform.no_outputs_stub(model)
     if not expanded:
         lines += numeric_tf.TEMPLATE.splitlines()
         lines += numeric_tf.wrappers(model, signature, _param_doc(model), bool(eq_symbols))
+    else:
+        lines += uniform.expanded_tf_pair(model, signature, _param_doc(model), bool(eq_symbols))
     return "\n".join(lines).rstrip() + "\n"
 
 
@@ -247,8 +254,8 @@ def _header(fn, model, signature, eq_symbols, at_equilibrium) -> list[str]:
     elif fn.coordinate_args:
         args = "coordinates, *, " + signature
     else:
-        # At a numerically solved operating point every matrix function takes the point too.
-        args = "*, " + signature + (", equilibrium=None" if eq_symbols else "")
+        # Every matrix function takes the operating point, used where it is solved numerically.
+        args = "*, " + signature + (", equilibrium=None" if fn.takes_point else "")
     lines = ["", f"def {fn.name}({args}):", f'    """{fn.summary}.', "", "    Parameters", "    ----------"]
     if fn.state_args:
         names = [q.name for q in model.coordinates] + [q.name + "_dot" for q in model.coordinates]
@@ -266,8 +273,8 @@ def _header(fn, model, signature, eq_symbols, at_equilibrium) -> list[str]:
             f"        [{', '.join(q.name for q in model.coordinates)}] (SI), every rate and input zero",
         ]
     lines += _param_doc(model)
-    if eq_symbols and not (fn.state_args or fn.coordinate_args):
-        lines += EQUILIBRIUM_DOC
+    if fn.takes_point and not (fn.state_args or fn.coordinate_args):
+        lines += EQUILIBRIUM_DOC if eq_symbols else CLOSED_FORM_DOC
     lines += ["", "    Returns", "    -------"]
     for name, _, shape in fn.returns:
         lines += [f"    {name} : numpy.ndarray, shape (..., {', '.join(map(str, shape))})"]

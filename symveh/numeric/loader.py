@@ -1,0 +1,101 @@
+"""The one way numbers reach callers: a model's generated module, from its file or built in memory.
+
+A file in sync with the model (its header matches the model file, this sympy
+version and its own body, and it has every member of
+:class:`~symveh.numeric.protocol.GeneratedModule`) is imported.  Otherwise the
+module is built in memory from the model as it is now, and stderr says once
+per process which file is out of date and the command that regenerates it.
+Nothing here writes a file: that is ``symveh generate``.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+import types
+from pathlib import Path
+
+from symveh.codegen.files import generated_path, header_problem, installed, render_file
+from symveh.model import Model
+from symveh.numeric.protocol import GeneratedModule, members
+
+_CACHE: dict[tuple[str, str, str], GeneratedModule] = {}
+_NOTED: set[Path] = set()
+
+
+def _import_file(model: Model, path: Path) -> types.ModuleType:
+    spec = importlib.util.spec_from_file_location(f"symveh_generated_{model.name}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _build(model: Model) -> types.ModuleType:
+    module = types.ModuleType(f"symveh_generated_{model.name}")
+    module.__file__ = f"<generated {model.name}>"
+    # Our own generated code, never user text.
+    exec(compile(render_file(model), module.__file__, "exec"), module.__dict__)
+    return module
+
+
+def fix_command(model: Model, path: Path) -> str | None:
+    """The command that regenerates ``path``, or None for an installed package (never written to)."""
+    if installed(path):
+        return None
+    project = path.parent.parent
+    if model.path is not None and model.path == (project / "models" / f"{model.name}.py").resolve():
+        here = Path.cwd().resolve() == project.resolve()
+        return f"symveh generate {model.name}" + ("" if here else f" --root {project}")
+    return f"symveh generate {model.path}" if model.path is not None else None
+
+
+def _note(model: Model, path: Path, why: str) -> None:
+    if path in _NOTED:
+        return
+    _NOTED.add(path)
+    command = fix_command(model, path)
+    fix = f"run `{command}` to update it" if command else "it belongs to an installed package and is not rewritten"
+    print(f"symveh: note: {path} is out of date ({why}); using code built in memory ({fix}).", file=sys.stderr)
+
+
+def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
+    """The generated module of ``model``: from its file when in sync, else built in memory.
+
+    Parameters
+    ----------
+    model : Model
+    root : Path, optional
+        The project folder whose ``generated/`` holds the file (see
+        :func:`symveh.codegen.files.generated_path`).
+
+    Returns
+    -------
+    GeneratedModule
+        The same object for the same model file within a process.
+
+    Notes
+    -----
+    A stale file (the model file changed, another sympy version, a hand
+    edit, or a file lacking members an older generator did not write) is not
+    used: a note on stderr, once per file and process, names the command that
+    fixes it.  A missing file is built in memory silently (a model file
+    loaded from anywhere works without ``symveh generate``).
+    """
+    path = generated_path(model, root)
+    key = (model.name, model.source_hash, str(path))
+    if key in _CACHE:
+        return _CACHE[key]
+    module = None
+    if path.exists():
+        why = header_problem(model, path.read_text())
+        if why is None:
+            module = _import_file(model, path)
+            if not isinstance(module, GeneratedModule):
+                lacking = sorted(members() - set(vars(module)))
+                why, module = f"it lacks {', '.join(lacking)}, written by an older code generator", None
+        if why is not None:
+            _note(model, path, why)
+    if module is None:
+        module = _build(model)
+    _CACHE[key] = module
+    return module

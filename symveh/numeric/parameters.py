@@ -1,0 +1,219 @@
+"""One validated parameter set: the model's defaults overridden by name, in SI, checked once.
+
+Every numeric function takes either a mapping of overrides or a
+:class:`ParameterSet`; a mapping is validated into a set on the way in, a set
+is used as it is.  So a sweep that evaluates many functions at one batch of
+designs converts units, checks constraints and broadcasts shapes once.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+import numpy as np
+
+from symveh.errors import SymvehError
+from symveh.model import Model
+from symveh.units import split_assignment, to_si
+
+#: What a parameter value may be: SI numbers (arrays make a batch), text with a unit, a pint Quantity.
+Overrides = Mapping[str, object]
+
+
+def _is_quantity(value: object) -> bool:
+    # pint is imported only when a value might be one of its quantities (it takes tenths of a second).
+    if not type(value).__module__.startswith("pint"):
+        return False
+    import pint
+
+    return isinstance(value, pint.Quantity)
+
+
+def _to_si(model: Model, name: str, raw: object) -> float | np.ndarray:
+    """One override as SI: a float, or a read-only float array for a batch."""
+    param = model.param(name)
+    if isinstance(raw, str):
+        return to_si(raw, param.unit, name)
+    if _is_quantity(raw):
+        import pint
+
+        try:
+            raw = raw.to(param.unit).magnitude
+        except pint.errors.DimensionalityError:
+            raise SymvehError(f"the quantity {raw} for {name} has dimension {raw.dimensionality}, but {name} is in "
+                              f"{param.unit}; give a value in a unit of that dimension.") from None
+    try:
+        value = np.array(raw, dtype=float)
+    except (TypeError, ValueError):
+        raise SymvehError(f"value {raw!r} for {name} is not a number, an array of numbers or a text with a unit; "
+                          f"give e.g. {name}=1.5 or '1.5 {param.unit}'.") from None
+    if value.ndim == 0:
+        return float(value)
+    value.setflags(write=False)
+    return value
+
+
+def _check(model: Model, name: str, value: float | np.ndarray, raw: object) -> None:
+    param = model.param(name)
+    if not np.all(np.isfinite(value)):
+        what = f"value {raw!r}" if np.ndim(value) == 0 else "values"
+        raise SymvehError(f"{what} for {name} {'is' if np.ndim(value) == 0 else 'are'} not "
+                          f"{'finite' if np.ndim(value) == 0 else 'all finite'}; give finite numbers.")
+    if not np.all(param.admits(value)):
+        if np.ndim(value) == 0:
+            raise SymvehError(f"{name} = {value:g} {param.unit} breaks its constraint ({param.constraint}); "
+                              f"give a {param.constraint} value.")
+        raise SymvehError(f"some values of {name} break its constraint ({param.constraint}); "
+                          f"give {param.constraint} values.")
+
+
+@dataclass(frozen=True, eq=False)  # identity: values may be arrays
+class ParameterSet:
+    """A model's parameter values in SI, validated once; array values make a batch of designs.
+
+    Build one with :meth:`of`.  It reads like a mapping of names to values
+    (``pset["m_s"]``, ``pset.keys()``, ``pset.items()``, ``**pset``), so it
+    goes wherever keyword parameters go (``mod.state_space(**pset)``).
+
+    Attributes
+    ----------
+    model : Model
+        The model the values belong to.
+    values : mapping
+        Name -> SI value (float, or a read-only array for a batch), every
+        parameter in the model's declared order.
+    shape : tuple of int
+        Broadcast shape of the batch (``()`` for one design).
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> p = ParameterSet.of(load_model("quarter_car"), {"m_s": "500 lb", "c_s": [1000.0, 2000.0]})
+    >>> round(p.scalar("m_s"), 3), p.shape
+    (226.796, (2,))
+    """
+
+    model: Model
+    values: Mapping[str, float | np.ndarray] = field(repr=False)
+    shape: tuple[int, ...]
+
+    @classmethod
+    def of(cls, model: Model, overrides: Overrides | ParameterSet | None = None) -> ParameterSet:
+        """The model's defaults overridden by name, converted to SI and checked.
+
+        Parameters
+        ----------
+        model : Model
+        overrides : mapping or ParameterSet, optional
+            Name -> number (SI), array of SI numbers (a batch), text with a
+            unit (``"500 lb"``) or pint Quantity.  A ParameterSet of this
+            model comes back unchanged, without a second check.
+
+        Returns
+        -------
+        ParameterSet
+
+        Raises
+        ------
+        SymvehError
+            Unknown name, malformed value, wrong dimension, a value that is
+            not finite or breaks its parameter's constraint (a negative mass),
+            or array values whose shapes do not broadcast together.
+        """
+        if isinstance(overrides, ParameterSet):
+            if overrides.model is model:
+                return overrides
+            overrides = overrides.values
+        values: dict[str, float | np.ndarray] = dict(model.defaults)
+        for name, raw in (overrides or {}).items():
+            value = _to_si(model, name, raw)
+            _check(model, name, value, raw)
+            values[name] = value
+        try:
+            shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+        except ValueError:
+            arrays = ", ".join(f"{k} {np.shape(v)}" for k, v in values.items() if np.ndim(v))
+            raise SymvehError(f"the array parameters of model {model.name!r} have shapes that do not broadcast "
+                              f"together ({arrays}); give arrays of one shape, or shapes numpy can broadcast.") from None
+        return cls(model, MappingProxyType(values), tuple(shape))
+
+    def scalar(self, name: str) -> float:
+        """The value of parameter ``name`` as one float (refused for a batch of several)."""
+        value = self[name]
+        if np.size(value) != 1:
+            raise SymvehError(f"{name} has {np.size(value)} values here, where one is needed; give a single value.")
+        return float(np.reshape(value, ()))
+
+    def single(self, purpose: str) -> dict[str, float]:
+        """Every value as a float, for a computation on one design (``purpose`` names it in the error)."""
+        batch = [k for k, v in self.values.items() if np.size(v) != 1]
+        if batch:
+            raise SymvehError(f"{purpose} needs one parameter set, but {', '.join(batch)} "
+                              f"{'is an array' if len(batch) == 1 else 'are arrays'}; give single values.")
+        return {k: float(np.reshape(v, ())) for k, v in self.values.items()}
+
+    @property
+    def is_batch(self) -> bool:
+        """True when some value is an array (the batch has a shape)."""
+        return self.shape != ()
+
+    def __getitem__(self, name: str) -> float | np.ndarray:
+        try:
+            return self.values[name]
+        except KeyError:
+            self.model.param(name)  # raises the "unknown parameter" error
+            raise
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.values)
+
+    def __len__(self) -> int:
+        return len(self.values)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.values
+
+    def keys(self):
+        """Parameter names in declared order."""
+        return self.values.keys()
+
+    def items(self):
+        """``(name, SI value)`` pairs in declared order."""
+        return self.values.items()
+
+
+def parameter_values(model: Model, overrides: Overrides | ParameterSet | None = None) -> dict[str, float]:
+    """The model's defaults overridden by name, converted to SI and validated.
+
+    A thin wrapper of :meth:`ParameterSet.of` returning a plain dict.
+
+    Parameters
+    ----------
+    model : Model
+    overrides : mapping or ParameterSet, optional
+        Parameter name -> value; a string may carry a unit (``"500 lb"``),
+        a number is taken in the parameter's SI unit.
+
+    Returns
+    -------
+    dict
+        Name -> SI value, in the model's declared order.
+
+    Raises
+    ------
+    SymvehError
+        Unknown name, malformed value, wrong dimension, or a value that breaks
+        the parameter's constraint (a negative mass).
+    """
+    return dict(ParameterSet.of(model, overrides).values)
+
+
+def parse_settings(model: Model, settings: Iterable[str]) -> dict[str, float]:
+    """Parameter values from ``NAME=VALUE`` strings (the command line's ``--set``)."""
+    overrides: dict[str, object] = {}
+    for item in settings:
+        name, value = split_assignment(item)
+        overrides[name] = value
+    return parameter_values(model, overrides)
