@@ -8,9 +8,9 @@ import sympy as sp
 from sympy.physics.mechanics import KanesMethod, Particle, Point, ReferenceFrame, RigidBody, dynamicsymbols, inertia
 
 from symveh import derive, load_model, numeric
-from symveh.codegen.files import _exec_module
 from symveh.codegen.numpy_module import render_module
 from symveh.model import t
+from symveh.numeric.loader import module_from_source
 
 
 @pytest.fixture(scope="module")
@@ -99,8 +99,8 @@ def test_road_to_heave_static_gain_is_the_lever_rule(car):
 def test_numeric_minor_expansion_matches_the_expanded_route_on_a_small_model():
     model = load_model("quarter_car")
     d = derive(model)
-    expanded = _exec_module("qc_expanded", render_module(d, expanded_tf=True), "<expanded>")
-    numeric_route = _exec_module("qc_numeric", render_module(d, expanded_tf=False), "<numeric>")
+    expanded = module_from_source("qc_expanded", render_module(d, expanded_tf=True), "<expanded>")
+    numeric_route = module_from_source("qc_numeric", render_module(d, expanded_tf=False), "<numeric>")
     point = {"c_t": 564.0, "k_s": 60000.0}
     assert np.allclose(numeric_route.tf_den(**point), expanded.tf_den(**point), rtol=1e-13)
     assert np.allclose(numeric_route.tf_num(**point), expanded.tf_num(**point), rtol=1e-13, atol=0)

@@ -11,8 +11,10 @@ import pytest
 from conftest import MODEL_NAMES, ROOT
 
 from symveh import SymvehError, derive, load_model, numeric
+from symveh.analysis import metrics
 from symveh.analysis.frequency import frequency_response
-from symveh.analysis.simulate import batch_parameters
+from symveh.analysis.roads import Step, parse_road
+from symveh.analysis.simulate import batch_parameters, simulate_linear
 from symveh.cli import main
 from symveh.codegen import files
 from symveh.numeric import loader, parameters
@@ -265,6 +267,10 @@ def test_a_parameter_set_is_validated_once_and_passes_through(qc, monkeypatch):
     frequency_response(qc, "z_r", "z_s", [1.0, 10.0], p)
     num, den = numeric.coefficients(qc, "z_r", "z_s", p)
     assert num.shape[0] == den.shape[0] == 4
+    ride = metrics.frequency_domain(qc, parse_road("iso:C,speed=20"), [metrics.parse_metric(qc, "rms:z_s")], p,
+                                    points=50)
+    assert ride["rms:z_s"].shape == (4,)
+    assert simulate_linear(qc, Step(0.01), 0.1, 1e-2, p).outputs.shape[0] == 4
 
 
 # --------------------------------------------------------------------------- TF lookup and policy

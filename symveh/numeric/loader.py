@@ -30,12 +30,16 @@ def _import_file(model: Model, path: Path) -> types.ModuleType:
     return module
 
 
-def _build(model: Model) -> types.ModuleType:
-    module = types.ModuleType(f"symveh_generated_{model.name}")
-    module.__file__ = f"<generated {model.name}>"
-    # Our own generated code, never user text.
-    exec(compile(render_file(model), module.__file__, "exec"), module.__dict__)
+def module_from_source(name: str, source: str, filename: str) -> types.ModuleType:
+    """A module named ``name`` executed from generated ``source`` (never user text)."""
+    module = types.ModuleType(name)
+    module.__file__ = filename
+    exec(compile(source, filename, "exec"), module.__dict__)
     return module
+
+
+def _build(model: Model) -> types.ModuleType:
+    return module_from_source(f"symveh_generated_{model.name}", render_file(model), f"<generated {model.name}>")
 
 
 def fix_command(model: Model, path: Path) -> str | None:
