@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import importlib.util
+import inspect
 import textwrap
 
 import numpy as np
@@ -39,6 +40,22 @@ def test_every_generated_file_has_exactly_the_protocol_members(name):
     assert isinstance(mod, GeneratedModule)
     public = {k for k in vars(mod) if not k.startswith("_")} - {"numpy"}  # its one import
     assert public == members()
+
+
+#: Functions evaluated at the operating point: each takes ``equilibrium=`` in every model.
+AT_POINT = ("mass_matrix", "damping_matrix", "stiffness_matrix", "input_matrix", "input_rate_matrix", "state_matrix",
+            "state_input_matrix", "output_matrix", "feedthrough_matrix", "state_space", "output_maps", "tf_den",
+            "tf_num", "tf_pair")
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_every_model_calls_its_functions_the_same_way(name):
+    mod = _import_file(name)
+    for fname in AT_POINT:
+        params = inspect.signature(getattr(mod, fname)).parameters
+        assert "equilibrium" in params and set(mod.PARAMETERS) <= set(params), fname
+    for fname in ("rhs", "rhs_jacobian", "outputs"):
+        assert list(inspect.signature(getattr(mod, fname)).parameters)[:3] == ["state", "inputs", "input_rates"]
 
 
 def test_the_protocol_lists_what_the_generator_emits_for_small_and_large_models():

@@ -57,15 +57,14 @@ def _to_si(model: Model, name: str, raw: object) -> float | np.ndarray:
 
 def _check(model: Model, name: str, value: float | np.ndarray, raw: object) -> None:
     param = model.param(name)
+    one = np.ndim(value) == 0
     if not np.all(np.isfinite(value)):
-        what = f"value {raw!r}" if np.ndim(value) == 0 else "values"
-        raise SymvehError(f"{what} for {name} {'is' if np.ndim(value) == 0 else 'are'} not "
-                          f"{'finite' if np.ndim(value) == 0 else 'all finite'}; give finite numbers.")
+        raise SymvehError(f"value {raw!r} for {name} is not finite; give a finite number." if one
+                          else f"values for {name} are not all finite; give finite numbers.")
     if not np.all(param.admits(value)):
-        if np.ndim(value) == 0:
-            raise SymvehError(f"{name} = {value:g} {param.unit} breaks its constraint ({param.constraint}); "
-                              f"give a {param.constraint} value.")
-        raise SymvehError(f"some values of {name} break its constraint ({param.constraint}); "
+        raise SymvehError(f"{name} = {value:g} {param.unit} breaks its constraint ({param.constraint}); "
+                          f"give a {param.constraint} value." if one
+                          else f"some values of {name} break its constraint ({param.constraint}); "
                           f"give {param.constraint} values.")
 
 
