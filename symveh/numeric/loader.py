@@ -19,7 +19,7 @@ from symveh.codegen.files import generated_path, header_problem, installed, rend
 from symveh.model import Model
 from symveh.numeric.protocol import GeneratedModule, members
 
-_CACHE: dict[tuple[str, str, str], GeneratedModule] = {}
+_CACHE: dict[tuple[str, str, Path | None], GeneratedModule] = {}
 _NOTED: set[Path] = set()
 
 
@@ -85,10 +85,10 @@ def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
     fixes it.  A missing file is built in memory silently (a model file
     loaded from anywhere works without ``symveh generate``).
     """
-    path = generated_path(model, root)
-    key = (model.name, model.source_hash, str(path))
+    key = (model.name, model.source_hash, root)  # the file's path follows from the model and root
     if key in _CACHE:
         return _CACHE[key]
+    path = generated_path(model, root)
     module = None
     if path.exists():
         why = header_problem(model, path.read_text())

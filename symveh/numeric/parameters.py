@@ -8,6 +8,7 @@ designs converts units, checks constraints and broadcasts shapes once.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -15,7 +16,7 @@ from types import MappingProxyType
 import numpy as np
 
 from symveh.errors import SymvehError
-from symveh.model import Model
+from symveh.model import Model, Param
 from symveh.units import split_assignment, to_si
 
 #: What a parameter value may be: SI numbers (arrays make a batch), text with a unit, a pint Quantity.
@@ -31,9 +32,11 @@ def _is_quantity(value: object) -> bool:
     return isinstance(value, pint.Quantity)
 
 
-def _to_si(model: Model, name: str, raw: object) -> float | np.ndarray:
+def _to_si(param: Param, raw: object) -> float | np.ndarray:
     """One override as SI: a float, or a read-only float array for a batch."""
-    param = model.param(name)
+    name = param.name
+    if isinstance(raw, float | int | np.number):  # the common case, first
+        return float(raw)
     if isinstance(raw, str):
         return to_si(raw, param.unit, name)
     if _is_quantity(raw):
@@ -55,9 +58,11 @@ def _to_si(model: Model, name: str, raw: object) -> float | np.ndarray:
     return value
 
 
-def _check(model: Model, name: str, value: float | np.ndarray, raw: object) -> None:
-    param = model.param(name)
-    one = np.ndim(value) == 0
+def _check(param: Param, value: float | np.ndarray, raw: object) -> None:
+    name = param.name
+    one = isinstance(value, float)
+    if one and math.isfinite(value) and param.admits(value):  # the common case, without numpy's reductions
+        return
     if not np.all(np.isfinite(value)):
         raise SymvehError(f"value {raw!r} for {name} is not finite; give a finite number." if one
                           else f"values for {name} are not all finite; give finite numbers.")
@@ -127,11 +132,12 @@ class ParameterSet:
             overrides = overrides.values
         values: dict[str, float | np.ndarray] = dict(model.defaults)
         for name, raw in (overrides or {}).items():
-            value = _to_si(model, name, raw)
-            _check(model, name, value, raw)
+            param = model.param(name)
+            value = _to_si(param, raw)
+            _check(param, value, raw)
             values[name] = value
         try:
-            shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+            shape = np.broadcast_shapes(*(v.shape for v in values.values() if isinstance(v, np.ndarray)))
         except ValueError:
             arrays = ", ".join(f"{k} {np.shape(v)}" for k, v in values.items() if np.ndim(v))
             raise SymvehError(f"the array parameters of model {model.name!r} have shapes that do not broadcast "
