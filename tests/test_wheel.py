@@ -70,3 +70,11 @@ def test_installed_wheel_generated_copy_is_in_sync_and_python_m_works(installed)
     proc = _run([str(bindir / "python"), "-m", "symveh", "generate", "--check"], cwd=elsewhere)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert Path(proc.stdout.split()[1]).parts[-3:-1] == ("symveh", "generated")
+
+
+def test_installed_wheel_refuses_to_write_its_generated_copy(installed):
+    bindir, elsewhere = installed
+    proc = _run([str(bindir / "symveh"), "generate", "smd"], cwd=elsewhere)
+    assert proc.returncode == 2 and "installed package" in proc.stderr and "Traceback" not in proc.stderr
+    proc = _run([str(bindir / "symveh"), "generate", "--check", "smd"], cwd=elsewhere)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
