@@ -2,7 +2,7 @@
 # model-sha256: c9ad3f09a99522eda7bf1751cdfa11f76f9ebaab450df45d4eaa9c66b7315f47
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: b03d8e3921f463d6dd339420f79c48ea2fd0a8bfafed47a4189b0782ece29d96
+# body-sha256: 9ab5940b2b92059555dbf4da7ba5c76e260fd566bec45ddc8f3488354769f25a
 """Generated numeric code for the model 'full_car': Full car 7-DOF ride model: heave, pitch, roll and four wheels.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -18,19 +18,24 @@ DEFAULTS = {'m_s': 1500.0, 'I_roll': 460.0, 'I_pitch': 2160.0, 'm_u': 59.0, 'k_s
 COORDINATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr')
 INPUTS = ('r_fl', 'r_fr', 'r_rl', 'r_rr', 'u_fl', 'u_fr', 'u_rl', 'u_rr')
 OUTPUTS = ('z', 'theta', 'phi', 'travel_fl', 'tyre_fl', 'travel_fr', 'tyre_fr', 'travel_rl', 'tyre_rl', 'travel_rr', 'tyre_rr', 'body_acceleration', 'seat_acceleration')
+INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'p_z_fl', 'p_z_fr', 'p_z_rl', 'p_z_rr')
 NONLINEAR_STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'z_fl_dot', 'z_fr_dot', 'z_rl_dot', 'z_rr_dot')
 _Z_PATTERN = ((1, 1, 0, 1, 1, 1, 1), (1, 1, 0, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1), (1, 1, 1, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1))
 _R_PATTERN = ((0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (1, 0, 0, 0, 1, 0, 0, 0), (0, 1, 0, 0, 0, 1, 0, 0), (0, 0, 1, 0, 0, 0, 1, 0), (0, 0, 0, 1, 0, 0, 0, 1))
 _C_PATTERN = ((1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0), (1, 1, 1, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (1, 0, 0, 0, 0, 0, 0), (1, 1, 1, 0, 0, 0, 0))
 _D_PATTERN = ((0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (1, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0))
-DEN_MASK = (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
-NUM_MASK = (((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)))
+_DEN_MASK = (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
+_NUM_MASK = (((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)), ((1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0)))
 NUM_DEGREE = ((12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (12, 12, 12, 12, 12, 12, 12, 12), (13, 12, 12, 12, 12, 12, 12, 12), (14, 11, 11, 11, 12, 11, 11, 11), (12, 13, 12, 12, 12, 12, 12, 12), (11, 14, 11, 11, 11, 12, 11, 11), (12, 12, 13, 12, 12, 12, 12, 12), (11, 11, 14, 11, 11, 11, 12, 11), (12, 12, 12, 13, 12, 12, 12, 12), (11, 11, 11, 14, 11, 11, 11, 12), (14, 14, 14, 14, 14, 14, 14, 14), (14, 14, 14, 14, 14, 14, 14, 14))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -63,6 +68,8 @@ def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -95,7 +102,7 @@ def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     return _M
 
 
-def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -128,6 +135,8 @@ def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -203,7 +212,7 @@ def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3
     return _C
 
 
-def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -236,6 +245,8 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -320,7 +331,7 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
     return _K
 
 
-def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -353,6 +364,8 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -401,7 +414,7 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     return _B0
 
 
-def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -434,6 +447,8 @@ def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -463,7 +478,501 @@ def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
     return _B1
 
 
-def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def state_coupling_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Coupling Kw of the internal states into the coordinates' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Kw : numpy.ndarray, shape (..., 7, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _Kw = numpy.zeros((0,) + shape)
+    _Kw = numpy.moveaxis(_Kw.reshape((7, 0) + shape), (0, 1), (-2, -1))
+    return _Kw
+
+
+def state_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Rate matrix E of the internal states' first-order equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    E : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _E = numpy.zeros((0,) + shape)
+    _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _E
+
+
+def state_coordinate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Coordinate matrix Gq of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gq : numpy.ndarray, shape (..., 0, 7)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _Gq = numpy.zeros((0,) + shape)
+    _Gq = numpy.moveaxis(_Gq.reshape((0, 7) + shape), (0, 1), (-2, -1))
+    return _Gq
+
+
+def state_velocity_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Velocity matrix Gv of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gv : numpy.ndarray, shape (..., 0, 7)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _Gv = numpy.zeros((0,) + shape)
+    _Gv = numpy.moveaxis(_Gv.reshape((0, 7) + shape), (0, 1), (-2, -1))
+    return _Gv
+
+
+def state_self_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Matrix Gw of the internal states in their own equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gw : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _Gw = numpy.zeros((0,) + shape)
+    _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _Gw
+
+
+def state_equation_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Input matrix Hu of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hu : numpy.ndarray, shape (..., 0, 8)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _Hu = numpy.zeros((0,) + shape)
+    _Hu = numpy.moveaxis(_Hu.reshape((0, 8) + shape), (0, 1), (-2, -1))
+    return _Hu
+
+
+def state_equation_input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Input-rate matrix Hd of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hd : numpy.ndarray, shape (..., 0, 8)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _Hd = numpy.zeros((0,) + shape)
+    _Hd = numpy.moveaxis(_Hd.reshape((0, 8) + shape), (0, 1), (-2, -1))
+    return _Hd
+
+
+def internal_states_at_rest(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """The internal states at the static equilibrium (the linear model's operating point).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    w : numpy.ndarray, shape (..., 0)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _w = numpy.zeros((0,) + shape)
+    _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
+    return _w
+
+
+def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -496,6 +1005,8 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -660,7 +1171,7 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     return _A
 
 
-def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -693,6 +1204,8 @@ def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -778,7 +1291,7 @@ def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     return _B
 
 
-def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -811,6 +1324,8 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -939,7 +1454,7 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
     return _C
 
 
-def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -972,6 +1487,8 @@ def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1047,7 +1564,7 @@ def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     return _D
 
 
-def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -1080,6 +1597,8 @@ def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1957,8 +2476,8 @@ def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=216
     return _y
 
 
-def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
-    """Output maps of y = Cq q + Cv q' + Ca q'' + Du u + Dd u' (used for the transfer functions).
+def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+    """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
 
     Parameters
     ----------
@@ -1990,6 +2509,334 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 7)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _coordinates = numpy.zeros((7,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((7,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def impedance_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 7, 7)
+    C : numpy.ndarray, shape (..., 7, 7)
+    K : numpy.ndarray, shape (..., 7, 7)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c1 = a*c_s
+    _c2 = 2*_c1
+    _c3 = b*c_s
+    _c4 = 2*_c3
+    _c5 = _c2 - _c4
+    _c6 = -c_s
+    _c7 = a**2
+    _c8 = 2*c_s
+    _c9 = _c7*_c8
+    _c10 = b**2
+    _c11 = _c10*_c8
+    _c13 = -_c1
+    _c14 = track**2
+    _c16 = (1/2)*track
+    _c17 = _c16*c_s
+    _c18 = -_c17
+    _c19 = c_s + c_t
+    _c20 = 2*k_sf
+    _c21 = 2*k_sr
+    _c23 = _c20*a
+    _c24 = _c21*b
+    _c25 = _c23 - _c24
+    _c26 = -k_sf
+    _c27 = -k_sr
+    _c28 = _c20*_c7
+    _c29 = _c10*_c21
+    _c31 = a*k_sf
+    _c32 = -_c31
+    _c33 = b*k_sr
+    _c34 = _c14*k_sf
+    _c35 = (1/2)*_c34
+    _c36 = _c14*k_sr
+    _c37 = (1/2)*_c36
+    _c39 = _c16*k_sf
+    _c40 = -_c39
+    _c41 = _c16*k_sr
+    _c42 = -_c41
+    _c43 = k_sf + k_t
+    _c44 = k_sr + k_t
+    _M = numpy.zeros((49,) + shape)
+    _M[0] = m_s
+    _M[8] = I_pitch
+    _M[16] = I_roll
+    _M[24] = m_u
+    _M[32] = m_u
+    _M[40] = m_u
+    _M[48] = m_u
+    _M = numpy.moveaxis(_M.reshape((7, 7) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((49,) + shape)
+    numpy.multiply(4, c_s, out=_C[0:1])
+    _C[1] = _c5
+    _C[3] = _c6
+    _C[4] = _c6
+    _C[5] = _c6
+    _C[6] = _c6
+    _C[7] = _c5
+    numpy.add(_c11, _c9, out=_C[8:9])
+    _C[10] = _c13
+    _C[11] = _c13
+    _C[12] = _c3
+    _C[13] = _c3
+    numpy.multiply(_c14, c_s, out=_C[16:17])
+    _C[17] = _c18
+    _C[18] = _c17
+    _C[19] = _c18
+    _C[20] = _c17
+    _C[21] = _c6
+    _C[22] = _c13
+    _C[23] = _c18
+    _C[24] = _c19
+    _C[28] = _c6
+    _C[29] = _c13
+    _C[30] = _c17
+    _C[32] = _c19
+    _C[35] = _c6
+    _C[36] = _c3
+    _C[37] = _c18
+    _C[40] = _c19
+    _C[42] = _c6
+    _C[43] = _c3
+    _C[44] = _c17
+    _C[48] = _c19
+    _C = numpy.moveaxis(_C.reshape((7, 7) + shape), (0, 1), (-2, -1))
+    _K = numpy.zeros((49,) + shape)
+    numpy.add(_c20, _c21, out=_K[0:1])
+    _K[1] = _c25
+    _K[3] = _c26
+    _K[4] = _c26
+    _K[5] = _c27
+    _K[6] = _c27
+    _K[7] = _c25
+    numpy.add(_c28, _c29, out=_K[8:9])
+    _K[10] = _c32
+    _K[11] = _c32
+    _K[12] = _c33
+    _K[13] = _c33
+    numpy.add(_c35, _c37, out=_K[16:17])
+    _K[17] = _c40
+    _K[18] = _c39
+    _K[19] = _c42
+    _K[20] = _c41
+    _K[21] = _c26
+    _K[22] = _c32
+    _K[23] = _c40
+    _K[24] = _c43
+    _K[28] = _c26
+    _K[29] = _c32
+    _K[30] = _c39
+    _K[32] = _c43
+    _K[35] = _c27
+    _K[36] = _c33
+    _K[37] = _c42
+    _K[40] = _c44
+    _K[42] = _c27
+    _K[43] = _c33
+    _K[44] = _c41
+    _K[48] = _c44
+    _K = numpy.moveaxis(_K.reshape((7, 7) + shape), (0, 1), (-2, -1))
+    return _M, _C, _K
+
+
+def impedance_input_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 7, 8)
+    B1 : numpy.ndarray, shape (..., 7, 8)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    I_roll = numpy.asarray(I_roll, dtype=float)
+    I_pitch = numpy.asarray(I_pitch, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_sf = numpy.asarray(k_sf, dtype=float)
+    k_sr = numpy.asarray(k_sr, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    track = numpy.asarray(track, dtype=float)
+    x_d = numpy.asarray(x_d, dtype=float)
+    y_d = numpy.asarray(y_d, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    _c16 = (1/2)*track
+    _c45 = -b
+    _c46 = -_c16
+    _B0 = numpy.zeros((56,) + shape)
+    _B0[4] = 1
+    _B0[5] = 1
+    _B0[6] = 1
+    _B0[7] = 1
+    _B0[12] = a
+    _B0[13] = a
+    _B0[14] = _c45
+    _B0[15] = _c45
+    _B0[20] = _c16
+    _B0[21] = _c46
+    _B0[22] = _c16
+    _B0[23] = _c46
+    _B0[24] = k_t
+    _B0[28] = -1
+    _B0[33] = k_t
+    _B0[37] = -1
+    _B0[42] = k_t
+    _B0[46] = -1
+    _B0[51] = k_t
+    _B0[55] = -1
+    _B0 = numpy.moveaxis(_B0.reshape((7, 8) + shape), (0, 1), (-2, -1))
+    _B1 = numpy.zeros((56,) + shape)
+    _B1[24] = c_t
+    _B1[33] = c_t
+    _B1[42] = c_t
+    _B1[51] = c_t
+    _B1 = numpy.moveaxis(_B1.reshape((7, 8) + shape), (0, 1), (-2, -1))
+    return _B0, _B1
+
+
+def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+    """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 1500.0
+        sprung mass (body) [kg]
+    I_roll : float or array_like, default 460.0
+        body roll moment of inertia about the CG [kg*m**2]
+    I_pitch : float or array_like, default 2160.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    m_u : float or array_like, default 59.0
+        unsprung mass per corner [kg]
+    k_sf : float or array_like, default 35000.0
+        front suspension spring rate per corner [N/m]
+    k_sr : float or array_like, default 38000.0
+        rear suspension spring rate per corner [N/m]
+    c_s : float or array_like, default 1000.0
+        suspension damping per corner [N*s/m]
+    k_t : float or array_like, default 190000.0
+        tyre vertical stiffness per corner [N/m]
+    c_t : float or array_like, default 10.0
+        tyre damping per corner [N*s/m]
+    a : float or array_like, default 1.4
+        CG to front axle [m]
+    b : float or array_like, default 1.7
+        CG to rear axle [m]
+    track : float or array_like, default 3.0
+        track width (left to right wheel centre) [m]
+    x_d : float or array_like, default 0.3
+        driver seat position ahead of the CG [m]
+    y_d : float or array_like, default 0.4
+        driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -2062,6 +2909,28 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
 
 
 
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'full_car' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'full_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
 def _polymul(a, b):
     # Product of polynomials stored highest power first along the last axis.
     out = numpy.zeros(a.shape[:-1] + (a.shape[-1] + b.shape[-1] - 1,))
@@ -2125,7 +2994,7 @@ def _bordered_rows(Zrows, B0, B1, maps, k, j):
 
 def _tf_den(params):
     M, C, K = mass_matrix(**params), damping_matrix(**params), stiffness_matrix(**params)
-    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), DEN_MASK)
+    return _fit(_determinant(_impedance_rows(M, C, K), M.shape[:-2]), _DEN_MASK)
 
 
 def _tf_pair(output, input, params):
@@ -2134,7 +3003,7 @@ def _tf_pair(output, input, params):
     Zrows = _impedance_rows(M, C, K)
     rows = _bordered_rows(Zrows, input_matrix(**params), input_rate_matrix(**params), output_maps(**params), k, j)
     shape = M.shape[:-2]
-    return _fit(_determinant(rows, shape), NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), DEN_MASK)
+    return _fit(_determinant(rows, shape), _NUM_MASK[k][j]), _fit(_determinant(Zrows, shape), _DEN_MASK)
 
 
 def _tf_num(params):
@@ -2142,14 +3011,14 @@ def _tf_num(params):
     Zrows = _impedance_rows(M, C, K)
     B0, B1, maps = input_matrix(**params), input_rate_matrix(**params), output_maps(**params)
     shape = M.shape[:-2]
-    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(DEN_MASK)))
+    out = numpy.zeros(shape + (len(OUTPUTS), len(INPUTS), len(_DEN_MASK)))
     for k in range(len(OUTPUTS)):
         for j in range(len(INPUTS)):
-            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), NUM_MASK[k][j])
+            out[..., k, j, :] = _fit(_determinant(_bordered_rows(Zrows, B0, B1, maps, k, j), shape), _NUM_MASK[k][j])
     return out
 
 
-def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first (numeric minor expansion).
 
     Parameters
@@ -2182,16 +3051,18 @@ def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
-    den : numpy.ndarray, shape (..., len(DEN_MASK))
+    den : numpy.ndarray, shape (..., denominator degree + 1)
     """
     params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
     return _tf_den(params)
 
 
-def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -2224,16 +3095,18 @@ def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
-    num : numpy.ndarray, shape (..., outputs, inputs, len(DEN_MASK))
+    num : numpy.ndarray, shape (..., outputs, inputs, denominator degree + 1)
     """
     params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
     return _tf_num(params)
 
 
-def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
     """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
 
     Parameters
@@ -2266,6 +3139,8 @@ def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------

@@ -2,7 +2,7 @@
 # model-sha256: 6c1af186f4dc1e4f139066ed2c23b2c5a7980abcc32fb6aad5b7d8379a01c72b
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 64f9574546eda66104b2d9e7cb94b7d8089435b55725941e09e122f8270f5285
+# body-sha256: abe913888852b0a40d5013306aefe814d0f11636f08c93c284b14f507f5397ce
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -18,13 +18,18 @@ DEFAULTS = {'m': 2000.0, 'J_y': 2500.0, 'k_f': 30000.0, 'k_r': 30000.0, 'c_f': 3
 COORDINATES = ('z', 'theta')
 INPUTS = ('y_f', 'y_r')
 OUTPUTS = ('z', 'theta', 'front_deflection', 'rear_deflection', 'z_front', 'z_rear')
+INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'p_z', 'p_theta')
 NONLINEAR_STATES = ('z', 'theta', 'z_dot', 'theta_dot')
 NUM_DEGREE = ((3, 3), (3, 3), (4, 3), (3, 4), (3, 3), (3, 3))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -45,6 +50,8 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -66,7 +73,7 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
     return _M
 
 
-def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -87,6 +94,8 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -118,7 +127,7 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
     return _C
 
 
-def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -139,6 +148,8 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -170,7 +181,7 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
     return _K
 
 
-def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -191,6 +202,8 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -215,7 +228,7 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _B0
 
 
-def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -236,6 +249,8 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -260,7 +275,357 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
     return _B1
 
 
-def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def state_coupling_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Coupling Kw of the internal states into the coordinates' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Kw : numpy.ndarray, shape (..., 2, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _Kw = numpy.zeros((0,) + shape)
+    _Kw = numpy.moveaxis(_Kw.reshape((2, 0) + shape), (0, 1), (-2, -1))
+    return _Kw
+
+
+def state_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Rate matrix E of the internal states' first-order equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    E : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _E = numpy.zeros((0,) + shape)
+    _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _E
+
+
+def state_coordinate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Coordinate matrix Gq of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gq : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _Gq = numpy.zeros((0,) + shape)
+    _Gq = numpy.moveaxis(_Gq.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Gq
+
+
+def state_velocity_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Velocity matrix Gv of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gv : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _Gv = numpy.zeros((0,) + shape)
+    _Gv = numpy.moveaxis(_Gv.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Gv
+
+
+def state_self_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Matrix Gw of the internal states in their own equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gw : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _Gw = numpy.zeros((0,) + shape)
+    _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _Gw
+
+
+def state_equation_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Input matrix Hu of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hu : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _Hu = numpy.zeros((0,) + shape)
+    _Hu = numpy.moveaxis(_Hu.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Hu
+
+
+def state_equation_input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Input-rate matrix Hd of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hd : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _Hd = numpy.zeros((0,) + shape)
+    _Hd = numpy.moveaxis(_Hd.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Hd
+
+
+def internal_states_at_rest(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """The internal states at the static equilibrium (the linear model's operating point).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    w : numpy.ndarray, shape (..., 0)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _w = numpy.zeros((0,) + shape)
+    _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
+    return _w
+
+
+def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -281,6 +646,8 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -330,7 +697,7 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _A
 
 
-def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -351,6 +718,8 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -401,7 +770,7 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _B
 
 
-def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -422,6 +791,8 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -452,7 +823,7 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
     return _C
 
 
-def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -473,6 +844,8 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -494,7 +867,7 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _D
 
 
-def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -515,6 +888,8 @@ def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -835,7 +1210,47 @@ def outputs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_
     return _y
 
 
-def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def static_equilibrium(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+    """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _coordinates = numpy.zeros((2,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((2,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -856,6 +1271,8 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -912,7 +1329,7 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     return _den
 
 
-def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0):
+def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -933,6 +1350,8 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         CG to front axle [m]
     b : float or array_like, default 1.0
         CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1037,3 +1456,256 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     _num[59] = _c74
     _num = numpy.moveaxis(_num.reshape((6, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+def impedance_matrices(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 2, 2)
+    C : numpy.ndarray, shape (..., 2, 2)
+    K : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c3 = -_c2
+    _c4 = _c1 + _c3
+    _c5 = a**2
+    _c6 = _c5*c_f
+    _c7 = b**2
+    _c8 = _c7*c_r
+    _c11 = a*k_f
+    _c12 = b*k_r
+    _c13 = -_c12
+    _c14 = _c11 + _c13
+    _c15 = _c5*k_f
+    _c16 = _c7*k_r
+    _M = numpy.zeros((4,) + shape)
+    _M[0] = m
+    _M[3] = J_y
+    _M = numpy.moveaxis(_M.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((4,) + shape)
+    numpy.add(c_f, c_r, out=_C[0:1])
+    _C[1] = _c4
+    _C[2] = _c4
+    numpy.add(_c6, _c8, out=_C[3:4])
+    _C = numpy.moveaxis(_C.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _K = numpy.zeros((4,) + shape)
+    numpy.add(k_f, k_r, out=_K[0:1])
+    _K[1] = _c14
+    _K[2] = _c14
+    numpy.add(_c15, _c16, out=_K[3:4])
+    _K = numpy.moveaxis(_K.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _M, _C, _K
+
+
+def impedance_input_matrices(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 2, 2)
+    B1 : numpy.ndarray, shape (..., 2, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c2 = b*c_r
+    _c12 = b*k_r
+    _B0 = numpy.zeros((4,) + shape)
+    _B0[0] = k_f
+    _B0[1] = k_r
+    numpy.multiply(a, k_f, out=_B0[2:3])
+    numpy.negative(_c12, out=_B0[3:4])
+    _B0 = numpy.moveaxis(_B0.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _B1 = numpy.zeros((4,) + shape)
+    _B1[0] = c_f
+    _B1[1] = c_r
+    numpy.multiply(c_f, a, out=_B1[2:3])
+    numpy.negative(_c2, out=_B1[3:4])
+    _B1 = numpy.moveaxis(_B1.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _B0, _B1
+
+
+def output_maps(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 6, 2)
+    Cv : numpy.ndarray, shape (..., 6, 2)
+    Ca : numpy.ndarray, shape (..., 6, 2)
+    Du : numpy.ndarray, shape (..., 6, 2)
+    Dd : numpy.ndarray, shape (..., 6, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b))
+    _c50 = -b
+    _Cq = numpy.zeros((12,) + shape)
+    _Cq[0] = 1
+    _Cq[3] = 1
+    _Cq[4] = 1
+    _Cq[5] = a
+    _Cq[6] = 1
+    _Cq[7] = _c50
+    _Cq[8] = 1
+    _Cq[9] = a
+    _Cq[10] = 1
+    _Cq[11] = _c50
+    _Cq = numpy.moveaxis(_Cq.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((12,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((12,) + shape)
+    _Ca = numpy.moveaxis(_Ca.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((12,) + shape)
+    _Du[4] = -1
+    _Du[7] = -1
+    _Du = numpy.moveaxis(_Du.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((12,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((6, 2) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m : float or array_like, default 2000.0
+        body mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front spring rate (both front wheels, to the road) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear spring rate (both rear wheels, to the road) [N/m]
+    c_f : float or array_like, default 3000.0
+        front damping coefficient [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear damping coefficient [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, equilibrium=equilibrium)

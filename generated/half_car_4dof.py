@@ -2,7 +2,7 @@
 # model-sha256: 20b6e30c58df527a80f601c812a35ad2fd363ec729ce60f71d8d0e447673881e
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 46e5da9cabeec374bd3346902bd1b7b6c35ff2bbe77a8fe6f07c8f560c925b52
+# body-sha256: f467a8e0545bf4ab83fc2c058586ebf75552f20ad025540de2cb07f0c2c80210
 """Generated numeric code for the model 'half_car_4dof': Half car in heave and pitch with unsprung masses and tyres at front and rear axles.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -18,13 +18,18 @@ DEFAULTS = {'m': 2000.0, 'J_y': 2500.0, 'k_f': 30000.0, 'k_r': 30000.0, 'c_f': 3
 COORDINATES = ('z', 'theta', 'z_uf', 'z_ur')
 INPUTS = ('y_f', 'y_r')
 OUTPUTS = ('z', 'theta', 'front_travel', 'rear_travel', 'front_tyre_deflection', 'rear_tyre_deflection', 'body_acceleration', 'pitch_acceleration')
+INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'z_uf', 'z_ur', 'z_dot', 'theta_dot', 'p_z_uf', 'p_z_ur')
 NONLINEAR_STATES = ('z', 'theta', 'z_uf', 'z_ur', 'z_dot', 'theta_dot', 'z_uf_dot', 'z_ur_dot')
 NUM_DEGREE = ((6, 6), (6, 6), (7, 6), (6, 7), (8, 5), (5, 8), (8, 8), (8, 8))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -57,6 +62,8 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -86,7 +93,7 @@ def mass_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
     return _M
 
 
-def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -119,6 +126,8 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -168,7 +177,7 @@ def damping_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0
     return _C
 
 
-def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -201,6 +210,8 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -250,7 +261,7 @@ def stiffness_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000
     return _K
 
 
-def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -283,6 +294,8 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -310,7 +323,7 @@ def input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _B0
 
 
-def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -343,6 +356,8 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -370,7 +385,501 @@ def input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=300
     return _B1
 
 
-def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def state_coupling_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Coupling Kw of the internal states into the coordinates' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Kw : numpy.ndarray, shape (..., 4, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Kw = numpy.zeros((0,) + shape)
+    _Kw = numpy.moveaxis(_Kw.reshape((4, 0) + shape), (0, 1), (-2, -1))
+    return _Kw
+
+
+def state_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Rate matrix E of the internal states' first-order equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    E : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _E = numpy.zeros((0,) + shape)
+    _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _E
+
+
+def state_coordinate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Coordinate matrix Gq of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gq : numpy.ndarray, shape (..., 0, 4)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Gq = numpy.zeros((0,) + shape)
+    _Gq = numpy.moveaxis(_Gq.reshape((0, 4) + shape), (0, 1), (-2, -1))
+    return _Gq
+
+
+def state_velocity_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Velocity matrix Gv of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gv : numpy.ndarray, shape (..., 0, 4)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Gv = numpy.zeros((0,) + shape)
+    _Gv = numpy.moveaxis(_Gv.reshape((0, 4) + shape), (0, 1), (-2, -1))
+    return _Gv
+
+
+def state_self_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Matrix Gw of the internal states in their own equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gw : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Gw = numpy.zeros((0,) + shape)
+    _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _Gw
+
+
+def state_equation_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Input matrix Hu of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hu : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Hu = numpy.zeros((0,) + shape)
+    _Hu = numpy.moveaxis(_Hu.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Hu
+
+
+def state_equation_input_rate_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Input-rate matrix Hd of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hd : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Hd = numpy.zeros((0,) + shape)
+    _Hd = numpy.moveaxis(_Hd.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Hd
+
+
+def internal_states_at_rest(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """The internal states at the static equilibrium (the linear model's operating point).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    w : numpy.ndarray, shape (..., 0)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _w = numpy.zeros((0,) + shape)
+    _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
+    return _w
+
+
+def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -403,6 +912,8 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -485,7 +996,7 @@ def state_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, 
     return _A
 
 
-def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -518,6 +1029,8 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -565,7 +1078,7 @@ def state_input_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _B
 
 
-def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -598,6 +1111,8 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -670,7 +1185,7 @@ def output_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0,
     return _C
 
 
-def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -703,6 +1218,8 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -746,7 +1263,7 @@ def feedthrough_matrix(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=30
     return _D
 
 
-def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -779,6 +1296,8 @@ def state_space(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1281,7 +1800,65 @@ def outputs(state, inputs, input_rates, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_
     return _y
 
 
-def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def static_equilibrium(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+    """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _coordinates = numpy.zeros((4,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((4,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -1314,6 +1891,8 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -1585,7 +2164,7 @@ def tf_den(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     return _den
 
 
-def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0):
+def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -1618,6 +2197,8 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
         front tyre damping coefficient (both front tyres) [N*s/m]
     c_tr : float or array_like, default 0.0
         rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -2059,3 +2640,343 @@ def tf_num(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=30
     _num[141] = _c392
     _num = numpy.moveaxis(_num.reshape((8, 2, 9) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+def impedance_matrices(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 4, 4)
+    C : numpy.ndarray, shape (..., 4, 4)
+    K : numpy.ndarray, shape (..., 4, 4)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _c1 = a*c_f
+    _c2 = b*c_r
+    _c3 = _c1 - _c2
+    _c4 = -c_f
+    _c5 = -c_r
+    _c6 = a**2
+    _c7 = _c6*c_f
+    _c8 = b**2
+    _c9 = _c8*c_r
+    _c11 = -_c1
+    _c15 = a*k_f
+    _c16 = b*k_r
+    _c17 = _c15 - _c16
+    _c18 = -k_f
+    _c19 = -k_r
+    _c20 = _c6*k_f
+    _c21 = _c8*k_r
+    _c23 = -_c15
+    _M = numpy.zeros((16,) + shape)
+    _M[0] = m
+    _M[5] = J_y
+    _M[10] = m_uf
+    _M[15] = m_ur
+    _M = numpy.moveaxis(_M.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((16,) + shape)
+    numpy.add(c_f, c_r, out=_C[0:1])
+    _C[1] = _c3
+    _C[2] = _c4
+    _C[3] = _c5
+    _C[4] = _c3
+    numpy.add(_c7, _c9, out=_C[5:6])
+    _C[6] = _c11
+    _C[7] = _c2
+    _C[8] = _c4
+    _C[9] = _c11
+    numpy.add(c_f, c_tf, out=_C[10:11])
+    _C[12] = _c5
+    _C[13] = _c2
+    numpy.add(c_r, c_tr, out=_C[15:16])
+    _C = numpy.moveaxis(_C.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    _K = numpy.zeros((16,) + shape)
+    numpy.add(k_f, k_r, out=_K[0:1])
+    _K[1] = _c17
+    _K[2] = _c18
+    _K[3] = _c19
+    _K[4] = _c17
+    numpy.add(_c20, _c21, out=_K[5:6])
+    _K[6] = _c23
+    _K[7] = _c16
+    _K[8] = _c18
+    _K[9] = _c23
+    numpy.add(k_f, k_tf, out=_K[10:11])
+    _K[12] = _c19
+    _K[13] = _c16
+    numpy.add(k_r, k_tr, out=_K[15:16])
+    _K = numpy.moveaxis(_K.reshape((4, 4) + shape), (0, 1), (-2, -1))
+    return _M, _C, _K
+
+
+def impedance_input_matrices(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 4, 2)
+    B1 : numpy.ndarray, shape (..., 4, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _B0 = numpy.zeros((8,) + shape)
+    _B0[4] = k_tf
+    _B0[7] = k_tr
+    _B0 = numpy.moveaxis(_B0.reshape((4, 2) + shape), (0, 1), (-2, -1))
+    _B1 = numpy.zeros((8,) + shape)
+    _B1[4] = c_tf
+    _B1[7] = c_tr
+    _B1 = numpy.moveaxis(_B1.reshape((4, 2) + shape), (0, 1), (-2, -1))
+    return _B0, _B1
+
+
+def output_maps(*, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
+
+    Parameters
+    ----------
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 8, 4)
+    Cv : numpy.ndarray, shape (..., 8, 4)
+    Ca : numpy.ndarray, shape (..., 8, 4)
+    Du : numpy.ndarray, shape (..., 8, 2)
+    Dd : numpy.ndarray, shape (..., 8, 2)
+    """
+    m = numpy.asarray(m, dtype=float)
+    J_y = numpy.asarray(J_y, dtype=float)
+    k_f = numpy.asarray(k_f, dtype=float)
+    k_r = numpy.asarray(k_r, dtype=float)
+    c_f = numpy.asarray(c_f, dtype=float)
+    c_r = numpy.asarray(c_r, dtype=float)
+    a = numpy.asarray(a, dtype=float)
+    b = numpy.asarray(b, dtype=float)
+    m_uf = numpy.asarray(m_uf, dtype=float)
+    m_ur = numpy.asarray(m_ur, dtype=float)
+    k_tf = numpy.asarray(k_tf, dtype=float)
+    k_tr = numpy.asarray(k_tr, dtype=float)
+    c_tf = numpy.asarray(c_tf, dtype=float)
+    c_tr = numpy.asarray(c_tr, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(J_y), numpy.shape(k_f), numpy.shape(k_r), numpy.shape(c_f), numpy.shape(c_r), numpy.shape(a), numpy.shape(b), numpy.shape(m_uf), numpy.shape(m_ur), numpy.shape(k_tf), numpy.shape(k_tr), numpy.shape(c_tf), numpy.shape(c_tr))
+    _Cq = numpy.zeros((32,) + shape)
+    _Cq[0] = 1
+    _Cq[5] = 1
+    _Cq[8] = 1
+    _Cq[9] = a
+    _Cq[10] = -1
+    _Cq[12] = 1
+    numpy.negative(b, out=_Cq[13:14])
+    _Cq[15] = -1
+    _Cq[18] = 1
+    _Cq[23] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((32,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((32,) + shape)
+    _Ca[24] = 1
+    _Ca[29] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((8, 4) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((16,) + shape)
+    _Du[8] = -1
+    _Du[11] = -1
+    _Du = numpy.moveaxis(_Du.reshape((8, 2) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((16,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((8, 2) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car_4dof' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'half_car_4dof' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m : float or array_like, default 2000.0
+        body (sprung) mass [kg]
+    J_y : float or array_like, default 2500.0
+        body pitch moment of inertia about the CG [kg*m**2]
+    k_f : float or array_like, default 30000.0
+        front suspension spring rate (both front wheels, body to front axle) [N/m]
+    k_r : float or array_like, default 30000.0
+        rear suspension spring rate (both rear wheels, body to rear axle) [N/m]
+    c_f : float or array_like, default 3000.0
+        front suspension damping coefficient (body to front axle) [N*s/m]
+    c_r : float or array_like, default 3000.0
+        rear suspension damping coefficient (body to rear axle) [N*s/m]
+    a : float or array_like, default 1.5
+        CG to front axle [m]
+    b : float or array_like, default 1.0
+        CG to rear axle [m]
+    m_uf : float or array_like, default 80.0
+        front unsprung mass (both front wheels, 2 x 40 kg) [kg]
+    m_ur : float or array_like, default 80.0
+        rear unsprung mass (both rear wheels, 2 x 40 kg) [kg]
+    k_tf : float or array_like, default 380000.0
+        front tyre vertical stiffness (both front tyres, 2 x 190000 N/m) [N/m]
+    k_tr : float or array_like, default 380000.0
+        rear tyre vertical stiffness (both rear tyres, 2 x 190000 N/m) [N/m]
+    c_tf : float or array_like, default 0.0
+        front tyre damping coefficient (both front tyres) [N*s/m]
+    c_tr : float or array_like, default 0.0
+        rear tyre damping coefficient (both rear tyres) [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, m_uf=m_uf, m_ur=m_ur, k_tf=k_tf, k_tr=k_tr, c_tf=c_tf, c_tr=c_tr, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, J_y=J_y, k_f=k_f, k_r=k_r, c_f=c_f, c_r=c_r, a=a, b=b, m_uf=m_uf, m_ur=m_ur, k_tf=k_tf, k_tr=k_tr, c_tf=c_tf, c_tr=c_tr, equilibrium=equilibrium)

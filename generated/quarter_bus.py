@@ -2,7 +2,7 @@
 # model-sha256: 6f60a0d3c9197dbf846c6a9af7c05f4a5feda71ea692bd6d25308c528d89f529
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 777f2b1c96fbb7154f97dd91badd1b59fd4d0f9b16c4fedeaf5720315642e696
+# body-sha256: 7616ca511d5201f1fa3e3c90afc5c175d21319ea37573d6225d0979b2319ab66
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -18,13 +18,18 @@ DEFAULTS = {'M1': 2500.0, 'M2': 320.0, 'K1': 80000.0, 'K2': 500000.0, 'B1': 350.
 COORDINATES = ('X1', 'X2')
 INPUTS = ('U', 'W')
 OUTPUTS = ('X1', 'X2', 'Y1', 'tyre_deflection', 'body_acceleration')
+INTERNAL_STATES = ()
 STATES = ('X1', 'X2', 'X1_dot', 'p_X2')
 NONLINEAR_STATES = ('X1', 'X2', 'X1_dot', 'X2_dot')
 NUM_DEGREE = ((2, 2), (2, 3), (2, 3), (2, 4), (4, 4))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -41,6 +46,8 @@ def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -60,7 +67,7 @@ def mass_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
     return _M
 
 
-def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -77,6 +84,8 @@ def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -99,7 +108,7 @@ def damping_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2
     return _C
 
 
-def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -116,6 +125,8 @@ def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, 
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -138,7 +149,7 @@ def stiffness_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, 
     return _K
 
 
-def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -155,6 +166,8 @@ def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -175,7 +188,7 @@ def input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
     return _B0
 
 
-def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -192,6 +205,8 @@ def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0,
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -210,7 +225,309 @@ def input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0,
     return _B1
 
 
-def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def state_coupling_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Coupling Kw of the internal states into the coordinates' equations.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Kw : numpy.ndarray, shape (..., 2, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Kw = numpy.zeros((0,) + shape)
+    _Kw = numpy.moveaxis(_Kw.reshape((2, 0) + shape), (0, 1), (-2, -1))
+    return _Kw
+
+
+def state_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Rate matrix E of the internal states' first-order equations.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    E : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _E = numpy.zeros((0,) + shape)
+    _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _E
+
+
+def state_coordinate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Coordinate matrix Gq of the internal states' equations.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gq : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Gq = numpy.zeros((0,) + shape)
+    _Gq = numpy.moveaxis(_Gq.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Gq
+
+
+def state_velocity_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Velocity matrix Gv of the internal states' equations.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gv : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Gv = numpy.zeros((0,) + shape)
+    _Gv = numpy.moveaxis(_Gv.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Gv
+
+
+def state_self_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Matrix Gw of the internal states in their own equations.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gw : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Gw = numpy.zeros((0,) + shape)
+    _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _Gw
+
+
+def state_equation_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Input matrix Hu of the internal states' equations.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hu : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Hu = numpy.zeros((0,) + shape)
+    _Hu = numpy.moveaxis(_Hu.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Hu
+
+
+def state_equation_input_rate_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Input-rate matrix Hd of the internal states' equations.
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hd : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Hd = numpy.zeros((0,) + shape)
+    _Hd = numpy.moveaxis(_Hd.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Hd
+
+
+def internal_states_at_rest(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """The internal states at the static equilibrium (the linear model's operating point).
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    w : numpy.ndarray, shape (..., 0)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _w = numpy.zeros((0,) + shape)
+    _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
+    return _w
+
+
+def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -227,6 +544,8 @@ def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -260,7 +579,7 @@ def state_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=1
     return _A
 
 
-def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -277,6 +596,8 @@ def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -304,7 +625,7 @@ def state_input_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
     return _B
 
 
-def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -321,6 +642,8 @@ def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -350,7 +673,7 @@ def output_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=
     return _C
 
 
-def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -367,6 +690,8 @@ def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -391,7 +716,7 @@ def feedthrough_matrix(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0
     return _D
 
 
-def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -408,6 +733,8 @@ def state_space(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -656,7 +983,41 @@ def outputs(state, inputs, input_rates, *, M1=2500.0, M2=320.0, K1=80000.0, K2=5
     return _y
 
 
-def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def static_equilibrium(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+    """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _coordinates = numpy.zeros((2,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((2,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -673,6 +1034,8 @@ def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -701,7 +1064,7 @@ def tf_den(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
     return _den
 
 
-def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0):
+def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -718,6 +1081,8 @@ def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
         suspension damping constant [N*s/m]
     B2 : float or array_like, default 15020.0
         wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -770,3 +1135,210 @@ def tf_num(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0
     _num[47] = _c29
     _num = numpy.moveaxis(_num.reshape((5, 2, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+def impedance_matrices(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 2, 2)
+    C : numpy.ndarray, shape (..., 2, 2)
+    K : numpy.ndarray, shape (..., 2, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _c0 = -B1
+    _c2 = -K1
+    _M = numpy.zeros((4,) + shape)
+    _M[0] = M1
+    _M[3] = M2
+    _M = numpy.moveaxis(_M.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((4,) + shape)
+    _C[0] = B1
+    _C[1] = _c0
+    _C[2] = _c0
+    numpy.add(B1, B2, out=_C[3:4])
+    _C = numpy.moveaxis(_C.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _K = numpy.zeros((4,) + shape)
+    _K[0] = K1
+    _K[1] = _c2
+    _K[2] = _c2
+    numpy.add(K1, K2, out=_K[3:4])
+    _K = numpy.moveaxis(_K.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _M, _C, _K
+
+
+def impedance_input_matrices(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 2, 2)
+    B1 : numpy.ndarray, shape (..., 2, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _B0 = numpy.zeros((4,) + shape)
+    _B0[0] = 1
+    _B0[2] = -1
+    _B0[3] = K2
+    _B0 = numpy.moveaxis(_B0.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _B1 = numpy.zeros((4,) + shape)
+    _B1[3] = B2
+    _B1 = numpy.moveaxis(_B1.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _B0, _B1
+
+
+def output_maps(*, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
+
+    Parameters
+    ----------
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 5, 2)
+    Cv : numpy.ndarray, shape (..., 5, 2)
+    Ca : numpy.ndarray, shape (..., 5, 2)
+    Du : numpy.ndarray, shape (..., 5, 2)
+    Dd : numpy.ndarray, shape (..., 5, 2)
+    """
+    M1 = numpy.asarray(M1, dtype=float)
+    M2 = numpy.asarray(M2, dtype=float)
+    K1 = numpy.asarray(K1, dtype=float)
+    K2 = numpy.asarray(K2, dtype=float)
+    B1 = numpy.asarray(B1, dtype=float)
+    B2 = numpy.asarray(B2, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(M1), numpy.shape(M2), numpy.shape(K1), numpy.shape(K2), numpy.shape(B1), numpy.shape(B2))
+    _Cq = numpy.zeros((10,) + shape)
+    _Cq[0] = 1
+    _Cq[3] = 1
+    _Cq[4] = 1
+    _Cq[5] = -1
+    _Cq[7] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((10,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((10,) + shape)
+    _Ca[8] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((10,) + shape)
+    _Du[7] = -1
+    _Du = numpy.moveaxis(_Du.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((10,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_bus' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_bus' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    M1 : float or array_like, default 2500.0
+        body mass (a quarter of the bus) [kg]
+    M2 : float or array_like, default 320.0
+        suspension (axle and wheel) mass [kg]
+    K1 : float or array_like, default 80000.0
+        suspension spring constant [N/m]
+    K2 : float or array_like, default 500000.0
+        wheel and tyre spring constant [N/m]
+    B1 : float or array_like, default 350.0
+        suspension damping constant [N*s/m]
+    B2 : float or array_like, default 15020.0
+        wheel and tyre damping constant [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(M1=M1, M2=M2, K1=K1, K2=K2, B1=B1, B2=B2, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(M1=M1, M2=M2, K1=K1, K2=K2, B1=B1, B2=B2, equilibrium=equilibrium)

@@ -2,7 +2,7 @@
 # model-sha256: 81744f72649845cfc99f5afc4596d136109f3aa70c5b58349be77a2a020fa578
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: a2d0e42b5b97d93a8eeae81df3cf1ed314f3d674d2330a13a67313c5a92ddf18
+# body-sha256: 6244b49023a13f9c9ec4d76fee58234a8196a9d5d30b64efe1e6897475c0b9b5
 """Generated numeric code for the model 'quarter_car': Quarter car (dual spring-mass-damper) on a road input.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -18,13 +18,18 @@ DEFAULTS = {'m_s': 227.0, 'm_u': 22.7, 'k_s': 81000.0, 'c_s': 7710.0, 'k_t': 350
 COORDINATES = ('z_s', 'z_u')
 INPUTS = ('z_r',)
 OUTPUTS = ('z_s', 'z_u', 'travel', 'tyre_deflection', 'body_acceleration')
+INTERNAL_STATES = ()
 STATES = ('z_s', 'z_u', 'z_s_dot', 'p_z_u')
 NONLINEAR_STATES = ('z_s', 'z_u', 'z_s_dot', 'z_u_dot')
 NUM_DEGREE = ((2,), (3,), (3,), (4,), (4,))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -41,6 +46,8 @@ def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -60,7 +67,7 @@ def mass_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c
     return _M
 
 
-def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -77,6 +84,8 @@ def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -99,7 +108,7 @@ def damping_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0
     return _C
 
 
-def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -116,6 +125,8 @@ def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -138,7 +149,7 @@ def stiffness_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000
     return _K
 
 
-def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -155,6 +166,8 @@ def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -173,7 +186,7 @@ def input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
     return _B0
 
 
-def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -190,6 +203,8 @@ def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=35000
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -208,7 +223,309 @@ def input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=35000
     return _B1
 
 
-def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def state_coupling_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Coupling Kw of the internal states into the coordinates' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Kw : numpy.ndarray, shape (..., 2, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Kw = numpy.zeros((0,) + shape)
+    _Kw = numpy.moveaxis(_Kw.reshape((2, 0) + shape), (0, 1), (-2, -1))
+    return _Kw
+
+
+def state_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Rate matrix E of the internal states' first-order equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    E : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _E = numpy.zeros((0,) + shape)
+    _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _E
+
+
+def state_coordinate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Coordinate matrix Gq of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gq : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Gq = numpy.zeros((0,) + shape)
+    _Gq = numpy.moveaxis(_Gq.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Gq
+
+
+def state_velocity_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Velocity matrix Gv of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gv : numpy.ndarray, shape (..., 0, 2)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Gv = numpy.zeros((0,) + shape)
+    _Gv = numpy.moveaxis(_Gv.reshape((0, 2) + shape), (0, 1), (-2, -1))
+    return _Gv
+
+
+def state_self_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Matrix Gw of the internal states in their own equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gw : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Gw = numpy.zeros((0,) + shape)
+    _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _Gw
+
+
+def state_equation_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Input matrix Hu of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hu : numpy.ndarray, shape (..., 0, 1)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Hu = numpy.zeros((0,) + shape)
+    _Hu = numpy.moveaxis(_Hu.reshape((0, 1) + shape), (0, 1), (-2, -1))
+    return _Hu
+
+
+def state_equation_input_rate_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Input-rate matrix Hd of the internal states' equations.
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hd : numpy.ndarray, shape (..., 0, 1)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Hd = numpy.zeros((0,) + shape)
+    _Hd = numpy.moveaxis(_Hd.reshape((0, 1) + shape), (0, 1), (-2, -1))
+    return _Hd
+
+
+def internal_states_at_rest(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """The internal states at the static equilibrium (the linear model's operating point).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    w : numpy.ndarray, shape (..., 0)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _w = numpy.zeros((0,) + shape)
+    _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
+    return _w
+
+
+def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -225,6 +542,8 @@ def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -258,7 +577,7 @@ def state_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, 
     return _A
 
 
-def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -275,6 +594,8 @@ def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -300,7 +621,7 @@ def state_input_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
     return _B
 
 
-def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -317,6 +638,8 @@ def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0,
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -346,7 +669,7 @@ def output_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0,
     return _C
 
 
-def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -363,6 +686,8 @@ def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -386,7 +711,7 @@ def feedthrough_matrix(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=3500
     return _D
 
 
-def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -403,6 +728,8 @@ def state_space(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -642,7 +969,41 @@ def outputs(state, inputs, input_rates, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s
     return _y
 
 
-def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def static_equilibrium(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+    """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 2)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _coordinates = numpy.zeros((2,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((2,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -659,6 +1020,8 @@ def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -687,7 +1050,7 @@ def tf_den(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
     return _den
 
 
-def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0):
+def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -704,6 +1067,8 @@ def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
         tyre vertical stiffness [N/m]
     c_t : float or array_like, default 0.0
         tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -744,3 +1109,208 @@ def tf_num(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.
     _num[22] = _c28
     _num = numpy.moveaxis(_num.reshape((5, 1, 5) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+def impedance_matrices(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 2, 2)
+    C : numpy.ndarray, shape (..., 2, 2)
+    K : numpy.ndarray, shape (..., 2, 2)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _c0 = -c_s
+    _c2 = -k_s
+    _M = numpy.zeros((4,) + shape)
+    _M[0] = m_s
+    _M[3] = m_u
+    _M = numpy.moveaxis(_M.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((4,) + shape)
+    _C[0] = c_s
+    _C[1] = _c0
+    _C[2] = _c0
+    numpy.add(c_s, c_t, out=_C[3:4])
+    _C = numpy.moveaxis(_C.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    _K = numpy.zeros((4,) + shape)
+    _K[0] = k_s
+    _K[1] = _c2
+    _K[2] = _c2
+    numpy.add(k_s, k_t, out=_K[3:4])
+    _K = numpy.moveaxis(_K.reshape((2, 2) + shape), (0, 1), (-2, -1))
+    return _M, _C, _K
+
+
+def impedance_input_matrices(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 2, 1)
+    B1 : numpy.ndarray, shape (..., 2, 1)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _B0 = numpy.zeros((2,) + shape)
+    _B0[1] = k_t
+    _B0 = numpy.moveaxis(_B0.reshape((2, 1) + shape), (0, 1), (-2, -1))
+    _B1 = numpy.zeros((2,) + shape)
+    _B1[1] = c_t
+    _B1 = numpy.moveaxis(_B1.reshape((2, 1) + shape), (0, 1), (-2, -1))
+    return _B0, _B1
+
+
+def output_maps(*, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
+
+    Parameters
+    ----------
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 5, 2)
+    Cv : numpy.ndarray, shape (..., 5, 2)
+    Ca : numpy.ndarray, shape (..., 5, 2)
+    Du : numpy.ndarray, shape (..., 5, 1)
+    Dd : numpy.ndarray, shape (..., 5, 1)
+    """
+    m_s = numpy.asarray(m_s, dtype=float)
+    m_u = numpy.asarray(m_u, dtype=float)
+    k_s = numpy.asarray(k_s, dtype=float)
+    c_s = numpy.asarray(c_s, dtype=float)
+    k_t = numpy.asarray(k_t, dtype=float)
+    c_t = numpy.asarray(c_t, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(m_u), numpy.shape(k_s), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t))
+    _Cq = numpy.zeros((10,) + shape)
+    _Cq[0] = 1
+    _Cq[3] = 1
+    _Cq[4] = 1
+    _Cq[5] = -1
+    _Cq[7] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((10,) + shape)
+    _Cv = numpy.moveaxis(_Cv.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((10,) + shape)
+    _Ca[8] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((5, 2) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((5,) + shape)
+    _Du[3] = -1
+    _Du = numpy.moveaxis(_Du.reshape((5, 1) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((5,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((5, 1) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_car' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'quarter_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m_s : float or array_like, default 227.0
+        sprung mass (a quarter of the body) [kg]
+    m_u : float or array_like, default 22.7
+        unsprung mass (wheel, tyre, brake, part of the suspension) [kg]
+    k_s : float or array_like, default 81000.0
+        suspension spring rate [N/m]
+    c_s : float or array_like, default 7710.0
+        suspension damping coefficient [N*s/m]
+    k_t : float or array_like, default 350000.0
+        tyre vertical stiffness [N/m]
+    c_t : float or array_like, default 0.0
+        tyre damping coefficient [N*s/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m_s=m_s, m_u=m_u, k_s=k_s, c_s=c_s, k_t=k_t, c_t=c_t, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m_s=m_s, m_u=m_u, k_s=k_s, c_s=c_s, k_t=k_t, c_t=c_t, equilibrium=equilibrium)

@@ -2,7 +2,7 @@
 # model-sha256: 6f3ee13d29149238acb82400d7e34e92d3f2f8dda08b126f8361ad7acbca8efd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 7f01c6f4140faeb63ee1f3ebf57c0a361afab6ece850dc119d17502c0213269c
+# body-sha256: eac77b5a15d0c24b68a0adc1b34a605df1f1cf9b089a9f58e11b2beda635ccd0
 """Generated numeric code for the model 'smd': Single spring-mass-damper driven by a force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -18,13 +18,18 @@ DEFAULTS = {'m': 1.0, 'c': 4.0, 'k': 400.0}
 COORDINATES = ('x',)
 INPUTS = ('F',)
 OUTPUTS = ('x', 'velocity', 'acceleration')
+INTERNAL_STATES = ()
 STATES = ('x', 'x_dot')
 NONLINEAR_STATES = ('x', 'x_dot')
 NUM_DEGREE = ((0,), (1,), (2,))
 OPERATING_POINT = 'closed form'
 
 
-def mass_matrix(*, m=1.0, c=4.0, k=400.0):
+
+class EquilibriumError(RuntimeError):
+    """No static equilibrium the model can rest in, for some parameter set."""
+
+def mass_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -35,6 +40,8 @@ def mass_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -50,7 +57,7 @@ def mass_matrix(*, m=1.0, c=4.0, k=400.0):
     return _M
 
 
-def damping_matrix(*, m=1.0, c=4.0, k=400.0):
+def damping_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -61,6 +68,8 @@ def damping_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -76,7 +85,7 @@ def damping_matrix(*, m=1.0, c=4.0, k=400.0):
     return _C
 
 
-def stiffness_matrix(*, m=1.0, c=4.0, k=400.0):
+def stiffness_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -87,6 +96,8 @@ def stiffness_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -102,7 +113,7 @@ def stiffness_matrix(*, m=1.0, c=4.0, k=400.0):
     return _K
 
 
-def input_matrix(*, m=1.0, c=4.0, k=400.0):
+def input_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -113,6 +124,8 @@ def input_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -128,7 +141,7 @@ def input_matrix(*, m=1.0, c=4.0, k=400.0):
     return _B0
 
 
-def input_rate_matrix(*, m=1.0, c=4.0, k=400.0):
+def input_rate_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -139,6 +152,8 @@ def input_rate_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -153,7 +168,237 @@ def input_rate_matrix(*, m=1.0, c=4.0, k=400.0):
     return _B1
 
 
-def state_matrix(*, m=1.0, c=4.0, k=400.0):
+def state_coupling_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Coupling Kw of the internal states into the coordinates' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Kw : numpy.ndarray, shape (..., 1, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Kw = numpy.zeros((0,) + shape)
+    _Kw = numpy.moveaxis(_Kw.reshape((1, 0) + shape), (0, 1), (-2, -1))
+    return _Kw
+
+
+def state_rate_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Rate matrix E of the internal states' first-order equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    E : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _E = numpy.zeros((0,) + shape)
+    _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _E
+
+
+def state_coordinate_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Coordinate matrix Gq of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gq : numpy.ndarray, shape (..., 0, 1)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Gq = numpy.zeros((0,) + shape)
+    _Gq = numpy.moveaxis(_Gq.reshape((0, 1) + shape), (0, 1), (-2, -1))
+    return _Gq
+
+
+def state_velocity_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Velocity matrix Gv of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gv : numpy.ndarray, shape (..., 0, 1)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Gv = numpy.zeros((0,) + shape)
+    _Gv = numpy.moveaxis(_Gv.reshape((0, 1) + shape), (0, 1), (-2, -1))
+    return _Gv
+
+
+def state_self_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Matrix Gw of the internal states in their own equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Gw : numpy.ndarray, shape (..., 0, 0)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Gw = numpy.zeros((0,) + shape)
+    _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
+    return _Gw
+
+
+def state_equation_input_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Input matrix Hu of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hu : numpy.ndarray, shape (..., 0, 1)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Hu = numpy.zeros((0,) + shape)
+    _Hu = numpy.moveaxis(_Hu.reshape((0, 1) + shape), (0, 1), (-2, -1))
+    return _Hu
+
+
+def state_equation_input_rate_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Input-rate matrix Hd of the internal states' equations.
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Hd : numpy.ndarray, shape (..., 0, 1)
+
+    M q'' + C q' + K q + Kw w = B0 u + B1 u' and E w' = Gq q + Gv q' + Gw w + Hu u + Hd u'.
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Hd = numpy.zeros((0,) + shape)
+    _Hd = numpy.moveaxis(_Hd.reshape((0, 1) + shape), (0, 1), (-2, -1))
+    return _Hd
+
+
+def internal_states_at_rest(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """The internal states at the static equilibrium (the linear model's operating point).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    w : numpy.ndarray, shape (..., 0)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _w = numpy.zeros((0,) + shape)
+    _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
+    return _w
+
+
+def state_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -164,6 +409,8 @@ def state_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -182,7 +429,7 @@ def state_matrix(*, m=1.0, c=4.0, k=400.0):
     return _A
 
 
-def state_input_matrix(*, m=1.0, c=4.0, k=400.0):
+def state_input_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -193,6 +440,8 @@ def state_input_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -209,7 +458,7 @@ def state_input_matrix(*, m=1.0, c=4.0, k=400.0):
     return _B
 
 
-def output_matrix(*, m=1.0, c=4.0, k=400.0):
+def output_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -220,6 +469,8 @@ def output_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -239,7 +490,7 @@ def output_matrix(*, m=1.0, c=4.0, k=400.0):
     return _C
 
 
-def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0):
+def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -250,6 +501,8 @@ def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -266,7 +519,7 @@ def feedthrough_matrix(*, m=1.0, c=4.0, k=400.0):
     return _D
 
 
-def state_space(*, m=1.0, c=4.0, k=400.0):
+def state_space(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -277,6 +530,8 @@ def state_space(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -437,7 +692,32 @@ def outputs(state, inputs, input_rates, *, m=1.0, c=4.0, k=400.0):
     return _y
 
 
-def tf_den(*, m=1.0, c=4.0, k=400.0):
+def static_equilibrium(*, m=1.0, c=4.0, k=400.0):
+    """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+
+    Returns
+    -------
+    coordinates : numpy.ndarray, shape (..., 1)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _coordinates = numpy.zeros((1,) + shape)
+    _coordinates = numpy.moveaxis(_coordinates.reshape((1,) + shape), (0,), (-1,))
+    return _coordinates
+
+
+def tf_den(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -448,6 +728,8 @@ def tf_den(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -465,7 +747,7 @@ def tf_den(*, m=1.0, c=4.0, k=400.0):
     return _den
 
 
-def tf_num(*, m=1.0, c=4.0, k=400.0):
+def tf_num(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -476,6 +758,8 @@ def tf_num(*, m=1.0, c=4.0, k=400.0):
         viscous damping coefficient [N*s/m]
     k : float or array_like, default 400.0
         spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
 
     Returns
     -------
@@ -493,3 +777,161 @@ def tf_num(*, m=1.0, c=4.0, k=400.0):
     _num[6] = 1
     _num = numpy.moveaxis(_num.reshape((3, 1, 3) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
+
+
+def impedance_matrices(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    M : numpy.ndarray, shape (..., 1, 1)
+    C : numpy.ndarray, shape (..., 1, 1)
+    K : numpy.ndarray, shape (..., 1, 1)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _M = numpy.zeros((1,) + shape)
+    _M[0] = m
+    _M = numpy.moveaxis(_M.reshape((1, 1) + shape), (0, 1), (-2, -1))
+    _C = numpy.zeros((1,) + shape)
+    _C[0] = c
+    _C = numpy.moveaxis(_C.reshape((1, 1) + shape), (0, 1), (-2, -1))
+    _K = numpy.zeros((1,) + shape)
+    _K[0] = k
+    _K = numpy.moveaxis(_K.reshape((1, 1) + shape), (0, 1), (-2, -1))
+    return _M, _C, _K
+
+
+def impedance_input_matrices(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    B0 : numpy.ndarray, shape (..., 1, 1)
+    B1 : numpy.ndarray, shape (..., 1, 1)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _B0 = numpy.zeros((1,) + shape)
+    _B0[0] = 1
+    _B0 = numpy.moveaxis(_B0.reshape((1, 1) + shape), (0, 1), (-2, -1))
+    _B1 = numpy.zeros((1,) + shape)
+    _B1 = numpy.moveaxis(_B1.reshape((1, 1) + shape), (0, 1), (-2, -1))
+    return _B0, _B1
+
+
+def output_maps(*, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
+
+    Parameters
+    ----------
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    Cq : numpy.ndarray, shape (..., 3, 1)
+    Cv : numpy.ndarray, shape (..., 3, 1)
+    Ca : numpy.ndarray, shape (..., 3, 1)
+    Du : numpy.ndarray, shape (..., 3, 1)
+    Dd : numpy.ndarray, shape (..., 3, 1)
+    """
+    m = numpy.asarray(m, dtype=float)
+    c = numpy.asarray(c, dtype=float)
+    k = numpy.asarray(k, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(c), numpy.shape(k))
+    _Cq = numpy.zeros((3,) + shape)
+    _Cq[0] = 1
+    _Cq = numpy.moveaxis(_Cq.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Cv = numpy.zeros((3,) + shape)
+    _Cv[1] = 1
+    _Cv = numpy.moveaxis(_Cv.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Ca = numpy.zeros((3,) + shape)
+    _Ca[2] = 1
+    _Ca = numpy.moveaxis(_Ca.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Du = numpy.zeros((3,) + shape)
+    _Du = numpy.moveaxis(_Du.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    _Dd = numpy.zeros((3,) + shape)
+    _Dd = numpy.moveaxis(_Dd.reshape((3, 1) + shape), (0, 1), (-2, -1))
+    return _Cq, _Cv, _Ca, _Du, _Dd
+
+
+
+def static_residual(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'smd' has its static equilibrium in closed form, so it has no static_residual; call static_equilibrium() for the operating point.")
+
+
+def static_jacobian(coordinates, **params):
+    """Not generated: the static equilibrium of this model is in closed form.
+
+    Raises
+    ------
+    ValueError
+        Always, saying why.
+    """
+    raise ValueError("model 'smd' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def tf_pair(output, input, *, m=1.0, c=4.0, k=400.0, equilibrium=None):
+    """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
+
+    Parameters
+    ----------
+    output, input : str
+        Names as in OUTPUTS and INPUTS.
+    m : float or array_like, default 1.0
+        mass [kg]
+    c : float or array_like, default 4.0
+        viscous damping coefficient [N*s/m]
+    k : float or array_like, default 400.0
+        spring rate [N/m]
+    equilibrium : array_like, optional
+        Not used: the operating point is in closed form (see static_equilibrium).
+
+    Returns
+    -------
+    (num, den) : tuple of numpy.ndarray
+        Highest power of s first; num zero-padded to the denominator's length.
+    """
+    _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
+    num = tf_num(m=m, c=c, k=k, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, c=c, k=k, equilibrium=equilibrium)

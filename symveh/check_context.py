@@ -13,12 +13,12 @@ from types import ModuleType
 from typing import Any
 
 from symveh import numeric
-from symveh.codegen.files import load_generated
 from symveh.derivation import Derivation, derive
 from symveh.handling.derivatives import handling_model
 from symveh.handling.steady import steady_forms
 from symveh.loader import load_model
 from symveh.model import Model
+from symveh.numeric.loader import load_generated
 
 
 class CheckContext:

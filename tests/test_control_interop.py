@@ -14,9 +14,9 @@ from symveh.analysis.nonlinear_system import nonlinear_system, rate_inputs, rest
 from symveh.analysis.results import time_traces
 from symveh.analysis.roads import Bump, Sine, Step
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
-from symveh.codegen.files import load_generated
 from symveh.handling.systems import handling_state_space
 from symveh.handling.transient import step_steer
+from symveh.numeric.loader import load_generated
 from tests.conftest import ROOT
 
 FT, LBF, SLUG, DEG = 0.3048, 4.4482216152605, 14.593902937206, np.pi / 180

@@ -22,9 +22,9 @@ from symveh import derive, load_model, numeric
 from symveh.analysis.roads import Step
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
 from symveh.checks import run_checks
-from symveh.codegen.files import _exec_module
 from symveh.codegen.numpy_module import render_module
 from symveh.errors import SymvehError
+from symveh.numeric.loader import module_from_source
 from symveh.transfer import s, state_space_transfer
 
 MAXWELL = '''
@@ -215,8 +215,8 @@ def test_maxwell_numbers_modes_and_step_response(maxwell):
 
 def test_maxwell_generated_code_on_both_transfer_function_routes(maxwell):
     d = derive(maxwell)
-    expanded = _exec_module("maxwell_expanded", render_module(d, expanded_tf=True), "<expanded>")
-    minors = _exec_module("maxwell_minors", render_module(d, expanded_tf=False), "<minors>")
+    expanded = module_from_source("maxwell_expanded", render_module(d, expanded_tf=True), "<expanded>")
+    minors = module_from_source("maxwell_minors", render_module(d, expanded_tf=False), "<minors>")
     assert expanded.NONLINEAR_STATES == ("x", "x_dot", "w") and expanded.INTERNAL_STATES == ("w",)
     params = {"m": np.array([10.0, 20.0]), "k1": 1000.0, "k": np.array([4000.0, 3000.0]), "c": 200.0}
     assert np.allclose(expanded.tf_den(**params), minors.tf_den(**params), rtol=1e-13)
@@ -269,7 +269,7 @@ def test_a_state_at_rest_away_from_the_origin(tmp_path):
     assert d.agreement.agree and d.linear.exact
     assert d.linear.operating_point == {sym.q[0]: x0, sym.w[0]: x0}
     assert d.linear.K == sp.Matrix([[p["k"] + p["k1"]]]) and d.linear.Gw == sp.Matrix([[-p["k"]]])
-    from symveh.codegen.files import load_generated
+    from symveh.numeric.loader import load_generated
 
     assert load_generated(model).internal_states_at_rest()[0] == pytest.approx(-10.0 * 9.81 / 1000.0, rel=1e-14)
 
@@ -434,7 +434,7 @@ def test_bouc_wen_linearizes_to_its_initial_stiffness(bouc_wen):
 
 def test_bouc_wen_generated_jacobian_and_hysteresis(bouc_wen):
     from symveh.analysis.roads import Sine
-    from symveh.codegen.files import load_generated
+    from symveh.numeric.loader import load_generated
 
     mod = load_generated(bouc_wen)
     x0 = np.array([0.01, -0.3, 0.004])
@@ -504,7 +504,7 @@ def heavy(folder):
 
 def test_internal_states_at_a_numerically_solved_equilibrium(heavy):
     from symveh import equilibrium
-    from symveh.codegen.files import load_generated
+    from symveh.numeric.loader import load_generated
 
     d = derive(heavy)
     assert d.linear.numeric_equilibrium and len(d.linear.equilibrium_symbols) == 2

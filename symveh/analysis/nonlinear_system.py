@@ -29,10 +29,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 import sympy as sp
 
-from symveh.codegen.files import load_generated
 from symveh.derivation import derive
 from symveh.model import Model, t
 from symveh.numeric import parameter_values
+from symveh.numeric.loader import load_generated
 
 if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
     import control
@@ -41,11 +41,13 @@ if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
 def rate_inputs(model: Model) -> tuple[str, ...]:
     """Names of the inputs whose time derivative enters the equations or the outputs.
 
-    Read from the Newton form and the output expressions (structurally: a rate
-    multiplied by a parameter that happens to be zero still counts).
+    Read from the Newton form, the internal states' first-order equations and
+    the output expressions (structurally: a rate multiplied by a parameter that
+    happens to be zero still counts).
     """
     d = derive(model)
-    exprs = [*d.newton.forcing, *d.newton.mass_matrix, *(y.expr for y in model.outputs)]
+    exprs = [*d.newton.forcing, *d.newton.mass_matrix, *(y.expr for y in model.outputs),
+             *(eq.residual for eq in model.first_order)]
     needed = []
     for u in model.inputs:
         rate = u.function.diff(t)
@@ -55,12 +57,12 @@ def rate_inputs(model: Model) -> tuple[str, ...]:
 
 
 def rest_state(model: Model, params: Mapping[str, float | str] | None = None) -> np.ndarray:
-    """The state ``[q, q']`` at rest at the static equilibrium (the origin for models measured from it)."""
+    """The state ``[q, q', w]`` at rest at the static equilibrium (the origin for models measured from it)."""
     mod = load_generated(model)
     values = parameter_values(model, params)
     n = len(model.coordinates)
-    q = mod.static_equilibrium(**values) if hasattr(mod, "static_equilibrium") else np.zeros(n)
-    return np.concatenate([np.asarray(q, dtype=float), np.zeros(n)])
+    rest = np.asarray(mod.static_equilibrium(**values), dtype=float)  # coordinates, then internal states
+    return np.concatenate([rest[:n], np.zeros(n), rest[n:]])
 
 
 def nonlinear_system(model: Model, params: Mapping[str, float | str] | None = None,
@@ -80,7 +82,7 @@ def nonlinear_system(model: Model, params: Mapping[str, float | str] | None = No
     Returns
     -------
     control.NonlinearIOSystem
-        ``dt=0``; states ``[q, q']`` named as the generated module's
+        ``dt=0``; states ``[q, q', w]`` (``w`` the internal states, if any) named as the generated module's
         ``NONLINEAR_STATES`` (``z_s``, ``z_u``, ``z_s_dot``, ``z_u_dot``), absolute
         values; inputs the model's followed by ``<input>_dot`` for every input
         whose rate enters (see :func:`rate_inputs` and the module notes);

@@ -53,7 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _version() -> str:
-    from symveh import __version__
+    from symveh.version import __version__
 
     return __version__
 
