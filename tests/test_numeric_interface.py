@@ -6,6 +6,7 @@ import ast
 import importlib.util
 import inspect
 import textwrap
+from collections.abc import Mapping
 
 import numpy as np
 import pytest
@@ -241,10 +242,11 @@ def test_a_parameter_set_converts_units_quantities_and_arrays_once(qc):
     assert p.scalar("m_s") == pytest.approx(500 * 0.45359237, rel=1e-12)
     assert p.scalar("k_s") == pytest.approx(462 * 4.4482216152605 / 0.0254, rel=1e-12)
     assert p.shape == (2, 3) and p.is_batch and p.model is qc
-    assert list(p.values) == [q.name for q in qc.params]  # every parameter, declared order
-    assert dict(**p) == dict(p.values) and p["c_t"] == qc.defaults["c_t"]
+    assert list(p.si) == list(p) == [q.name for q in qc.params]  # every parameter, declared order
+    assert dict(**p) == dict(p.si) and p["c_t"] == qc.defaults["c_t"]
+    assert isinstance(p, Mapping) and len(list(p.values())) == len(qc.params)
     with pytest.raises(ValueError):
-        p.values["c_s"][0] = 1.0  # frozen: arrays are read-only copies
+        p.si["c_s"][0] = 1.0  # frozen: arrays are read-only copies
     with pytest.raises(SymvehError, match="c_s has 3 values here"):
         p.scalar("c_s")
     with pytest.raises(SymvehError, match="modes needs one parameter set, but c_s, k_t are arrays"):

@@ -48,7 +48,7 @@ def coefficients(
     j, k = model.input_index(input), model.output_index(output)
     pset = ParameterSet.of(model, params)
     mod = load_generated(model)
-    num, den = mod.tf_pair(output, input, **pset.values)
+    num, den = mod.tf_pair(output, input, **pset.si)
     num, den = np.asarray(num, dtype=float), np.asarray(den, dtype=float)
     degree = mod.NUM_DEGREE[k][j]
     return num[..., num.shape[-1] - degree - 1:], den

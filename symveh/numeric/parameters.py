@@ -74,20 +74,20 @@ def _check(param: Param, value: float | np.ndarray, raw: object) -> None:
 
 
 @dataclass(frozen=True, eq=False)  # identity: values may be arrays
-class ParameterSet:
+class ParameterSet(Mapping):
     """A model's parameter values in SI, validated once; array values make a batch of designs.
 
-    Build one with :meth:`of`.  It reads like a mapping of names to values
-    (``pset["m_s"]``, ``pset.keys()``, ``pset.items()``, ``**pset``), so it
+    Build one with :meth:`of`.  It is a read-only mapping of names to SI values
+    (``pset["m_s"]``, ``pset.keys()``, ``pset.values()``, ``**pset``), so it
     goes wherever keyword parameters go (``mod.state_space(**pset)``).
 
     Attributes
     ----------
     model : Model
         The model the values belong to.
-    values : mapping
+    si : mapping
         Name -> SI value (float, or a read-only array for a batch), every
-        parameter in the model's declared order.
+        parameter in the model's declared order (the set itself reads the same).
     shape : tuple of int
         Broadcast shape of the batch (``()`` for one design).
 
@@ -100,7 +100,7 @@ class ParameterSet:
     """
 
     model: Model
-    values: Mapping[str, float | np.ndarray] = field(repr=False)
+    si: Mapping[str, float | np.ndarray] = field(repr=False)
     shape: tuple[int, ...]
 
     @classmethod
@@ -129,7 +129,7 @@ class ParameterSet:
         if isinstance(overrides, ParameterSet):
             if overrides.model is model:
                 return overrides
-            overrides = overrides.values
+            overrides = overrides.si
         values: dict[str, float | np.ndarray] = dict(model.defaults)
         for name, raw in (overrides or {}).items():
             param = model.param(name)
@@ -153,11 +153,11 @@ class ParameterSet:
 
     def single(self, purpose: str) -> dict[str, float]:
         """Every value as a float, for a computation on one design (``purpose`` names it in the error)."""
-        batch = [k for k, v in self.values.items() if np.size(v) != 1]
+        batch = [k for k, v in self.si.items() if np.size(v) != 1]
         if batch:
             raise SymvehError(f"{purpose} needs one parameter set, but {', '.join(batch)} "
                               f"{'is an array' if len(batch) == 1 else 'are arrays'}; give single values.")
-        return {k: float(np.reshape(v, ())) for k, v in self.values.items()}
+        return {k: float(np.reshape(v, ())) for k, v in self.si.items()}
 
     @property
     def is_batch(self) -> bool:
@@ -166,27 +166,22 @@ class ParameterSet:
 
     def __getitem__(self, name: str) -> float | np.ndarray:
         try:
-            return self.values[name]
+            return self.si[name]
         except KeyError:
             self.model.param(name)  # raises the "unknown parameter" error
             raise
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self.values)
+        return iter(self.si)
 
     def __len__(self) -> int:
-        return len(self.values)
+        return len(self.si)
 
     def __contains__(self, name: object) -> bool:
-        return name in self.values
+        return name in self.si
 
-    def keys(self):
-        """Parameter names in declared order."""
-        return self.values.keys()
-
-    def items(self):
-        """``(name, SI value)`` pairs in declared order."""
-        return self.values.items()
+    __eq__ = object.__eq__  # identity, as the dataclass says: values may be arrays
+    __hash__ = object.__hash__
 
 
 def parameter_values(model: Model, overrides: Overrides | ParameterSet | None = None) -> dict[str, float]:
@@ -212,7 +207,7 @@ def parameter_values(model: Model, overrides: Overrides | ParameterSet | None = 
         Unknown name, malformed value, wrong dimension, or a value that breaks
         the parameter's constraint (a negative mass).
     """
-    return dict(ParameterSet.of(model, overrides).values)
+    return dict(ParameterSet.of(model, overrides).si)
 
 
 def parse_settings(model: Model, settings: Iterable[str]) -> dict[str, float]:

@@ -23,7 +23,7 @@ def state_space_matrices(
     model: Model, params: Overrides | ParameterSet | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(A, B, C, D)`` as numpy arrays at a parameter set (batched over parameter arrays)."""
-    return load_generated(model).state_space(**ParameterSet.of(model, params).values)
+    return load_generated(model).state_space(**ParameterSet.of(model, params).si)
 
 
 def state_space(model: Model, params: Overrides | ParameterSet | None = None) -> control.StateSpace:
