@@ -60,8 +60,9 @@ def handling_state_space(
     """
     import control
 
-    if params and "V" in params:
-        raise SymvehError("the speed is the argument speed; remove V from params.")
+    speed_name = model.roles.speed.name if model.roles.speed is not None else None
+    if params and speed_name in params:
+        raise SymvehError(f"the speed is the argument speed; remove {speed_name} from params.")
     V = to_si(speed, "m/s", "speed") if isinstance(speed, str) else float(speed)
     h = handling_model(model)
     A, B, C, D = two_state_matrices(model, V, params, convention)

@@ -63,6 +63,8 @@ class StepSteer(TimeResultMixin):
     states : numpy.ndarray or None, shape (len(t), 2)
         ``beta`` [rad] and ``r`` [rad/s].
     model : str
+    steer : str
+        Name of the steer input (the model's declared steer role).
     """
 
     V: float
@@ -73,6 +75,7 @@ class StepSteer(TimeResultMixin):
     delta: float = float("nan")
     states: np.ndarray | None = None
     model: str = ""
+    steer: str = "delta"
 
     def signals(self) -> TimeSignals:
         """Every signal with its name and unit (the source of the conversions)."""
@@ -81,7 +84,7 @@ class StepSteer(TimeResultMixin):
         u = np.full((self.t.size, 1), self.delta)
         label = f"V = {self.V:g} m/s"
         return TimeSignals(
-            self.t, y, names, tuple(self.units.get(n, "") for n in names), u, ("delta",), ("rad",),
+            self.t, y, names, tuple(self.units.get(n, "") for n in names), u, (self.steer,), ("rad",),
             self.states, ("beta", "r"), ("rad", "rad/s"),
             f"{self.model or 'handling'}: step steer {np.degrees(self.delta):g} deg at {label}", self.model,
             (label,),
@@ -119,7 +122,8 @@ def step_steer(
         for k in range(1, t.size):
             x[k] = Ad @ x[k - 1] + Bd
         y = x @ C.T + D[:, j] * delta
-        runs.append(StepSteer(float(V), t, dict(zip(h.outputs, y.T)), convention, units, float(delta), x, model.name))
+        runs.append(StepSteer(float(V), t, dict(zip(h.outputs, y.T)), convention, units, float(delta), x, model.name,
+                              model.roles.steer))
     return runs
 
 
