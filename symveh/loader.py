@@ -8,6 +8,7 @@ wheel installs beside the package.
 from __future__ import annotations
 
 import importlib.util
+import re
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -16,6 +17,9 @@ from symveh.errors import SymvehError
 from symveh.model import Model
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
+
+#: What a built-in model name may be: the stem of a Python file that is also a module name.
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,99}")
 
 
 def package_root() -> Path:
@@ -60,22 +64,50 @@ def is_path_like(spec: str) -> bool:
     return spec.endswith(".py") or "/" in spec or "\\" in spec
 
 
-def model_path(spec: str, root: Path | None = None) -> Path:
-    """Resolve a model argument (name or path) to its file."""
+def model_path(spec: str, root: Path | None = None, fallback: bool | None = None) -> Path:
+    """Resolve a model argument (name or path) to its file.
+
+    Parameters
+    ----------
+    spec : str
+        A built-in name or a path to a model file.
+    root : Path, optional
+        The project folder whose ``models/`` holds built-in names (default: see :func:`find_root`).
+    fallback : bool, optional
+        Whether a name missing from ``root/models`` may come from the installed
+        package's own ``models/``.  Default: only when no ``root`` is given, so
+        an explicit root (``--root``) is never left.
+    """
     if is_path_like(spec):
-        path = Path(spec).expanduser().resolve()
-        if not path.is_file():
-            raise SymvehError(f"model file {spec} does not exist; check the path.")
-        return path
-    for base in dict.fromkeys([root or find_root(), package_root()]):
-        path = base / "models" / f"{spec}.py"
+        path = Path(spec).expanduser()
+        try:
+            if not path.is_file():
+                raise SymvehError(f"model file {_short(spec)} does not exist or is not a file; check the path.")
+            return path.resolve()
+        except OSError as exc:  # a name too long, a loop of links, no permission
+            raise SymvehError(f"model file {_short(spec)} cannot be read ({exc.strerror}); check the path.") from None
+    if not _NAME.fullmatch(spec):
+        raise SymvehError(f"model name {_short(spec)!r} is not a model name (letters, digits and _, at most 100); "
+                          "give a built-in name or a path to a model file.")
+    if fallback is None:
+        fallback = root is None
+    base = root or find_root()
+    for folder in dict.fromkeys([base, package_root()] if fallback else [base]):
+        path = folder / "models" / f"{spec}.py"
         if path.is_file():
             return path
-    known = ", ".join(builtin_names(root or find_root()))
-    raise SymvehError(f"unknown model {spec!r}; built-in models are: {known} (or give a path to a model file).")
+    known = ", ".join(builtin_names(base))
+    where = "" if fallback else f" in {base / 'models'}"
+    raise SymvehError(f"unknown model {spec!r}{where}; its models are: {known or 'none'} (or give a path to a model file).")
 
 
-def load_model(spec: str | Path, root: Path | None = None) -> Model:
+def _short(text: str, limit: int = 60) -> str:
+    """``text`` cut to ``limit`` characters, so an error message stays one readable line."""
+    text = text.replace("\n", " ")
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def load_model(spec: str | Path, root: Path | None = None, fallback: bool | None = None) -> Model:
     """Load a model by built-in name or by path to a model file.
 
     Parameters
@@ -84,20 +116,31 @@ def load_model(spec: str | Path, root: Path | None = None) -> Model:
         ``"quarter_car"`` or ``"./my_car.py"``.
     root : Path, optional
         Project root to look for built-in names in (default: see :func:`find_root`).
+    fallback : bool, optional
+        Whether a name may come from the installed package when ``root`` lacks
+        it (default: only without ``root``; see :func:`model_path`).
 
     Returns
     -------
     Model
         The model, with its source text and path attached.
     """
-    path = model_path(str(spec), root)
-    return _load_file(str(path), path.stat().st_mtime_ns)
+    path = model_path(str(spec), root, fallback)
+    try:
+        mtime = path.stat().st_mtime_ns
+    except OSError as exc:
+        raise SymvehError(f"model file {path} cannot be read ({exc.strerror}); check the path.") from None
+    return _load_file(str(path), mtime)
 
 
 @lru_cache(maxsize=64)
 def _load_file(path_str: str, mtime_ns: int) -> Model:
     path = Path(path_str)
-    source = path.read_text()
+    try:
+        source = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        why = exc.strerror if isinstance(exc, OSError) else "it is not UTF-8 text"
+        raise SymvehError(f"model file {path} cannot be read ({why}); fix the file.") from None
     module_name = f"symveh_model_{path.stem}_{abs(hash(path_str))}"
     spec = importlib.util.spec_from_file_location(module_name, path)
     module = importlib.util.module_from_spec(spec)
@@ -107,12 +150,20 @@ def _load_file(path_str: str, mtime_ns: int) -> Model:
     except SymvehError:
         raise
     except Exception as exc:  # a user's file can fail in any way; say where
-        raise SymvehError(f"model file {path} failed to load ({type(exc).__name__}: {exc}); fix the file.") from exc
+        raise SymvehError(f"model file {path} failed to load ({type(exc).__name__}: {_short(str(exc), 200)}); "
+                          "fix the file.") from None
+    except BaseException as exc:  # sys.exit() or a raised KeyboardInterrupt must not end the command
+        raise SymvehError(f"model file {path} tried to end the process ({type(exc).__name__}) while loading; "
+                          "a model file only builds MODEL, remove the call.") from None
     finally:
         sys.modules.pop(module_name, None)
     model = getattr(module, "MODEL", None)
     if not isinstance(model, Model):
         raise SymvehError(f"model file {path} defines no MODEL; end it with MODEL = spec.build().")
+    if model.name != path.stem:
+        # generated/NAME.py is named after the model; another file declaring NAME would overwrite it.
+        raise SymvehError(f"model file {path} declares the model {model.name!r}, not {path.stem!r}; "
+                          f"name the file {model.name}.py or the model {path.stem!r}.")
     object.__setattr__(model, "source", source)
     object.__setattr__(model, "path", path)
     return model

@@ -106,7 +106,7 @@ BAD_INPUT = [
     (("show", "quarter_car", "--format", "pdf"), "invalid choice"),
     (("frobnicate",), "invalid choice"),
     (("report", "smd", "--no-checks", "--no-modes", "--no-transfer", "--output", "no_such_folder/smd.md"),
-     "cannot write the report to no_such_folder/smd.md: No such file"),
+     "the folder no_such_folder does not exist"),
 ]
 
 

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import csv
+import io
+import os
 from pathlib import Path
 
 import numpy as np
@@ -10,12 +12,11 @@ import numpy as np
 from symveh.errors import SymvehError
 
 
-def write_csv(path: str | Path, columns: dict[str, np.ndarray], units: dict[str, str] | None = None) -> Path:
-    """Write equal-length 1-D columns to ``path`` with a header ``name [unit]``.
+def render_csv(columns: dict[str, np.ndarray], units: dict[str, str] | None = None) -> str:
+    """The CSV text of equal-length 1-D columns with a header ``name [unit]``.
 
     Parameters
     ----------
-    path : str or Path
     columns : dict
         Column name -> 1-D array, all the same length.
     units : dict, optional
@@ -23,20 +24,42 @@ def write_csv(path: str | Path, columns: dict[str, np.ndarray], units: dict[str,
 
     Returns
     -------
-    Path
+    str
     """
-    path = Path(path)
     arrays = {k: np.asarray(v) for k, v in columns.items()}
     lengths = {a.shape for a in arrays.values()}
     if len(lengths) != 1 or len(next(iter(lengths))) != 1:
         raise SymvehError("CSV columns must be 1-D and of equal length; export one design at a time.")
     units = units or {}
     header = [f"{k} [{units[k]}]" if units.get(k) else k for k in arrays]
+    buffer = io.StringIO(newline="")
+    writer = csv.writer(buffer)
+    writer.writerow(header)
+    writer.writerows(zip(*(a.tolist() for a in arrays.values())))
+    return buffer.getvalue()
+
+
+def write_csv(path: str | Path, columns: dict[str, np.ndarray], units: dict[str, str] | None = None) -> Path:
+    """Write :func:`render_csv` of the columns to ``path`` whole: a temporary file renamed into place.
+
+    A failure (a full disk, a file-size limit) leaves no file and an
+    existing one untouched, never a CSV cut mid-row.
+
+    Returns
+    -------
+    Path
+    """
+    from symveh.codegen.files import write_temp
+
+    path = Path(path)
+    text = render_csv(columns, units)
     try:
-        with path.open("w", newline="") as fh:
-            writer = csv.writer(fh)
-            writer.writerow(header)
-            writer.writerows(zip(*(a.tolist() for a in arrays.values())))
+        tmp = write_temp(path, text)
+        try:
+            os.replace(tmp, path)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
     except OSError as exc:
         raise SymvehError(f"cannot write {path} ({exc.strerror}); give a writable path.") from None
     return path
@@ -60,3 +83,9 @@ def write_time_response(path: str | Path, response) -> Path:
     """CSV of a one-design time response: ``t``, the inputs, the outputs."""
     cols, units = time_response_columns(response)
     return write_csv(path, cols, units)
+
+
+def time_response_csv(response) -> str:
+    """:func:`render_csv` of a one-design time response: ``t``, the inputs, the outputs."""
+    cols, units = time_response_columns(response)
+    return render_csv(cols, units)

@@ -30,10 +30,37 @@ def _figure(rows: int, cols: int = 1, height: float = 2.2, width: float = 7.0):
 
 
 def save(fig: Figure, path: str | Path, dpi: int = 120) -> Path:
-    """Write ``fig`` to ``path`` (PNG unless the suffix says otherwise)."""
+    """Write ``fig`` to ``path`` whole, in the format its suffix names (``.png``, ``.pdf``, ``.svg``, ...).
+
+    The figure is rendered in memory and written through a temporary file
+    and a rename, so a failure leaves nothing; the file gets exactly the
+    name given.
+
+    Raises
+    ------
+    SymvehError
+        For a name without a known format suffix, or a path that cannot be written.
+    """
+    import io
+    import os
+
+    from symveh.codegen.files import write_temp
+
     path = Path(path)
+    fmt = path.suffix.lower().lstrip(".")
+    supported = fig.canvas.get_supported_filetypes()
+    if fmt not in supported:
+        raise SymvehError(f"cannot write a plot to {path}: {'.' + fmt if fmt else 'no suffix'} is not a plot format; "
+                          f"end the name in .png, .pdf or .svg.")
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format=fmt, dpi=dpi)
     try:
-        fig.savefig(path, dpi=dpi)
+        tmp = write_temp(path, buffer.getvalue())
+        try:
+            os.replace(tmp, path)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
     except OSError as exc:
         raise SymvehError(f"cannot write {path} ({exc.strerror}); give a writable path.") from None
     return path

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from symveh.cli.support import emit, load_model_arg
@@ -37,10 +39,39 @@ def angular_frequency(text: str, name: str) -> float:
     return 2 * np.pi * to_si(text, "Hz", name)
 
 
+def _refuse_overflow(response) -> None:
+    """Refuse a frequency range where the polynomials over- or underflow floating point.
+
+    Such a gain (0, or NaN from inf/inf) is an artefact, not a result.  An
+    infinite gain is kept: it is the exact answer at an undamped pole (the
+    JSON shows it as null with a reason).
+    """
+    mag = np.asarray(response.magnitude, dtype=float)
+    phase = np.asarray(response.phase_deg, dtype=float)
+    bad = np.isnan(mag) | np.isnan(phase) | (mag == 0) & np.any(mag != 0)
+    if bad.any():
+        first = int(np.argmax(bad))
+        top = response.f_hz[first - 1] if first > 0 else None
+        advice = f"give --f-max below {top:.4g} Hz" if top is not None else "give a lower --f-min and --f-max"
+        raise SymvehError(f"the gain overflows floating point from {response.f_hz[first]:.4g} Hz on "
+                          f"(the polynomials exceed 1e308 there); {advice}.")
+
+
 def cmd_bode(args) -> int:
     """Print the resonances (or the JSON contract) and write the plot and CSV asked for."""
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        # An infinite gain (an undamped pole on the grid) or an overflow is reported, not warned of.
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _bode(args)
+
+
+def _bode(args) -> int:
     from symveh import numeric
     from symveh.analysis import export, frequency
+    from symveh.cli.outputs import Outputs
+
+    outs = Outputs()
+    csv, plot = outs.file("--csv", args.csv), outs.file("--plot", args.plot, "plot")
     model = load_model_arg(args)
     values = numeric.parse_settings(model, args.set)
     lo, hi = angular_frequency(args.f_min, "--f-min"), angular_frequency(args.f_max, "--f-max")
@@ -49,6 +80,7 @@ def cmd_bode(args) -> int:
     if args.points < 2:
         raise SymvehError("--points must be at least 2; give e.g. --points 500.")
     response = frequency.frequency_response(model, args.input, args.output, np.geomspace(lo, hi, args.points), values)
+    _refuse_overflow(response)
     data = response.to_json()
     data["parameters"] = values
     lines = [f"{args.output}/{args.input} of {model.name} [{response.unit}], {args.points} points "
@@ -58,16 +90,19 @@ def cmd_bode(args) -> int:
     lines += [f"  resonance {r.f_hz:.5g} Hz ({r.w:.5g} rad/s): gain {r.gain:.6g} ({r.gain_db:.4g} dB)" for r in peaks]
     if not peaks:
         lines.append("  no resonance peak")
-    if args.csv:
+    if csv:
         cols = {"f": response.f_hz, "w": response.w, "gain": response.magnitude, "gain_db": response.magnitude_db,
                 "phase": response.phase_deg}
-        data["csv"] = str(export.write_csv(args.csv, cols, {"f": "Hz", "w": "rad/s", "gain": response.unit,
-                                                             "gain_db": "dB", "phase": "deg"}))
-        lines.append(f"wrote {data['csv']}")
-    if args.plot:
+        outs.put(csv, export.render_csv(cols, {"f": "Hz", "w": "rad/s", "gain": response.unit, "gain_db": "dB",
+                                              "phase": "deg"}))
+        data["csv"] = str(csv)
+        lines.append(f"wrote {csv}")
+    if plot:
         from symveh.analysis import plots
 
-        data["plot"] = str(plots.save(plots.bode(response, hz=not args.rad), args.plot))
-        lines.append(f"wrote {data['plot']}")
+        outs.put_figure(plot, plots.bode(response, hz=not args.rad), dpi=120)
+        data["plot"] = str(plot)
+        lines.append(f"wrote {plot}")
+    outs.commit()
     emit(data, args.json, "\n".join(lines))
     return 0

@@ -44,9 +44,15 @@ def render(model, lang: str) -> dict[str, str]:
 
 def cmd_export(args: argparse.Namespace) -> int:
     """Print the export, or write its file(s) into the folder ``--output``."""
-    from symveh.codegen.files import atomic_write
+    from symveh.cli.outputs import Outputs
     from symveh.errors import SymvehError
 
+    if args.output is not None:
+        folder = Path(args.output).expanduser()
+        if not str(args.output).strip():
+            raise SymvehError("--output is empty; give a folder to write the export into.")
+        if folder.exists() and not folder.is_dir():
+            raise SymvehError(f"--output {args.output} is a file, not a folder; give a folder to write into.")
     files = render(load_model_arg(args), args.lang)
     if not args.output:
         for name, text in files.items():
@@ -54,13 +60,10 @@ def cmd_export(args: argparse.Namespace) -> int:
                 sys.stdout.write(f"%% file: {name}\n")
             sys.stdout.write(text)
         return 0
-    folder = Path(args.output)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        for name, text in files.items():
-            atomic_write(folder / name, text)
-    except OSError as exc:
-        raise SymvehError(f"cannot write into {folder}: {exc.strerror}; give a writable folder.") from None
+    outs = Outputs()
+    for name, text in files.items():
+        outs.put(outs.file("--output", folder / name, folder_ok=True), text)
+    outs.commit()  # all files or none
     for name in files:
         print(f"wrote {folder / name}")
     return 0

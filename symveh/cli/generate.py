@@ -14,16 +14,22 @@ def cmd_generate(args) -> int:
 
     root = find_root(args.root)
     names = [args.model] if args.model else builtin_names(root)
-    models = [load_model(n, root) for n in names]
+    # Never a model from outside the root: its generated file would land outside it too.
+    models = [load_model(n, root, fallback=False) for n in names]
     if args.check:
         results = [files.check_generated(m, root) for m in models]
         if not args.model:
-            results += files.orphans(root, names)
+            results += files.orphans(root, names) + files.leftovers(root / "generated")
+        else:
+            results += files.leftovers(results[0].path.parent, results[0].path.name)
         bad = [r for r in results if not r.ok]
         for r in results:
             print(("ok     " if r.ok else f"{r.status.upper():<7}") + f" {r.reason}")
         return 1 if bad else 0
     in_project = not (args.model and is_path_like(args.model))
+    if not args.model:
+        for path in files.remove_leftovers(root / "generated"):
+            print(f"removed {path} (left by an interrupted write)")
     for model in models:
         start = time.perf_counter()
         path = files.generate(model, root if in_project else None)

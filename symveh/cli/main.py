@@ -7,6 +7,7 @@ Bad input prints one line naming the problem and exits with status 2.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 
@@ -58,9 +59,64 @@ def _version() -> str:
     return __version__
 
 
+class _PipeSafe:
+    """Standard output that keeps working when its reader goes away (``symveh check | head -1``).
+
+    On the first broken pipe the file descriptor is pointed at the null
+    device, so the command runs to its end and its exit status is kept.
+    """
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def write(self, text: str) -> int:
+        try:
+            return self._stream.write(text)
+        except BrokenPipeError:
+            self._detach()
+            return len(text)
+
+    def flush(self) -> None:
+        try:
+            self._stream.flush()
+        except BrokenPipeError:
+            self._detach()
+
+    def _detach(self) -> None:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        try:
+            os.dup2(devnull, self._stream.fileno())
+        finally:
+            os.close(devnull)
+
+    def __getattr__(self, name: str):
+        return getattr(self._stream, name)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = build_parser().parse_args(argv)
+    real = sys.stdout
+    piped = hasattr(real, "fileno") and _has_fd(real)
+    if piped:
+        sys.stdout = _PipeSafe(real)
+    try:
+        status = _run(args)
+        sys.stdout.flush()
+        return status
+    finally:
+        sys.stdout = real
+
+
+def _has_fd(stream) -> bool:
+    try:
+        stream.fileno()
+    except (OSError, ValueError, AttributeError):  # pytest's capture, io.StringIO
+        return False
+    return True
+
+
+def _run(args: argparse.Namespace) -> int:
     try:
         return args.func(args)
     except SymvehError as exc:
@@ -72,8 +128,6 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"symveh: error: {exc}", file=sys.stderr)
         return 2
-    except BrokenPipeError:  # e.g. piped into head
-        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -3,31 +3,24 @@
 from __future__ import annotations
 
 import argparse
-import errno
-import os
 import sys
-from pathlib import Path
 
 from symveh.cli.support import Parents, load_model_arg
 
 
 def cmd_report(args: argparse.Namespace) -> int:
     """Write the report to stdout or to ``--output``."""
-    from symveh.codegen.files import atomic_write
-    from symveh.errors import SymvehError
+    from symveh.cli.outputs import Outputs
     from symveh.report import report
 
+    outs = Outputs()
+    path = outs.file("--output", args.output)  # a mistyped folder is an error, not a new folder
     text = report(load_model_arg(args), args.format, checks=not args.no_checks, modes=not args.no_modes,
                   transfer=not args.no_transfer)
-    if args.output:
-        path = Path(args.output)
-        try:
-            if not path.parent.is_dir():  # a mistyped folder is an error, not a new folder
-                raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT))
-            atomic_write(path, text)
-        except OSError as exc:
-            raise SymvehError(f"cannot write the report to {args.output}: {exc.strerror}; check the path.") from None
-        print(f"wrote {args.output}")
+    if path:
+        outs.put(path, text)
+        outs.commit()
+        print(f"wrote {path}")
     else:
         sys.stdout.write(text)
     return 0

@@ -90,15 +90,21 @@ def summary(model, values: dict, signals, response) -> dict:
 def cmd_simulate(args: argparse.Namespace) -> int:
     """Simulate, then print a summary and write the CSV and plot asked for."""
     from symveh.analysis import export
+    from symveh.cli.outputs import Outputs
 
+    outs = Outputs()
+    csv, plot = outs.file("--csv", args.csv), outs.file("--plot", args.plot, "plot")
     model, values, signals, response = run(args)
     data = summary(model, values, signals, response)
-    if args.csv:
-        data["csv"] = str(export.write_time_response(args.csv, response))
-    if args.plot:
+    if csv:
+        outs.put(csv, export.time_response_csv(response))
+        data["csv"] = str(csv)
+    if plot:
         from symveh.analysis import plots
 
-        data["plot"] = str(plots.save(plots.time_history(response), args.plot))
+        outs.put_figure(plot, plots.time_history(response), dpi=120)
+        data["plot"] = str(plot)
+    outs.commit()
     lines = [f"{model.name}: {data['road']}",
              f"{data['samples']} samples, dt {data['dt']:g} s, {data['hold']}",
              f"{'output':<24} {'unit':<8} {'min':>12} {'max':>12} {'peak at s':>10} {'rms':>12}"]

@@ -66,8 +66,11 @@ def _text(sweep) -> str:
 
 def cmd_steady(args: argparse.Namespace) -> int:
     """Steady-state responses, K, understeer gradient and characteristic/critical speed over speeds."""
+    from symveh.cli.outputs import Outputs
     from symveh.handling.steady import steady_state
 
+    outs = Outputs()
+    plot, step_plot = outs.file("--plot", args.plot, "plot"), outs.file("--step-steer", args.step_steer, "plot")
     model = load_model_arg(args)
     speeds = parse_speeds(args.speed)
     overrides = dict(split_assignment(s) for s in args.set)
@@ -86,12 +89,16 @@ def cmd_steady(args: argparse.Namespace) -> int:
         sweeps = [steady_state(model, speeds, overrides, args.convention)]
         labels = None
         data, text = sweeps[0].to_json(), _text(sweeps[0])
-    if args.plot:
+    if plot or step_plot:
+        import matplotlib
+
+        matplotlib.use("Agg", force=False)  # figures are rendered to files only
+    if plot:
         from symveh.handling.plots import plot_curvature_response
 
-        plot_curvature_response(sweeps, labels, args.plot)
-        text += f"\nwrote {args.plot}"
-    if args.step_steer:
+        outs.put_figure(plot, plot_curvature_response(sweeps, labels), dpi=120, bbox_inches="tight")
+        text += f"\nwrote {plot}"
+    if step_plot:
         from symveh.handling.plots import plot_step_steer
         from symveh.handling.transient import step_steer
 
@@ -100,10 +107,11 @@ def cmd_steady(args: argparse.Namespace) -> int:
             raise SymvehError("--step-steer needs a speed above 0; give --speed 10 or a sweep.")
         runs = step_steer(model, moving, delta=to_si(args.delta, "rad", "--delta"), t_end=args.t_end,
                           overrides=overrides, convention=args.convention)
-        plot_step_steer(runs, args.step_steer)
-        text += f"\nwrote {args.step_steer}"
+        outs.put_figure(step_plot, plot_step_steer(runs), dpi=110, bbox_inches="tight")
+        text += f"\nwrote {step_plot}"
         data = {**data, "step_steer": [{"V": r.V, "final": {k: float(v[-1]) for k, v in r.outputs.items()}}
                                        for r in runs]}
+    outs.commit()
     emit(data, args.json, text)
     return 0
 

@@ -54,13 +54,18 @@ def cmd_sweep(args) -> int:
     """Evaluate the metrics on the grid; print a table, or the JSON contract."""
     from symveh import numeric
     from symveh.analysis import export, metrics, roads, simulate
+    from symveh.cli.outputs import Outputs
 
+    outs = Outputs()
+    csv, plot = outs.file("--csv", args.csv), outs.file("--plot", args.plot, "plot")
     model = load_model_arg(args)
     base = numeric.parse_settings(model, args.set)
     grid = [parse_range(model, p) for p in args.param]
     names = [n for n, _ in grid]
     if len(set(names)) != len(names):
         raise SymvehError("a parameter is swept twice; give each --param once.")
+    if plot and len(names) > 1:
+        raise SymvehError("--plot draws metrics against one swept parameter; sweep one --param to plot.")
     combos = np.array(list(itertools.product(*(v for _, v in grid))), dtype=float)
     road = roads.parse_road(args.road)
     if not isinstance(road, roads.RandomRoad):
@@ -94,18 +99,19 @@ def cmd_sweep(args) -> int:
     lines = [f"{model.name}: {data['domain']} over {data['road']}", header]
     for i, row in enumerate(combos):
         lines.append("".join(f"{v:>14.6g}" for v in row) + "".join(f"{results[m.name][i]:>28.6g}" for m in chosen))
-    if args.csv:
+    if csv:
         cols = {n: combos[:, k] for k, n in enumerate(names)} | results
-        data["csv"] = str(export.write_csv(args.csv, cols))
-        lines.append(f"wrote {data['csv']}")
-    if args.plot:
+        outs.put(csv, export.render_csv(cols))
+        data["csv"] = str(csv)
+        lines.append(f"wrote {csv}")
+    if plot:
         from symveh.analysis import plots
 
-        if len(names) > 1:
-            raise SymvehError("--plot draws metrics against one swept parameter; sweep one --param to plot.")
         unit = model.param(names[0]).unit
         units = {m.name: metrics.metric_unit(model, m) for m in chosen}
-        data["plot"] = str(plots.save(plots.sweep(combos[:, 0], results, names[0], unit, units), args.plot))
-        lines.append(f"wrote {data['plot']}")
+        outs.put_figure(plot, plots.sweep(combos[:, 0], results, names[0], unit, units), dpi=120)
+        data["plot"] = str(plot)
+        lines.append(f"wrote {plot}")
+    outs.commit()
     emit(data, args.json, "\n".join(lines))
     return 0

@@ -10,8 +10,10 @@ package (its generated/ is what the wheel shipped).
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import os
+import re
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -113,23 +115,55 @@ def generated_path(model: Model, root: Path | None = None) -> Path:
     return output_dir(model, root) / f"{model.name}.py"
 
 
-def atomic_write(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file and a rename."""
+#: A temporary file of :func:`atomic_write`: ``.<name>.<pid>.<random>.tmp``.
+_TEMP = re.compile(r"^\.(?P<name>.+)\.(?P<pid>\d+)\.[^.]+\.tmp$")
+#: The same without the writer's pid (written by earlier versions): nobody can still be writing it.
+_OLD_TEMP = re.compile(r"^\.(?P<name>.+\.py)\.[^.]+\.tmp$")
+
+
+def atomic_write(path: Path, text: str | bytes) -> None:
+    """Write ``text`` (or bytes) to ``path`` through a temporary file and a rename.
+
+    The temporary file ``.<name>.<pid>.<random>.tmp`` lies beside ``path`` and
+    names the writing process, so a leftover of a killed run can be told from
+    a concurrent run's file in progress (:func:`leftover_temp_files`).
+
+    Raises
+    ------
+    OSError
+        When the folder cannot be written; nothing is left behind.
+    """
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    tmp = write_temp(path, text)
+    try:
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_temp(path: Path, data: str | bytes) -> Path:
+    """Write ``data`` to a new temporary file beside ``path`` (flushed to disk); return the temporary file.
+
+    The caller renames it over ``path`` (``os.replace``) or deletes it; on a
+    failure here nothing is left behind.  :func:`atomic_write` is both steps.
+    """
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.{os.getpid()}.", suffix=".tmp")
     try:
         # mkstemp makes the file private (0600); give it the usual umask-based mode.
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data.encode() if isinstance(data, str) else data)
             fh.flush()
             os.fsync(fh.fileno())
-        os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    return Path(tmp)
 
 
 def generate(model: Model, root: Path | None = None, out_dir: Path | None = None) -> Path:
@@ -148,9 +182,88 @@ def generate(model: Model, root: Path | None = None, out_dir: Path | None = None
         raise SymvehError(f"{path.parent} belongs to an installed package, which symveh never writes into; "
                           "run symveh generate in a project checkout (a folder with models/), or give --root.")
     text = render_file(model)
-    if not path.exists() or path.read_text() != text:
-        atomic_write(path, text)
+    remove_leftovers(path.parent, path.name)
+    if path.is_dir():
+        raise SymvehError(f"cannot write {path}: it is a folder; remove it and run symveh generate again.")
+    if _current_text(path) != text:  # an unreadable (non-UTF-8) file is simply replaced
+        try:
+            atomic_write(path, text)
+        except OSError as exc:
+            raise SymvehError(f"cannot write {path} ({exc.strerror}); make {path.parent} writable "
+                              "or give --root a project you can write to.") from None
     return path
+
+
+def _current_text(path: Path) -> str | None:
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
+def read_generated(path: Path) -> str:
+    """The text of a generated file.
+
+    Raises
+    ------
+    SymvehError
+        When it is a folder, unreadable or not UTF-8 text: one line naming
+        the file and the fix.
+    """
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        why = "it is not UTF-8 text"
+    except IsADirectoryError:
+        why = "it is a folder, not a file"
+    except OSError as exc:
+        why = exc.strerror or str(exc)
+    raise SymvehError(f"generated file {path} cannot be read ({why}); delete it and run symveh generate.")
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's live process
+        return True
+    except OSError as exc:
+        return exc.errno != errno.ESRCH
+    return True
+
+
+def leftover_temp_files(folder: Path, name: str | None = None) -> list[Path]:
+    """Temporary files in ``folder`` that a killed :func:`atomic_write` left behind.
+
+    A file whose writer is still running is not a leftover.  ``name`` limits
+    the search to the temporary files of that one target file.
+    """
+    folder = Path(folder)
+    if not folder.is_dir():
+        return []
+    found = []
+    for path in sorted(folder.glob(".*.tmp")):
+        match = _TEMP.match(path.name)
+        if match and _alive(int(match["pid"])):
+            continue
+        match = match or _OLD_TEMP.match(path.name)
+        if match and (name is None or match["name"] == name):
+            found.append(path)
+    return found
+
+
+def remove_leftovers(folder: Path, name: str | None = None) -> list[Path]:
+    """Delete :func:`leftover_temp_files` of ``folder`` (all, or those of ``name``); return them."""
+    found = leftover_temp_files(folder, name)
+    for path in found:
+        try:
+            path.unlink(missing_ok=True)
+        except OSError as exc:
+            raise SymvehError(f"cannot remove the leftover {path} ({exc.strerror}); delete it by hand.") from None
+    return found
 
 
 @dataclass(frozen=True)
@@ -159,7 +272,7 @@ class CheckResult:
 
     model: str
     path: Path
-    status: str  # "ok", "missing", "hand-edited", "stale", "orphan"
+    status: str  # "ok", "missing", "hand-edited", "stale", "orphan", "leftover"
     reason: str
 
     @property
@@ -173,7 +286,7 @@ def check_generated(model: Model, root: Path | None = None) -> CheckResult:
     path = generated_path(model, root)
     if not path.exists():
         return CheckResult(model.name, path, "missing", f"{path} is missing; run symveh generate {model.name}.")
-    actual = path.read_text()
+    actual = read_generated(path)
     if _hand_edited(actual):
         return CheckResult(model.name, path, "hand-edited", f"{path} was edited by hand; run symveh generate {model.name}.")
     if actual == render_file(model):
@@ -190,3 +303,10 @@ def orphans(root: Path, names: list[str]) -> list[CheckResult]:
         if path.stem not in names and path.name != "__init__.py":
             found.append(CheckResult(path.stem, path, "orphan", f"{path} has no model in models/; delete it."))
     return found
+
+
+def leftovers(folder: Path, name: str | None = None) -> list[CheckResult]:
+    """One failed :class:`CheckResult` per leftover temporary file in ``folder`` (see :func:`leftover_temp_files`)."""
+    return [CheckResult(path.name, path, "leftover",
+                        f"{path} was left by an interrupted write; run symveh generate to remove it.")
+            for path in leftover_temp_files(folder, name)]

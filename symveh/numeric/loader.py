@@ -15,7 +15,7 @@ import sys
 import types
 from pathlib import Path
 
-from symveh.codegen.files import generated_path, header_problem, installed, render_file
+from symveh.codegen.files import generated_path, header_problem, installed, read_generated, render_file
 from symveh.model import Model
 from symveh.numeric.protocol import GeneratedModule, members
 
@@ -91,7 +91,7 @@ def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
     path = generated_path(model, root)
     module = None
     if path.exists():
-        why = header_problem(model, path.read_text())
+        why = header_problem(model, read_generated(path))
         if why is None:
             module = _import_file(model, path)
             if not isinstance(module, GeneratedModule):

@@ -1,0 +1,148 @@
+"""The files one command writes (CSV, plots, reports, exports): checked first, written together, all or none.
+
+A command names its output files when it starts (:meth:`Outputs.file`), so a
+bad path (empty, a folder, a missing folder, an unknown plot format, the same
+file twice) is refused before any work is done.  It then hands each file's
+content over as it is rendered (:meth:`Outputs.put`), and :meth:`Outputs.commit`
+writes every file to a temporary file beside it and only then renames them
+all into place: a failure leaves none of them behind, and an existing file is
+replaced only as a whole.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+from pathlib import Path
+from typing import Any
+
+from symveh.errors import SymvehError
+
+#: Plot formats matplotlib writes without extra packages.
+PLOT_FORMATS = ("png", "pdf", "svg", "eps", "ps", "jpg", "jpeg", "tif", "tiff", "webp")
+
+
+class Outputs:
+    """The output files of one command run, written all together or not at all.
+
+    Examples
+    --------
+    >>> outs = Outputs()                                       # doctest: +SKIP
+    >>> csv = outs.file("--csv", args.csv)                     # doctest: +SKIP
+    >>> outs.put(csv, text)                                    # doctest: +SKIP
+    >>> outs.commit()                                          # doctest: +SKIP
+    """
+
+    def __init__(self) -> None:
+        self._paths: dict[Path, str] = {}  # resolved path -> the option that names it
+        self._data: dict[Path, bytes] = {}
+
+    def file(self, option: str, value: str | os.PathLike | None, kind: str = "data",
+             folder_ok: bool = False) -> Path | None:
+        """Check the path an option names and reserve it; None when the option was not given.
+
+        Parameters
+        ----------
+        option : str
+            The option as the user typed it (``--csv``), for the message.
+        value : str or PathLike or None
+            Its value.
+        kind : {"data", "plot"}
+            A plot must end in a format matplotlib writes (``.png``, ``.pdf``, ``.svg``, ...).
+        folder_ok : bool
+            Whether the parent folder may be created (an export folder); otherwise
+            a missing folder is an error, never a new folder from a typo.
+
+        Raises
+        ------
+        SymvehError
+            For an empty name, a folder, a missing parent folder, an unknown
+            plot format, or a file another option of this command already writes.
+        """
+        if value is None:
+            return None
+        text = os.fspath(value)
+        if not text.strip():
+            raise SymvehError(f"{option} is empty; give a file name.")
+        path = Path(text).expanduser()
+        if path.is_dir() or text.endswith(("/", os.sep)):
+            raise SymvehError(f"{option} {text} is a folder; give a file name inside it.")
+        if kind == "plot":
+            suffix = path.suffix.lower().lstrip(".")
+            if suffix not in PLOT_FORMATS:
+                named = f"format .{suffix}" if suffix else "no format suffix"
+                raise SymvehError(f"{option} {text} has {named}; end the name in one of "
+                                  f"{', '.join('.' + f for f in PLOT_FORMATS[:3])} (or .{', .'.join(PLOT_FORMATS[3:])}).")
+        parent = path.parent
+        if not parent.is_dir():
+            if parent.exists():
+                raise SymvehError(f"{option} {text}: {parent} is not a folder; give a path inside a folder.")
+            if not folder_ok:
+                raise SymvehError(f"{option} {text}: the folder {parent} does not exist; create it first.")
+        resolved = path.resolve()
+        if resolved in self._paths:
+            raise SymvehError(f"{option} and {self._paths[resolved]} both name {text}; "
+                              "give each output a file of its own.")
+        self._paths[resolved] = option
+        return path
+
+    def put(self, path: Path | None, data: str | bytes) -> None:
+        """Hold ``data`` for ``path`` (one reserved with :meth:`file`) until :meth:`commit`."""
+        if path is None:
+            return
+        resolved = path.resolve()
+        if resolved not in self._paths:
+            raise ValueError(f"{path} was not reserved with Outputs.file")
+        self._data[resolved] = data.encode() if isinstance(data, str) else data
+
+    def put_figure(self, path: Path | None, fig: Any, **savefig: Any) -> None:
+        """Render a matplotlib figure in the format its name asks for and hold it (see :meth:`put`)."""
+        if path is None:
+            return
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format=path.suffix.lower().lstrip("."), **savefig)
+        self.put(path, buffer.getvalue())
+
+    def commit(self) -> list[Path]:
+        """Write every held file: all to temporary files first, then all renamed into place.
+
+        Returns
+        -------
+        list of Path
+            The files written, in the order they were reserved.
+
+        Raises
+        ------
+        SymvehError
+            When a file cannot be written; then none is (those that did not
+            exist before are removed again).
+        """
+        from symveh.codegen.files import write_temp
+
+        missing = [self._paths[p] for p in self._paths if p not in self._data]
+        if missing:
+            raise ValueError(f"no content was given for {', '.join(missing)}")
+        temps: dict[Path, Path] = {}
+        try:
+            for path, data in self._data.items():
+                path.parent.mkdir(parents=True, exist_ok=True)
+                temps[path] = write_temp(path, data)
+        except OSError as exc:
+            for tmp in temps.values():
+                tmp.unlink(missing_ok=True)
+            raise SymvehError(f"cannot write {self._paths[path]} {path} ({exc.strerror}); "
+                              "nothing was written; give a writable path.") from None
+        existed = {path: path.exists() for path in temps}
+        done: list[Path] = []
+        try:
+            for path, tmp in temps.items():
+                os.replace(tmp, path)
+                done.append(path)
+        except OSError as exc:
+            for tmp in temps.values():
+                tmp.unlink(missing_ok=True)
+            for path in done:
+                if not existed[path]:
+                    path.unlink(missing_ok=True)
+            raise SymvehError(f"cannot write {path} ({exc.strerror}); give a writable path.") from None
+        return [p for p in self._paths if p in done]
