@@ -45,9 +45,15 @@ def find_root(root: str | Path | None = None) -> Path:
         a project checkout, else the installed package's own copy.
     """
     if root is not None:
-        folder = Path(root).resolve()
-        if not is_project_root(folder):
-            raise SymvehError(f"--root {root} has no models/ folder; point it at a symveh project.")
+        shown = _short(str(root))
+        try:
+            folder = Path(root).expanduser().resolve()
+            found = str(root).strip() and is_project_root(folder)
+        except OSError as exc:  # a name too long, a loop of links
+            raise SymvehError(f"--root {shown!r} is not a usable folder ({exc.strerror}); "
+                              "point it at a symveh project.") from None
+        if not found:
+            raise SymvehError(f"--root {shown!r} has no models/ folder; point it at a symveh project.")
         return folder
     here = Path.cwd()
     return here if is_project_root(here) else package_root()

@@ -64,6 +64,14 @@ class Outputs:
         text = os.fspath(value)
         if not text.strip():
             raise SymvehError(f"{option} is empty; give a file name.")
+        try:
+            return self._reserve(option, text, kind, folder_ok)
+        except OSError as exc:  # a name too long, a loop of links
+            shown = text if len(text) <= 60 else text[:60] + "..."
+            raise SymvehError(f"{option} {shown} is not a usable path ({exc.strerror}); give a shorter, "
+                              "valid file name.") from None
+
+    def _reserve(self, option: str, text: str, kind: str, folder_ok: bool) -> Path:
         path = Path(text).expanduser()
         if path.is_dir() or text.endswith(("/", os.sep)):
             raise SymvehError(f"{option} {text} is a folder; give a file name inside it.")
