@@ -21,7 +21,7 @@ def register(sub, parents) -> None:
     p.add_argument("--f-max", default="100", help="highest frequency, Hz if bare (default 100; or e.g. 600rad/s)")
     p.add_argument("--points", type=int, default=500, help="log-spaced frequencies (default 500)")
     p.add_argument("--rad", action="store_true", help="plot and print against rad/s instead of Hz")
-    p.add_argument("--plot", metavar="FILE", help="write the Bode plot as PNG")
+    p.add_argument("--plot", metavar="FILE", help="write the Bode plot (.png, .pdf, .svg, ...: the suffix names the format)")
     p.add_argument("--csv", metavar="FILE", help="write f, w, gain, gain in dB and phase as CSV")
     p.set_defaults(func=cmd_bode)
 

@@ -30,7 +30,7 @@ def register(sub, parents) -> None:
     p.add_argument("--nonlinear", action="store_true", help="integrate the nonlinear equations with solve_ivp")
     p.add_argument("--method", default="Radau", help="solve_ivp method for --nonlinear (default Radau)")
     p.add_argument("--csv", metavar="FILE", help="write t, the inputs and the outputs as CSV")
-    p.add_argument("--plot", metavar="FILE", help="write the time histories as PNG")
+    p.add_argument("--plot", metavar="FILE", help="write the time histories (.png, .pdf, .svg, ...: the suffix names the format)")
     p.set_defaults(func=cmd_simulate)
 
 

@@ -25,7 +25,7 @@ def register(sub, parents) -> None:
     p.add_argument("--time", action="store_true", help="simulate (ZOH) instead of integrating the road PSD")
     p.add_argument("--t-end", default="30", help="simulated time with --time (default 30 s)")
     p.add_argument("--csv", metavar="FILE", help="write the grid and the metrics as CSV")
-    p.add_argument("--plot", metavar="FILE", help="write metrics against the first swept parameter as PNG")
+    p.add_argument("--plot", metavar="FILE", help="write metrics against the first swept parameter (.png, .pdf, .svg, ...)")
     p.set_defaults(func=cmd_sweep)
 
 
