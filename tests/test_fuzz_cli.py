@@ -214,3 +214,29 @@ def test_an_unexpected_error_is_not_turned_into_success(monkeypatch):
     monkeypatch.setattr(show, "cmd_show", boom)
     with pytest.raises(ZeroDivisionError):
         main(["show", "smd"])
+
+
+SWEEP = ["sweep", "quarter_car", "--param", "c_s=1000:2000:2", "--metric", "rms:z_s"]
+STEADY = ["steady", "bicycle", "--speed", "10"]
+BODE = ["bode", "smd", "--input", "F", "--output", "x", "--points", "20"]
+REPORT = ["report", "smd", "--no-checks", "--no-modes", "--no-transfer"]
+
+OUTPUT_CASES = [
+    ([*BODE, "--csv", "b.png", "--plot", "b.png"], "both name b.png"),
+    ([*BODE, "--plot", "b.xyz"], "has format .xyz"),
+    ([*SWEEP, "--csv", ""], "--csv is empty"),
+    ([*SWEEP, "--csv", "s.csv", "--plot", "nodir/s.png"], "the folder nodir does not exist"),
+    ([*STEADY, "--plot", "p.png", "--step-steer", "./p.png"], "both name ./p.png"),
+    ([*STEADY, "--plot", "."], "is a folder"),
+    ([*REPORT, "--output", ""], "--output is empty"),
+    ([*REPORT, "--output", "."], "is a folder"),
+    (["export", "smd", "--lang", "c", "--output", ""], "--output is empty"),
+]
+
+
+@pytest.mark.parametrize(("args", "message"), OUTPUT_CASES, ids=[" ".join(a[-4:]) for a, _ in OUTPUT_CASES])
+def test_bad_output_paths_of_every_command(cli, tmp_path, args, message):
+    status, out, err = cli(*args, cwd=tmp_path)
+    assert status == 2 and message in err and out == ""
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []

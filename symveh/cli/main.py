@@ -60,7 +60,7 @@ def _version() -> str:
 
 
 class _PipeSafe:
-    """Standard output that keeps working when its reader goes away (``symveh check | head -1``).
+    """An output stream that keeps working when its reader goes away (``symveh check | head -1``).
 
     On the first broken pipe the file descriptor is pointed at the null
     device, so the command runs to its end and its exit status is kept.
@@ -96,16 +96,15 @@ class _PipeSafe:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = build_parser().parse_args(argv)
-    real = sys.stdout
-    piped = hasattr(real, "fileno") and _has_fd(real)
-    if piped:
-        sys.stdout = _PipeSafe(real)
+    real = sys.stdout, sys.stderr
+    # Only real file descriptors can be redirected (not pytest's capture or a StringIO).
+    sys.stdout, sys.stderr = (_PipeSafe(s) if _has_fd(s) else s for s in real)
     try:
         status = _run(args)
         sys.stdout.flush()
         return status
     finally:
-        sys.stdout = real
+        sys.stdout, sys.stderr = real
 
 
 def _has_fd(stream) -> bool:
