@@ -117,6 +117,24 @@ def test_leftover_temp_files_are_reported_by_check_and_removed_by_generate(cli, 
     assert cli("generate", "--check", "--root", str(project))[0] == 0
 
 
+def test_a_write_killed_by_sigkill_leaves_a_leftover_that_check_names_and_generate_removes(cli, tmp_path):
+    project = _project(tmp_path / "p", smd=SMD)
+    gen = project / "generated"
+    assert cli("generate", "--root", str(project))[0] == 0
+    killed = subprocess.run([sys.executable, "-c",
+                             "import os, signal, sys; from pathlib import Path; from symveh.codegen.files import "
+                             "write_temp; write_temp(Path(sys.argv[1]), 'half a mod'); os.kill(os.getpid(), "
+                             "signal.SIGKILL)", str(gen / "smd.py")],
+                            env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True)
+    assert killed.returncode == -9
+    [left] = [r.path for r in files.leftovers(gen)]
+    assert left.name.startswith(".smd.py.") and left.read_text() == "half a mod"
+    status, out, _ = cli("generate", "--check", "--root", str(project))
+    assert status == 1 and "LEFTOVER" in out and left.name in out
+    assert cli("generate", "smd", "--root", str(project))[0] == 0 and not left.exists()
+    assert cli("generate", "--check", "--root", str(project))[0] == 0
+
+
 def test_an_interrupted_write_that_the_process_survives_leaves_nothing(tmp_path, monkeypatch):
     target = tmp_path / "out.txt"
 
