@@ -224,6 +224,18 @@ def test_outputs_are_written_all_or_none(tmp_path, monkeypatch):
     assert a.read_text() == "t\n0\n" and b.read_bytes() == b"new plot"
 
 
+def test_a_failed_export_leaves_no_folder_it_created(tmp_path, monkeypatch):
+    def full(path, data):
+        raise OSError(28, "No space left on device")
+
+    outs = Outputs()
+    outs.put(outs.file("--output", tmp_path / "new" / "deeper" / "f.m", folder_ok=True), "x")
+    monkeypatch.setattr(files, "write_temp", full)
+    with pytest.raises(SymvehError, match="No space left on device"):
+        outs.commit()
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_plots_keep_exactly_the_given_name(tmp_path):
     from symveh.analysis import plots
 

@@ -131,13 +131,16 @@ class Outputs:
         if missing:
             raise ValueError(f"no content was given for {', '.join(missing)}")
         temps: dict[Path, Path] = {}
+        made: list[Path] = []  # folders created here, removed again on a failure
         try:
             for path, data in self._data.items():
-                path.parent.mkdir(parents=True, exist_ok=True)
+                made += _make_folder(path.parent)
                 temps[path] = write_temp(path, data)
         except OSError as exc:
             for tmp in temps.values():
                 tmp.unlink(missing_ok=True)
+            for folder in reversed(made):
+                _remove_empty(folder)
             raise SymvehError(f"cannot write {self._paths[path]} {path} ({exc.strerror}); "
                               "nothing was written; give a writable path.") from None
         existed = {path: path.exists() for path in temps}
@@ -154,3 +157,21 @@ class Outputs:
                     path.unlink(missing_ok=True)
             raise SymvehError(f"cannot write {path} ({exc.strerror}); give a writable path.") from None
         return [p for p in self._paths if p in done]
+
+
+def _make_folder(folder: Path) -> list[Path]:
+    """Create ``folder`` and its missing parents; return those created, outermost first."""
+    missing = []
+    while not folder.exists():
+        missing.append(folder)
+        folder = folder.parent
+    for path in reversed(missing):
+        path.mkdir()
+    return list(reversed(missing))
+
+
+def _remove_empty(folder: Path) -> None:
+    try:
+        folder.rmdir()
+    except OSError:  # not empty, or already gone: leave it
+        pass
