@@ -288,3 +288,13 @@ def test_bode_at_an_undamped_pole_is_valid_json_with_null_and_a_reason(cli):
 def test_bode_whose_polynomials_overflow_is_refused(cli):
     status, out, err = cli("bode", "smd", "--input", "F", "--output", "x", "--f-max", "1e300", "--json")
     assert status == 2 and out == "" and "overflows floating point" in err and _one_line(err)
+
+
+def test_generate_with_a_root_refuses_a_model_from_outside_it(tmp_path):
+    project = _project(tmp_path / "p")
+    loose = tmp_path / "elsewhere" / "smd.py"
+    loose.parent.mkdir()
+    loose.write_text(SMD)
+    with pytest.raises(SymvehError, match="is not in"):
+        files.generate(load_model(str(loose)), project)
+    assert list((project / "generated").iterdir()) == [] and not (loose.parent / "generated").exists()

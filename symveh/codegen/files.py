@@ -175,8 +175,15 @@ def generate(model: Model, root: Path | None = None, out_dir: Path | None = None
     Raises
     ------
     SymvehError
-        When the target lies in an installed package, which is never written to.
+        When the target lies in an installed package, which is never written
+        to, or ``root`` is given and the model file is not in ``root/models``
+        (its file would land outside the root).
     """
+    if root is not None and out_dir is None and model.path is not None \
+            and model.path.resolve().parent != (Path(root) / "models").resolve():
+        # Its generated file would land outside the root (beside the model file instead).
+        raise SymvehError(f"model file {model.path} is not in {Path(root) / 'models'}, so symveh generate with that "
+                          "root does not write it; put the file there, or generate it by its path without --root.")
     path = (out_dir / f"{model.name}.py") if out_dir is not None else generated_path(model, root)
     if installed(path):
         raise SymvehError(f"{path.parent} belongs to an installed package, which symveh never writes into; "
