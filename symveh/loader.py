@@ -166,10 +166,27 @@ def _load_file(path_str: str, mtime_ns: int) -> Model:
     model = getattr(module, "MODEL", None)
     if not isinstance(model, Model):
         raise SymvehError(f"model file {path} defines no MODEL; end it with MODEL = spec.build().")
-    if model.name != path.stem:
-        # generated/NAME.py is named after the model; another file declaring NAME would overwrite it.
-        raise SymvehError(f"model file {path} declares the model {model.name!r}, not {path.stem!r}; "
-                          f"name the file {model.name}.py or the model {path.stem!r}.")
+    _refuse_name_clash(path, model.name)
     object.__setattr__(model, "source", source)
     object.__setattr__(model, "path", path)
     return model
+
+
+def _refuse_name_clash(path: Path, name: str) -> None:
+    """Refuse a model whose generated file (``generated/NAME.py``, named after the model) belongs to another model.
+
+    In a project's ``models/`` folder the file name is the model's name (the
+    folder's listing, ``generate --check`` and the generated files all go by
+    it), so the two must agree.  A loose model file may declare any name but
+    that of a project model beside it (``./models/NAME.py``), whose generated
+    file it would overwrite.
+    """
+    if path.parent.name == "models":
+        if name != path.stem:
+            raise SymvehError(f"model file {path} declares the model {name!r}, not {path.stem!r}; in a models/ "
+                              f"folder the two must agree: name the file {name}.py or the model {path.stem!r}.")
+        return
+    owner = path.parent / "models" / f"{name}.py"
+    if owner.is_file():
+        raise SymvehError(f"model file {path} declares the model {name!r}, the name of {owner}, whose generated "
+                          f"file it would overwrite; give the model a name of its own.")

@@ -51,6 +51,19 @@ def test_a_model_file_declaring_another_name_is_refused_and_nothing_is_written(c
     assert list((project / "generated").iterdir()) == []
 
 
+def test_a_loose_model_file_may_have_any_name_but_that_of_a_project_model_beside_it(cli, tmp_path):
+    project = _project(tmp_path / "p", smd=SMD)
+    (project / "rig.py").write_text(SMD)  # declares "smd", the name of models/smd.py beside it
+    status, _, err = cli("generate", "./rig.py", cwd=project)
+    assert status == 2 and "whose generated file it would overwrite" in err and _one_line(err)
+    assert list((project / "generated").iterdir()) == []
+    elsewhere = tmp_path / "loose"
+    elsewhere.mkdir()
+    (elsewhere / "rig.py").write_text(SMD)
+    status, out, _ = cli("generate", "./rig.py", cwd=elsewhere)
+    assert status == 0 and (elsewhere / "generated" / "smd.py").is_file()
+
+
 def test_root_is_never_left_for_the_package_models(cli, tmp_path):
     project = _project(tmp_path / "p")
     package_file = ROOT / "generated" / "smd.py"

@@ -114,7 +114,7 @@ def test_every_command_and_check(cli, project):
 
 
 def test_a_wrong_contact_sign_is_caught_by_the_agreement_check(cli, tmp_path):
-    path = tmp_path / "nl_quarter.py"  # a model file is named after its model
+    path = tmp_path / "nl_wrong.py"
     path.write_text(SOURCE.replace("N * (z_u - r).diff(q))", "-N * (z_u - r).diff(q))"))
     status, out, _ = cli("check", str(path))
     assert status == 1 and "newton_lagrange" in out and "equation of z_u" in out
