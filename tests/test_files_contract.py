@@ -204,6 +204,7 @@ def test_an_unwritable_generated_folder_is_one_line(cli, tmp_path, monkeypatch):
     (("--plot", "noformat"), "has no format suffix"),
     (("--plot", "."), "is a folder"),
     (("--csv", "same.png", "--plot", "same.png"), "both name same.png"),
+    (("--csv", "same.csv", "--plot", "./same.csv"), "both name ./same.csv"),
     (("--csv", "a.csv", "--plot", "nodir/x.png"), "the folder nodir does not exist"),
 ])
 def test_bad_output_paths_are_refused_before_any_work(cli, tmp_path, options, message):

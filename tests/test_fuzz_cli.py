@@ -240,3 +240,25 @@ def test_bad_output_paths_of_every_command(cli, tmp_path, args, message):
     assert status == 2 and message in err and out == ""
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
+
+
+EXTREME_JSON = [
+    ["modes", "smd", "--set", "m=1e-300", "--json"],
+    ["modes", "quarter_car", "--set", "k_t=1e12", "--json"],
+    ["tf", "smd", "--input", "F", "--output", "x", "--set", "k=1e300", "--json"],
+    ["bode", "smd", "--input", "F", "--output", "x", "--set", "c=0", "--f-min", "3", "--f-max", "3.5", "--points",
+     "3", "--json"],
+    ["steady", "bicycle", "--speed", "0:60:20", "--json"],
+    ["simulate", "smd", "--road", "step:1", "--input", "F", "--t-end", "0.01", "--set", "k=1e12", "--json"],
+]
+
+
+@pytest.mark.parametrize("args", EXTREME_JSON, ids=[" ".join(a[:2] + a[-3:-1]) for a in EXTREME_JSON])
+def test_extreme_values_give_strict_json_or_one_line(cli, args):
+    status, out, err = cli(*args)
+    assert "Traceback" not in err
+    if status == 0:
+        data = _strict_json(out)
+        assert isinstance(data, dict) and data
+    else:
+        assert status == 2 and len(err.strip().splitlines()) == 1 and out == ""

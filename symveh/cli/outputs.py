@@ -73,6 +73,10 @@ class Outputs:
 
     def _reserve(self, option: str, text: str, kind: str, folder_ok: bool) -> Path:
         path = Path(text).expanduser()
+        resolved = path.resolve()
+        if resolved in self._paths:
+            raise SymvehError(f"{option} and {self._paths[resolved]} both name {text}; "
+                              "give each output a file of its own.")
         if path.is_dir() or text.endswith(("/", os.sep)):
             raise SymvehError(f"{option} {text} is a folder; give a file name inside it.")
         if kind == "plot":
@@ -87,10 +91,6 @@ class Outputs:
                 raise SymvehError(f"{option} {text}: {parent} is not a folder; give a path inside a folder.")
             if not folder_ok:
                 raise SymvehError(f"{option} {text}: the folder {parent} does not exist; create it first.")
-        resolved = path.resolve()
-        if resolved in self._paths:
-            raise SymvehError(f"{option} and {self._paths[resolved]} both name {text}; "
-                              "give each output a file of its own.")
         self._paths[resolved] = option
         return path
 
