@@ -1,7 +1,10 @@
 """``symveh verify MODEL TARGET EXPRESSION``: check hand algebra against the derivation.
 
 Exit status 0 when equal (or equal up to a factor for an equation or a
-characteristic polynomial), 1 when not, 2 on bad input.
+characteristic polynomial), 1 when not, 2 on bad input and when the check
+cannot decide (too complex for its time or memory budget, or too few finite
+comparison points): then one line on stderr (and the verdict as JSON on
+stdout with ``--json``).
 """
 
 from __future__ import annotations
@@ -9,15 +12,32 @@ from __future__ import annotations
 import argparse
 
 from symveh.cli.support import Parents, emit, load_model_arg
+from symveh.errors import SymvehError
+from symveh.verify.budget import TIME_LIMIT
 
 
 def cmd_verify(args: argparse.Namespace) -> int:
     """Compare the expression with the target; print the verdict."""
     from symveh.verify import verify
 
-    verdict = verify(load_model_arg(args), args.target, args.expression, seed=args.seed)
+    verdict = verify(load_model_arg(args), args.target, args.expression, seed=args.seed, seconds=args.timeout)
+    if verdict.status == "undecided":
+        if args.json:
+            emit(verdict.to_json(), True, "")
+        raise SymvehError(f"{verdict.model} {verdict.target}: {verdict.reason}.")
     emit(verdict.to_json(), args.json, verdict.describe())
     return verdict.exit_code
+
+
+def _seconds(text: str) -> float:
+    """A positive, finite number of seconds (argparse type)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (value > 0 and value < 1e6):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds between 0 and 1e6")
+    return value
 
 
 def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
@@ -32,5 +52,7 @@ def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     p.add_argument("model", help="built-in model name or path to a model file")
     p.add_argument("target", help="what to compare with, e.g. eom:z_s, K[0,1], tf:z_r->travel, charpoly, wn:0")
     p.add_argument("expression", help="the expression as written by hand, e.g. \"-k_s\" or \"m_s z_s'' = ...\"")
-    p.add_argument("--seed", type=int, default=0, help="seed of the random parameter points (default 0)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random parameter points (0 or more; default 0)")
+    p.add_argument("--timeout", type=_seconds, default=TIME_LIMIT, metavar="SECONDS",
+                   help=f"time budget of the comparison (default {TIME_LIMIT:g} s); beyond it: undecided, exit 2")
     p.set_defaults(func=cmd_verify)

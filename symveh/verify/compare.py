@@ -7,14 +7,17 @@ factor, a differing point and the missing, extra or differing terms.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
 
 from symveh.derivation import Derivation, derive
+from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.transfer import s
+from symveh.verify.budget import MEMORY_LIMIT, TIME_LIMIT, BudgetExceeded, run_bounded
 from symveh.verify.parse import _show, parse_expression
 from symveh.verify.targets import LAMBDA, Target, resolve_target
 
@@ -22,8 +25,13 @@ from symveh.verify.targets import LAMBDA, Target, resolve_target
 #: their equality then rests on ``expand``/``cancel`` or on the numeric check.
 SIMPLIFY_MAX_OPS = 600
 
-#: Random physical points the numeric check uses.
+#: Random physical points the numeric check compares at: fewer finite ones and it cannot decide.
 NUMERIC_POINTS = 6
+
+#: Random points tried, at most, to find NUMERIC_POINTS where both sides are finite.
+NUMERIC_TRIES = 4 * NUMERIC_POINTS
+
+_NOT_FINITE = (sp.nan, sp.zoo, sp.oo, -sp.oo)
 
 #: Relative size below which a numeric difference counts as zero (30-digit arithmetic).
 NUMERIC_TOL = 1e-12
@@ -38,12 +46,15 @@ class Verdict:
     model, target, description, text : str
         The model's name, the target (normalized), what it is, the expression as typed.
     status : str
-        ``equal``, ``factor`` (equal up to :attr:`factor`) or ``not_equal``.
+        ``equal``, ``factor`` (equal up to :attr:`factor`), ``not_equal`` or
+        ``undecided`` (too complex to check within the budget, or too few
+        random points where both sides are finite; :attr:`reason` says which).
     proof : str
-        ``symbolic`` or ``numeric`` (symbolic simplification was inconclusive and
-        the numeric check at random physical points decided).
-    yours, derived : sympy.Expr
-        The parsed expression and the derived one (for an equation, ``lhs - rhs``).
+        ``symbolic``, ``numeric`` (symbolic simplification was inconclusive and
+        the numeric check at random physical points decided) or ``none``.
+    yours, derived : sympy.Expr or None
+        The parsed expression and the derived one (for an equation, ``lhs - rhs``);
+        None when the check ran out of time or memory before it had them.
     factor : sympy.Expr or None
         ``yours / derived`` when it is free of the target's variables.
     difference : sympy.Expr or None
@@ -61,6 +72,10 @@ class Verdict:
         still exits 0).
     kind : str
         The target's kind (see :class:`Target`).
+    compared : int
+        Random points where both sides were finite and compared (0 for a symbolic proof).
+    reason : str
+        Why the verdict is ``undecided`` (one sentence), else empty.
     """
 
     model: str
@@ -79,6 +94,8 @@ class Verdict:
     notes: tuple = ()
     scale_free: bool = False
     kind: str = "expression"
+    compared: int = 0
+    reason: str = ""
 
     @property
     def equal(self) -> bool:
@@ -87,15 +104,19 @@ class Verdict:
 
     @property
     def exit_code(self) -> int:
-        """0 when :attr:`equal`, else 1 (the command line's status)."""
+        """0 when :attr:`equal`, 2 when undecided, else 1 (the command line's status)."""
+        if self.status == "undecided":
+            return 2
         return 0 if self.equal else 1
 
     def describe(self) -> str:
         """A few lines for people."""
         head = f"{self.model} {self.target}: {self.description}"
+        if self.status == "undecided":
+            return f"{self.model} {self.target}: UNDECIDED: {self.reason}"
         lines = [head]
         how = "proved symbolically" if self.proof == "symbolic" else \
-            f"numerically, at {NUMERIC_POINTS} random physical parameter points"
+            f"numerically, at {self.compared or NUMERIC_POINTS} random physical parameter points"
         if self.status == "equal":
             lines.append(f"EQUAL ({how}).")
         elif self.status == "factor":
@@ -122,12 +143,14 @@ class Verdict:
         return {
             "model": self.model, "target": self.target, "description": self.description, "expression": self.text,
             "status": self.status, "equal": self.equal, "proof": self.proof,
-            "yours": _show(self.yours), "derived": _show(self.derived),
+            "yours": None if self.yours is None else _show(self.yours),
+            "derived": None if self.derived is None else _show(self.derived),
             "factor": None if self.factor is None else _show(self.factor),
             "difference": None if self.difference is None else _show(self.difference),
             "point": None if self.point is None else {k: _jsonable(v) for k, v in self.point.items()},
             "values": None if self.values is None else [_jsonable(v) for v in self.values],
             "terms": list(self.terms), "notes": list(self.notes),
+            "compared_points": self.compared, "reason": self.reason or None,
         }
 
 
@@ -205,8 +228,13 @@ def _exact(value: float | complex) -> sp.Expr:
 
 
 def _evaluate(expr: sp.Expr, point: dict) -> complex:
+    """The value at ``point`` (30 digits), NaN where it overflows a float or is not a number."""
     sub = {k: _exact(v) for k, v in point.items()}
-    return complex(sp.N(expr.xreplace(sub), 30))
+    try:
+        value = complex(sp.N(expr.xreplace(sub), 30))
+    except (TypeError, ValueError, OverflowError, ZeroDivisionError):
+        return complex(math.nan, math.nan)
+    return value if np.isfinite(value) else complex(math.nan, math.nan)
 
 
 def _close(a: complex, b: complex) -> bool:
@@ -220,19 +248,33 @@ def _variables(model: Model, *exprs: sp.Expr) -> tuple:
     return tuple(sorted(free - params, key=str))
 
 
-def _numeric_equal(model: Model, yours: sp.Expr, derived: sp.Expr, variables: tuple, seed: int) -> tuple[bool, dict, tuple]:
-    """Compare at random physical points; return (all equal, a differing point, its values)."""
+def _numeric_equal(model: Model, yours: sp.Expr, derived: sp.Expr, variables: tuple,
+                   seed: int) -> tuple[bool, dict | None, tuple | None, int]:
+    """Compare at random physical points where both sides are finite.
+
+    Returns (all compared points agree, a differing point or None, its values,
+    how many points were compared); up to :data:`NUMERIC_TRIES` points are
+    drawn to find :data:`NUMERIC_POINTS` finite ones.
+    """
     rng = np.random.default_rng(seed)
-    first = None
-    for _ in range(NUMERIC_POINTS):
+    compared = 0
+    for _ in range(NUMERIC_TRIES):
         point = _random_values(model, variables, rng)
         a, b = _evaluate(yours, point), _evaluate(derived, point)
         if not np.isfinite(a) or not np.isfinite(b):
             continue
         if not _close(a, b):
-            return False, point, (a, b)
-        first = first or (point, (a, b))
-    return True, first[0] if first else {}, first[1] if first else ()
+            return False, point, (a, b), compared + 1
+        compared += 1
+        if compared == NUMERIC_POINTS:
+            break
+    return True, None, None, compared
+
+
+def _too_few(compared: int) -> str:
+    return (f"could not decide: only {compared} of {NUMERIC_TRIES} random physical parameter points gave finite "
+            f"values of both sides (overflow or a singularity), and the numeric check needs {NUMERIC_POINTS}; "
+            "simplify the expression or compare a part of it")
 
 
 def _named_point(point: dict) -> dict:
@@ -329,7 +371,8 @@ def _align(yours: sp.Expr, derived: sp.Expr, group_by: tuple) -> sp.Expr | None:
     return None if best == 1 else best
 
 
-def verify(model: Model, target: str, text: str, *, seed: int = 0) -> Verdict:
+def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: float = TIME_LIMIT,
+           memory: int = MEMORY_LIMIT) -> Verdict:
     """Compare a hand-derived expression with what symveh derives.
 
     Parameters
@@ -341,7 +384,11 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0) -> Verdict:
     text : str
         The expression as a student types it.
     seed : int
-        Seed of the random physical points (results are reproducible).
+        Seed of the random physical points (results are reproducible), 0 or more.
+    seconds, memory : float, int
+        The budget of the comparison: wall-clock seconds and bytes of memory
+        beyond what the process already holds (it runs in a forked worker; see
+        :mod:`symveh.verify.budget`).  Beyond it the verdict is ``undecided``.
 
     Returns
     -------
@@ -350,7 +397,8 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0) -> Verdict:
     Raises
     ------
     SymvehError
-        An unknown target or a malformed or unsafe expression.
+        An unknown target, a malformed, unsafe or oversized expression, a bad
+        seed or budget.
 
     Examples
     --------
@@ -359,7 +407,26 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0) -> Verdict:
     >>> v.status, v.proof
     ('equal', 'symbolic')
     """
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise SymvehError(f"seed {seed!r} is not a non-negative integer; give --seed 0 or another whole number >= 0.")
+    if not (isinstance(seconds, (int, float)) and math.isfinite(seconds) and seconds > 0):
+        raise SymvehError(f"time limit {seconds!r} is not a positive number of seconds; give e.g. 3.")
+    if not (isinstance(memory, int) and memory > 0):
+        raise SymvehError(f"memory limit {memory!r} is not a positive number of bytes; give e.g. {MEMORY_LIMIT}.")
     d = derive(model)
+    try:
+        return run_bounded(lambda: _verify(d, target, text, int(seed)), seconds=seconds, memory=memory)
+    except BudgetExceeded as exc:
+        limit = f"within {seconds:g} s" if exc.resource == "time" else f"within {memory / 2**20:.0f} MB of memory"
+        reason = (f"too complex to check {limit}; simplify the expression by hand, compare a part of it "
+                  "or give a larger budget")
+        return Verdict(model=model.name, target=target, description="", text=text, status="undecided",
+                       proof="none", yours=None, derived=None, reason=reason)
+
+
+def _verify(d: Derivation, target: str, text: str, seed: int) -> Verdict:
+    """:func:`verify` without its budget."""
+    model = d.model
     tgt = resolve_target(d, target)
     yours = parse_expression(text, tgt.namespace, equation=tgt.scale_free)
     if tgt.kind == "frequency":
@@ -385,11 +452,13 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0) -> Verdict:
             notes.append("an equation or characteristic polynomial multiplied by a nonzero factor is unchanged")
         return Verdict(status="factor", proof="symbolic", factor=factor, notes=tuple(notes), **base)
 
-    same, point, values = _numeric_equal(model, yours, derived, variables, seed)
+    same, point, values, compared = _numeric_equal(model, yours, derived, variables, seed)
+    if same and zero is None and compared < NUMERIC_POINTS:
+        return Verdict(status="undecided", proof="none", compared=compared, reason=_too_few(compared), **base)
     if same and zero is None:
         notes.append("symbolic simplification was inconclusive; the two agree at "
-                     f"{NUMERIC_POINTS} random physical parameter points to {NUMERIC_TOL:g} relative")
-        return Verdict(status="equal", proof="numeric", notes=tuple(notes), **base)
+                     f"{compared} random physical parameter points to {NUMERIC_TOL:g} relative")
+        return Verdict(status="equal", proof="numeric", compared=compared, notes=tuple(notes), **base)
     if zero is None:
         notes.append("symbolic simplification was inconclusive; the numeric check found a point where they differ")
     if same:
@@ -414,7 +483,7 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0) -> Verdict:
                   if _close(mine, _evaluate(alt, point))]
     return Verdict(status="not_equal", proof="symbolic" if zero is False else "numeric",
                    difference=_simplified(yours - derived), point=None if point is None else _named_point(point),
-                   values=values,
+                   values=values, compared=compared,
                    terms=tuple(terms), notes=tuple(notes), **base)
 
 
@@ -427,7 +496,7 @@ def _factor(yours: sp.Expr, derived: sp.Expr, variables: tuple, *, parameters_al
     if derived == 0 or yours == 0:
         return None
     ratio = sp.cancel(sp.together(yours / derived))
-    if ratio == 0 or not _free_of(ratio, variables):
+    if ratio == 0 or ratio.has(*_NOT_FINITE) or not _free_of(ratio, variables):
         return None
     if ratio.is_number:
         return ratio
@@ -469,12 +538,18 @@ def _verify_frequency(d: Derivation, tgt: Target, text: str, yours: sp.Expr, see
     K = sp.lambdify(params, d.linear.K, "numpy")
     import scipy.linalg
 
-    for _ in range(NUMERIC_POINTS):
+    compared = 0
+    for _ in range(NUMERIC_TRIES):
+        if compared == NUMERIC_POINTS:
+            break
         point = _random_values(model, (), rng)
         args = [point[p] for p in params]
         w = np.sort(np.sqrt(np.clip(scipy.linalg.eigvals(np.asarray(K(*args), float), np.asarray(M(*args), float)).real,
                                     0, None)))
         mine = _evaluate(yours, point)
+        if not (np.isfinite(mine) and np.all(np.isfinite(w))):
+            continue
+        compared += 1
         hits = [i for i, wi in enumerate(w) if abs(mine - wi) <= 1e-9 * max(abs(wi), 1e-300)]
         want = hits and (tgt.index is None or tgt.index in hits)
         if not want:
@@ -483,13 +558,17 @@ def _verify_frequency(d: Derivation, tgt: Target, text: str, yours: sp.Expr, see
             if hits:
                 terms.append(f"yours is natural frequency number {hits[0]}, not {tgt.index}")
             return Verdict(status="not_equal", proof="numeric", point=_named_point(point), values=(mine, w[i]),
-                           terms=tuple(terms), notes=tuple(notes), **base)
+                           compared=compared, terms=tuple(terms), notes=tuple(notes), **base)
+    if root and tgt.index is None:
+        return Verdict(status="equal", proof="symbolic", notes=tuple(notes), **base)
+    if compared < NUMERIC_POINTS:
+        return Verdict(status="undecided", proof="none", compared=compared, reason=_too_few(compared), **base)
     if root:
         if tgt.index is not None:
             notes.append(f"proved symbolically to be a root of det(K - w^2 M) = 0; its rank ({tgt.index}) "
                          f"checked at {NUMERIC_POINTS} random physical points")
         return Verdict(status="equal", proof="symbolic", notes=tuple(notes), **base)
     notes.append("symbolic simplification was inconclusive; the value matches at "
-                 f"{NUMERIC_POINTS} random physical parameter points")
-    return Verdict(status="equal", proof="numeric", notes=tuple(notes), **base)
+                 f"{compared} random physical parameter points")
+    return Verdict(status="equal", proof="numeric", compared=compared, notes=tuple(notes), **base)
 

@@ -4,6 +4,15 @@ An expression is split into tokens against a whitelist (numbers, the target's
 names, ``+ - * / ^ ( ) , =`` and primes) and only then handed to
 :func:`sympy.parsing.sympy_parser.parse_expr` with a namespace holding nothing
 but those names and no builtins.
+
+Before sympy builds anything the text is held to bounds a hand derivation
+never reaches (:mod:`symveh.verify.bounds`): number literals of at most 30
+significant digits and magnitude within 1e-15 .. 1e15; parentheses at most 30
+deep; exponents that are numbers (no towers, no symbolic exponents), at most
+12 on a sum, product or function and 30 on a single name or number; a
+polynomial degree of at most 60; no ``exp`` of an ``exp``; exactly one
+argument per function.  An expression that is not a finite number anywhere
+(``0/0``, ``1/0``) is refused as well.
 """
 
 from __future__ import annotations
@@ -16,15 +25,17 @@ import sympy as sp
 from sympy.parsing.sympy_parser import (
     auto_number,
     convert_xor,
+    eval_expr,
     implicit_multiplication_application,
-    parse_expr,
     rationalize,
+    stringify_expr,
 )
 
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.transfer import s
+from symveh.verify.bounds import code_problem, depth_problem, literal_problem
 
 #: Longest expression accepted, in characters.
 MAX_LENGTH = 2000
@@ -105,7 +116,8 @@ def namespace(model: Model, *, signals: bool = False, laplace: bool = False) -> 
 
 
 def _refuse(text: str, problem: str, ns: Namespace) -> SymvehError:
-    return SymvehError(f"cannot read {text!r}: {problem}; an expression may use the {ns.what}: {ns.listing()} "
+    shown = text if len(text) <= 80 else f"{text[:60]}... ({len(text)} characters)"
+    return SymvehError(f"cannot read {shown!r}: {problem}; an expression may use the {ns.what}: {ns.listing()} "
                        f"(and {', '.join(n for n in MATH_NAMES if n not in ns.names)}).")
 
 
@@ -145,9 +157,13 @@ def _tokens(text: str, ns: Namespace) -> list[tuple[str, str]]:
                 raise _refuse(text, f"{prev[1]}{value} is a higher derivative than the model has", ns)
         if kind == "number" and out and out[-1][0] == "number":
             raise _refuse(text, f"two numbers in a row ({out[-1][1]} {value})", ns)
+        if kind == "number" and (problem := literal_problem(value)):
+            raise _refuse(text, problem, ns)
         out.append((kind, value))
     if not out:
         raise _refuse(text, "it is empty", ns)
+    if problem := depth_problem(out):
+        raise _refuse(text, problem, ns)
     return out
 
 
@@ -186,11 +202,21 @@ def _parse_side(text: str, tokens: list[tuple[str, str]], ns: Namespace) -> sp.E
     code = " ".join(pieces)
     globals_: dict = {"__builtins__": {}, "Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational}
     try:
-        expr = parse_expr(code, local_dict=local, global_dict=globals_, transformations=_TRANSFORMATIONS)
+        python = stringify_expr(code, local, globals_, _TRANSFORMATIONS)
+    except (SyntaxError, TypeError, ValueError, tokenize.TokenError) as exc:
+        raise _refuse(text, f"it is not a well-formed expression ({type(exc).__name__})", ns) from None
+    exp_names = {k for k, f in local.items() if f is sp.exp}
+    e_names = {k for k, f in local.items() if f is sp.E}
+    if problem := code_problem(python, exp_names, e_names):
+        raise _refuse(text, problem, ns)
+    try:
+        expr = eval_expr(python, local, globals_)
     except (SyntaxError, TypeError, ValueError, ZeroDivisionError, tokenize.TokenError) as exc:
         raise _refuse(text, f"it is not a well-formed expression ({type(exc).__name__})", ns) from None
     if not isinstance(expr, sp.Expr):
         raise _refuse(text, "it does not give a single expression", ns)
+    if expr.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+        raise _refuse(text, "it is not a finite number anywhere (a division by zero, or 0/0)", ns)
     return expr
 
 
