@@ -2,9 +2,17 @@
 
 Everything inside symveh is SI (radians for angles).  Values typed by people
 may carry any unit pint knows: ``500lb``, ``462 lbf/inch``, ``-630lbf/deg``,
-``600 slug*ft**2``.  A bare number is taken as already in the parameter's SI
-unit.  pint parses with its own tokenizer; nothing here evaluates text as
-Python.
+``600 slug*ft**2``, ``60 mph``, ``1deg``.  A bare number is taken as already in
+the parameter's SI unit.
+
+A value is read as one number literal followed by a unit, never as
+arithmetic: the number is parsed by :func:`float`, and the unit part, checked
+first against a small grammar (names joined by ``*``, ``/``, spaces and
+parentheses, each optionally raised to a power of at most two digits with
+``**`` or ``^``), goes to pint's unit parser only.  So ``9**9**9 kg`` or
+``2*3 kg`` is refused in microseconds instead of being evaluated.  Non-finite
+numbers, non-ASCII digits (``²``) and a unit of the wrong dimension are
+refused with one sentence.
 """
 
 from __future__ import annotations
@@ -15,8 +23,14 @@ from functools import lru_cache
 
 from symveh.errors import SymvehError
 
-_LEADING_NUMBER = re.compile(r"^\s*[-+]?(\d|\.\d)")
-_NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*$")
+#: Longest value accepted, in characters.
+MAX_VALUE_LENGTH = 100
+
+_VALUE = re.compile(r"^([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)$")
+_UNIT_TOKEN = re.compile(
+    r"(?P<space>\s+)|(?P<name>[A-Za-z_][A-Za-z_0-9]*)|(?P<power>(?:\*\*|\^)\s*[-+]?\d{1,2}(?:\.\d+)?(?![\d.]))"
+    r"|(?P<op>[*/()])"
+)
 
 
 @lru_cache(maxsize=1)
@@ -27,13 +41,53 @@ def registry():
     return pint.UnitRegistry()
 
 
+def _malformed(text: str, name: str, unit: str, why: str = "") -> SymvehError:
+    why = f" ({why})" if why else ""
+    return SymvehError(f"value {text!r} for {name} is not a number with an optional unit{why}; "
+                       f"write e.g. 1.5 {unit}.")
+
+
+def _check_unit(unit_text: str, text: str, name: str, unit: str) -> None:
+    """Refuse a unit part outside the grammar (names, ``* / ( )``, small powers) with one sentence."""
+    pos, depth, last = 0, 0, ""
+    while pos < len(unit_text):
+        m = _UNIT_TOKEN.match(unit_text, pos)
+        if m is None:
+            ch = unit_text[pos]
+            if ch.isdigit() and not ch.isascii():
+                why = f"{ch!r} is not a digit here; write the number in 0-9 and a unit power as **2"
+            elif ch.isdigit() or ch in "*^+-.":
+                why = "the unit part may hold names, '*', '/', parentheses and powers like **2, not arithmetic"
+            else:
+                why = f"character {ch!r} is not allowed in a unit"
+            raise _malformed(text, name, unit, why)
+        kind = m.lastgroup
+        pos = m.end()
+        if kind == "space":
+            continue
+        if kind == "power" and last not in ("name", ")"):
+            raise _malformed(text, name, unit, "the unit part may hold names, '*', '/', parentheses and powers "
+                                               "of a unit like **2, not arithmetic on numbers")
+        if kind == "power" and re.match(r"\s*(\*\*|\^)", unit_text[pos:]):
+            raise _malformed(text, name, unit, "a power of a power is not allowed")
+        value = m.group()
+        depth += value == "("
+        depth -= value == ")"
+        if depth < 0 or depth > 5:
+            raise _malformed(text, name, unit, "unbalanced or too deeply nested parentheses")
+        last = ")" if value == ")" else kind
+    if depth:
+        raise _malformed(text, name, unit, "a '(' is never closed")
+
+
 def to_si(text: str, unit: str, name: str) -> float:
     """Convert a typed value to the SI unit ``unit`` of parameter ``name``.
 
     Parameters
     ----------
     text : str
-        ``"500lb"``, ``"462 lbf/inch"`` or a bare number.
+        ``"500lb"``, ``"462 lbf/inch"``, ``"-2e3"``: one number literal and an
+        optional unit (never arithmetic).
     unit : str
         The target SI unit in pint syntax.
     name : str
@@ -47,40 +101,62 @@ def to_si(text: str, unit: str, name: str) -> float:
     Raises
     ------
     SymvehError
-        For a malformed value, an unknown unit or a unit of the wrong dimension.
+        For a malformed or non-finite value, an unknown unit or a unit of the
+        wrong dimension.
     """
     text = text.strip()
     if not text:
         raise SymvehError(f"value for {name} is empty; write {name}=NUMBER[UNIT], e.g. {name}=1.5 {unit}.")
-    if not _LEADING_NUMBER.match(text):
-        raise SymvehError(f"value {text!r} for {name} is not a number with an optional unit; write e.g. 1.5 {unit}.")
-    if _NUMBER.match(text):
-        value = float(text)
-    else:
-        import pint
-
-        ureg = registry()
-        try:
-            quantity = ureg.Quantity(text)
-        except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as exc:
-            raise SymvehError(f"value {text!r} for {name} has a unit pint does not know ({exc}); use e.g. {unit}.") from None
-        except Exception:
-            raise SymvehError(f"value {text!r} for {name} is not a number with an optional unit; write e.g. 1.5 {unit}.") from None
-        if not isinstance(quantity, ureg.Quantity) or not isinstance(quantity.magnitude, (int, float)):
-            raise SymvehError(f"value {text!r} for {name} is not a number with an optional unit; write e.g. 1.5 {unit}.")
-        target = ureg.Quantity(1.0, unit)
-        if quantity.dimensionality != target.dimensionality:
-            hint = ""
-            if re.search(r"\blbs?\b", text) and ureg.Quantity(text.replace("lb", "lbf")).dimensionality == target.dimensionality:
-                hint = " (lb is pound-mass; write lbf for pound-force)"
-            raise SymvehError(
-                f"unit of {text!r} for {name} has dimension {quantity.dimensionality}, "
-                f"but {name} is in {unit} ({target.dimensionality}){hint}; give a value in a unit of that dimension."
-            )
-        value = float(quantity.to(unit).magnitude)
+    if len(text) > MAX_VALUE_LENGTH:
+        raise SymvehError(f"value for {name} is {len(text)} characters long; the limit is {MAX_VALUE_LENGTH}.")
+    m = _VALUE.match(text)
+    if m is None:
+        bad = next((ch for ch in text if ch.isdigit() and not ch.isascii()), None)
+        raise _malformed(text, name, unit, f"{bad!r} is not a digit here; write it with 0-9" if bad else "")
+    number, unit_text = m.group(1), m.group(2).strip()
+    value = float(number)
     if not math.isfinite(value):
         raise SymvehError(f"value {text!r} for {name} is not finite; give a finite number.")
+    if not unit_text:
+        return value
+    _check_unit(unit_text, text, name, unit)
+    import pint
+
+    ureg = registry()
+    try:
+        parsed = ureg.parse_units(unit_text)
+    except pint.errors.UndefinedUnitError as exc:
+        raise SymvehError(f"value {text!r} for {name} has a unit pint does not know ({exc}); use e.g. {unit}.") from None
+    except Exception:
+        raise _malformed(text, name, unit) from None
+    target = ureg.Quantity(1.0, unit)
+    quantity = ureg.Quantity(value, parsed)
+    if quantity.dimensionality != target.dimensionality:
+        raise SymvehError(
+            f"unit of {text!r} for {name} has dimension {quantity.dimensionality}, "
+            f"but {name} is in {unit} ({target.dimensionality}){_pound_hint(ureg, unit_text, target)}; "
+            "give a value in a unit of that dimension."
+        )
+    try:
+        value = float(quantity.to(unit).magnitude)
+    except (OverflowError, pint.errors.PintError):
+        value = math.inf
+    if not math.isfinite(value):
+        raise SymvehError(f"value {text!r} for {name} is not finite in {unit}; give a smaller number.")
     return value
+
+
+def _pound_hint(ureg, unit_text: str, target) -> str:
+    """A hint when ``lb`` (pound-mass) was meant as pound-force."""
+    if not re.search(r"\blbs?\b", unit_text):
+        return ""
+    try:
+        force = ureg.parse_units(re.sub(r"\blbs?\b", "lbf", unit_text))
+    except Exception:
+        return ""
+    if ureg.Quantity(1.0, force).dimensionality == target.dimensionality:
+        return " (lb is pound-mass; write lbf for pound-force)"
+    return ""
 
 
 def split_assignment(text: str) -> tuple[str, str]:
