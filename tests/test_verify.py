@@ -6,7 +6,8 @@ import pytest
 from conftest import ROOT
 
 from symveh import SymvehError, derive, load_model
-from symveh.verify import Target, expression_target, register_target, resolve_target, verify
+from symveh.verify import NUMERIC_POINTS, Target, expression_target, register_target, resolve_target, verify
+from symveh.verify import targets as target_registry
 
 QC = load_model("quarter_car", ROOT)
 QB = load_model("quarter_bus", ROOT)
@@ -121,6 +122,12 @@ def test_inconclusive_simplification_falls_back_to_numbers_and_says_so():
     v = verify(QC, "K[0,0]", "2 k_s (atan(k_s) + atan(1/k_s))/pi")
     assert (v.status, v.proof, v.exit_code) == ("equal", "numeric", 0)
     assert "inconclusive" in v.notes[0]
+    assert v.compared == NUMERIC_POINTS  # every required point was finite and compared
+    assert f"at {NUMERIC_POINTS} random" in v.describe()
+    # The same route refutes a near miss: atan(2/x) instead of atan(1/x).
+    wrong = verify(QC, "K[0,0]", "2 k_s (atan(k_s) + atan(2/k_s))/pi")
+    assert (wrong.status, wrong.proof, wrong.exit_code) == ("not_equal", "numeric", 1)
+    assert wrong.point is not None and abs(wrong.values[0] - wrong.values[1]) > 1e-6 * abs(wrong.values[1])
 
 
 def test_decimals_are_exact_and_implicit_multiplication_works():
@@ -188,10 +195,13 @@ def test_bad_targets_are_refused(target, match):
         verify(QC, target, "1")
 
 
-def test_model_specific_targets_can_be_registered():
+def test_model_specific_targets_can_be_registered(monkeypatch):
     def half_k(d):
         return expression_target(d, "half_k", "half the spring rate", d.linear.K[0, 0] / 2)
 
+    # A copy of smd's entry, restored afterwards: the registry is global.
+    registry = target_registry.MODEL_TARGETS
+    monkeypatch.setitem(registry, "smd", dict(registry.get("smd", {})))
     register_target("smd", "half_k", half_k)
     target = resolve_target(derive(SMD), "half_k")
     assert isinstance(target, Target)
