@@ -9,7 +9,14 @@ expression typed the way a student writes it, and returns a :class:`Verdict`:
 - **equal up to a factor**: the ratio simplifies to a number, a sign or a
   parameter-only expression, which is named;
 - **not equal**: the simplified difference, a concrete parameter point where
-  the two differ and by how much, and the missing, extra or differing terms.
+  the two differ and by how much, and the missing, extra or differing terms;
+- **undecided**: the comparison did not finish within its time and memory
+  budget (:mod:`symveh.verify.budget`), or too few random points gave finite
+  values of both sides for a numeric check; :attr:`Verdict.reason` says which.
+
+Expressions are held to bounds before sympy builds them
+(:mod:`symveh.verify.bounds`): no exponent towers or symbolic exponents, small
+exponents, literals, nesting and degree, one argument per function.
 
 Targets
 -------
@@ -71,7 +78,8 @@ Examples
 ('factor', '-1')
 """
 
-from symveh.verify.compare import NUMERIC_POINTS, NUMERIC_TOL, SIMPLIFY_MAX_OPS, Verdict, verify
+from symveh.verify.budget import MEMORY_LIMIT, TIME_LIMIT, BudgetExceeded, run_bounded
+from symveh.verify.compare import NUMERIC_POINTS, NUMERIC_TOL, NUMERIC_TRIES, SIMPLIFY_MAX_OPS, Verdict, verify
 from symveh.verify.parse import MATH_NAMES, MAX_LENGTH, Namespace, namespace, parse_expression
 from symveh.verify.targets import (
     LAMBDA,
@@ -86,7 +94,8 @@ from symveh.verify.targets import (
 )
 
 __all__ = [
-    "LAMBDA", "MATH_NAMES", "MAX_LENGTH", "MODEL_TARGETS", "model_targets", "NUMERIC_POINTS", "NUMERIC_TOL", "Namespace",
+    "BudgetExceeded", "LAMBDA", "MATH_NAMES", "MAX_LENGTH", "MEMORY_LIMIT", "MODEL_TARGETS", "NUMERIC_TRIES",
+    "TIME_LIMIT", "run_bounded", "model_targets", "NUMERIC_POINTS", "NUMERIC_TOL", "Namespace",
     "SIMPLIFY_MAX_OPS", "TARGETS", "Target", "Verdict", "expression_target", "namespace", "parse_expression",
     "register_target", "resolve_target", "target_help", "verify",
 ]

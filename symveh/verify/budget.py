@@ -27,7 +27,7 @@ T = TypeVar("T")
 TIME_LIMIT = 3.0
 
 #: Bytes of address space a worker may add to what it inherits (by default).
-MEMORY_LIMIT = 768 * 2**20
+MEMORY_LIMIT = 512 * 2**20
 
 
 class BudgetExceeded(Exception):
