@@ -387,8 +387,9 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
         Seed of the random physical points (results are reproducible), 0 or more.
     seconds, memory : float, int
         The budget of the comparison: wall-clock seconds and bytes of memory
-        beyond what the process already holds (it runs in a forked worker; see
-        :mod:`symveh.verify.budget`).  Beyond it the verdict is ``undecided``.
+        beyond what the process already holds (parsing and comparison run in a
+        forked worker, see :mod:`symveh.verify.budget`; the target is derived
+        before, outside the budget).  Beyond it the verdict is ``undecided``.
 
     Returns
     -------
@@ -414,20 +415,20 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
     if not (isinstance(memory, int) and memory > 0):
         raise SymvehError(f"memory limit {memory!r} is not a positive number of bytes; give e.g. {MEMORY_LIMIT}.")
     d = derive(model)
+    tgt = resolve_target(d, target)  # the model's own work, outside the budget of the comparison
     try:
-        return run_bounded(lambda: _verify(d, target, text, int(seed)), seconds=seconds, memory=memory)
+        return run_bounded(lambda: _verify(d, tgt, text, int(seed)), seconds=seconds, memory=memory)
     except BudgetExceeded as exc:
         limit = f"within {seconds:g} s" if exc.resource == "time" else f"within {memory / 2**20:.0f} MB of memory"
         reason = (f"too complex to check {limit}; simplify the expression by hand, compare a part of it "
-                  "or give a larger budget")
-        return Verdict(model=model.name, target=target, description="", text=text, status="undecided",
+                  "or raise the budget (--timeout)")
+        return Verdict(model=model.name, target=tgt.name, description=tgt.description, text=text, status="undecided",
                        proof="none", yours=None, derived=None, reason=reason)
 
 
-def _verify(d: Derivation, target: str, text: str, seed: int) -> Verdict:
+def _verify(d: Derivation, tgt: Target, text: str, seed: int) -> Verdict:
     """:func:`verify` without its budget."""
     model = d.model
-    tgt = resolve_target(d, target)
     yours = parse_expression(text, tgt.namespace, equation=tgt.scale_free)
     if tgt.kind == "frequency":
         return _verify_frequency(d, tgt, text, yours, seed)
