@@ -23,8 +23,8 @@ from symveh.errors import SymvehError
 
 T = TypeVar("T")
 
-#: Seconds a verify may take by default (the command line adds about 1.5 s of start-up).
-TIME_LIMIT = 3.0
+#: Seconds a verify may take by default (the command line adds 1 to 2 s of start-up; 5 s in all).
+TIME_LIMIT = 2.5
 
 #: Bytes of address space a worker may add to what it inherits (by default).
 MEMORY_LIMIT = 512 * 2**20
