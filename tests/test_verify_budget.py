@@ -48,6 +48,8 @@ def _children() -> list[int]:
     ("K[0,1]", "1" * 31, "31 significant digits"),
     ("K[0,1]", "exp(" * 200 + "k_s" + ")" * 200, "nest more than 30 deep"),
     ("K[0,1]", "(" * 31 + "k_s" + ")" * 31, "nest more than 30 deep"),
+    ("K[0,1]", "-" * 1990 + "k_s", "more operations than can be checked"),
+    ("K[0,1]", "+".join(["1"] * 999), "more operations than can be checked"),
     ("K[0,1]", "exp(exp(exp(100)))", "exp tower"),
     ("K[0,1]", "exp(2 + E^2)", "exp tower"),
     ("K[0,1]", "5!", "'!'"),
@@ -92,6 +94,7 @@ def test_a_check_beyond_its_time_budget_is_undecided_and_leaves_no_process():
     assert v.describe().count("\n") == 0 and "UNDECIDED" in v.describe()
     data = v.to_json()
     assert data["status"] == "undecided" and data["yours"] is None and data["reason"] == v.reason
+    assert data["derived"] == "-k_s"
     assert _children() == []
 
 

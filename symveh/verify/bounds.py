@@ -173,7 +173,7 @@ def code_problem(code: str, exp_names: set[str], e_names: set[str]) -> str | Non
     except ValueError as exc:
         return str(exc)
     except RecursionError:
-        return f"it nests deeper than {MAX_DEPTH} levels"
+        return "it chains or nests more operations than can be checked (a few hundred); split it into parts"
     if degree > MAX_DEGREE:
         return f"its polynomial degree reaches {degree}; the limit is {MAX_DEGREE} (expand fewer factors)"
     return None

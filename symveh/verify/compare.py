@@ -423,7 +423,7 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
         reason = (f"too complex to check {limit}; simplify the expression by hand, compare a part of it "
                   "or raise the budget (--timeout)")
         return Verdict(model=model.name, target=tgt.name, description=tgt.description, text=text, status="undecided",
-                       proof="none", yours=None, derived=None, reason=reason)
+                       proof="none", yours=None, derived=tgt.expr, reason=reason)
 
 
 def _verify(d: Derivation, tgt: Target, text: str, seed: int) -> Verdict:
