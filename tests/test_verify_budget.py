@@ -166,3 +166,41 @@ def test_cli_undecided_with_json_prints_the_verdict_and_one_line(cli):
 def test_cli_timeout_must_be_a_sensible_number_of_seconds(cli, value):
     status, out, err = cli("verify", "quarter_car", "K[0,1]", "k_s", "--timeout", value)
     assert status == 2 and "--timeout" in err
+
+
+def _alive(pid: int) -> bool:
+    """True while ``pid`` runs (a zombie awaiting its reaper counts as ended)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def test_a_worker_dies_with_its_killed_caller(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    mark = tmp_path / "worker.pid"
+    script = ("import os, time, sys\nfrom symveh.verify.budget import run_bounded\n"
+              f"def work():\n    open({str(mark)!r}, 'w').write(str(os.getpid()))\n    time.sleep(60)\n"
+              "run_bounded(work, seconds=60)\n")
+    caller = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT)
+    try:
+        for _ in range(200):  # the worker announces itself
+            if mark.exists() and mark.read_text():
+                break
+            time.sleep(0.05)
+        worker = int(mark.read_text())
+        assert _alive(worker)
+        caller.send_signal(signal.SIGKILL)
+        caller.wait()
+        for _ in range(100):
+            if not _alive(worker):
+                break
+            time.sleep(0.05)
+        assert not _alive(worker)
+    finally:
+        caller.kill()
+        caller.wait()

@@ -4,12 +4,15 @@ Symbolic simplification has no useful bound of its own: an innocent-looking
 product can expand for minutes and gigabytes.  :func:`run_bounded` forks the
 process (the worker inherits the derivations already computed), caps the
 worker's address space with ``RLIMIT_AS`` and kills it with ``SIGKILL`` when the
-time is up, so no worker outlives the call.  Where ``fork`` is not available
-the work runs in-process, unbounded.
+time is up, so no worker outlives the call.  Should the caller itself be
+killed, the worker dies with it (``PR_SET_PDEATHSIG`` on Linux) and a CPU-time
+limit slightly above the budget ends it in any case.  Where ``fork`` is not
+available the work runs in-process, unbounded.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import pickle
 import select
@@ -56,18 +59,45 @@ def _address_space() -> int:
         return 0
 
 
-def _child(fn: Callable[[], Any], write_fd: int, memory: int) -> None:
-    """The worker: limit memory, run ``fn``, send back ``(kind, payload)``; never returns."""
+def _die_with_parent(parent: int) -> None:
+    """Ask Linux to kill this worker when its parent dies; exit if it is gone already."""
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:
+        os._exit(5)
+
+
+def _limit(seconds: float, memory: int) -> None:
+    """Cap this worker's address space and CPU time (where the platform has the limits)."""
+    try:
+        import resource
+    except ImportError:
+        return
+    base = _address_space()
+    cpu = math.ceil(seconds) + 1
+    for which, value in ((getattr(resource, "RLIMIT_AS", None), base + memory if base else None),
+                         (getattr(resource, "RLIMIT_CPU", None), cpu)):
+        if which is None or value is None:
+            continue
+        try:
+            soft, hard = resource.getrlimit(which)
+            if hard != resource.RLIM_INFINITY:
+                value = min(value, hard)
+            resource.setrlimit(which, (value, hard))
+        except (ValueError, OSError):
+            pass
+
+
+def _child(fn: Callable[[], Any], write_fd: int, seconds: float, memory: int, parent: int) -> None:
+    """The worker: limit itself, run ``fn``, send back ``(kind, payload)``; never returns."""
     code = 0
     try:
-        try:
-            import resource
-
-            base = _address_space()
-            if base:
-                resource.setrlimit(resource.RLIMIT_AS, (base + memory, base + memory))
-        except (ImportError, ValueError, OSError):
-            pass
+        _die_with_parent(parent)
+        _limit(seconds, memory)
         try:
             message = ("ok", fn())
         except SymvehError as exc:
@@ -115,11 +145,12 @@ def run_bounded(fn: Callable[[], T], *, seconds: float = TIME_LIMIT, memory: int
     """
     if not hasattr(os, "fork") or sys.platform == "win32":
         return fn()
+    parent = os.getpid()
     read_fd, write_fd = os.pipe()
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the worker
         os.close(read_fd)
-        _child(fn, write_fd, memory)
+        _child(fn, write_fd, seconds, memory, parent)
     os.close(write_fd)
     chunks: list[bytes] = []
     deadline = time.monotonic() + seconds
