@@ -52,9 +52,9 @@ class Verdict:
     proof : str
         ``symbolic``, ``numeric`` (symbolic simplification was inconclusive and
         the numeric check at random physical points decided) or ``none``.
-    yours, derived : sympy.Expr or None
+    yours, derived : sympy.Expr
         The parsed expression and the derived one (for an equation, ``lhs - rhs``);
-        None when the check ran out of time or memory before it had them.
+        ``yours`` is None when the check ran out of time or memory.
     factor : sympy.Expr or None
         ``yours / derived`` when it is free of the target's variables.
     difference : sympy.Expr or None
@@ -84,7 +84,7 @@ class Verdict:
     text: str
     status: str
     proof: str
-    yours: sp.Expr
+    yours: sp.Expr | None
     derived: sp.Expr
     factor: sp.Expr | None = None
     difference: sp.Expr | None = None
