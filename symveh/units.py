@@ -7,8 +7,8 @@ the parameter's SI unit.
 
 A value is read as one number literal followed by a unit, never as
 arithmetic: the number is parsed by :func:`float`, and the unit part, checked
-first against a small grammar (names joined by ``*``, ``/``, spaces and
-parentheses, each optionally raised to a power of at most two digits with
+first against a small grammar (names, which may start with ``µ`` or ``°``, joined by
+``*``, ``/``, spaces and parentheses, each optionally raised to a power of at most two digits with
 ``**`` or ``^``), goes to pint's unit parser only.  So ``9**9**9 kg`` or
 ``2*3 kg`` is refused in microseconds instead of being evaluated.  Non-finite
 numbers, non-ASCII digits (``²``) and a unit of the wrong dimension are
@@ -28,7 +28,7 @@ MAX_VALUE_LENGTH = 100
 
 _VALUE = re.compile(r"^([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)$")
 _UNIT_TOKEN = re.compile(
-    r"(?P<space>\s+)|(?P<name>[A-Za-z_][A-Za-z_0-9]*)|(?P<power>(?:\*\*|\^)\s*[-+]?\d{1,2}(?:\.\d+)?(?![\d.]))"
+    r"(?P<space>\s+)|(?P<name>[A-Za-z_\u00b5\u03bc\u00b0][A-Za-z_0-9]*)|(?P<power>(?:\*\*|\^)\s*[-+]?\d{1,2}(?:\.\d+)?(?![\d.]))"
     r"|(?P<op>[*/()])"
 )
 

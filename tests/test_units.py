@@ -35,6 +35,8 @@ SLUG = LBF / FT
         ("5cm", "m", 0.05),
         ("2 (m/s)^2", "m**2/s**2", 2.0),
         ("+.5 kg m/s^2", "N", 0.5),
+        ("20 \u00b5m", "m", 20e-6),
+        ("3\u00b0", "rad", math.radians(3)),
     ],
 )
 def test_values_convert_to_si(text, unit, expected):
@@ -78,6 +80,11 @@ def test_bad_values_get_one_clear_error(text, unit, message):
 def test_cli_set_refuses_hostile_values_with_one_line(cli, value):
     status, out, err = cli("modes", "quarter_car", "--set", f"m_s={value}")
     assert status == 2 and out == "" and err.count("\n") == 1 and "m_s" in err, (status, out, err)
+
+
+def test_cli_road_values_are_number_and_unit_not_arithmetic(cli):
+    status, out, err = cli("simulate", "quarter_car", "--road", "step:9**9**9 cm", "--t-end", "1")
+    assert status == 2 and out == "" and err.count("\n") == 1 and "not arithmetic" in err, (status, out, err)
 
 
 def test_split_assignment():
