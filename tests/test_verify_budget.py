@@ -204,3 +204,11 @@ def test_a_worker_dies_with_its_killed_caller(tmp_path):
     finally:
         caller.kill()
         caller.wait()
+
+
+def test_cli_default_budget_is_the_documented_one(cli):
+    from symveh.cli.verify import CLI_TIME_LIMIT
+
+    status, out, err = cli("verify", "quarter_car", "K[0,1]", HEAVY)
+    assert status == 2 and out == "" and f"too complex to check within {CLI_TIME_LIMIT:g} s" in err
+    assert f"default {CLI_TIME_LIMIT:g};" in (ROOT / "README.md").read_text()

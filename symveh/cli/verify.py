@@ -13,7 +13,9 @@ import argparse
 
 from symveh.cli.support import Parents, emit, load_model_arg
 from symveh.errors import SymvehError
-from symveh.verify.budget import TIME_LIMIT
+
+#: Default ``--timeout``: with 1 to 2 s of start-up a refused check ends within 5 s.
+CLI_TIME_LIMIT = 2.5
 
 
 def cmd_verify(args: argparse.Namespace) -> int:
@@ -53,6 +55,6 @@ def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     p.add_argument("target", help="what to compare with, e.g. eom:z_s, K[0,1], tf:z_r->travel, charpoly, wn:0")
     p.add_argument("expression", help="the expression as written by hand, e.g. \"-k_s\" or \"m_s z_s'' = ...\"")
     p.add_argument("--seed", type=int, default=0, help="seed of the random parameter points (0 or more; default 0)")
-    p.add_argument("--timeout", type=_seconds, default=TIME_LIMIT, metavar="SECONDS",
-                   help=f"time budget of the comparison (default {TIME_LIMIT:g} s); beyond it: undecided, exit 2")
+    p.add_argument("--timeout", type=_seconds, default=CLI_TIME_LIMIT, metavar="SECONDS",
+                   help=f"time budget of the comparison (default {CLI_TIME_LIMIT:g} s); beyond it: undecided, exit 2")
     p.set_defaults(func=cmd_verify)

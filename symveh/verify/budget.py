@@ -26,8 +26,9 @@ from symveh.errors import SymvehError
 
 T = TypeVar("T")
 
-#: Seconds a verify may take by default (the command line adds 1 to 2 s of start-up; 5 s in all).
-TIME_LIMIT = 2.5
+#: Seconds a verify may take by default from Python (the command line's default is shorter:
+#: :data:`symveh.cli.verify.CLI_TIME_LIMIT`).
+TIME_LIMIT = 10.0
 
 #: Bytes of address space a worker may add to what it inherits (by default).
 MEMORY_LIMIT = 512 * 2**20
