@@ -23,7 +23,7 @@ def test_simulate_quarter_bus_R3_json(cli):
     data = json.loads(out)
     y1 = data["outputs"]["Y1"]
     assert y1["max"] == pytest.approx(0.082, abs=1e-3)       # REFERENCE R3
-    assert data["hold"] == "zoh" and data["inputs"] == {"W": 0.0}
+    assert data["hold"] == "foh" and data["inputs"] == {"W": 0.0}
     assert y1["transient"]["final_value"] == pytest.approx(0.0, abs=1e-12)
 
 

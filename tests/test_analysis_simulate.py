@@ -24,7 +24,7 @@ def quarter_car():
 @pytest.mark.parametrize("params", [{}, {"c_t": 564.0}])
 def test_zoh_matches_python_control_discrete_zoh(quarter_car, params):
     """Same hold, same answer: control.sample_system(..., 'zoh') then forced_response."""
-    r = simulate_linear(quarter_car, BUMP, t_end=2.0, dt=1e-3, params=params)
+    r = simulate_linear(quarter_car, BUMP, t_end=2.0, dt=1e-3, params=params, hold="zoh")
     sysd = control.sample_system(numeric.state_space(quarter_car, params), 1e-3, "zoh")
     ref = control.forced_response(sysd, T=r.t, U=r.inputs[:, 0]).outputs.T
     assert np.max(np.abs(r.outputs - ref)) <= 1e-9 * np.max(np.abs(ref))
@@ -32,10 +32,37 @@ def test_zoh_matches_python_control_discrete_zoh(quarter_car, params):
 
 def test_zoh_against_first_order_hold_differs_about_one_percent_on_a_bump(quarter_car):
     """DESIGN.md: forced_response's first-order hold and ZOH differ by about 1 % of the peak on a bump."""
-    r = simulate_linear(quarter_car, BUMP, t_end=1.0, dt=1e-3, outputs=["z_u"])
+    r = simulate_linear(quarter_car, BUMP, t_end=1.0, dt=1e-3, outputs=["z_u"], hold="zoh")
     foh = control.forced_response(numeric.state_space(quarter_car), T=r.t, U=r.inputs[:, 0]).outputs[1]
     diff = np.max(np.abs(r.output("z_u") - foh)) / np.max(np.abs(foh))
     assert 1e-3 < diff < 5e-2
+
+
+@pytest.mark.parametrize("params", [{}, {"c_t": 564.0}])
+def test_foh_default_matches_python_control_forced_response(quarter_car, params):
+    """forced_response on the continuous system interpolates the input linearly: the same hold, the same answer."""
+    r = simulate_linear(quarter_car, BUMP, t_end=1.0, dt=1e-3, params=params)
+    assert r.hold == "foh"
+    ref = control.forced_response(numeric.state_space(quarter_car, params), T=r.t, U=r.inputs[:, 0]).outputs.T
+    assert np.max(np.abs(r.outputs - ref)) <= 1e-9 * np.max(np.abs(ref))
+
+
+def test_foh_keeps_a_step_exact(quarter_car):
+    """A step is piecewise constant: the default hold gives the ZOH answer, which is exact for it."""
+    step = Step(height=0.1, start=0.2)
+    foh, zoh = (simulate_linear(quarter_car, step, t_end=1.0, hold=h) for h in ("foh", "zoh"))
+    assert np.max(np.abs(foh.outputs - zoh.outputs)) <= 1e-9 * np.max(np.abs(zoh.outputs))
+    with pytest.raises(SymvehError, match="hold"):
+        simulate_linear(quarter_car, step, t_end=1.0, hold="cubic")
+
+
+def test_linear_and_nonlinear_routes_agree_on_a_small_bump(quarter_car):
+    """A 50 ms bump at the default 1 ms: the linear FOH run and solve_ivp agree within 0.3 % of each peak."""
+    small = Bump(height=0.005, length=0.5, speed=10.0, start=0.3)
+    lin = simulate_linear(quarter_car, small, t_end=1.0)
+    nl = simulate_nonlinear(quarter_car, small, t_end=1.0, rtol=1e-9, atol=1e-12)
+    err = np.max(np.abs(lin.outputs - nl.outputs), axis=0) / np.max(np.abs(nl.outputs), axis=0)
+    assert np.all(err < 3e-3)
 
 
 def test_batch_equals_one_design_at_a_time(quarter_car):

@@ -55,7 +55,7 @@ def test_ramp_to_a_level_is_measured_from_its_start():
     ramp = Ramp(slope=0.1, height=0.05, start=1.0)
     r = simulate_linear(model, ramp, t_end=4.0, dt=1e-3, outputs=["z_s"])
     m = transient_measures(r.t, r.output("z_s"), final_value=0.05, t0=1.0)
-    assert 0.25 < m.delay_time < 0.6   # the road itself reaches 50 % at 0.25 s after the start
+    assert 0.2 < m.delay_time < 0.6   # the road reaches 50 % 0.25 s after the start; the damper path leads it a little
     assert m.peak_time > 0.5
 
 

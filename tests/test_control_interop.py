@@ -64,7 +64,7 @@ def test_linear_result_converts_with_names_and_the_same_numbers(step_run, quarte
     assert np.array_equal(data.u, step_run.inputs.T)
     assert np.array_equal(data.outputs["travel"], step_run.output("travel"))
     assert data.units["body_acceleration"] == "m/s**2" and data.units["z_r"] == "m"
-    assert "zero-order hold" in data.title
+    assert "first-order hold" in data.title
 
 
 def test_time_response_plot_takes_it_and_shows_units(step_run):

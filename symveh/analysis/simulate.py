@@ -24,6 +24,7 @@ import numpy as np
 import scipy.linalg
 from scipy.integrate import solve_ivp
 
+from symveh.analysis import budget
 from symveh.analysis.contacts import position_parameters
 from symveh.analysis.results import TimeResultMixin, TimeSignals
 from symveh.analysis.roads import Excitation, InputSignals, apply_excitation
@@ -55,8 +56,9 @@ class TimeResponse(TimeResultMixin):
     input_names, output_names : tuple of str
     output_units : tuple of str
     hold : str
-        ``"zoh"`` (exact for inputs held over each sample) or
-        ``"solve_ivp:METHOD"`` (the continuous input).
+        ``"foh"`` (steps held, the rest linear between samples), ``"zoh"``
+        (every sample held over its step) or ``"solve_ivp:METHOD"`` (the
+        continuous input).
     description : str
         What drove the model.
     input_units : tuple of str
@@ -83,7 +85,7 @@ class TimeResponse(TimeResultMixin):
 
     def signals(self) -> TimeSignals:
         """Every signal with its name and unit (the source of the conversions)."""
-        hold = "zero-order hold" if self.hold == "zoh" else self.hold
+        hold = {"zoh": "zero-order hold", "foh": "first-order hold"}.get(self.hold, self.hold)
         title = f"{self.model}: {self.description} ({hold})" if self.description else f"{self.model} ({hold})"
         return TimeSignals(self.t, self.outputs, self.output_names, self.output_units, self.inputs,
                            self.input_names, self.input_units, self.states, self.state_names, self.state_units,
@@ -237,15 +239,23 @@ def zoh_recurrence(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, D: np.ndarray,
     return y.reshape(batch + (n_t, p))
 
 
-def time_grid(t_end: float, dt: float) -> np.ndarray:
-    """``0, dt, ..., t_end`` (t_end rounded to a whole number of samples)."""
+def time_grid(t_end: float, dt: float, channels: float = 1, what: str = "the simulation") -> np.ndarray:
+    """``0, dt, ..., t_end`` (t_end rounded to a whole number of samples), its size checked first.
+
+    Parameters
+    ----------
+    t_end, dt : float
+        End time and sample step [s].
+    channels : float
+        Signals held per sample (for the memory estimate of :func:`symveh.analysis.budget.time_samples`).
+    what : str
+        The run, for the message.
+    """
     if not (np.isfinite(t_end) and t_end > 0):
-        raise SymvehError(f"end time {t_end!r} s is not positive; give --t-end > 0.")
+        raise SymvehError(f"end time {t_end!r} s is not a positive number; give --t-end > 0.")
     if not (np.isfinite(dt) and 0 < dt <= t_end):
         raise SymvehError(f"time step {dt!r} s must be positive and at most the end time; give e.g. --dt 1ms.")
-    steps = int(round(t_end / dt))
-    if steps > 50_000_000:
-        raise SymvehError(f"{steps} samples is too many; give a larger --dt or a shorter --t-end.")
+    steps = budget.time_samples(np.round(t_end / dt) + 1, channels, what) - 1
     return np.arange(steps + 1) * dt
 
 
@@ -265,6 +275,40 @@ def _select(model: Model, outputs: Sequence[str] | None) -> list[int]:
     return [model.output_index(o) for o in outputs] if outputs else list(range(len(model.outputs)))
 
 
+def foh_discretize(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Exact first-order-hold discretization, batched: ``x[k+1] = Ad x[k] + B0 u[k] + B1 u[k+1]``.
+
+    Exact for inputs linear between samples: ``expm`` of the augmented matrix
+    ``[[A dt, B dt, 0], [0, 0, I], [0, 0, 0]]`` holds ``e^{A dt}``, ``G1 = int_0^dt
+    e^{A s} ds B`` and ``G2 = int_0^dt e^{A (dt - s)} B s/dt ds``; ``B0 = G1 - G2``, ``B1 = G2``.
+
+    Returns
+    -------
+    Ad, B0, B1 : numpy.ndarray
+        Shapes ``(..., n, n)``, ``(..., n, m)``, ``(..., n, m)``.
+    """
+    n, m = A.shape[-1], B.shape[-1]
+    batch = np.broadcast_shapes(A.shape[:-2], B.shape[:-2])
+    aug = np.zeros(batch + (n + 2 * m, n + 2 * m))
+    aug[..., :n, :n] = A * dt
+    aug[..., :n, n:n + m] = B * dt
+    aug[..., n:n + m, n + m:] = np.eye(m)
+    E = scipy.linalg.expm(aug)
+    G1, G2 = E[..., :n, n:n + m], E[..., :n, n + m:]
+    return E[..., :n, :n], G1 - G2, G2
+
+
+def _step_part(signals: InputSignals, t: np.ndarray) -> np.ndarray:
+    """The inputs' steps alone, sampled like :meth:`InputSignals.value` (a step counts from its instant on)."""
+    u = np.zeros((t.size, len(signals.input_names)))
+    for when, jump in signals.jumps():
+        u[t >= when] += jump
+    return u
+
+
+HOLDS = ("foh", "zoh")
+
+
 def simulate_linear(
     model: Model,
     road: Excitation | InputSignals,
@@ -273,8 +317,9 @@ def simulate_linear(
     params: Mapping[str, object] | None = None,
     input: str | None = None,
     outputs: Sequence[str] | None = None,
+    hold: str = "foh",
 ) -> TimeResponse:
-    """Linear time response by exact ZOH discretization, vectorized over a batch of designs.
+    """Linear time response by exact discretization, vectorized over a batch of designs.
 
     Parameters
     ----------
@@ -290,12 +335,18 @@ def simulate_linear(
         Drive this one input instead of the road input(s).
     outputs : sequence of str, optional
         Outputs to keep (default all).
+    hold : {"foh", "zoh"}
+        ``"foh"`` (default): the input's steps (:meth:`InputSignals.jumps`) are
+        held constant between samples and the rest of the input is taken linear
+        between samples, so the result is exact at the samples for inputs that
+        are piecewise linear apart from steps at sample instants, and O(dt^2)
+        for smooth ones.  ``"zoh"``: every sample held constant over its step,
+        exact for piecewise-constant inputs (a smooth input lags by dt/2).
 
     Returns
     -------
     TimeResponse
-        ``hold == "zoh"``: exact for inputs held constant over each sample; the
-        states start at static equilibrium (zero).
+        ``hold`` says which; the states start at static equilibrium (zero).
 
     Examples
     --------
@@ -305,16 +356,32 @@ def simulate_linear(
     >>> round(float(r.output("z_s")[-1]), 4)
     0.1
     """
-    values, _ = batch_parameters(model, params)
+    if hold not in HOLDS:
+        raise SymvehError(f"unknown hold {hold!r}; give hold='foh' or hold='zoh'.")
+    values, shape = batch_parameters(model, params)
     signals = _signals(model, road, values, input)
-    t = time_grid(t_end, dt)
+    idx = _select(model, outputs)
+    designs = float(np.prod(shape)) if shape else 1.0
+    m, n = len(model.inputs), 2 * len(model.coordinates) + len(model.states)
+    t = time_grid(t_end, dt, channels=3 * m + designs * (2 * len(idx) + n))
     u = signals.value(t)
     A, B, C, D = load_generated(model).state_space(**values)
-    Ad, Bd = zoh_discretize(A, B, dt)
-    idx = _select(model, outputs)
-    y = zoh_recurrence(Ad, Bd, C[..., idx, :], D[..., idx, :], u)
+    C, D = C[..., idx, :], D[..., idx, :]
+    if hold == "zoh":
+        Ad, Bd = zoh_discretize(A, B, dt)
+        y = zoh_recurrence(Ad, Bd, C, D, u)
+    else:
+        # Steps by ZOH (exact for them), the continuous rest by FOH: one recurrence on
+        # the stacked input [rest[k], rest[k+1], steps[k]].
+        Ad, B0, B1 = foh_discretize(A, B, dt)
+        steps = _step_part(signals, t)
+        rest = u - steps
+        ahead = np.vstack([rest[1:], signals.value(t[-1:] + dt) - _step_part(signals, t[-1:] + dt)])
+        Bd = np.concatenate([B0, B1, B0 + B1], axis=-1)
+        Dd = np.concatenate([D, np.zeros_like(D), D], axis=-1)
+        y = zoh_recurrence(Ad, Bd, C, Dd, np.hstack([rest, ahead, steps]))
     return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
-                        tuple(model.outputs[i].unit for i in idx), "zoh", signals.describe(),
+                        tuple(model.outputs[i].unit for i in idx), hold, signals.describe(),
                         input_units=_input_units(model, signals))
 
 
