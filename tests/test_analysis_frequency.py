@@ -45,13 +45,40 @@ def test_agrees_with_control_frequency_response_on_the_state_space(name, inp, ou
     assert np.allclose(mine, np.squeeze(ref), rtol=1e-8)
 
 
-def test_quarter_car_body_resonance_near_its_coupled_mode():
-    """REFERENCE R4: the coupled body mode is 16.99 rad/s undamped; with zeta ~ 0.9 the z_s peak moves up."""
-    r = frequency_response(load_model("quarter_car", ROOT), "z_r", "z_s", np.logspace(0, 3, 20000))
-    peaks = r.resonances()
-    grid_peak = r.w[np.argmax(r.magnitude)]
-    assert peaks[0].w == pytest.approx(grid_peak, rel=1e-3)
-    assert peaks[0].gain == pytest.approx(np.max(r.magnitude), rel=1e-6)
+@pytest.mark.parametrize("m, c, k", [(1.0, 4.0, 400.0), (250.0, 1500.0, 16000.0), (2.0, 30.0, 1e4)])
+def test_smd_resonance_is_the_closed_form_damped_peak(m, c, k):
+    """Textbook resonance of a force-driven oscillator: w_r = w_n sqrt(1 - 2 zeta^2), gain 1/(2 k zeta sqrt(1 - zeta^2))."""
+    wn, zeta = np.sqrt(k / m), c / (2 * np.sqrt(k * m))
+    (peak,) = frequency_response(load_model("smd", ROOT), "F", "x", [1.0], {"m": m, "c": c, "k": k}).resonances()
+    assert peak.w == pytest.approx(wn * np.sqrt(1 - 2 * zeta**2), rel=1e-9)
+    assert peak.gain == pytest.approx(1 / (2 * k * zeta * np.sqrt(1 - zeta**2)), rel=1e-9)
+
+
+def test_quarter_car_body_resonance_against_the_state_space_response():
+    """REFERENCE R4: the coupled body mode is 16.99 rad/s undamped; with zeta ~ 0.9 the z_s peak moves up.
+
+    The reference is python-control's response of the state space on a fine grid near the peak, a route
+    that shares nothing with the polynomial stationary points.
+    """
+    model = load_model("quarter_car", ROOT)
+    (peak, *_) = frequency_response(model, "z_r", "z_s", [1.0]).resonances()
+    sys = numeric.state_space(model)[model.output_index("z_s"), model.input_index("z_r")]
+    w = np.linspace(5.0, 60.0, 40001)
+    gain = np.abs(np.squeeze(control.frequency_response(sys, w).complex))
+    assert peak.w > 16.99
+    assert peak.w == pytest.approx(w[np.argmax(gain)], abs=2 * (w[1] - w[0]))
+    assert peak.gain == pytest.approx(np.max(gain), rel=1e-6)
+
+
+def test_high_frequencies_do_not_overflow():
+    """|z_s/z_r| of the quarter car falls as c_s k_t / (m_s m_u w^3) far above its modes; no inf or nan at 1e300."""
+    model = load_model("quarter_car", ROOT)
+    p = numeric.parameter_values(model)
+    w = np.array([1e6, 1e50, 1e100])
+    r = frequency_response(model, "z_r", "z_s", w)
+    asymptote = p["c_s"] * p["k_t"] / (p["m_s"] * p["m_u"] * w**3)
+    assert np.allclose(r.magnitude, asymptote, rtol=1e-3)
+    assert np.all(np.isfinite(frequency_response(model, "z_r", "z_s", [1e300]).H))
 
 
 def test_hz_and_batch():

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from symveh.analysis import budget
 from symveh.analysis.results import frd
 from symveh.errors import SymvehError
 from symveh.model import Model
@@ -123,15 +124,32 @@ class FrequencyResponse:
         return [frd(h[None, None], self.w, [self.input], [self.output], f"{name}[{i}]") for i, h in enumerate(rows)]
 
     def to_json(self) -> dict:
-        """The JSON contract of ``symveh bode`` (one design)."""
-        return {
+        """The JSON contract of ``symveh bode`` (one design).
+
+        A value that is not a finite number (an unbounded gain on an undamped
+        pole, a zero gain in dB) is ``None``, and ``non_finite`` says how many
+        and why.
+        """
+        def finite(a):
+            return [float(v) if np.isfinite(v) else None for v in np.ravel(a)]
+
+        data = {
             "model": self.model, "input": self.input, "output": self.output, "unit": self.unit,
-            "w_rad_s": self.w.tolist(), "f_hz": self.f_hz.tolist(),
-            "magnitude": self.magnitude.tolist(), "magnitude_db": self.magnitude_db.tolist(),
-            "phase_deg": self.phase_deg.tolist(),
+            "w_rad_s": finite(self.w), "f_hz": finite(self.f_hz),
+            "magnitude": finite(self.magnitude), "magnitude_db": finite(self.magnitude_db),
+            "phase_deg": finite(self.phase_deg),
             "num": self.num.tolist(), "den": self.den.tolist(),
-            "resonances": [r.__dict__ for r in self.resonances()],
+            "resonances": [{k: (float(v) if np.isfinite(v) else None) for k, v in r.__dict__.items()}
+                           for r in self.resonances()],
         }
+        bad = int(np.sum(~np.isfinite(self.magnitude_db)))
+        if bad:
+            unbounded = int(np.sum(~np.isfinite(self.magnitude)))
+            why = [f"{unbounded} unbounded (an undamped pole on the imaginary axis)"] if unbounded else []
+            why += [f"{bad - unbounded} zero, -inf dB (a zero there, or a gain below the float range)"] \
+                if bad > unbounded else []
+            data["non_finite"] = f"{bad} of {self.w.size} gains are not finite numbers: {'; '.join(why)}; they are null"
+        return data
 
 
 def polyval_jw(coeffs: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -145,8 +163,32 @@ def polyval_jw(coeffs: np.ndarray, w: np.ndarray) -> np.ndarray:
 
 
 def evaluate(num: np.ndarray, den: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """``num(jw) / den(jw)``, batched over leading axes of the coefficients."""
-    return polyval_jw(num, w) / polyval_jw(den, w)
+    """``num(jw) / den(jw)``, batched over leading axes of the coefficients.
+
+    Above 1 rad/s both polynomials are evaluated in ``1/(jw)`` (coefficients
+    reversed) and the ratio multiplied by ``(jw)^(deg num - deg den)``, so the
+    powers of a high frequency never overflow.
+    """
+    num, den = np.asarray(num, dtype=float), np.asarray(den, dtype=float)
+    w = np.asarray(w, dtype=float)
+    high = np.abs(w) > 1.0
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
+        low = polyval_jw(num, np.where(high, 0.0, w)) / polyval_jw(den, np.where(high, 0.0, w))
+        z = np.where(high, 1.0 / np.where(high, w, 1.0), 1.0)       # 1/w; (jw)^-1 = -j/w
+        rev = lambda c: polyval_jw(c[..., ::-1], -z)             # noqa: E731 - c(1/s) s^-N with s = jw
+        excess = num.shape[-1] - den.shape[-1]
+        ratio = rev(num) / rev(den) * (1j ** excess * np.where(high, w, 1.0) ** float(excess))
+    return np.where(high, ratio, low)
+
+
+def frequency_grid(w_min: float, w_max: float, points: int) -> np.ndarray:
+    """``points`` log-spaced frequencies from ``w_min`` to ``w_max`` (rad/s), the size checked first."""
+    if not (np.isfinite(w_min) and np.isfinite(w_max) and 0 < w_min < w_max):
+        raise SymvehError(f"frequency range {w_min!r} to {w_max!r} rad/s is empty or not finite; give finite "
+                          "0 < --f-min < --f-max.")
+    if int(points) != points or points < 2:
+        raise SymvehError(f"{points!r} frequencies: give a whole number of at least 2, e.g. --points 500.")
+    return np.geomspace(w_min, w_max, budget.frequency_points(points))
 
 
 def _squared_magnitude_poly(c: np.ndarray) -> np.ndarray:
@@ -183,7 +225,8 @@ def resonances(num: np.ndarray, den: np.ndarray) -> list[Resonance]:
     x = np.sort(roots[(np.abs(roots.imag) <= 1e-7 * scale) & (roots.real > 0)].real)
     peaks = []
     for xi in x:
-        f = np.polyval(P, xi) / np.polyval(Q, xi)
+        with np.errstate(divide="ignore"):  # an undamped pole: an unbounded peak
+            f = np.polyval(P, xi) / np.polyval(Q, xi)
         lo, hi = xi * (1 - 1e-4), xi * (1 + 1e-4)
         if f >= np.polyval(P, lo) / np.polyval(Q, lo) and f >= np.polyval(P, hi) / np.polyval(Q, hi):
             w = float(np.sqrt(xi))
@@ -228,10 +271,11 @@ def frequency_response(
     j, k = model.input_index(input), model.output_index(output)
     num, den = coefficients(model, input, output, params)
     w = np.logspace(-1, 3, 1000) if w is None else np.asarray(w, dtype=float)
+    budget.frequency_points(w.size, int(np.prod(np.shape(den)[:-1], dtype=float)))
     if hz:
         w = 2 * np.pi * w
-    if np.any(w < 0):
-        raise SymvehError("frequencies must not be negative; give w >= 0.")
+    if not np.all(np.isfinite(w)) or np.any(w < 0):
+        raise SymvehError("frequencies must be finite and not negative; give 0 <= w < inf.")
     unit = f"({model.outputs[k].unit})/({model.inputs[j].unit})"
     return FrequencyResponse(model.name, input, output, unit, w, evaluate(num, den, w), num, den)
 

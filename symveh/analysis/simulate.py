@@ -444,11 +444,19 @@ def simulate_nonlinear(
         nonlinear ``outputs`` function and are reported as deviations from
         their values at rest, like the linear responses.
     """
+    budget.solve_ivp_method(method)
     values = ParameterSet.of(model, params).single("a nonlinear simulation")
     signals = _signals(model, road, values, input)
-    t = time_grid(t_end, dt)
+    nx = 2 * len(model.coordinates) + len(model.states)
+    t = time_grid(t_end, dt, channels=2 * nx + 3 * len(model.inputs) + len(model.outputs), what="the nonlinear run")
     mod = load_generated(model)
     step = default_max_step(signals, t_end) if max_step is None else max_step
+    cuts = [b for b in signals.breakpoints() if 0 < b < t[-1]]
+    edges = [0.0] + sorted(set(cuts)) + [float(t[-1])]
+    # Steps forced by the bound where an input varies, counted before integrating.
+    bounded = sum(hi - lo for lo, hi in zip(edges[:-1], edges[1:]) if signals.varies(lo, hi))
+    if bounded > 0:
+        budget.solver_steps(bounded, step, what=f"the nonlinear run of {model.name}")
     M, B1 = mod.mass_matrix(**values), mod.input_rate_matrix(**values)
     MinvB1 = np.linalg.solve(M, B1)
     nq = M.shape[0]
@@ -464,8 +472,6 @@ def simulate_nonlinear(
         return mod.rhs_jacobian(x, signals.value(time), signals.rate(time), **values)
 
     kwargs = {"jac": jac} if method in ("Radau", "BDF", "LSODA") else {}
-    cuts = [b for b in signals.breakpoints() if 0 < b < t[-1]]
-    edges = [0.0] + sorted(set(cuts)) + [float(t[-1])]
     jumps = dict(signals.jumps())
     # Start at rest at the static equilibrium (the origin for models measured from it).
     rest = mod.static_equilibrium(**values)  # the coordinates, then the internal states

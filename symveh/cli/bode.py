@@ -48,7 +48,7 @@ def cmd_bode(args) -> int:
         raise SymvehError(f"frequency range {args.f_min} to {args.f_max} is empty; give 0 < --f-min < --f-max.")
     if args.points < 2:
         raise SymvehError("--points must be at least 2; give e.g. --points 500.")
-    response = frequency.frequency_response(model, args.input, args.output, np.geomspace(lo, hi, args.points), values)
+    response = frequency.frequency_response(model, args.input, args.output, frequency.frequency_grid(lo, hi, args.points), values)
     data = response.to_json()
     data["parameters"] = values
     lines = [f"{args.output}/{args.input} of {model.name} [{response.unit}], {args.points} points "

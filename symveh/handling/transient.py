@@ -14,7 +14,9 @@ import numpy as np
 import scipy.linalg
 import sympy as sp
 
+from symveh.analysis import budget
 from symveh.analysis.results import TimeResultMixin, TimeSignals
+from symveh.analysis.simulate import zoh_recurrence
 from symveh.errors import SymvehError
 from symveh.handling.conventions import handling_parameters
 from symveh.handling.derivatives import handling_model
@@ -108,7 +110,11 @@ def step_steer(
     """
     h = handling_model(model)
     j = model.input_index(model.roles.steer)
-    t = np.arange(0.0, t_end + dt / 2, dt)
+    if not (np.isfinite(t_end) and t_end > 0 and np.isfinite(dt) and 0 < dt <= t_end):
+        raise SymvehError(f"a step steer needs 0 < dt <= t_end, both finite (got dt {dt!r} s, t_end {t_end!r} s); "
+                          "give e.g. --t-end 3.")
+    channels = (len(h.outputs) + 4) * max(len(speeds), 1)
+    t = np.arange(budget.time_samples(np.floor(t_end / dt + 0.5) + 1, channels, "the step steer")) * dt
     units = {o.name: o.unit for o in model.outputs}
     runs = []
     for V in speeds:
@@ -117,10 +123,9 @@ def step_steer(
         aug = np.zeros((n + 1, n + 1))
         aug[:n, :n], aug[:n, n] = A * dt, B[:, j] * dt
         step = scipy.linalg.expm(aug)
-        Ad, Bd = step[:n, :n], step[:n, n] * delta
-        x = np.zeros((t.size, n))
-        for k in range(1, t.size):
-            x[k] = Ad @ x[k - 1] + Bd
+        Ad, Bd = step[:n, :n], step[:n, n:] * delta
+        # x[k] = Ad x[k-1] + Bd from rest: the blocked recurrence, states as outputs, input 1 from t = 0.
+        x = zoh_recurrence(Ad, Bd, np.eye(n), np.zeros((n, 1)), np.ones((t.size, 1)))
         y = x @ C.T + D[:, j] * delta
         runs.append(StepSteer(float(V), t, dict(zip(h.outputs, y.T)), convention, units, float(delta), x, model.name,
                               model.roles.steer))
