@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from symveh.analysis import iso2631
+from symveh.analysis import budget, iso2631
 from symveh.analysis.frequency import frequency_response
 from symveh.analysis.road_psd import temporal_psd
 from symveh.analysis.roads import InputSignals, RandomRoad, apply_excitation
@@ -70,10 +70,47 @@ def parse_metric(model: Model, text: str) -> Metric:
     if not sep or kind not in KINDS:
         raise SymvehError(f"metric {text!r} is not KIND:OUTPUT; KIND is one of {', '.join(KINDS)}, "
                           "e.g. wk:body_acceleration.")
-    model.output_index(output)
+    unit = model.outputs[model.output_index(output)].unit
     if kind == "tyre_load":
         return _tyre_metric(model, text, output)
+    if kind in ("wk", "wd") and not _is_acceleration(unit):
+        raise SymvehError(f"metric {text!r}: the ISO 2631-1 {kind.capitalize()} weighting applies to an acceleration "
+                          f"in m/s**2, and {output!r} is in {unit}; use rms:{output}, or {kind}: of an acceleration "
+                          "output.")
     return Metric(text, output, weighting={"wk": "Wk", "wd": "Wd"}.get(kind))
+
+
+def _is_acceleration(unit: str) -> bool:
+    """Whether ``unit`` is a linear acceleration (m/s**2 or any unit of its dimension)."""
+    from symveh.units import registry
+
+    ureg = registry()
+    try:
+        return ureg.parse_units(unit).dimensionality == ureg.parse_units("m/s**2").dimensionality
+    except Exception:  # an output unit pint cannot read is no acceleration it knows
+        return False
+
+
+def sweep_size(ranges: Sequence[str]) -> int:
+    """The number of designs of a sweep over ``NAME=START:STOP:NUM`` ranges, checked before any is allocated.
+
+    Malformed ranges are left to the range parser (they count as one value here).
+
+    Parameters
+    ----------
+    ranges : sequence of str
+        The ``--param`` texts.
+
+    Returns
+    -------
+    int
+        The grid size, within :data:`symveh.analysis.budget.MEMORY_LIMIT_BYTES`.
+    """
+    counts = []
+    for text in ranges:
+        last = text.rpartition(":")[2].strip()
+        counts.append(float(last) if last.isdigit() else 1.0)
+    return budget.sweep_grid(counts)
 
 
 def standard_metrics(model: Model) -> list[Metric]:
@@ -154,7 +191,7 @@ def time_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric], t_end
     values, _ = batch_parameters(model, params)
     signals = _signals(model, road, values, input)
     outputs = sorted({m.output for m in metrics})
-    r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs)
+    r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs, hold="zoh")
     keep = r.t >= settle
     out = {}
     for metric in metrics:

@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> tuple:
 
 def summary(model, values: dict, signals, response) -> dict:
     """The JSON contract of ``symveh simulate``."""
-    from symveh.analysis.transient import final_outputs, transient_measures
+    from symveh.analysis.transient import settled_outputs, transient_measures
     from symveh.numeric import state_space_matrices
 
     exc = signals.excitation
@@ -70,7 +70,7 @@ def summary(model, values: dict, signals, response) -> dict:
         u_final = np.zeros(B.shape[1])
         for name in signals.delays:
             u_final[model.input_index(name)] = exc.final_value
-        finals = final_outputs(A, B, C[idx], D[idx], u_final)
+        finals = settled_outputs(A, B, C[idx], D[idx], u_final)
     rows = {}
     for k, name in enumerate(response.output_names):
         y = response.outputs[:, k]
@@ -78,8 +78,10 @@ def summary(model, values: dict, signals, response) -> dict:
         row = {"unit": response.output_units[k], "min": float(y.min()), "max": float(y.max()),
                "peak": float(y[i]), "peak_time": float(response.t[i]),
                "rms": float(np.sqrt(np.mean(y**2))), "final": float(y[-1])}
-        if finals is not None and exc.final_value != 0:
-            row["transient"] = transient_measures(response.t, y, float(finals[k]), t0=t0).to_json()
+        if finals is not None and exc.final_value != 0 and finals.reasons[k]:
+            row["transient"], row["no_final_value"] = None, finals.reasons[k]
+        elif finals is not None and exc.final_value != 0:
+            row["transient"] = transient_measures(response.t, y, float(finals.values[k]), t0=t0).to_json()
         rows[name] = row
     return {"model": model.name, "road": signals.describe(), "hold": response.hold,
             "inputs": {n: d for n, d in signals.delays.items()}, "t_end": float(response.t[-1]),
@@ -106,10 +108,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         lines.append(f"{name:<24} {row['unit']:<8} {row['min']:>12.5g} {row['max']:>12.5g} "
                      f"{row['peak_time']:>10.4g} {row['rms']:>12.5g}")
     for name, row in data["outputs"].items():
-        if "transient" in row:
+        if row.get("transient"):
             tr = row["transient"]
-            text = ", ".join(f"{k} {v:.4g}" for k, v in tr.items() if v is not None)
-            lines.append(f"  {name}: {text}")
+            text = ", ".join(f"{k} {v:.4g}" for k, v in tr.items() if isinstance(v, float))
+            lines.append(f"  {name}: {text}" + (f" ({tr['note']})" if "note" in tr else ""))
+        if "no_final_value" in row:
+            lines.append(f"  {name}: no final value: {row['no_final_value']}")
     for key in ("csv", "plot"):
         if key in data:
             lines.append(f"wrote {data[key]}")

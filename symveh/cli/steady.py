@@ -7,6 +7,7 @@ import re
 
 import numpy as np
 
+from symveh.analysis.budget import range_count
 from symveh.cli.support import Parents, emit, load_model_arg
 from symveh.errors import SymvehError
 from symveh.units import split_assignment, to_si
@@ -23,6 +24,7 @@ def parse_speeds(text: str) -> list[float]:
     start, stop, step = (to_si(f"{v} {unit}".strip(), "m/s", "--speed") for v in match.group(1, 2, 3))
     if step <= 0 or stop < start:
         raise SymvehError(f"speed sweep {text!r} needs start <= stop and a positive step, e.g. 0:80:5km/h.")
+    range_count(start, stop, step, "the speed sweep")  # before np.arange allocates it
     return [float(v) for v in np.arange(start, stop + step / 2, step)]
 
 

@@ -57,6 +57,7 @@ def cmd_sweep(args) -> int:
 
     model = load_model_arg(args)
     base = numeric.parse_settings(model, args.set)
+    metrics.sweep_size(args.param)  # every grid size checked before any is allocated
     grid = [parse_range(model, p) for p in args.param]
     names = [n for n, _ in grid]
     if len(set(names)) != len(names):

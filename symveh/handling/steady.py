@@ -24,6 +24,7 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
+from symveh.analysis import budget
 from symveh.errors import SymvehError
 from symveh.handling.conventions import CONVENTIONS, check_convention, handling_parameters
 from symveh.handling.derivatives import DERIVATIVES, HandlingModel, handling_model
@@ -203,7 +204,13 @@ def steady_state(
     nsp = _evaluate(forms.neutral_steer_point, model, base)
     ug = K * l * G
     results = []
-    for V in np.atleast_1d(np.asarray(speeds, dtype=float)):
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    # Each speed builds a result object of a few kB: bound their count before the loop.
+    budget.check_memory(f"{speeds.size:,} speeds", 512.0 * speeds.size, "give fewer speeds (a larger step), or "
+                        "split the range into several runs")
+    for V in speeds:
+        if not np.isfinite(V):
+            raise SymvehError(f"speed {V:g} m/s is not a finite number; give finite speeds of 0 or more.")
         if V < 0:
             raise SymvehError(f"speed {V:g} m/s is negative; give speeds of 0 or more.")
         values = {**base, speed: float(V)}
