@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import keyword
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,8 +34,29 @@ from symveh.roles import (
 #: The time symbol shared by every model (sympy.physics.mechanics' own).
 t = dynamicsymbols._t
 
-#: Names the generated code and the Laplace/time variables use for themselves.
-RESERVED = frozenset({"s", "t", "state", "inputs", "input_rates", "shape", "numpy", "MODEL"})
+#: Names the generated code and the Laplace/time variables use for themselves: a parameter,
+#: coordinate, input or state named like one would clash with the generated functions' own
+#: arguments (``equilibrium``, ``tol``, ``max_iter``, ``coordinates``, ``state``, ...), the locals
+#: they set before reading the parameters, the module's constants and functions, or the builtins
+#: they call (tests/test_model.py checks this list against every generated module).
+RESERVED = frozenset({
+    "s", "t", "numpy", "MODEL",
+    # arguments and early locals of the generated functions
+    "state", "inputs", "input_rates", "coordinates", "equilibrium", "tol", "max_iter", "input", "output",
+    "params", "shape", "num", "den",
+    # module constants
+    "PARAMETERS", "UNITS", "DEFAULTS", "COORDINATES", "INPUTS", "OUTPUTS", "INTERNAL_STATES", "STATES",
+    "NONLINEAR_STATES", "NUM_DEGREE", "OPERATING_POINT", "EquilibriumError",
+    # module functions
+    "mass_matrix", "damping_matrix", "stiffness_matrix", "input_matrix", "input_rate_matrix", "state_space",
+    "state_matrix", "state_input_matrix", "output_matrix", "feedthrough_matrix", "output_maps", "tf_num", "tf_den",
+    "tf_pair", "rhs", "rhs_jacobian", "outputs", "static_equilibrium", "static_residual", "static_jacobian",
+    "impedance_matrices", "impedance_input_matrices", "internal_states_at_rest", "state_coupling_matrix",
+    "state_rate_matrix", "state_coordinate_matrix", "state_velocity_matrix", "state_self_matrix",
+    "state_equation_input_matrix", "state_equation_input_rate_matrix",
+    # builtins the generated code calls
+    "dict", "float", "range", "str", "len", "int", "tuple", "list", "min", "max", "abs", "ValueError", "RuntimeError",
+})
 
 #: Physical constraints a parameter may carry, with the sympy assumptions
 #: they imply and the test a numeric value must pass.
@@ -295,7 +317,8 @@ class ModelSpec:
                 "that does not start with '_' or contain '__'."
             )
         if name in RESERVED:
-            raise SymvehError(f"name {name!r} is reserved ({', '.join(sorted(RESERVED))}); rename it in model {self.name!r}.")
+            raise SymvehError(f"name {name!r} in model {self.name!r} is reserved: the generated code uses it for "
+                              f"itself (an argument, constant or function of its own); rename it, e.g. {name}_1.")
         if name in self._names:
             raise SymvehError(f"name {name!r} is declared twice in model {self.name!r}; rename one.")
         self._names.add(name)
@@ -324,8 +347,14 @@ class ModelSpec:
                 f"constraint {constraint!r} of parameter {name!r} is unknown; use one of {', '.join(CONSTRAINTS)}."
             )
         self._claim(name)
+        try:
+            value = float(default)
+        except (TypeError, ValueError):
+            raise SymvehError(f"default {default!r} of parameter {name!r} is not a number; give its SI value.") from None
+        if not math.isfinite(value):
+            raise SymvehError(f"default {default!r} of parameter {name!r} is not a finite number; give its SI value.")
         symbol = sp.Symbol(name, **CONSTRAINTS[constraint][0])
-        param = Param(symbol, description, unit, float(default), constraint)
+        param = Param(symbol, description, unit, value, constraint)
         if not param.admits(param.default):
             raise SymvehError(f"default {default} of parameter {name!r} breaks its constraint ({constraint}); fix the default.")
         self._params.append(param)

@@ -12,8 +12,10 @@ def cmd_modes(args) -> int:
     model = load_model_arg(args)
     result = numeric.modes(model, numeric.parse_settings(model, args.set))
     lines = [f"Undamped modes of {model.name} (coordinates {', '.join(result.coordinates)}):"]
-    for wn, hz, shape in zip(result.undamped_wn_rad_s, result.undamped_wn_hz, result.mode_shapes):
-        lines.append(f"  {wn:12.6g} rad/s {hz:10.5g} Hz   shape [{', '.join(f'{v:+.5g}' for v in shape)}]")
+    for wn, hz, shape, grow in zip(result.undamped_wn_rad_s, result.undamped_wn_hz, result.mode_shapes,
+                                   result.undamped_growth_rate):
+        freq = f"{wn:12.6g} rad/s {hz:10.5g} Hz" if grow == 0 else f"imaginary: negative stiffness, undamped it grows as e^({grow:.4g} t)"
+        lines.append(f"  {freq}   shape [{', '.join(f'{v:+.5g}' for v in shape)}]")
     lines.append("Poles (damped):")
     for p, wn, z in zip(result.poles, result.wn_rad_s, result.zeta):
         lines.append(f"  {p.real:+12.6g} {p.imag:+12.6g}j   wn {wn:10.6g} rad/s   zeta {z:8.4g}")
