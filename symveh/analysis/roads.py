@@ -270,7 +270,14 @@ class RandomRoad(Excitation):
             raise SymvehError("a random road needs a positive speed; write e.g. iso:C,speed=20,seed=1.")
         if not 0 < self.n_min < self.n_max:
             raise SymvehError(f"random road band {self.n_min:g} to {self.n_max:g} cycles/m is empty; give 0 < n_min < n_max.")
-        count = max(1, int(round((self.n_max - self.n_min) * self.profile_length)))
+        if not (np.isfinite(self.profile_length) and self.profile_length > 0):
+            raise SymvehError(f"random road profile_length {self.profile_length!r} m is not positive; give e.g. 1000.")
+        wanted = (self.n_max - self.n_min) * self.profile_length
+        if not wanted <= MAX_COMPONENTS:
+            # Every sample sums every component: the work grows with both.
+            raise SymvehError(f"a random road of {wanted:.3g} sine components (band x profile_length) is over the "
+                              f"limit of {MAX_COMPONENTS:,}; give a shorter profile_length or a narrower band.")
+        count = max(1, int(round(wanted)))
         dn = (self.n_max - self.n_min) / count
         n = self.n_min + (np.arange(count) + 0.5) * dn
         amp = np.sqrt(2 * iso8608_psd(n, self.road_class) * dn)
@@ -473,6 +480,12 @@ _KINDS = {
                       "profile_length": "m", "right_seed": ""}),
 }
 
+#: Sine components a random road may have (each sample sums all of them).
+MAX_COMPONENTS = 100_000
+
+#: Road settings that only make sense above zero.
+_POSITIVE = frozenset({"length", "wavelength", "speed", "profile_length", "n_min", "n_max"})
+
 ROAD_SYNTAX = ("step:HEIGHT[,start=S][,speed=V] | ramp:RATE[,height=H][,start=S][,speed=V] | "
                "bump:height=H,length=L,speed=V[,start=S] | sine:amplitude=A,wavelength=L,speed=V[,start=S] | "
                "iso:CLASS,speed=V[,seed=N][,right_seed=N][,start=S][,n_min=N][,n_max=N]")
@@ -514,6 +527,8 @@ def parse_road(text: str, unit: str = "m") -> Excitation:
         name = name.strip()
         if name not in units:
             raise SymvehError(f"road {text!r}: unknown setting {name!r} for {kind}; known: {', '.join(units)}.")
+        if name in values:
+            raise SymvehError(f"road {text!r} gives {name} twice; give each setting once.")
         values[name] = value.strip()
 
     def num(name: str, default: float | None = None, required: bool = False) -> float | None:
@@ -522,7 +537,14 @@ def parse_road(text: str, unit: str = "m") -> Excitation:
                 raise SymvehError(f"road {text!r} needs {name}=...; write e.g. {ROAD_SYNTAX.split(' | ')[list(_KINDS).index(kind)]}.")
             return default
         u = units[name].replace("U", unit) if unit else units[name]
-        return to_si(values[name], u, name)
+        value = to_si(values[name], u, name)
+        if not np.isfinite(value):
+            raise SymvehError(f"road {text!r}: {name} {values[name]!r} is not a finite number; give a finite value.")
+        if name in _POSITIVE and value <= 0:
+            raise SymvehError(f"road {text!r}: {name} {values[name]!r} must be positive; give {name} > 0.")
+        if name == "start" and value < 0:
+            raise SymvehError(f"road {text!r}: start {values[name]!r} is negative; give start >= 0.")
+        return value
 
     start = num("start", 0.0)
     speed = num("speed")
@@ -551,6 +573,9 @@ def parse_road(text: str, unit: str = "m") -> Excitation:
             if not seed_text.isdigit():
                 raise SymvehError(f"road {text!r}: {key} {seed_text!r} is not a whole number; write {key}=1.")
             seeds[key] = int(seed_text)
+    n_min, n_max = num("n_min", N_MIN), num("n_max", N_MAX)
+    if n_min >= n_max:
+        raise SymvehError(f"road {text!r}: n_min {n_min:g} is not below n_max {n_max:g} cycles/m; give n_min < n_max.")
     return RandomRoad(start=start, speed=num("speed", required=True), road_class=values["class"], seed=seeds["seed"],
-                      n_min=num("n_min", N_MIN), n_max=num("n_max", N_MAX),
+                      n_min=n_min, n_max=n_max,
                       profile_length=num("profile_length", 1000.0), right_seed=seeds.get("right_seed"))
