@@ -119,9 +119,26 @@ def test_at_the_critical_speed_gains_are_unbounded_not_divided_by_zero(bicycle):
 
 
 def test_understeer_gradient_and_neutral_steer_point(bicycle):
-    sweep = steady_state(bicycle, [20.0], {"C_F": "-400 N/deg"})
-    l = 2.560
-    assert sweep.understeer_gradient_rad_per_g == pytest.approx(sweep.K * l * 9.80665)
+    """The understeer gradient by its definition: the slope of the steer angle against a_y in g.
+
+    Two steady states of the (beta, r) state space (python-control's DC gain, no stability factor
+    involved) give the steer per unit curvature, ``delta / kappa = l + K_us V^2 / g``; its slope in
+    ``V^2 / g`` is the gradient.
+    """
+    import control
+
+    from symveh.handling.systems import handling_state_space
+
+    overrides = {"C_F": "-400 N/deg"}
+    sweep = steady_state(bicycle, [20.0], overrides)
+    g = 9.80665
+    speeds = np.array([10.0, 30.0])
+    r_per_delta = [control.dcgain(handling_state_space(bicycle, V, overrides)[1, bicycle.input_index("delta")])
+                   for V in speeds]
+    steer_per_curvature = speeds / np.array(r_per_delta, dtype=float)        # delta / (r / V)
+    gradient = np.diff(steer_per_curvature)[0] / np.diff(speeds**2 / g)[0]
+    assert sweep.understeer_gradient_rad_per_g == pytest.approx(gradient, rel=1e-9)
+    assert steer_per_curvature[0] - gradient * speeds[0] ** 2 / g == pytest.approx(2.560, rel=1e-9)  # the wheelbase
     assert sweep.understeer_gradient_deg_per_g == pytest.approx(math.degrees(sweep.understeer_gradient_rad_per_g))
     assert sweep.K > 0 and sweep.neutral_steer_point_m < 0 and sweep.static_margin > 0  # understeer: NSP behind CG
     assert sweep.K_weights == pytest.approx(sweep.K) and sweep.K_derivatives == pytest.approx(sweep.K)
