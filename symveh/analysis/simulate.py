@@ -1,12 +1,14 @@
-"""Time responses: exact zero-order-hold simulation, batched over designs, and solve_ivp.
+"""Time responses: exact first- and zero-order-hold simulation, batched over designs, and solve_ivp.
 
-:func:`simulate_linear` discretizes ``x' = A x + B u`` exactly for inputs held
-constant over each sample (zero-order hold, ZOH) with ``scipy.linalg.expm`` of
-the augmented matrix ``[[A, B], [0, 0]] dt``, for every design of a batch at
-once, then runs the recurrence ``x[k+1] = Ad x[k] + Bd u[k]`` in blocks (see
-:func:`zoh_recurrence`).  python-control's ``forced_response`` and scipy's
-``lsim`` instead interpolate the input linearly between samples (first-order
-hold); on a short bump the two differ by about 1 % of the peak.
+:func:`simulate_linear` discretizes ``x' = A x + B u`` exactly with
+``scipy.linalg.expm`` of an augmented matrix, for every design of a batch at
+once, then runs the recurrence in blocks (see :func:`zoh_recurrence`).  The
+default first-order hold (:func:`foh_discretize`) takes the input linear
+between samples, apart from its steps, which are held: exact for piecewise-linear
+inputs, the same interpolation as python-control's ``forced_response`` and
+scipy's ``lsim``.  The zero-order hold (:func:`zoh_discretize`, ``hold="zoh"``)
+holds each sample over its step: exact for piecewise-constant inputs; on a
+50 ms bump at 1 ms it is 1.5 to 4 % of the peak off the continuous answer.
 
 :func:`simulate_nonlinear` integrates the model's generated right-hand side
 ``x' = F(x, u, u')`` (states ``[q, q', w]``, ``w`` the internal states) with ``scipy.integrate.solve_ivp``

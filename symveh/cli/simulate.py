@@ -15,7 +15,7 @@ def register(sub, parents) -> None:
 
     p = sub.add_parser("simulate", parents=[parents.common, parents.settable, parents.as_json],
                        help="time response to a step, ramp, bump, sine or ISO 8608 road",
-                       description="Simulate a model: exact ZOH discretization of the linear model, or with "
+                       description="Simulate a model: exact first-order-hold discretization of the linear model, or with "
                                    "--nonlinear the generated right-hand side through scipy's solve_ivp.")
     p.add_argument("model")
     p.add_argument("--road", required=True, metavar="KIND:...", help=ROAD_SYNTAX)
