@@ -126,3 +126,23 @@ def test_transient_measures_of_an_input_after_the_run():
     t = np.linspace(0.0, 1.0, 11)
     m = transient_measures(t, np.zeros(11), final_value=1.0, t0=1e300)
     assert "after the last sample" in m.note and m.to_json()["peak"] is None
+
+
+def test_a_big_batch_of_metrics_runs_in_pieces_with_the_same_answer(monkeypatch):
+    """The metrics split a batch that would exceed the budget; the pieces give the numbers of one call."""
+    from symveh.analysis import metrics
+    from symveh.analysis.roads import RandomRoad
+
+    model = load_model("quarter_car", ROOT)
+    road = RandomRoad(speed=20.0, road_class="C", seed=1)
+    chosen = metrics.standard_metrics(model)
+    params = {"c_s": np.linspace(1000.0, 4000.0, 7)}
+    whole = metrics.frequency_domain(model, road, chosen, params=params, points=400)
+    whole_t = metrics.time_domain(model, road, chosen, 3.0, params=params)
+    monkeypatch.setattr(budget, "MEMORY_LIMIT_BYTES", 2 * 6 * 16 * 400 + 1)   # two designs a piece
+    pieces = metrics.frequency_domain(model, road, chosen, params=params, points=400)
+    monkeypatch.setattr(budget, "MEMORY_LIMIT_BYTES", 3 * 2 * 8 * 3001 * 5 + 1)  # three designs a piece
+    pieces_t = metrics.time_domain(model, road, chosen, 3.0, params=params)
+    for name in whole:
+        assert pieces[name].shape == (7,) and np.allclose(pieces[name], whole[name], rtol=1e-12)
+        assert np.allclose(pieces_t[name], whole_t[name], rtol=1e-12)

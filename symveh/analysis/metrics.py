@@ -150,9 +150,20 @@ def frequency_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric],
     """Metrics from the road PSD and ``|H(jw)|^2``, batched over designs (array parameters).
 
     The integral runs over the road's band ``(V n_min, V n_max)`` on ``points``
-    log-spaced frequencies (trapezoidal rule in ``f``).
+    log-spaced frequencies (trapezoidal rule in ``f``); a batch too big for the
+    memory budget (:mod:`symveh.analysis.budget`) is evaluated in pieces.
     """
-    values, _ = batch_parameters(model, params)
+    values, shape = batch_parameters(model, params)
+    designs = int(np.prod(shape, dtype=float)) if shape else 1
+    # A few complex arrays of designs x points at once: split a big batch into pieces that fit the budget.
+    per_piece = max(1, int(budget.MEMORY_LIMIT_BYTES // (6 * 16 * budget.frequency_points(points))))
+    if designs > per_piece:
+        flat = {k: (np.broadcast_to(v, shape).reshape(-1) if np.ndim(v) else v) for k, v in values.items()}
+        parts = [frequency_domain(model, road, metrics, {k: (v[lo:lo + per_piece] if np.ndim(v) else v)
+                                                         for k, v in flat.items()}, input, points)
+                 for lo in range(0, designs, per_piece)]
+        return {m.name: np.concatenate([np.broadcast_to(p[m.name], (min(per_piece, designs - i * per_piece),))
+                                        for i, p in enumerate(parts)]).reshape(shape) for m in metrics}
     signals = _signals(model, road, values, input)
     f = np.geomspace(*road.band_hz, points)
     w = 2 * np.pi * f
@@ -184,13 +195,27 @@ def frequency_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric],
 def time_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric], t_end: float, dt: float = 1e-3,
                 params: Mapping[str, object] | None = None, input: str | None = None,
                 settle: float = 2.0) -> dict[str, np.ndarray]:
-    """Metrics as RMS of a ZOH simulation over ``road`` from ``settle`` to ``t_end`` (batched over designs)."""
+    """Metrics as RMS of a ZOH simulation over ``road`` from ``settle`` to ``t_end`` (batched over designs).
+
+    A batch too big for the memory budget (:mod:`symveh.analysis.budget`) is simulated in pieces.
+    """
     if settle >= t_end:
         raise SymvehError(f"the settling interval {settle:g} s is not shorter than the run {t_end:g} s; "
                           "give a longer --t-end.")
-    values, _ = batch_parameters(model, params)
-    signals = _signals(model, road, values, input)
+    values, shape = batch_parameters(model, params)
     outputs = sorted({m.output for m in metrics})
+    designs = int(np.prod(shape, dtype=float)) if shape else 1
+    samples = budget.time_samples(np.round(t_end / dt) + 1, len(model.inputs), "the time-domain metrics")
+    # The outputs of every design and their weighted copies at once: a big batch runs in pieces.
+    per_piece = max(1, int(budget.MEMORY_LIMIT_BYTES // (2 * 8 * samples * (len(outputs) + 2))))
+    if designs > per_piece:
+        flat = {k: (np.broadcast_to(v, shape).reshape(-1) if np.ndim(v) else v) for k, v in values.items()}
+        parts = [time_domain(model, road, metrics, t_end, dt, {k: (v[lo:lo + per_piece] if np.ndim(v) else v)
+                                                               for k, v in flat.items()}, input, settle)
+                 for lo in range(0, designs, per_piece)]
+        return {m.name: np.concatenate([np.broadcast_to(p[m.name], (min(per_piece, designs - i * per_piece),))
+                                        for i, p in enumerate(parts)]).reshape(shape) for m in metrics}
+    signals = _signals(model, road, values, input)
     r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs, hold="zoh")
     keep = r.t >= settle
     out = {}

@@ -365,7 +365,8 @@ def simulate_linear(
     idx = _select(model, outputs)
     designs = float(np.prod(shape)) if shape else 1.0
     m, n = len(model.inputs), 2 * len(model.coordinates) + len(model.states)
-    t = time_grid(t_end, dt, channels=3 * m + designs * (2 * len(idx) + n))
+    # Held at once: the stacked input, the outputs of every design and the block-boundary states.
+    t = time_grid(t_end, dt, channels=3 * m + designs * (len(idx) + 1) + n)
     u = signals.value(t)
     A, B, C, D = load_generated(model).state_space(**values)
     C, D = C[..., idx, :], D[..., idx, :]
