@@ -146,3 +146,10 @@ def test_a_big_batch_of_metrics_runs_in_pieces_with_the_same_answer(monkeypatch)
     for name in whole:
         assert pieces[name].shape == (7,) and np.allclose(pieces[name], whole[name], rtol=1e-12)
         assert np.allclose(pieces_t[name], whole_t[name], rtol=1e-12)
+
+
+def test_an_unstable_run_past_the_float_range_is_refused_not_printed(cli):
+    """Above its critical speed the bicycle diverges; 2000 s overflows: one line, no NaN printed."""
+    status, out, err = cli("simulate", "bicycle", "--road", "step:1deg", "--input", "delta", "--set", "V=60",
+                           "--t-end", "2000", "--dt", "0.01", "--output", "r", "--json")
+    assert status == 2 and out == "" and "leaves the float range" in err and len(err.strip().splitlines()) == 1

@@ -372,7 +372,8 @@ def simulate_linear(
     C, D = C[..., idx, :], D[..., idx, :]
     if hold == "zoh":
         Ad, Bd = zoh_discretize(A, B, dt)
-        y = zoh_recurrence(Ad, Bd, C, D, u)
+        with np.errstate(over="ignore", invalid="ignore"):  # an unstable run is refused below
+            y = zoh_recurrence(Ad, Bd, C, D, u)
     else:
         # Steps by ZOH (exact for them), the continuous rest by FOH: one recurrence on
         # the stacked input [rest[k], rest[k+1], steps[k]].
@@ -382,10 +383,21 @@ def simulate_linear(
         ahead = np.vstack([rest[1:], signals.value(t[-1:] + dt) - _step_part(signals, t[-1:] + dt)])
         Bd = np.concatenate([B0, B1, B0 + B1], axis=-1)
         Dd = np.concatenate([D, np.zeros_like(D), D], axis=-1)
-        y = zoh_recurrence(Ad, Bd, C, Dd, np.hstack([rest, ahead, steps]))
+        with np.errstate(over="ignore", invalid="ignore"):
+            y = zoh_recurrence(Ad, Bd, C, Dd, np.hstack([rest, ahead, steps]))
+    _check_finite(y, t, model)
     return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
                         tuple(model.outputs[i].unit for i in idx), hold, signals.describe(),
                         input_units=_input_units(model, signals))
+
+
+def _check_finite(y: np.ndarray, t: np.ndarray, model: Model) -> None:
+    """Refuse a response that left the float range (an unstable mode run for too long)."""
+    bad = ~np.isfinite(y)
+    if np.any(bad):
+        first = float(t[np.argmax(np.any(bad.reshape(-1, t.size, y.shape[-1]), axis=(0, 2)))])
+        raise SymvehError(f"the response of {model.name} leaves the float range at t = {first:g} s (an unstable "
+                          "mode grows without bound); give a shorter --t-end or parameters where it is stable.")
 
 
 # --------------------------------------------------------------------------- nonlinear
@@ -506,6 +518,7 @@ def simulate_nonlinear(
     # (the linear responses' convention), so the two compare directly.
     zero = np.zeros(len(model.inputs))
     y = (mod.outputs(states, u, signals.rate(t), **values) - mod.outputs(x0, zero, zero, **values))[:, idx]
+    _check_finite(y, t, model)
     return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
                         tuple(model.outputs[i].unit for i in idx), f"solve_ivp:{method}", signals.describe(),
                         input_units=_input_units(model, signals), states=states,
