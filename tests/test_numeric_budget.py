@@ -31,6 +31,7 @@ REFUSED = [
     (("simulate", "quarter_car", "--road", "step:0.1,height=0.2", "--t-end", "1"), "gives height twice"),
     (("simulate", "quarter_car", "--road", "iso:C,speed=20,profile_length=1e9", "--t-end", "1"), "sine components"),
     (("modes", "quarter_car", "--set", "m_u=1e-300"), "not finite"),
+    (("steady", "bicycle", "--speed", "1e300"), "not a vehicle speed"),
 ]
 
 

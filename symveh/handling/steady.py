@@ -33,6 +33,9 @@ from symveh.model import Model
 #: Standard gravity [m/s^2], for the understeer gradient in rad/g.
 G = 9.80665
 
+#: No vehicle speed reaches it [m/s].
+SPEED_OF_LIGHT = 299_792_458.0
+
 #: |1 + K V^2| below this counts as the critical speed itself.
 CRITICAL_TOLERANCE = 1e-9
 
@@ -213,6 +216,9 @@ def steady_state(
             raise SymvehError(f"speed {V:g} m/s is not a finite number; give finite speeds of 0 or more.")
         if V < 0:
             raise SymvehError(f"speed {V:g} m/s is negative; give speeds of 0 or more.")
+        if V >= SPEED_OF_LIGHT:  # also keeps K V^2 and the derivatives' 1/V inside the float range
+            raise SymvehError(f"speed {V:g} m/s is not a vehicle speed (the speed of light is 2.998e8 m/s); "
+                              "give a physical speed.")
         values = {**base, speed: float(V)}
         margin = 1 + K * V**2
         critical = abs(margin) < CRITICAL_TOLERANCE
