@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from symveh.analysis import iso2631
+from symveh.analysis import budget, iso2631
 from symveh.analysis.frequency import frequency_response
 from symveh.analysis.road_psd import temporal_psd
 from symveh.analysis.roads import InputSignals, RandomRoad, apply_excitation
@@ -70,10 +70,47 @@ def parse_metric(model: Model, text: str) -> Metric:
     if not sep or kind not in KINDS:
         raise SymvehError(f"metric {text!r} is not KIND:OUTPUT; KIND is one of {', '.join(KINDS)}, "
                           "e.g. wk:body_acceleration.")
-    model.output_index(output)
+    unit = model.outputs[model.output_index(output)].unit
     if kind == "tyre_load":
         return _tyre_metric(model, text, output)
+    if kind in ("wk", "wd") and not _is_acceleration(unit):
+        raise SymvehError(f"metric {text!r}: the ISO 2631-1 {kind.capitalize()} weighting applies to an acceleration "
+                          f"in m/s**2, and {output!r} is in {unit}; use rms:{output}, or {kind}: of an acceleration "
+                          "output.")
     return Metric(text, output, weighting={"wk": "Wk", "wd": "Wd"}.get(kind))
+
+
+def _is_acceleration(unit: str) -> bool:
+    """Whether ``unit`` is a linear acceleration (m/s**2 or any unit of its dimension)."""
+    from symveh.units import registry
+
+    ureg = registry()
+    try:
+        return ureg.parse_units(unit).dimensionality == ureg.parse_units("m/s**2").dimensionality
+    except Exception:  # an output unit pint cannot read is no acceleration it knows
+        return False
+
+
+def sweep_size(ranges: Sequence[str]) -> int:
+    """The number of designs of a sweep over ``NAME=START:STOP:NUM`` ranges, checked before any is allocated.
+
+    Malformed ranges are left to the range parser (they count as one value here).
+
+    Parameters
+    ----------
+    ranges : sequence of str
+        The ``--param`` texts.
+
+    Returns
+    -------
+    int
+        The grid size, within :data:`symveh.analysis.budget.MEMORY_LIMIT_BYTES`.
+    """
+    counts = []
+    for text in ranges:
+        last = text.rpartition(":")[2].strip()
+        counts.append(float(last) if last.isdigit() else 1.0)
+    return budget.sweep_grid(counts)
 
 
 def standard_metrics(model: Model) -> list[Metric]:
@@ -113,9 +150,20 @@ def frequency_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric],
     """Metrics from the road PSD and ``|H(jw)|^2``, batched over designs (array parameters).
 
     The integral runs over the road's band ``(V n_min, V n_max)`` on ``points``
-    log-spaced frequencies (trapezoidal rule in ``f``).
+    log-spaced frequencies (trapezoidal rule in ``f``); a batch too big for the
+    memory budget (:mod:`symveh.analysis.budget`) is evaluated in pieces.
     """
-    values, _ = batch_parameters(model, params)
+    values, shape = batch_parameters(model, params)
+    designs = int(np.prod(shape, dtype=float)) if shape else 1
+    # A few complex arrays of designs x points at once: split a big batch into pieces that fit the budget.
+    per_piece = max(1, int(budget.MEMORY_LIMIT_BYTES // (6 * 16 * budget.frequency_points(points))))
+    if designs > per_piece:
+        flat = {k: (np.broadcast_to(v, shape).reshape(-1) if np.ndim(v) else v) for k, v in values.items()}
+        parts = [frequency_domain(model, road, metrics, {k: (v[lo:lo + per_piece] if np.ndim(v) else v)
+                                                         for k, v in flat.items()}, input, points)
+                 for lo in range(0, designs, per_piece)]
+        return {m.name: np.concatenate([np.broadcast_to(p[m.name], (min(per_piece, designs - i * per_piece),))
+                                        for i, p in enumerate(parts)]).reshape(shape) for m in metrics}
     signals = _signals(model, road, values, input)
     f = np.geomspace(*road.band_hz, points)
     w = 2 * np.pi * f
@@ -147,14 +195,28 @@ def frequency_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric],
 def time_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric], t_end: float, dt: float = 1e-3,
                 params: Mapping[str, object] | None = None, input: str | None = None,
                 settle: float = 2.0) -> dict[str, np.ndarray]:
-    """Metrics as RMS of a ZOH simulation over ``road`` from ``settle`` to ``t_end`` (batched over designs)."""
+    """Metrics as RMS of a ZOH simulation over ``road`` from ``settle`` to ``t_end`` (batched over designs).
+
+    A batch too big for the memory budget (:mod:`symveh.analysis.budget`) is simulated in pieces.
+    """
     if settle >= t_end:
         raise SymvehError(f"the settling interval {settle:g} s is not shorter than the run {t_end:g} s; "
                           "give a longer --t-end.")
-    values, _ = batch_parameters(model, params)
-    signals = _signals(model, road, values, input)
+    values, shape = batch_parameters(model, params)
     outputs = sorted({m.output for m in metrics})
-    r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs)
+    designs = int(np.prod(shape, dtype=float)) if shape else 1
+    samples = budget.time_samples(np.round(t_end / dt) + 1, len(model.inputs), "the time-domain metrics")
+    # The outputs of every design and their weighted copies at once: a big batch runs in pieces.
+    per_piece = max(1, int(budget.MEMORY_LIMIT_BYTES // (2 * 8 * samples * (len(outputs) + 2))))
+    if designs > per_piece:
+        flat = {k: (np.broadcast_to(v, shape).reshape(-1) if np.ndim(v) else v) for k, v in values.items()}
+        parts = [time_domain(model, road, metrics, t_end, dt, {k: (v[lo:lo + per_piece] if np.ndim(v) else v)
+                                                               for k, v in flat.items()}, input, settle)
+                 for lo in range(0, designs, per_piece)]
+        return {m.name: np.concatenate([np.broadcast_to(p[m.name], (min(per_piece, designs - i * per_piece),))
+                                        for i, p in enumerate(parts)]).reshape(shape) for m in metrics}
+    signals = _signals(model, road, values, input)
+    r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs, hold="zoh")
     keep = r.t >= settle
     out = {}
     for metric in metrics:

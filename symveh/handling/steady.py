@@ -24,6 +24,7 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
+from symveh.analysis import budget
 from symveh.errors import SymvehError
 from symveh.handling.conventions import CONVENTIONS, check_convention, handling_parameters
 from symveh.handling.derivatives import DERIVATIVES, HandlingModel, handling_model
@@ -31,6 +32,9 @@ from symveh.model import Model
 
 #: Standard gravity [m/s^2], for the understeer gradient in rad/g.
 G = 9.80665
+
+#: No vehicle speed reaches it [m/s].
+SPEED_OF_LIGHT = 299_792_458.0
 
 #: |1 + K V^2| below this counts as the critical speed itself.
 CRITICAL_TOLERANCE = 1e-9
@@ -203,9 +207,18 @@ def steady_state(
     nsp = _evaluate(forms.neutral_steer_point, model, base)
     ug = K * l * G
     results = []
-    for V in np.atleast_1d(np.asarray(speeds, dtype=float)):
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    # Each speed builds a result object of a few kB: bound their count before the loop.
+    budget.check_memory(f"{speeds.size:,} speeds", 512.0 * speeds.size, "give fewer speeds (a larger step), or "
+                        "split the range into several runs")
+    for V in speeds:
+        if not np.isfinite(V):
+            raise SymvehError(f"speed {V:g} m/s is not a finite number; give finite speeds of 0 or more.")
         if V < 0:
             raise SymvehError(f"speed {V:g} m/s is negative; give speeds of 0 or more.")
+        if V >= SPEED_OF_LIGHT:  # also keeps K V^2 and the derivatives' 1/V inside the float range
+            raise SymvehError(f"speed {V:g} m/s is not a vehicle speed (the speed of light is 2.998e8 m/s); "
+                              "give a physical speed.")
         values = {**base, speed: float(V)}
         margin = 1 + K * V**2
         critical = abs(margin) < CRITICAL_TOLERANCE
