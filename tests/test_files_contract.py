@@ -13,7 +13,7 @@ import pytest
 from conftest import ROOT
 
 from symveh.cli.outputs import Outputs
-from symveh.cli.support import finite_json
+from symveh.finite import finite_json
 from symveh.codegen import files
 from symveh.errors import SymvehError
 from symveh.loader import load_model

@@ -61,13 +61,11 @@ def test_bode_json_has_no_non_numbers_and_says_why(cli):
                          "--f-max", "10", "--points", "3", "--json")
     assert status == 0
     data = json.loads(out, parse_constant=lambda c: pytest.fail(f"{c} in JSON"))
-    assert data["magnitude"][0] is None and "unbounded" in data["non_finite"]   # exactly at the undamped pole
+    assert data["magnitude"][0] is None and "unbounded" in data["non_finite"]["reason"]   # exactly at the undamped pole
     assert data["resonances"][0]["gain"] is None and data["resonances"][0]["w"] == pytest.approx(20.0)
-    status, out, _ = cli("bode", "quarter_car", "--input", "z_r", "--output", "z_s", "--f-max", "1e300", "--json")
-    data = json.loads(out, parse_constant=lambda c: pytest.fail(f"{c} in JSON"))
-    assert status == 0 and "non_finite" in data
-    gains = [g for g in data["magnitude"] if g is not None]
-    assert len(gains) == len(data["magnitude"]) and all(np.isfinite(gains))  # |H| underflows to 0, never NaN
+    # Far beyond the float range |H| underflows to 0: refused with the highest frequency that is still a number.
+    status, out, err = cli("bode", "quarter_car", "--input", "z_r", "--output", "z_s", "--f-max", "1e300", "--json")
+    assert status == 2 and "give --f-max below" in err and out == ""
 
 
 def test_negative_stiffness_modes_are_imaginary_not_zero():

@@ -20,6 +20,7 @@ import numpy as np
 from symveh.analysis import budget
 from symveh.analysis.results import frd
 from symveh.errors import SymvehError
+from symveh.finite import finite_json
 from symveh.model import Model
 from symveh.numeric.coefficients import coefficients
 from symveh.numeric.parameters import ParameterSet
@@ -85,8 +86,16 @@ class FrequencyResponse:
 
     @property
     def phase(self) -> np.ndarray:
-        """Phase [rad], unwrapped along frequency."""
-        return np.unwrap(np.angle(self.H), axis=-1)
+        """Phase [rad], unwrapped along frequency; NaN where the gain is unbounded (on an undamped pole)."""
+        angle = np.angle(self.H)
+        bad = ~np.isfinite(self.H)
+        if not bad.any():
+            return np.unwrap(angle, axis=-1)
+        # Unwrap across the undefined points (each takes its neighbour's value), then mark them.
+        idx = np.where(~bad, np.arange(angle.shape[-1]), 0)
+        idx = np.maximum.accumulate(idx, axis=-1)
+        filled = np.take_along_axis(np.where(bad, 0.0, angle), idx, axis=-1)
+        return np.where(bad, np.nan, np.unwrap(filled, axis=-1))
 
     @property
     def phase_deg(self) -> np.ndarray:
@@ -130,26 +139,21 @@ class FrequencyResponse:
         pole, a zero gain in dB) is ``None``, and ``non_finite`` says how many
         and why.
         """
-        def finite(a):
-            return [float(v) if np.isfinite(v) else None for v in np.ravel(a)]
-
         data = {
             "model": self.model, "input": self.input, "output": self.output, "unit": self.unit,
-            "w_rad_s": finite(self.w), "f_hz": finite(self.f_hz),
-            "magnitude": finite(self.magnitude), "magnitude_db": finite(self.magnitude_db),
-            "phase_deg": finite(self.phase_deg),
+            "w_rad_s": np.ravel(self.w).tolist(), "f_hz": np.ravel(self.f_hz).tolist(),
+            "magnitude": np.ravel(self.magnitude).tolist(), "magnitude_db": np.ravel(self.magnitude_db).tolist(),
+            "phase_deg": np.ravel(self.phase_deg).tolist(),
             "num": self.num.tolist(), "den": self.den.tolist(),
-            "resonances": [{k: (float(v) if np.isfinite(v) else None) for k, v in r.__dict__.items()}
-                           for r in self.resonances()],
+            "resonances": [{k: float(v) for k, v in r.__dict__.items()} for r in self.resonances()],
         }
         bad = int(np.sum(~np.isfinite(self.magnitude_db)))
-        if bad:
-            unbounded = int(np.sum(~np.isfinite(self.magnitude)))
-            why = [f"{unbounded} unbounded (an undamped pole on the imaginary axis)"] if unbounded else []
-            why += [f"{bad - unbounded} zero, -inf dB (a zero there, or a gain below the float range)"] \
-                if bad > unbounded else []
-            data["non_finite"] = f"{bad} of {self.w.size} gains are not finite numbers: {'; '.join(why)}; they are null"
-        return data
+        unbounded = int(np.sum(~np.isfinite(self.magnitude)))
+        why = [f"{unbounded} of {self.w.size} gains unbounded (an undamped pole on the imaginary axis)"] if unbounded else []
+        why += [f"{bad - unbounded} zero, -inf dB (a zero there, or a gain below the float range)"] if bad > unbounded else []
+        why += ["a resonance on an undamped pole has an unbounded gain"] if any(
+            not np.isfinite(r.gain) for r in self.resonances()) else []
+        return finite_json(data, "not finite numbers, null here: " + "; ".join(why) if why else None)
 
 
 def polyval_jw(coeffs: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -178,7 +182,10 @@ def evaluate(num: np.ndarray, den: np.ndarray, w: np.ndarray) -> np.ndarray:
         rev = lambda c: polyval_jw(c[..., ::-1], -z)             # noqa: E731 - c(1/s) s^-N with s = jw
         excess = num.shape[-1] - den.shape[-1]
         ratio = rev(num) / rev(den) * (1j ** excess * np.where(high, w, 1.0) ** float(excess))
-    return np.where(high, ratio, low)
+        out = np.where(high, ratio, low)
+        # Exactly on an undamped pole the gain is unbounded: say so (inf), not 0/0 (nan).
+        pole = np.where(high, rev(den), polyval_jw(den, np.where(high, 0.0, w))) == 0
+    return np.where(pole, np.inf + 0j, out)
 
 
 def frequency_grid(w_min: float, w_max: float, points: int) -> np.ndarray:

@@ -48,7 +48,8 @@ def _refuse_overflow(response) -> None:
     """
     mag = np.asarray(response.magnitude, dtype=float)
     phase = np.asarray(response.phase_deg, dtype=float)
-    bad = np.isnan(mag) | np.isnan(phase) | (mag == 0) & np.any(mag != 0)
+    # The phase at an undamped pole (an infinite gain) is undefined, not an overflow.
+    bad = np.isnan(mag) | (np.isnan(phase) & np.isfinite(mag)) | (mag == 0) & np.any(mag != 0)
     if bad.any():
         first = int(np.argmax(bad))
         top = response.f_hz[first - 1] if first > 0 else None

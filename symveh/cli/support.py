@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 from dataclasses import dataclass
 from typing import Any
 
+from symveh.finite import finite_json
 from symveh.model import Model
 
 
@@ -51,40 +51,6 @@ def load_model_arg(args: argparse.Namespace) -> Model:
     from symveh.loader import find_root, load_model
 
     return load_model(args.model, find_root(args.root), fallback=args.root is None)
-
-
-#: At most this many non-finite places are named in ``non_finite`` (the count is always exact).
-_NAMED = 20
-
-
-def finite_json(data: Any) -> Any:
-    """``data`` with every NaN or infinite float replaced by None and, if any was, a reason.
-
-    A dict at the top level gains ``non_finite``: ``{"count": N, "at": [paths],
-    "reason": ...}``, the paths in JSON-pointer style (``/magnitude/17``), so
-    a script can tell a missing number from a zero.  JSON has no NaN or
-    Infinity; printing them would make the output unreadable to strict parsers.
-    """
-    places: list[str] = []
-
-    def clean(value: Any, where: str) -> Any:
-        if isinstance(value, float) and not math.isfinite(value):
-            places.append(where)
-            return None
-        if isinstance(value, dict):
-            return {k: clean(v, f"{where}/{k}") for k, v in value.items()}
-        if isinstance(value, (list, tuple)):
-            return [clean(v, f"{where}/{i}") for i, v in enumerate(value)]
-        return value
-
-    cleaned = clean(data, "")
-    if places and isinstance(cleaned, dict):
-        cleaned["non_finite"] = {
-            "count": len(places), "at": places[:_NAMED],
-            "reason": "these values are not finite numbers (an infinite gain at an undamped pole, or an overflow); "
-                      "they are null",
-        }
-    return cleaned
 
 
 def emit(data: Any, as_json: bool, text: str) -> None:
