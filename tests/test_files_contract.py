@@ -13,9 +13,9 @@ import pytest
 from conftest import ROOT
 
 from symveh.cli.outputs import Outputs
-from symveh.finite import finite_json
 from symveh.codegen import files
 from symveh.errors import SymvehError
+from symveh.finite import finite_json
 from symveh.loader import load_model
 
 SMD = (ROOT / "models" / "smd.py").read_text()
