@@ -173,6 +173,7 @@ def test_eigenvalues_cross_into_the_right_half_plane_at_the_critical_speed(bicyc
 @pytest.mark.parametrize(("args", "message"), [
     (("--speed", "-5"), "negative"),
     (("--speed", "10:0:5km/h"), "start <= stop"),
+    (("--speed", "1:2:3:4"), "neither one speed"),
     (("--speed", "20 kg"), "dimension"),
     (("--speed", "20", "--vary", "C_F=a,b"), "NAME=factor"),
     (("--speed", "20", "--set", "C_F=-630 lb/deg"), "lbf"),

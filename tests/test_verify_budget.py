@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -99,9 +101,14 @@ def test_a_check_beyond_its_time_budget_is_undecided_and_leaves_no_process():
 
 
 def test_a_check_beyond_its_memory_budget_is_undecided():
-    v = verify(QC, "K[0,1]", HEAVY, seconds=30, memory=2**20)
-    assert v.status == "undecided" and "within 1 MB of memory" in v.reason
-    assert _children() == []
+    # In a fresh interpreter: a worker forked from a process that other tests left with threads may
+    # block on a lock one of them held, and would then run out of time instead (see symveh.verify.budget).
+    code = ("from symveh import load_model; from symveh.verify import verify; "
+            f"v = verify(load_model('quarter_car'), 'K[0,1]', {HEAVY!r}, seconds=30, memory=2**20); "
+            "print(v.status); print(v.reason)")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    status, reason = proc.stdout.splitlines()[:2]
+    assert status == "undecided" and "within 1 MB of memory" in reason
 
 
 def test_the_worker_returns_results_and_errors_and_reports_exhaustion():

@@ -18,7 +18,10 @@ _SWEEP = re.compile(r"^\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*(
 def parse_speeds(text: str) -> list[float]:
     """``"88 ft/s"`` -> [26.82]; ``"0:80:5km/h"`` -> 0, 5, ..., 80 km/h in m/s (stop included)."""
     match = _SWEEP.match(text)
-    if not match:
+    if not match or ":" in match.group(4):
+        if ":" in text:
+            raise SymvehError(f"--speed {text!r} is neither one speed (88ft/s) nor a sweep START:STOP:STEP[UNIT] "
+                              "(0:80:5km/h); give one of those.")
         return [to_si(text, "m/s", "--speed")]
     unit = match.group(4).strip()
     start, stop, step = (to_si(f"{v} {unit}".strip(), "m/s", "--speed") for v in match.group(1, 2, 3))

@@ -8,6 +8,11 @@ time is up, so no worker outlives the call.  Should the caller itself be
 killed, the worker dies with it (``PR_SET_PDEATHSIG`` on Linux) and a CPU-time
 limit slightly above the budget ends it in any case.  Where ``fork`` is not
 available the work runs in-process, unbounded.
+
+A known limit of forking: a worker forked from a process with other threads can
+block on a lock one of them held at the fork; the budget still ends it, but the
+verdict then blames the time, not the lock.  The command line forks from a
+single-threaded process.
 """
 
 from __future__ import annotations
