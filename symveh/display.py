@@ -1,15 +1,17 @@
 """``symveh show``: a derived model as text, LaTeX, Markdown or JSON.
 
 Equations print in dotted notation (``z_s''`` in text, ``\\ddot{z}_{s}`` in
-LaTeX) through :mod:`sympy.physics.vector.printing`.
+LaTeX) through :mod:`sympy.physics.vector.printing`; in LaTeX and Markdown,
+multi-letter names are upright and units typeset as units (:mod:`symveh.typeset`).
 """
 
 from __future__ import annotations
 
 import sympy as sp
-from sympy.physics.vector.printing import vlatex, vsprint
+from sympy.physics.vector.printing import vsprint
 
 from symveh.derivation import Derivation
+from symveh.typeset import escape_tex, tex, tex_unit
 
 
 def _matrices(d: Derivation) -> list[tuple[str, str, sp.Matrix]]:
@@ -56,6 +58,11 @@ def _lagrange_parts(d: Derivation) -> list[tuple[str, sp.Expr]]:
     return parts
 
 
+def _tex_part(name: str) -> str:
+    """T, V, D as they are; ``Q_z_s`` as ``Q_{z_{s}}`` (one subscript, the coordinate's own form)."""
+    return rf"Q_{{{tex(sp.Symbol(name[2:]))}}}" if name.startswith("Q_") else name
+
+
 def show_text(d: Derivation) -> str:
     """Plain-text report: parameters, both forms and their agreement, matrices."""
     m = d.model
@@ -97,17 +104,17 @@ def show_latex(d: Derivation) -> str:
     m = d.model
     out = [f"% {m.name}: {m.title}", r"\begin{tabular}{llll}", r"parameter & default & unit & description \\"]
     for p in m.params:
-        out.append(rf"${sp.latex(p.symbol)}$ & {p.default:g} & \verb|{p.unit}| & {p.description} \\")
+        out.append(rf"${tex(p.symbol)}$ & {p.default:g} & ${tex_unit(p.unit)}$ & {escape_tex(p.description)} \\")
     out += [r"\end{tabular}", "", r"Newton form:", r"\begin{align*}"]
-    out += [rf"{vlatex(eq.lhs)} &= {vlatex(eq.rhs)} \\" for eq in m.newton]
+    out += [rf"{tex(eq.lhs)} &= {tex(eq.rhs)} \\" for eq in m.newton]
     if m.first_order:
         out += [r"\end{align*}", r"First-order equations of the internal states:", r"\begin{align*}"]
-        out += [rf"{vlatex(eq.lhs)} &= {vlatex(eq.rhs)} \\" for eq in m.first_order]
+        out += [rf"{tex(eq.lhs)} &= {tex(eq.rhs)} \\" for eq in m.first_order]
     out += [r"\end{align*}", r"Lagrange form:", r"\begin{align*}"]
-    out += [rf"{name} &= {vlatex(expr)} \\" for name, expr in _lagrange_parts(d)]
-    out += [rf"{vlatex(r)} &= 0 \\" for r in d.lagrange.residuals]
-    out += [r"\end{align*}", f"Agreement: {d.agreement.describe()}", r"\begin{align*}"]
-    out += [rf"{name.replace('_out', '')} &= {sp.latex(matrix)} \\" for name, _, matrix in _matrices(d)]
+    out += [rf"{_tex_part(name)} &= {tex(expr)} \\" for name, expr in _lagrange_parts(d)]
+    out += [rf"{tex(r)} &= 0 \\" for r in d.lagrange.residuals]
+    out += [r"\end{align*}", f"Agreement: {escape_tex(d.agreement.describe())}", r"\begin{align*}"]
+    out += [rf"{name.replace('_out', '')} &= {tex(matrix)} \\" for name, _, matrix in _matrices(d)]
     out.append(r"\end{align*}")
     return "\n".join(out) + "\n"
 
@@ -116,19 +123,19 @@ def show_markdown(d: Derivation) -> str:
     """Markdown with ``$$`` math, for notebooks and issue trackers."""
     m = d.model
     out = [f"# {m.name}: {m.title}", "", "| parameter | default | unit | description |", "|---|---|---|---|"]
-    out += [f"| ${sp.latex(p.symbol)}$ | {p.default:g} | {p.unit} | {p.description} |" for p in m.params]
+    out += [f"| ${tex(p.symbol)}$ | {p.default:g} | ${tex_unit(p.unit)}$ | {p.description} |" for p in m.params]
     for title, rows in _signals(d):
         out += ["", f"**{title}**: " + ", ".join(f"`{n}` ({desc})" for n, _, desc in rows)]
     out += ["", "## Newton form", ""]
-    out += [f"$${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$$" for eq in m.newton]
+    out += [f"$${tex(eq.lhs)} = {tex(eq.rhs)}$$" for eq in m.newton]
     if m.first_order:
         out += ["", "## First-order equations of the internal states", ""]
-        out += [f"$${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$$" for eq in m.first_order]
+        out += [f"$${tex(eq.lhs)} = {tex(eq.rhs)}$$" for eq in m.first_order]
     out += ["", "## Lagrange form", ""]
-    out += [f"$${name} = {vlatex(expr)}$$" for name, expr in _lagrange_parts(d)]
-    out += [f"$${vlatex(r)} = 0$$" for r in d.lagrange.residuals]
+    out += [f"$${_tex_part(name)} = {tex(expr)}$$" for name, expr in _lagrange_parts(d)]
+    out += [f"$${tex(r)} = 0$$" for r in d.lagrange.residuals]
     out += ["", f"**Agreement**: {d.agreement.describe()}", "", "## Matrices", ""]
-    out += [f"$${name.replace('_out', '')} = {sp.latex(matrix)}$$" for name, _, matrix in _matrices(d)]
+    out += [f"$${name.replace('_out', '')} = {tex(matrix)}$$" for name, _, matrix in _matrices(d)]
     return "\n".join(out) + "\n"
 
 

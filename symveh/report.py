@@ -17,9 +17,11 @@ tables, preformatted text) and renders it in the chosen format:
 9. every check with its result.
 
 Equations are in dotted notation (:func:`sympy.physics.vector.printing.vlatex`).
+Multi-letter names are set upright and units as units (:mod:`symveh.typeset`).
 LaTeX output is a complete document needing only ``amsmath`` and ``amssymb``;
-HTML output uses MathJax delimiters ``\\(..\\)`` and ``\\[..\\]`` and loads
-MathJax from a CDN.
+HTML output is one self-contained page: every formula converted to MathML
+(which browsers lay out natively, offline) by ``latex2mathml``, the figures
+embedded as PNG data.
 """
 
 from __future__ import annotations
@@ -28,13 +30,13 @@ import html
 from dataclasses import dataclass
 
 import sympy as sp
-from sympy.physics.vector.printing import vlatex
 
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model, t
 from symveh.transfer import s
 from symveh.transfer_policy import tf_policy
+from symveh.typeset import escape_tex, tex, tex_name, tex_unit
 
 #: Formats :func:`report` writes.
 FORMATS = ("latex", "markdown", "html")
@@ -47,7 +49,6 @@ FACTOR_MAX_OPS = 40
 #: the report names their size and the command that prints them.
 PRINT_MAX_TERMS = 150
 
-MATHJAX = "https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"
 
 
 @dataclass(frozen=True)
@@ -57,7 +58,8 @@ class Block:
     ``kind`` is ``heading`` (``level``, ``text``), ``text`` (``text`` may hold
     inline math ``$...$``), ``math`` (``text`` is one LaTeX display formula),
     ``table`` (``header`` and ``rows``; a cell starting and ending with ``$``
-    is math) or ``pre`` (verbatim ``text``).
+    is math), ``pre`` (verbatim ``text``) or ``figure`` (``text`` its caption,
+    ``image`` a base64 PNG; only the HTML renderer draws figures).
     """
 
     kind: str
@@ -65,14 +67,11 @@ class Block:
     level: int = 2
     header: tuple = ()
     rows: tuple = ()
+    image: str = ""
 
 
-def _math(expr: sp.Basic) -> str:
-    return vlatex(expr)
-
-
-def _plain_latex(expr: sp.Basic) -> str:
-    return sp.latex(expr)
+def _unit_cell(unit: str) -> str:
+    return f"${tex_unit(unit)}$"
 
 
 def _size(poly: sp.Poly) -> int:
@@ -96,16 +95,16 @@ def _lagrange_steps(d: Derivation) -> list[Block]:
         f = q.function
         dT = sp.diff(T, f.diff(t))
         lines = [
-            rf"\frac{{\partial T}}{{\partial {vlatex(f.diff(t))}}} &= {_math(dT)}",
-            rf"\frac{{d}}{{dt}}\frac{{\partial T}}{{\partial {vlatex(f.diff(t))}}} &= {_math(sp.expand(dT.diff(t)))}",
-            rf"\frac{{\partial T}}{{\partial {vlatex(f)}}} &= {_math(sp.expand(sp.diff(T, f)))}",
-            rf"\frac{{\partial V}}{{\partial {vlatex(f)}}} &= {_math(sp.expand(sp.diff(V, f)))}",
-            rf"\frac{{\partial D}}{{\partial {vlatex(f.diff(t))}}} &= {_math(sp.expand(sp.diff(D, f.diff(t))))}",
-            rf"Q_{{{vlatex(f)}}} &= {_math(Q)}",
-            rf"{_math(residual)} &= 0",
+            rf"\frac{{\partial T}}{{\partial {tex(f.diff(t))}}} &= {tex(dT)}",
+            rf"\frac{{\mathrm{{d}}}}{{\mathrm{{d}}t}}\frac{{\partial T}}{{\partial {tex(f.diff(t))}}} &= {tex(sp.expand(dT.diff(t)))}",
+            rf"\frac{{\partial T}}{{\partial {tex(f)}}} &= {tex(sp.expand(sp.diff(T, f)))}",
+            rf"\frac{{\partial V}}{{\partial {tex(f)}}} &= {tex(sp.expand(sp.diff(V, f)))}",
+            rf"\frac{{\partial D}}{{\partial {tex(f.diff(t))}}} &= {tex(sp.expand(sp.diff(D, f.diff(t))))}",
+            rf"Q_{{{tex(f)}}} &= {tex(Q)}",
+            rf"{tex(residual)} &= 0",
         ]
-        blocks.append(Block("text", f"Coordinate ${vlatex(f)}$: "
-                            r"$\frac{d}{dt}\frac{\partial T}{\partial \dot q} - \frac{\partial T}{\partial q}"
+        blocks.append(Block("text", f"Coordinate ${tex(f)}$: "
+                            r"$\frac{\mathrm{d}}{\mathrm{d}t}\frac{\partial T}{\partial \dot q} - \frac{\partial T}{\partial q}"
                             r" + \frac{\partial V}{\partial q} + \frac{\partial D}{\partial \dot q} = Q$ gives"))
         blocks.append(Block("math", r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"))
     return blocks
@@ -152,7 +151,7 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
         out.append(Block("text", r"Exact, from the impedance matrix $Z(s) = M s^2 + C s + K$ by Cramer's rule, over "
                                  r"the common denominator"))
     if _size(tf.den) <= PRINT_MAX_TERMS:
-        out.append(Block("math", rf"\Delta(s) = \det Z(s) = {_plain_latex(_compact_poly(tf.den))}"))
+        out.append(Block("math", rf"\Delta(s) = \det Z(s) = {tex(_compact_poly(tf.den))}"))
     else:
         out.append(Block("text", f"$\\Delta(s) = \\det Z(s)$, of degree {tf.den.degree()} in $s$ with "
                                  f"{_size(tf.den)} terms in its coefficients (too long to typeset)."))
@@ -163,8 +162,8 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
             if _size(num) > PRINT_MAX_TERMS:
                 skipped.append(f"{y.name}/{u.name} ({_size(num)} terms)")
                 continue
-            body = "0" if num.is_zero else rf"\frac{{{_plain_latex(_compact_poly(num))}}}{{\Delta(s)}}"
-            out.append(Block("math", rf"\frac{{{_tex_name(y.name)}}}{{{_tex_name(u.name)}}}(s) = {body}"))
+            body = "0" if num.is_zero else rf"\frac{{{tex(_compact_poly(num))}}}{{\Delta(s)}}"
+            out.append(Block("math", rf"\frac{{{tex_name(y.name)}}}{{{tex_name(u.name)}}}(s) = {body}"))
     if skipped:
         out.append(Block("text", f"Numerators too long to typeset (more than {PRINT_MAX_TERMS} terms): "
                                  f"{', '.join(skipped)}; print one with `symveh tf {m.name} --input IN --output OUT`."))
@@ -178,28 +177,41 @@ def _nested_blocks(d: Derivation) -> list[Block]:
     m = d.model
     nf = nested_form(d.linear, m)
     def names(qs):
-        return ", ".join(f"${sp.latex(sp.Symbol(q))}$" for q in qs)
+        return ", ".join(f"${tex(sp.Symbol(q))}$" for q in qs)
 
     out = [Block("text", rf"Exact, from $Z(s) = M s^2 + C s + K$, in nested form: the coordinates "
                          rf"{names(nf.leaves)} couple only to {names(nf.core)}, so eliminating them gives "
-                         r"$\det Z = \prod_j Z_{jj}\, \det S$ with $S = Z_{bb} - \sum_j Z_{bj} Z_{jb} / Z_{jj}$.")]
+                         r"$\det Z = \prod_j Z_{j j}\, \det S$ with $S = Z_{b b} - \sum_j Z_{b j} Z_{j b} / Z_{j j}$.")]
     def sub(q):
-        return sp.latex(sp.Symbol(q))
+        return tex(sp.Symbol(q))
 
-    out += [Block("math", rf"Z_{{{sub(name)}}}(s) = {_plain_latex(z)}") for name, z in nf.z.items()]
+    out += [Block("math", rf"Z_{{{sub(name)}}}(s) = {tex(z)}") for name, z in nf.z.items()]
     for a, row in enumerate(nf.core):
         for b, col in enumerate(nf.core):
             if b >= a and nf.S[a, b] != 0:
-                out.append(Block("math", rf"S_{{{sub(row)}\,{sub(col)}}}(s) = {_plain_latex(nf.S[a, b])}"))
+                out.append(Block("math", rf"S_{{{sub(row)}\,{sub(col)}}}(s) = {tex(nf.S[a, b])}"))
     shown = [(u, q) for u in m.roles.road_inputs for q in nf.core if q in {y.name for y in m.outputs}]
     for u, y in shown[:len(nf.core)]:
-        out.append(Block("math", rf"\frac{{{_tex_name(y)}}}{{{_tex_name(u)}}}(s) = {_plain_latex(nf.transfer(u, y))}"))
+        out.append(Block("math", rf"\frac{{{tex_name(y)}}}{{{tex_name(u)}}}(s) = {tex(nf.transfer(u, y))}"))
     out.append(Block("text", f"Any other pair, nested: `symveh tf {m.name} --input IN --output OUT --nested`; "
                              "expanded: the same without `--nested`."))
     return out
 
 
-def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: bool = True) -> list[Block]:
+def _figure_blocks(model: Model) -> list[Block]:
+    from symveh.report_figures import report_figures
+
+    try:
+        figures = report_figures(model)
+    except ImportError:
+        return [Block("text", "Figures were left out: matplotlib is not installed (`pip install symveh[plots]`).")]
+    except SymvehError as exc:  # no generated module for a loose model file
+        return [Block("text", f"Figures were left out: {exc}")]
+    return [Block("figure", f.caption, image=f.png_base64) for f in figures]
+
+
+def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: bool = True,
+          figures: bool = False) -> list[Block]:
     """The report's blocks for a derived model.
 
     Parameters
@@ -214,6 +226,11 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
         freedom (numerators over :data:`PRINT_MAX_TERMS` terms are only named),
         nested beyond (:mod:`symveh.nested`: the eliminated impedances, S and
         the road-to-body transfer functions of the first road input).
+    figures : bool
+        Add the figures of :func:`symveh.report_figures.report_figures` (Bode
+        plot of the main pair, mode shapes, a bump or step response) in a
+        section of their own; without matplotlib the section says they were
+        left out.
 
     Returns
     -------
@@ -225,36 +242,36 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
         out.append(Block("pre", m.description.strip("\n")))
     out.append(Block("heading", "Parameters"))
     out.append(Block("table", header=("symbol", "default", "unit", "constraint", "description"),
-                     rows=tuple((f"${_plain_latex(p.symbol)}$", f"{p.default:g}", p.unit, p.constraint, p.description)
+                     rows=tuple((f"${tex(p.symbol)}$", f"{p.default:g}", _unit_cell(p.unit), p.constraint, p.description)
                                 for p in m.params)))
     out.append(Block("heading", "Signals"))
-    rows = [(f"${vlatex(q.function)}$", "coordinate", q.unit, q.description) for q in m.coordinates]
-    rows += [(f"${vlatex(w.function)}$", "internal state", w.unit, w.description) for w in m.states]
-    rows += [(f"${vlatex(u.function)}$", "input", u.unit, u.description) for u in m.inputs]
-    rows += [(y.name, f"output ${_math(y.expr)}$", y.unit, y.description) for y in m.outputs]
+    rows = [(f"${tex(q.function)}$", "coordinate", _unit_cell(q.unit), q.description) for q in m.coordinates]
+    rows += [(f"${tex(w.function)}$", "internal state", _unit_cell(w.unit), w.description) for w in m.states]
+    rows += [(f"${tex(u.function)}$", "input", _unit_cell(u.unit), u.description) for u in m.inputs]
+    rows += [(y.name, f"output ${tex(y.expr)}$", _unit_cell(y.unit), y.description) for y in m.outputs]
     out.append(Block("table", header=("name", "kind", "unit", "description"), rows=tuple(rows)))
 
     out.append(Block("heading", "Free-body forces"))
     for eq in m.newton:
         forces = sp.Add.make_args(eq.rhs)
-        out.append(Block("text", f"On the {eq.body} (coordinate ${vlatex(eq.coordinate)}$), "
+        out.append(Block("text", f"On the {eq.body} (coordinate ${tex(eq.coordinate)}$), "
                                  f"{len(forces)} force term(s), from the model's equation (in sympy's term order):"))
-        out.append(Block("table", header=("#", "force"), rows=tuple((str(i + 1), f"${_math(f)}$")
+        out.append(Block("table", header=("#", "force"), rows=tuple((str(i + 1), f"${tex(f)}$")
                                                                    for i, f in enumerate(forces))))
     out.append(Block("heading", "Newton equations"))
     out.append(Block("text", "Mass times acceleration equals the sum of the forces, one equation per body:"))
-    out += [Block("math", f"{_math(eq.lhs)} = {_math(eq.rhs)}") for eq in m.newton]
+    out += [Block("math", f"{tex(eq.lhs)} = {tex(eq.rhs)}") for eq in m.newton]
     if m.first_order:
         out.append(Block("heading", "First-order equations"))
         out.append(Block("text", "Each internal state follows its own first-order equation, common to the Newton and "
                                  "the Lagrange form (where its force enters as a generalized force):"))
-        out += [Block("math", rf"\text{{{_escape_tex(eq.element)}}}: \quad {_math(eq.lhs)} = {_math(eq.rhs)}")
+        out += [Block("math", rf"\text{{{_escape_tex(eq.element)}}}: \quad {tex(eq.lhs)} = {tex(eq.rhs)}")
                 for eq in m.first_order]
 
     out.append(Block("heading", "Lagrange equations"))
     parts = [("T", m.kinetic), ("V", m.potential), ("D", m.dissipation)]
     out.append(Block("text", "Kinetic energy T, potential energy V and Rayleigh dissipation function D:"))
-    out += [Block("math", f"{name} = {_math(expr)}") for name, expr in parts]
+    out += [Block("math", f"{name} = {tex(expr)}") for name, expr in parts]
     out += _lagrange_steps(d)
 
     out.append(Block("heading", "Agreement"))
@@ -262,21 +279,21 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
                      f"The forms DISAGREE: {d.agreement.describe()}"))
 
     out.append(Block("heading", "Linear model"))
-    point = ", ".join(f"${_plain_latex(k)} = {_plain_latex(v)}$" for k, v in lin.operating_point.items())
+    point = ", ".join(f"${tex(k)} = {tex(v)}$" for k, v in lin.operating_point.items())
     out.append(Block("text", r"About the static equilibrium (" + point + r"), "
                      r"$M \ddot q + C \dot q + K q = B_0 u + B_1 \dot u$ with "
-                     f"$q = ({', '.join(vlatex(q.function) for q in m.coordinates)})$ and "
-                     f"$u = ({', '.join(vlatex(u.function) for u in m.inputs)})$; "
+                     f"$q = ({', '.join(tex(q.function) for q in m.coordinates)})$ and "
+                     f"$u = ({', '.join(tex(u.function) for u in m.inputs)})$; "
                      f"the linearization is {'exact' if lin.exact else 'approximate'}:"))
     for name, matrix in (("M", lin.M), ("C", lin.C), ("K", lin.K), ("B_0", lin.B0), ("B_1", lin.B1)):
-        out.append(Block("math", f"{name} = {_plain_latex(matrix)}"))
+        out.append(Block("math", f"{name} = {tex(matrix)}"))
     if lin.n_states:
-        out.append(Block("text", r"The internal states $w = (" + ", ".join(vlatex(w.function) for w in m.states)
+        out.append(Block("text", r"The internal states $w = (" + ", ".join(tex(w.function) for w in m.states)
                          + r")$ add $K_w w$ to the left and follow "
                          r"$E \dot w = G_q q + G_v \dot q + G_w w + H_u u + H_d \dot u$ with"))
         for name, matrix in (("K_w", lin.Kw), ("E", lin.E), ("G_q", lin.Gq), ("G_v", lin.Gv), ("G_w", lin.Gw),
                              ("H_u", lin.Hu), ("H_d", lin.Hd)):
-            out.append(Block("math", f"{name} = {_plain_latex(matrix)}"))
+            out.append(Block("math", f"{name} = {tex(matrix)}"))
 
     out.append(Block("heading", "State space"))
     out.append(Block("text", r"$\dot x = A x + B u$, $y = C x + D u$ with the states:"))
@@ -284,13 +301,17 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
                      rows=tuple((n, desc) for n, desc in zip(ss.states, ss.state_descriptions))))
     out.append(Block("text", f"and the outputs {', '.join(ss.outputs)}:"))
     for name, matrix in (("A", ss.A), ("B", ss.B), ("C", ss.C), ("D", ss.D)):
-        out.append(Block("math", f"{name} = {_plain_latex(matrix)}"))
+        out.append(Block("math", f"{name} = {tex(matrix)}"))
 
     if transfer:
         out += _transfer_blocks(d)
     if modes:
         out.append(Block("heading", "Modes"))
         out += _modes_blocks(m)
+
+    if figures:
+        out.append(Block("heading", "Figures"))
+        out += _figure_blocks(m)
 
     if checks:
         from symveh.checks import run_checks
@@ -305,19 +326,10 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
     return out
 
 
-def _tex_name(name: str) -> str:
-    """A signal name as LaTeX (``z_s`` -> ``z_{s}``, ``travel`` -> ``\\mathrm{travel}``)."""
-    return sp.latex(sp.Symbol(name)) if len(name.split("_")[0]) <= 2 else rf"\mathrm{{{_escape_tex(name)}}}"
-
 
 # ----------------------------------------------------------------------------- renderers
 
-_TEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
-                "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}"}
-
-
-def _escape_tex(text: str) -> str:
-    return "".join(_TEX_SPECIAL.get(ch, ch) for ch in text)
+_escape_tex = escape_tex
 
 
 def _split_inline(text: str) -> list[tuple[bool, str]]:
@@ -380,28 +392,41 @@ def render_markdown(blocks: list[Block]) -> str:
     return "\n".join(out)
 
 
+def _mathml(latex: str, display: str) -> str:
+    """One formula as a ``<math>`` element (``display`` is ``inline`` or ``block``)."""
+    from latex2mathml.converter import convert
+
+    # latex2mathml lays out align* (not aligned) as a table of aligned columns.
+    latex = latex.replace(r"\begin{aligned}", r"\begin{align*}").replace(r"\end{aligned}", r"\end{align*}")
+    return convert(latex, display=display)
+
+
 def _html_text(text: str) -> str:
-    return "".join(rf"\({html.escape(p)}\)" if is_math else html.escape(p) for is_math, p in _split_inline(text))
+    return "".join(_mathml(p, "inline") if is_math else html.escape(p) for is_math, p in _split_inline(text))
+
+
+_CSS = ("body{font-family:sans-serif;max-width:70em;margin:auto;padding:1em;line-height:1.4}"
+        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}"
+        ".math{overflow-x:auto;overflow-y:hidden;padding:0.1em 0;margin:0.5em 0}math[display=block]{font-size:110%}"
+        "figure{margin:1em 0}figure img{max-width:100%}figcaption{font-size:90%;color:#333}")
 
 
 def render_html(blocks: list[Block], title: str = "symveh report") -> str:
-    """A standalone HTML page; math in MathJax delimiters, MathJax from a CDN."""
+    """A standalone HTML page: math as MathML, figures as embedded PNG data, nothing loaded from outside."""
     out = ["<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
-           f"<title>{html.escape(title)}</title>",
-           f'<script id="MathJax-script" async src="{MATHJAX}"></script>',
-           "<style>body{font-family:sans-serif;max-width:70em;margin:auto;padding:1em}"
-           "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}"
-           ".math{overflow-x:auto}</style>",
-           "</head>", "<body>"]
+           f"<title>{html.escape(title)}</title>", f"<style>{_CSS}</style>", "</head>", "<body>"]
     for b in blocks:
         if b.kind == "heading":
             out.append(f"<h{b.level}>{html.escape(b.text)}</h{b.level}>")
         elif b.kind == "text":
             out.append(f"<p>{_html_text(b.text)}</p>")
         elif b.kind == "math":
-            out.append(f'<div class="math">\\[{html.escape(b.text)}\\]</div>')
+            out.append(f'<div class="math">{_mathml(b.text, "block")}</div>')
         elif b.kind == "pre":
             out.append(f"<pre>{html.escape(b.text)}</pre>")
+        elif b.kind == "figure":
+            out.append(f'<figure><img alt="{html.escape(b.text)}" src="data:image/png;base64,{b.image}">'
+                       f"<figcaption>{_html_text(b.text)}</figcaption></figure>")
         elif b.kind == "table":
             out.append("<table>")
             out.append("<tr>" + "".join(f"<th>{_html_text(h)}</th>" for h in b.header) + "</tr>")
@@ -422,7 +447,8 @@ def report(model: Model, fmt: str = "markdown", *, checks: bool = True, modes: b
         ``latex``, ``markdown`` or ``html``.
     checks, modes, transfer : bool
         Include the checks' results, the modes (both need the generated
-        module) and the transfer functions.
+        module) and the transfer functions.  An HTML report also embeds the
+        figures (:func:`build` with ``figures=True``).
 
     Returns
     -------
@@ -437,7 +463,7 @@ def report(model: Model, fmt: str = "markdown", *, checks: bool = True, modes: b
     """
     if fmt not in FORMATS:
         raise SymvehError(f"report format {fmt!r} is unknown; use one of {', '.join(FORMATS)}.")
-    blocks = build(derive(model), checks=checks, modes=modes, transfer=transfer)
+    blocks = build(derive(model), checks=checks, modes=modes, transfer=transfer, figures=fmt == "html")
     if fmt == "latex":
         return render_latex(blocks)
     if fmt == "html":

@@ -1,10 +1,16 @@
-"""``symveh report``: the derivation as LaTeX (compiled when pdflatex exists), Markdown and HTML."""
+"""``symveh report``: the derivation as LaTeX (compiled when pdflatex exists), Markdown and HTML.
+
+The HTML page is also opened in a real browser by ``test_report_browser.py``.
+"""
 
 from __future__ import annotations
 
+import base64
+import functools
 import re
 import shutil
 import subprocess
+import sys
 from html.parser import HTMLParser
 
 import pytest
@@ -13,7 +19,10 @@ from conftest import MODEL_NAMES, ROOT
 from symveh import SymvehError, load_model
 from symveh.checks import run_checks
 from symveh.derivation import derive
+from symveh.display import show_latex
 from symveh.report import build, render_html, render_latex, render_markdown, report
+from symveh.report_figures import main_pair
+from symveh.typeset import tex_name, tex_unit
 
 QC = load_model("quarter_car", ROOT)
 SECTIONS = ["Parameters", "Signals", "Free-body forces", "Newton equations", "Lagrange equations", "Agreement",
@@ -23,6 +32,12 @@ SECTIONS = ["Parameters", "Signals", "Free-body forces", "Newton equations", "La
 @pytest.fixture(scope="module")
 def blocks():
     return build(derive(QC))
+
+
+@functools.cache
+def model_blocks(name: str) -> tuple:
+    """The report blocks of a built-in model without checks and modes (shared by the tests of every format)."""
+    return tuple(build(derive(load_model(name, ROOT)), checks=False, modes=False))
 
 
 def _strip_escapes(tex: str) -> str:
@@ -67,8 +82,10 @@ def test_sections_come_in_order_in_every_format(blocks):
 
 def test_markdown_has_units_dotted_equations_modes_and_every_check(blocks):
     md = render_markdown(blocks)
+    # Units typeset as units, spelled out here: kg, N/m and N s/m with a thin space.
     for p in QC.params:
-        assert f"| {p.unit} | {p.constraint} | {p.description} |" in md
+        expected = {"kg": r"\mathrm{kg}", "N/m": r"\mathrm{N/m}", "N*s/m": r"\mathrm{N\,s/m}"}[p.unit]
+        assert f"| ${expected}$ | {p.constraint} | {p.description} |" in md
     assert r"m_{s} \ddot{z}_{s} = c_{s} \left(- \dot{z}_{s} + \dot{z}_{u}\right)" in md  # Newton, dotted
     assert r"\frac{\partial V}{\partial z_{u}}" in md  # a Lagrange step
     assert md.count("$$") % 2 == 0
@@ -93,17 +110,83 @@ def test_the_structure_checker_catches_broken_latex():
     assert latex_structure_problems("{ $x")
 
 
+_UPRIGHT = re.compile(r"\\(?:mathrm|text|operatorname|begin|end)\{(?:[^{}\\]|\\.|\{[^{}]*\})*\}")
+
+
+def math_segments(tex: str) -> list[str]:
+    """Every formula of a LaTeX document: display environments and ``$...$`` (verbatim left out)."""
+    body = re.sub(r"\\begin\{verbatim\}.*?\\end\{verbatim\}", "", tex, flags=re.S)
+    display = re.compile(r"\\begin\{(equation\*|align\*)\}(.*?)\\end\{\1\}", re.S)
+    segments = [m.group(2) for m in display.finditer(body)]
+    for line in display.sub("", body).replace(r"\$", "").splitlines():
+        segments += line.split("$")[1::2]
+    return segments
+
+
+def italic_words(formula: str) -> list[str]:
+    """Runs of two or more letters that LaTeX would set as a product of italic letters."""
+    bare = _UPRIGHT.sub(" ", re.sub(r"\\begin\{array\}\{[lcr]*\}", " ", formula))
+    return re.findall(r"[A-Za-z]{2,}", re.sub(r"\\[A-Za-z]+", " ", bare))
+
+
+def typesetting_problems(tex: str) -> list[str]:
+    """Multi-letter names set as products, and units or products written with * or **."""
+    problems = []
+    for formula in math_segments(tex):
+        problems += [f"{w!r} is set as a product of letters in {formula[:60]!r}" for w in italic_words(formula)]
+        if "*" in formula:
+            problems.append(f"a * in {formula[:60]!r}")
+    return problems
+
+
+def test_the_typesetting_checker_catches_products_and_stars():
+    assert italic_words(r"track \frac{k_{sf}}{2}") == ["track", "sf"]
+    assert len(typesetting_problems(r"$track \frac{k_{sf}}{2}$")) == 2
+    problems = typesetting_problems(r"\begin{equation*} x = 1 \mathrm{N*s/m} \end{equation*}")
+    assert len(problems) == 1 and problems[0].startswith("a * in")
+    assert typesetting_problems(r"$\mathrm{track} k_{\mathrm{sf}} \dot{\theta} \mathrm{kg\,m^{2}}$") == []
+    assert math_segments("a $x$ b $y$\n\\begin{verbatim}$z$\\end{verbatim}") == ["x", "y"]
+
+
+def test_names_and_units_are_typeset_as_names_and_units():
+    assert [tex_name(n) for n in ("track", "k_sf", "I_pitch", "m_s", "theta", "M1", "body_acceleration")] == [
+        r"\mathrm{track}", r"k_{\mathrm{sf}}", r"I_{\mathrm{pitch}}", "m_{s}", r"\theta", "M_{1}",
+        r"\mathrm{body\_acceleration}"]
+    assert [tex_unit(u) for u in ("N*s/m", "m/s**2", "kg*m**2", "N/rad", "1", "")] == [
+        r"\mathrm{N\,s/m}", r"\mathrm{m/s^{2}}", r"\mathrm{kg\,m^{2}}", r"\mathrm{N/rad}", "1", "1"]
+
+
 @pytest.mark.parametrize("name", MODEL_NAMES)
-def test_every_model_renders_sound_latex(name):
+def test_every_model_renders_sound_latex_with_names_and_units_typeset(name):
     model = load_model(name, ROOT)
-    tex = report(model, "latex", checks=False, modes=False, transfer=True)
+    tex = render_latex(list(model_blocks(name)))
     assert latex_structure_problems(tex) == []
+    assert typesetting_problems(tex) == []
+    # Every parameter's unit appears in its upright form, never in pint's syntax.
+    assert "**" not in re.sub(r"\\begin\{verbatim\}.*?\\end\{verbatim\}", "", tex, flags=re.S)
+    for p in model.params:
+        assert f"& ${tex_unit(p.unit)}$ &" in tex and "*" not in tex_unit(p.unit)
+    shown = show_latex(derive(model))
+    assert latex_structure_problems(shown) == [] and typesetting_problems(shown) == []
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_every_model_renders_html_with_mathml_and_no_tex_left(name):
+    page = render_html(list(model_blocks(name)), name)
+    checker = _Nesting()
+    checker.feed(page)
+    checker.close()
+    assert checker.errors == [] and checker.stack == []
+    text = "".join(checker.data)
+    assert page.count("<math") >= 20
+    assert not re.search(r"\\[A-Za-z]+|\\[\[(]|\$\$", text), "LaTeX left unconverted in the page text"
+    assert not re.search(r"""(?:src|href)=["']?(?:https?:)?//""", page), "the page loads something from outside"
 
 
 def test_large_models_report_nested_transfer_functions():
     tex = report(load_model("full_car", ROOT), "markdown", checks=False, modes=False, transfer=True)
-    assert "nested form" in tex and r"\det Z = \prod_j Z_{jj}" in tex
-    assert r"\frac{z}{r_{fl}}(s)" in tex and "--nested" in tex
+    assert "nested form" in tex and r"\det Z = \prod_j Z_{j j}" in tex
+    assert r"\frac{z}{r_{\mathrm{fl}}}(s)" in tex and "--nested" in tex
 
 
 @pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed (texlive-latex-base)")
@@ -135,18 +218,41 @@ class _Nesting(HTMLParser):
         self.data.append(data)
 
 
-def test_html_is_well_formed_and_holds_mathjax_math(blocks):
-    page = render_html(blocks, "quarter car")
+@pytest.fixture(scope="module")
+def qc_page():
+    return render_html(build(derive(QC), checks=False, figures=True), "quarter car")
+
+
+def test_html_is_one_self_contained_page_with_mathml_and_figures(qc_page):
     checker = _Nesting()
-    checker.feed(page)
+    checker.feed(qc_page)
     checker.close()
     assert checker.errors == [] and checker.stack == []
-    text = "".join(checker.data)
-    assert text.count(r"\[") == text.count(r"\]") > 10
-    assert r"\(" in text and r"\ddot{z}_{s}" in text
-    assert 'id="MathJax-script"' in page
-    # Matrix column separators survive as & in the text MathJax reads.
-    assert r"m_{s} & 0" in text
+    assert "<script" not in qc_page and "MathJax" not in qc_page
+    # Newton's equation of the body as presentation MathML: m_s, then z_s with two dots over it.
+    assert '<msub><mi>m</mi><mrow><mi>s</mi></mrow></msub>' in qc_page
+    assert '<mover><mrow><mi>z</mi></mrow><mo>&#x000A8;</mo></mover>' in qc_page
+    # A matrix is a MathML table: M = diag(m_s, m_u) has 2 rows.
+    assert qc_page.count("<mtable") >= 5 and "<mtd><mn>0</mn></mtd>" in qc_page
+    # Units upright: N s/m as three upright letters.
+    assert '<mi mathvariant="normal">N</mi><mspace width="0.167em" /><mi mathvariant="normal">s</mi>' in qc_page
+    images = re.findall(r'src="data:image/png;base64,([A-Za-z0-9+/=]+)"', qc_page)
+    assert len(images) == 3 and all(base64.b64decode(i)[:8] == b"\x89PNG\r\n\x1a\n" for i in images)
+    assert "Bode plot of body_acceleration, travel, tyre_deflection over z_r" in qc_page
+
+
+def test_the_main_pairs_come_from_the_roles():
+    assert main_pair(QC) == ("z_r", ["body_acceleration", "travel", "tyre_deflection"])
+    assert main_pair(load_model("smd", ROOT)) == ("F", ["x", "velocity", "acceleration"])
+    u, outputs = main_pair(load_model("full_car", ROOT))
+    assert u == "r_fl" and len(outputs) == 3
+
+
+def test_without_matplotlib_the_report_says_figures_were_left_out(monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    blocks = build(derive(load_model("smd", ROOT)), checks=False, modes=False, transfer=False, figures=True)
+    assert not [b for b in blocks if b.kind == "figure"]
+    assert any("Figures were left out: matplotlib is not installed" in b.text for b in blocks)
 
 
 def test_cli_writes_a_file_and_refuses_a_bad_format(cli, tmp_path):
