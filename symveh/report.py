@@ -27,6 +27,7 @@ embedded as PNG data.
 from __future__ import annotations
 
 import html
+import re
 from dataclasses import dataclass
 
 import sympy as sp
@@ -398,7 +399,16 @@ def _mathml(latex: str, display: str) -> str:
 
     # latex2mathml lays out align* (not aligned) as a table of aligned columns.
     latex = latex.replace(r"\begin{aligned}", r"\begin{align*}").replace(r"\end{aligned}", r"\end{align*}")
-    return convert(latex, display=display)
+    # It drops the upright style of a one-letter \mathrm{m}, and keeps {\rm m}'s.
+    latex = _ONE_LETTER_RM.sub(r"{\\rm \1}", latex)
+    # An upright word as one identifier (<mi>track</mi>, upright by default), not one per letter.
+    return _UPRIGHT_RUN.sub(lambda m: "<mi>" + "".join(_UPRIGHT_LETTER.findall(m.group(0))) + "</mi>",
+                            convert(latex, display=display))
+
+
+_ONE_LETTER_RM = re.compile(r"\\mathrm\{([A-Za-z])\}")
+_UPRIGHT_LETTER = re.compile(r'<mi mathvariant="normal">([^<]+)</mi>')
+_UPRIGHT_RUN = re.compile(r'(?:<mi mathvariant="normal">[^<]+</mi>){2,}')
 
 
 def _html_text(text: str) -> str:

@@ -73,7 +73,7 @@ def _bode(model: Model, u: str, outputs: list[str]) -> Figure:
     mag, phase = fig.subplots(2, 1, sharex=True)
     for y in outputs:
         r = frequency_response(model, u, y, w=w)
-        mag.loglog(r.f_hz, np.abs(r.H), label=f"{y}/{u} [{r.unit}]")
+        mag.loglog(r.f_hz, np.abs(r.H), label=f"{y}/{u} [{r.unit.replace('**', '^')}]")
         phase.semilogx(r.f_hz, np.degrees(np.unwrap(np.angle(r.H))), label=y)
     mag.set_ylabel("|H|")
     mag.legend(fontsize=8)
@@ -102,6 +102,15 @@ def _mode_shapes(model: Model) -> Figure:
     return Figure(caption, _png(fig))
 
 
+def _duration(model: Model) -> float:
+    """Eight time constants of the slowest decaying pole (integrators left out), 0.5 s to 5 s."""
+    from symveh import numeric
+
+    wn = numeric.modes(model).wn_rad_s
+    wn = wn[wn > 1e-9]
+    return float(np.clip(8.0 / wn.min(), 0.5, 5.0)) if wn.size else 5.0
+
+
 def _time_response(model: Model, u: str, outputs: list[str]) -> Figure:
     from symveh import numeric
     from symveh.analysis import roads, simulate
@@ -112,14 +121,16 @@ def _time_response(model: Model, u: str, outputs: list[str]) -> Figure:
         signals = roads.apply_excitation(model, excitation, values)
         what = "a 5 cm bump, 0.5 m long, crossed at 10 m/s"
     else:
-        signals = roads.apply_excitation(model, roads.Step(height=1.0), values, u)
-        what = f"a unit step of {u}"
-    run = simulate.simulate_linear(model, signals, 3.0, 1e-3, values, outputs=outputs)
+        unit = next(x.unit for x in model.inputs if x.name == u)
+        height, size = (np.radians(1.0), "1 deg") if unit == "rad" else (1.0, f"1 {unit}")  # a steer of 1 rad is no test
+        signals = roads.apply_excitation(model, roads.Step(height=height), values, u)
+        what = f"a step of {u} by {size}"
+    run = simulate.simulate_linear(model, signals, _duration(model), 1e-3, values, outputs=outputs)
     fig = _new(7, 1.8 * len(outputs) + 0.6)
     axes = fig.subplots(len(outputs), 1, sharex=True, squeeze=False)
     for ax, name, unit, trace in zip(axes[:, 0], run.output_names, run.output_units, np.moveaxis(run.outputs, -1, 0)):
         ax.plot(run.t, trace)
-        ax.set_ylabel(f"{name}\n[{unit}]", fontsize=8)
+        ax.set_ylabel(f"{name}\n[{unit.replace('**', '^')}]", fontsize=8)
         ax.grid(True, alpha=0.3)
     axes[-1, 0].set_xlabel("time [s]")
     return Figure(f"Response of {', '.join(outputs)} to {what} (linear model, default parameters).", _png(fig))
