@@ -35,7 +35,8 @@ import sympy as sp
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model, t
-from symveh.transfer import s
+from symveh.report_breaks import LINE_WIDTH, aligned, poly_rows, width
+from symveh.report_breaks import rows as broken
 from symveh.transfer_policy import tf_policy
 from symveh.typeset import escape_tex, tex, tex_name, tex_unit
 
@@ -79,13 +80,15 @@ def _size(poly: sp.Poly) -> int:
     return sum(len(sp.Add.make_args(c)) for c in poly.coeffs())
 
 
-def _compact_poly(poly: sp.Poly) -> sp.Expr:
-    """A polynomial in ``s`` with each coefficient factored when that is cheap."""
-    terms = []
-    for (k,), c in poly.terms():
-        c = sp.factor(c) if sp.count_ops(c) <= FACTOR_MAX_OPS else sp.factor_terms(c)
-        terms.append(c * s**k)
-    return sp.Add(*terms)
+def _coefficients(poly: sp.Poly) -> list[tuple[int, sp.Expr]]:
+    """``(k, c_k)`` of a polynomial in ``s``, highest power first, each factored when that is cheap."""
+    return [(k, sp.factor(c) if sp.count_ops(c) <= FACTOR_MAX_OPS else sp.factor_terms(c))
+            for (k,), c in poly.terms()]
+
+
+def _poly_math(lhs: str, poly: sp.Poly) -> str:
+    """``lhs = poly`` in descending powers of ``s``, one power per line when it is too wide for one."""
+    return aligned(poly_rows(lhs, _coefficients(poly)))
 
 
 def _lagrange_steps(d: Derivation) -> list[Block]:
@@ -95,15 +98,17 @@ def _lagrange_steps(d: Derivation) -> list[Block]:
     for q, Q, residual in zip(m.coordinates, m.generalized_forces, d.lagrange.residuals):
         f = q.function
         dT = sp.diff(T, f.diff(t))
-        lines = [
-            rf"\frac{{\partial T}}{{\partial {tex(f.diff(t))}}} &= {tex(dT)}",
-            rf"\frac{{\mathrm{{d}}}}{{\mathrm{{d}}t}}\frac{{\partial T}}{{\partial {tex(f.diff(t))}}} &= {tex(sp.expand(dT.diff(t)))}",
-            rf"\frac{{\partial T}}{{\partial {tex(f)}}} &= {tex(sp.expand(sp.diff(T, f)))}",
-            rf"\frac{{\partial V}}{{\partial {tex(f)}}} &= {tex(sp.expand(sp.diff(V, f)))}",
-            rf"\frac{{\partial D}}{{\partial {tex(f.diff(t))}}} &= {tex(sp.expand(sp.diff(D, f.diff(t))))}",
-            rf"Q_{{{tex(f)}}} &= {tex(Q)}",
-            rf"{tex(residual)} &= 0",
+        dq, q_ = tex(f.diff(t)), tex(f)
+        steps = [
+            (rf"\frac{{\partial T}}{{\partial {dq}}}", dT),
+            (rf"\frac{{\mathrm{{d}}}}{{\mathrm{{d}}t}}\frac{{\partial T}}{{\partial {dq}}}", sp.expand(dT.diff(t))),
+            (rf"\frac{{\partial T}}{{\partial {q_}}}", sp.expand(sp.diff(T, f))),
+            (rf"\frac{{\partial V}}{{\partial {q_}}}", sp.expand(sp.diff(V, f))),
+            (rf"\frac{{\partial D}}{{\partial {dq}}}", sp.expand(sp.diff(D, f.diff(t)))),
+            (rf"Q_{{{q_}}}", Q),
+            ("0", residual),  # the Lagrange equation, its long side on the right so it can break
         ]
+        lines = [row for lhs, expr in steps for row in broken(lhs, expr)]
         blocks.append(Block("text", f"Coordinate ${tex(f)}$: "
                             r"$\frac{\mathrm{d}}{\mathrm{d}t}\frac{\partial T}{\partial \dot q} - \frac{\partial T}{\partial q}"
                             r" + \frac{\partial V}{\partial q} + \frac{\partial D}{\partial \dot q} = Q$ gives"))
@@ -152,7 +157,7 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
         out.append(Block("text", r"Exact, from the impedance matrix $Z(s) = M s^2 + C s + K$ by Cramer's rule, over "
                                  r"the common denominator"))
     if _size(tf.den) <= PRINT_MAX_TERMS:
-        out.append(Block("math", rf"\Delta(s) = \det Z(s) = {tex(_compact_poly(tf.den))}"))
+        out.append(Block("math", _poly_math(r"\Delta(s) = \det Z(s)", tf.den)))
     else:
         out.append(Block("text", f"$\\Delta(s) = \\det Z(s)$, of degree {tf.den.degree()} in $s$ with "
                                  f"{_size(tf.den)} terms in its coefficients (too long to typeset)."))
@@ -163,12 +168,21 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
             if _size(num) > PRINT_MAX_TERMS:
                 skipped.append(f"{y.name}/{u.name} ({_size(num)} terms)")
                 continue
-            body = "0" if num.is_zero else rf"\frac{{{tex(_compact_poly(num))}}}{{\Delta(s)}}"
-            out.append(Block("math", rf"\frac{{{tex_name(y.name)}}}{{{tex_name(u.name)}}}(s) = {body}"))
+            out.append(Block("math", _tf_math(rf"\frac{{{tex_name(y.name)}}}{{{tex_name(u.name)}}}(s)", num)))
     if skipped:
         out.append(Block("text", f"Numerators too long to typeset (more than {PRINT_MAX_TERMS} terms): "
                                  f"{', '.join(skipped)}; print one with `symveh tf {m.name} --input IN --output OUT`."))
     return out
+
+
+def _tf_math(lhs: str, num: sp.Poly) -> str:
+    """``lhs = N(s) / Delta(s)``; a numerator too wide for one line is set out below, a power per line."""
+    if num.is_zero:
+        return f"{lhs} = 0"
+    numerator = poly_rows("N(s)", _coefficients(num), room=10**6)[0].split("&= ", 1)[1]
+    if width(lhs) + width(numerator) + 4 <= LINE_WIDTH:
+        return rf"{lhs} = \frac{{{numerator}}}{{\Delta(s)}}"
+    return aligned([rf"{lhs} &= \frac{{N(s)}}{{\Delta(s)}}, \quad \text{{with}}", *poly_rows("N(s)", _coefficients(num))])
 
 
 def _nested_blocks(d: Derivation) -> list[Block]:
@@ -186,11 +200,11 @@ def _nested_blocks(d: Derivation) -> list[Block]:
     def sub(q):
         return tex(sp.Symbol(q))
 
-    out += [Block("math", rf"Z_{{{sub(name)}}}(s) = {tex(z)}") for name, z in nf.z.items()]
+    out += [Block("math", aligned(broken(rf"Z_{{{sub(name)}}}(s)", z))) for name, z in nf.z.items()]
     for a, row in enumerate(nf.core):
         for b, col in enumerate(nf.core):
             if b >= a and nf.S[a, b] != 0:
-                out.append(Block("math", rf"S_{{{sub(row)}\,{sub(col)}}}(s) = {tex(nf.S[a, b])}"))
+                out.append(Block("math", aligned(broken(rf"S_{{{sub(row)}\,{sub(col)}}}(s)", nf.S[a, b]))))
     shown = [(u, q) for u in m.roles.road_inputs for q in nf.core if q in {y.name for y in m.outputs}]
     for u, y in shown[:len(nf.core)]:
         out.append(Block("math", rf"\frac{{{tex_name(y)}}}{{{tex_name(u)}}}(s) = {tex(nf.transfer(u, y))}"))
@@ -261,18 +275,18 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
                                                                    for i, f in enumerate(forces))))
     out.append(Block("heading", "Newton equations"))
     out.append(Block("text", "Mass times acceleration equals the sum of the forces, one equation per body:"))
-    out += [Block("math", f"{tex(eq.lhs)} = {tex(eq.rhs)}") for eq in m.newton]
+    out += [Block("math", aligned(broken(tex(eq.lhs), eq.rhs))) for eq in m.newton]
     if m.first_order:
         out.append(Block("heading", "First-order equations"))
         out.append(Block("text", "Each internal state follows its own first-order equation, common to the Newton and "
                                  "the Lagrange form (where its force enters as a generalized force):"))
-        out += [Block("math", rf"\text{{{_escape_tex(eq.element)}}}: \quad {tex(eq.lhs)} = {tex(eq.rhs)}")
+        out += [Block("math", aligned(broken(rf"\text{{{_escape_tex(eq.element)}}}: \quad {tex(eq.lhs)}", eq.rhs)))
                 for eq in m.first_order]
 
     out.append(Block("heading", "Lagrange equations"))
     parts = [("T", m.kinetic), ("V", m.potential), ("D", m.dissipation)]
     out.append(Block("text", "Kinetic energy T, potential energy V and Rayleigh dissipation function D:"))
-    out += [Block("math", f"{name} = {tex(expr)}") for name, expr in parts]
+    out += [Block("math", aligned(broken(name, expr))) for name, expr in parts]
     out += _lagrange_steps(d)
 
     out.append(Block("heading", "Agreement"))
@@ -355,6 +369,9 @@ def render_latex(blocks: list[Block]) -> str:
             out.append(rf"\{cmd}{{{_tex_text(b.text)}}}")
         elif b.kind == "text":
             out += [_tex_text(b.text), ""]
+        elif b.kind == "math" and b.text.startswith(r"\begin{aligned}") and b.text.endswith(r"\end{aligned}"):
+            # align* rather than aligned in equation*: with \allowdisplaybreaks a long one breaks across pages.
+            out += [r"\begin{align*}", b.text[len(r"\begin{aligned}"):-len(r"\end{aligned}")], r"\end{align*}"]
         elif b.kind == "math":
             out += [r"\begin{equation*}", b.text, r"\end{equation*}"]
         elif b.kind == "pre":

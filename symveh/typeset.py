@@ -15,13 +15,14 @@ import re
 
 import sympy as sp
 from sympy.physics.vector.printing import VectorLatexPrinter
-from sympy.printing.latex import translate
+from sympy.printing.latex import accepted_latex_functions, translate
 
 
 def _part(text: str) -> str:
     """One part of a name: Greek or a decorated letter as sympy has it, a longer word upright."""
     tex = translate(text)
-    if tex == text and len(text) > 1 and not text.isdigit():
+    # sin, cos, ... stay bare: sympy's printer makes them \sin, \cos afterwards.
+    if tex == text and len(text) > 1 and not text.isdigit() and text not in accepted_latex_functions:
         return rf"\mathrm{{{text}}}"
     return tex
 

@@ -14,6 +14,7 @@ import sys
 from html.parser import HTMLParser
 
 import pytest
+import sympy as sp
 from conftest import MODEL_NAMES, ROOT
 
 from symveh import SymvehError, load_model
@@ -21,6 +22,7 @@ from symveh.checks import run_checks
 from symveh.derivation import derive
 from symveh.display import show_latex
 from symveh.report import build, render_html, render_latex, render_markdown, report
+from symveh.report_breaks import LINE_WIDTH, aligned, poly_rows, rows, width
 from symveh.report_figures import main_pair
 from symveh.typeset import tex_name, tex_unit
 
@@ -156,6 +158,34 @@ def test_names_and_units_are_typeset_as_names_and_units():
         r"\mathrm{N\,s/m}", r"\mathrm{m/s^{2}}", r"\mathrm{kg\,m^{2}}", r"\mathrm{N/rad}", "1", "1"]
 
 
+def test_a_long_polynomial_keeps_every_term_one_power_per_line():
+    a = sp.symbols("a0:30")
+    coefficients = [(3, sp.Add(*a)), (2, -sp.Symbol("b") * sp.Symbol("c")), (0, sp.Integer(7))]
+    lines = poly_rows(r"\Delta(s)", coefficients)
+    assert lines[0].startswith(r"\Delta(s) &= s^{3} \bigl(a_{0} + a_{1}")
+    assert all(width(line) <= LINE_WIDTH for line in lines)
+    body = " ".join(lines)
+    assert [int(k) for k in re.findall(r"s\^\{(\d+)\}", body)] == [3, 2]  # descending
+    assert all(body.count(f"a_{{{i}}}") == 1 for i in range(30))  # every term, once
+    assert lines[-2:] == [r"&\quad - b c s^{2}", r"&\quad + 7"]
+    # A short one stays on one line; a single row is a plain equation.
+    assert aligned(poly_rows("D", [(2, sp.Symbol("m")), (0, sp.Symbol("k"))])) == "D = m s^{2} + k"
+
+
+def test_a_long_sum_breaks_between_terms_and_opens_a_long_product():
+    x = sp.symbols("x0:40")
+    long_sum = sp.Add(*x)
+    broken = rows("F", sp.Symbol("k") * long_sum + sp.Symbol("y"))
+    assert broken[0].startswith(r"F &= k \bigl(x_{0}") and len(broken) > 2
+    assert all(width(line) <= LINE_WIDTH for line in broken)
+    assert sum(" ".join(broken).count(f"x_{{{i}}}") for i in range(40)) == 40
+    assert rows("F", sp.Symbol("y") + 1) == ["F &= y + 1"]
+
+
+def _rows_of(formula: str) -> list[str]:
+    return [r for r in re.split(r"\\\\", formula) if r.strip()]
+
+
 @pytest.mark.parametrize("name", MODEL_NAMES)
 def test_every_model_renders_sound_latex_with_names_and_units_typeset(name):
     model = load_model(name, ROOT)
@@ -168,6 +198,11 @@ def test_every_model_renders_sound_latex_with_names_and_units_typeset(name):
         assert f"& ${tex_unit(p.unit)}$ &" in tex and "*" not in tex_unit(p.unit)
     shown = show_latex(derive(model))
     assert latex_structure_problems(shown) == [] and typesetting_problems(shown) == []
+    # Rows of equations fit the page (matrices and the nested forms of the large models are not broken).
+    wide = [r for f in math_segments(tex) if "matrix" not in f and "array" not in f for r in _rows_of(f)
+            if width(r) > LINE_WIDTH + 3]
+    if name in ("smd", "quarter_car", "quarter_bus", "half_car", "half_car_4dof", "bicycle"):
+        assert wide == []
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
