@@ -435,7 +435,9 @@ def _html_text(text: str) -> str:
 _CSS = ("body{font-family:sans-serif;max-width:70em;margin:auto;padding:1em;line-height:1.4}"
         "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}"
         ".math{overflow-x:auto;overflow-y:hidden;padding:0.1em 0;margin:0.5em 0}math[display=block]{font-size:110%}"
-        "figure{margin:1em 0}figure img{max-width:100%}figcaption{font-size:90%;color:#333}")
+        "figure{margin:1em 0}figure img{max-width:100%}figcaption{font-size:90%;color:#333}"
+        # MathML Core (Chromium) ignores columnalign: aligned rows need it as CSS.
+        'mtd[columnalign="left"]{text-align:left}mtd[columnalign="right"]{text-align:right}')
 
 
 def render_html(blocks: list[Block], title: str = "symveh report") -> str:
