@@ -1,8 +1,8 @@
 """The figures of an HTML report, as PNG data to embed: Bode plots, mode shapes, a time response.
 
-Each figure is a :class:`matplotlib.figure.Figure` outside pyplot (no display
-and no global backend change needed), drawn at the
-default parameters and returned as base64 PNG text, so the report stays one
+Each figure is a :class:`matplotlib.figure.Figure` made outside pyplot (no
+display and no change of the global backend), drawn at the default
+parameters and returned as base64 PNG text, so the report stays one
 self-contained file.  The pairs shown are the model's main ones, read from its
 roles: its first road input (else its first input) to every measurement
 point's acceleration, the first suspension's travel and the first tyre's
@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from symveh.errors import SymvehError
 from symveh.model import Model
 
 #: Outputs drawn at most, in the Bode plot and the time response.
@@ -41,7 +42,15 @@ def main_pair(model: Model) -> tuple[str, list[str]]:
     Returns
     -------
     tuple of (str, list of str)
+
+    Raises
+    ------
+    SymvehError
+        When the model has no input or no output.
     """
+    if not model.inputs or not model.outputs:
+        raise SymvehError(f"model {model.name!r} has no input or no output to plot; declare them with "
+                          "spec.input and spec.output.")
     roles = model.roles
     road = roles.road_inputs
     u = road[0] if road else model.inputs[0].name

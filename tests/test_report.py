@@ -6,6 +6,7 @@ The HTML page is also opened in a real browser by ``test_report_browser.py``.
 from __future__ import annotations
 
 import base64
+import dataclasses
 import functools
 import re
 import shutil
@@ -300,3 +301,11 @@ def test_cli_writes_a_file_and_refuses_a_bad_format(cli, tmp_path):
     assert status == 2 and "invalid choice" in err
     with pytest.raises(SymvehError, match="format"):
         report(QC, "rtf")
+
+
+def test_a_model_without_outputs_gets_no_figures_and_a_clear_reason():
+    from symveh.report_figures import report_figures
+
+    bare = dataclasses.replace(load_model("smd", ROOT), outputs=())  # a copy: load_model's model is shared
+    with pytest.raises(SymvehError, match="no input or no output to plot"):
+        report_figures(bare)
