@@ -11,6 +11,7 @@ import sympy as sp
 from sympy.physics.vector.printing import vsprint
 
 from symveh.derivation import Derivation
+from symveh.report_breaks import rows as broken
 from symveh.typeset import escape_tex, tex, tex_unit
 
 
@@ -100,19 +101,19 @@ def show_text(d: Derivation) -> str:
 
 
 def show_latex(d: Derivation) -> str:
-    """LaTeX fragment (an ``align*`` per section) for a report or a notebook."""
+    """LaTeX fragment (an ``align*`` per section) for a report or a notebook; long equations broken between terms."""
     m = d.model
     out = [f"% {m.name}: {m.title}", r"\begin{tabular}{llll}", r"parameter & default & unit & description \\"]
     for p in m.params:
         out.append(rf"${tex(p.symbol)}$ & {p.default:g} & ${tex_unit(p.unit)}$ & {escape_tex(p.description)} \\")
     out += [r"\end{tabular}", "", r"Newton form:", r"\begin{align*}"]
-    out += [rf"{tex(eq.lhs)} &= {tex(eq.rhs)} \\" for eq in m.newton]
+    out += [rf"{row} \\" for eq in m.newton for row in broken(tex(eq.lhs), eq.rhs)]
     if m.first_order:
         out += [r"\end{align*}", r"First-order equations of the internal states:", r"\begin{align*}"]
-        out += [rf"{tex(eq.lhs)} &= {tex(eq.rhs)} \\" for eq in m.first_order]
+        out += [rf"{row} \\" for eq in m.first_order for row in broken(tex(eq.lhs), eq.rhs)]
     out += [r"\end{align*}", r"Lagrange form:", r"\begin{align*}"]
-    out += [rf"{_tex_part(name)} &= {tex(expr)} \\" for name, expr in _lagrange_parts(d)]
-    out += [rf"{tex(r)} &= 0 \\" for r in d.lagrange.residuals]
+    out += [rf"{row} \\" for name, expr in _lagrange_parts(d) for row in broken(_tex_part(name), expr)]
+    out += [rf"{row} \\" for r in d.lagrange.residuals for row in broken("0", r)]
     out += [r"\end{align*}", f"Agreement: {escape_tex(d.agreement.describe())}", r"\begin{align*}"]
     out += [rf"{name.replace('_out', '')} &= {tex(matrix)} \\" for name, _, matrix in _matrices(d)]
     out.append(r"\end{align*}")
