@@ -52,7 +52,6 @@ FACTOR_MAX_OPS = 40
 PRINT_MAX_TERMS = 150
 
 
-
 @dataclass(frozen=True)
 class Block:
     """One piece of a report.
@@ -280,7 +279,7 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
         out.append(Block("heading", "First-order equations"))
         out.append(Block("text", "Each internal state follows its own first-order equation, common to the Newton and "
                                  "the Lagrange form (where its force enters as a generalized force):"))
-        out += [Block("math", aligned(broken(rf"\text{{{_escape_tex(eq.element)}}}: \quad {tex(eq.lhs)}", eq.rhs)))
+        out += [Block("math", aligned(broken(rf"\text{{{escape_tex(eq.element)}}}: \quad {tex(eq.lhs)}", eq.rhs)))
                 for eq in m.first_order]
 
     out.append(Block("heading", "Lagrange equations"))
@@ -341,10 +340,7 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
     return out
 
 
-
 # ----------------------------------------------------------------------------- renderers
-
-_escape_tex = escape_tex
 
 
 def _split_inline(text: str) -> list[tuple[bool, str]]:
@@ -356,7 +352,7 @@ def _split_inline(text: str) -> list[tuple[bool, str]]:
 
 
 def _tex_text(text: str) -> str:
-    return "".join(f"${p}$" if is_math else _escape_tex(p) for is_math, p in _split_inline(text))
+    return "".join(f"${p}$" if is_math else escape_tex(p) for is_math, p in _split_inline(text))
 
 
 def render_latex(blocks: list[Block]) -> str:
