@@ -356,15 +356,31 @@ def _with_internal_states(lin: LinearModel, Minv, N, MiK, MiC, tidy):
     return A, B, Cx, D, improper, Nw
 
 
+def _require_masses(M: sp.Matrix, model: Model) -> None:
+    """Refuse a singular mass matrix, naming the massless coordinate and the fix."""
+    if M.is_diagonal():
+        massless = [q.name for q, m in zip(model.coordinates, M.diagonal()) if m == 0]
+    else:
+        massless = [] if M.rows > 4 or sp.simplify(M.det()) != 0 else ["(a combination of coordinates)"]
+    if massless:
+        raise SymvehError(
+            f"the mass matrix of model {model.name!r} is singular: {', '.join(massless)} has no mass (a massless "
+            "node); give it a mass, or declare it as an internal state with a first-order equation "
+            "(spec.state and spec.first_order)."
+        )
+
+
 def state_space(lin: LinearModel, model: Model) -> StateSpaceModel:
     """Exact realization of the linear model (see the module docstring).
 
     Raises
     ------
     SymvehError
-        When an output needs the derivative of an input (an improper output).
+        When the mass matrix is singular (a massless coordinate), or an output
+        needs the derivative of an input (an improper output).
     """
     n = lin.dof
+    _require_masses(lin.M, model)
     # At a numerically solved operating point the entries hold trig functions and
     # one-sided powers that cancel() cannot shorten (it cost 5 s on the nonlinear full car).
     tidy = sp.expand if lin.numeric_equilibrium else sp.cancel

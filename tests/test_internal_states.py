@@ -538,3 +538,17 @@ def test_verify_reads_internal_states_and_their_first_order_equations(maxwell):
     assert verify(maxwell, "eom:x", "m x'' = F - k1 x - k (x - w)").status == "equal"
     assert verify(maxwell, "eom:w", "c w' = k (x - w)").status == "equal"
     assert verify(maxwell, "eom:w", "c w' = k (w - x)").status == "not_equal"
+
+
+def test_a_massless_coordinate_is_named_and_pointed_to_internal_states(tmp_path):
+    """A node with no mass makes M singular: the message names the node and the fix, not an 'improper output'."""
+    text = textwrap.dedent(MAXWELL).replace('w = spec.state("w", "m", "node between the Maxwell spring and its damper, up")',
+                                           'w = spec.coordinate("w", "m", "node between the spring and the damper, up")')
+    text = text.replace('spec.first_order(w, c * w.diff(t), k * (x - w), element="Maxwell node")',
+                        'spec.newton(w, 0, k * (x - w) - c * w.diff(t), body="node")\n'
+                        'spec.spring(k, x - w)\nspec.damper(c, w.diff(t))')
+    text = text.replace("spec.generalized_force(x, F - k * (x - w))", "spec.generalized_force(x, F)")
+    path = tmp_path / "massless.py"
+    path.write_text(text)
+    with pytest.raises(SymvehError, match="singular: w has no mass.*spec.state and spec.first_order"):
+        derive(load_model(str(path))).state_space
