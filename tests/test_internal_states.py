@@ -551,4 +551,4 @@ def test_a_massless_coordinate_is_named_and_pointed_to_internal_states(tmp_path)
     path = tmp_path / "massless.py"
     path.write_text(text)
     with pytest.raises(SymvehError, match="singular: w has no mass.*spec.state and spec.first_order"):
-        derive(load_model(str(path))).state_space
+        _ = derive(load_model(str(path))).state_space
