@@ -2,10 +2,14 @@
 
 The main entry points:
 
-- :class:`ModelSpec` to write a model, :func:`load_model` to load one;
+- :class:`ModelSpec` to write a model (with its roles, :mod:`symveh.roles`, and
+  internal states), :func:`load_model` to load one;
 - :func:`derive` for the Newton and Lagrange forms, the linear model, the
   state space and the exact transfer functions;
-- :mod:`symveh.numeric` for python-control objects and modes;
+- :mod:`symveh.numeric` for the generated modules (one protocol), parameter
+  sets, python-control objects and modes;
+- :mod:`symveh.analysis` for roads, simulation, frequency responses and ride
+  metrics, :mod:`symveh.handling` for the handling model;
 - :mod:`symveh.nested` for compact exact transfer functions of large models;
 - :mod:`symveh.laws` for nonlinear force laws and :mod:`symveh.equilibrium`
   for a numerically solved static equilibrium and the linear model there;
@@ -15,16 +19,19 @@ The main entry points:
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.loader import load_model
-from symveh.model import Model, ModelSpec, Output, Param, Signal, t
+from symveh.model import FirstOrderEquation, Model, ModelSpec, Output, Param, Signal, t
+from symveh.roles import Roles
 from symveh.transfer import s
 from symveh.version import __version__
 
 __all__ = [
     "Derivation",
+    "FirstOrderEquation",
     "Model",
     "ModelSpec",
     "Output",
     "Param",
+    "Roles",
     "Signal",
     "SymvehError",
     "derive",
