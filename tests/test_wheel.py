@@ -23,7 +23,9 @@ pytestmark = [
 
 
 def _run(cmd, cwd, **kw):
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=900, **kw)
+    # Without PYTHONPATH: a checkout on it would shadow the installed wheel (the fresh venv must stand alone).
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=900, env=env, **kw)
 
 
 @pytest.fixture(scope="module")
