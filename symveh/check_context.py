@@ -13,7 +13,7 @@ from types import ModuleType
 from typing import Any
 
 from symveh import numeric
-from symveh.derivation import Derivation, derive
+from symveh.derivation import Derivation
 from symveh.handling.derivatives import handling_model
 from symveh.handling.steady import steady_forms
 from symveh.loader import load_model
@@ -71,10 +71,6 @@ class CheckContext:
     def generated(self, model: str | None = None) -> ModuleType:
         """The generated module of this model, or of the built-in model called ``model``."""
         return load_generated(self.model if model is None else load_model(model))
-
-    def derivation_of(self, model: str) -> Derivation:
-        """The derivation of another built-in model (to compare with)."""
-        return derive(load_model(model))
 
     def handling(self) -> Any:
         """The (beta, r) handling model (:func:`symveh.handling.derivatives.handling_model`)."""

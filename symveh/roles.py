@@ -193,20 +193,6 @@ class Roles:
         """The inputs that carry road heights, in declaration order."""
         return tuple(c.input for c in self.contacts)
 
-    def contact(self, name: str) -> RoadContact:
-        """The road contact called ``name`` (or whose input is ``name``)."""
-        for c in self.contacts:
-            if name in (c.name, c.input):
-                return c
-        raise SymvehError(f"no road contact {name!r}; declared: {', '.join(c.name for c in self.contacts) or 'none'}.")
-
-    def axle(self, name: str) -> Axle:
-        """The axle called ``name``."""
-        for a in self.axles:
-            if a.name == name:
-                return a
-        raise SymvehError(f"no axle {name!r}; declared: {', '.join(a.name for a in self.axles) or 'none'}.")
-
     @property
     def steer(self) -> str | None:
         """The steer input (the first axle's that has one), or None."""
