@@ -18,7 +18,7 @@ from conftest import ROOT
 
 PACKAGE = ROOT / "symveh"
 
-#: What a model file may import: the model layer only.
+#: What a model file may import: the model layer only (and any element module under symveh.elements).
 MODEL_LAYER = {"symveh.model", "symveh.elements", "symveh.laws", "symveh.errors", "symveh.units", "symveh.symbols"}
 #: What a model file may take from the package root: the builder, time, the Laplace variable, the error.
 MODEL_NAMES_FROM_ROOT = {"ModelSpec", "t", "s", "SymvehError"}
@@ -118,7 +118,7 @@ def _model_file_violations(path: Path) -> list[str]:
     for module, names in _imports(path):
         if module == "symveh":
             bad += [f"from symveh import {n}" for n in names if n not in MODEL_NAMES_FROM_ROOT]
-        elif module not in MODEL_LAYER:
+        elif module not in MODEL_LAYER and not module.startswith("symveh.elements."):
             bad.append(module)
     return bad
 
