@@ -2,7 +2,7 @@
 # model-sha256: 8735af0afa3a39b67a37e9003a38e36b5949e212951604985c661a4a2ec5aaac
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 741cff4c57ddd6d4eeacbce6f3fa59361593c95b1f6493821fab6f6b44e5e221
+# body-sha256: 1064eab130881fe465295e475056e7c20852ce8ead90bcaf54aa9950e2a65646
 """Generated numeric code for the model 'bicycle': Bicycle (single-track) handling model: sideslip and yaw at constant speed.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('beta', 'r', 'a_y', 'curvature', 'alpha_f', 'alpha_r', 'F_yf', 'F_yr'
 INTERNAL_STATES = ()
 STATES = ('y', 'psi', 'y_dot', 'psi_dot')
 NONLINEAR_STATES = ('y', 'psi', 'y_dot', 'psi_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 NUM_DEGREE = ((3, 3, 2), (3, 2, 3), (4, 4, 3), (3, 2, 3), (4, 3, 3), (3, 3, 3), (4, 3, 3), (3, 3, 3))
 OPERATING_POINT = 'closed form'
 

@@ -2,7 +2,7 @@
 # model-sha256: c9ad3f09a99522eda7bf1751cdfa11f76f9ebaab450df45d4eaa9c66b7315f47
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 9ab5940b2b92059555dbf4da7ba5c76e260fd566bec45ddc8f3488354769f25a
+# body-sha256: b3b440e135aed498285e0340b34cc992bd652ae6d78b8b77c54384fa37b3b83b
 """Generated numeric code for the model 'full_car': Full car 7-DOF ride model: heave, pitch, roll and four wheels.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('z', 'theta', 'phi', 'travel_fl', 'tyre_fl', 'travel_fr', 'tyre_fr', 
 INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'p_z_fl', 'p_z_fr', 'p_z_rl', 'p_z_rr')
 NONLINEAR_STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'z_fl_dot', 'z_fr_dot', 'z_rl_dot', 'z_rr_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 _Z_PATTERN = ((1, 1, 0, 1, 1, 1, 1), (1, 1, 0, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1), (1, 1, 1, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1))
 _R_PATTERN = ((0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (1, 0, 0, 0, 1, 0, 0, 0), (0, 1, 0, 0, 0, 1, 0, 0), (0, 0, 1, 0, 0, 0, 1, 0), (0, 0, 0, 1, 0, 0, 0, 1))
 _C_PATTERN = ((1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0), (1, 1, 1, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (1, 0, 0, 0, 0, 0, 0), (1, 1, 1, 0, 0, 0, 0))

@@ -2,7 +2,7 @@
 # model-sha256: 19e120794f9905033d4c365f3b023b1768e411fbc55c9848eda3cde612ce5558
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 2e9241c4970e1b27b325458d2b700d36a8969255936171ff39df70d0855515b3
+# body-sha256: 5cb31fc8f5c32c65a073ed06b864f1146090423756fa433b65de3511a13e7267
 """Generated numeric code for the model 'full_car_nl': Full car 7-DOF, nonlinear: large angles, progressive springs, lift-off.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('z', 'theta', 'phi', 'travel_fl', 'tyre_fl', 'tyre_force_fl', 'travel
 INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'p_z_fl', 'p_z_fr', 'p_z_rl', 'p_z_rr')
 NONLINEAR_STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'z_fl_dot', 'z_fr_dot', 'z_rl_dot', 'z_rr_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 _Z_PATTERN = ((1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 1, 1), (1, 1, 1, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1))
 _R_PATTERN = ((0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (1, 0, 0, 0, 1, 0, 0, 0), (0, 1, 0, 0, 0, 1, 0, 0), (0, 0, 1, 0, 0, 0, 1, 0), (0, 0, 0, 1, 0, 0, 0, 1))
 _C_PATTERN = ((1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0), (1, 1, 1, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (1, 0, 0, 0, 0, 0, 0), (1, 1, 1, 0, 0, 0, 0))

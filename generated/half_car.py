@@ -2,7 +2,7 @@
 # model-sha256: 6c1af186f4dc1e4f139066ed2c23b2c5a7980abcc32fb6aad5b7d8379a01c72b
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: abe913888852b0a40d5013306aefe814d0f11636f08c93c284b14f507f5397ce
+# body-sha256: a24d16a9faa424be8d0acc34d6593b88445ae1360edd72efb555260d565f5dda
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('z', 'theta', 'front_deflection', 'rear_deflection', 'z_front', 'z_re
 INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'p_z', 'p_theta')
 NONLINEAR_STATES = ('z', 'theta', 'z_dot', 'theta_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 NUM_DEGREE = ((3, 3), (3, 3), (4, 3), (3, 4), (3, 3), (3, 3))
 OPERATING_POINT = 'closed form'
 

@@ -2,7 +2,7 @@
 # model-sha256: 20b6e30c58df527a80f601c812a35ad2fd363ec729ce60f71d8d0e447673881e
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: f467a8e0545bf4ab83fc2c058586ebf75552f20ad025540de2cb07f0c2c80210
+# body-sha256: aa28bbd8feba0cddd34864f8234a26908b56c7091fdb9b58d1f6ec7a237c04b5
 """Generated numeric code for the model 'half_car_4dof': Half car in heave and pitch with unsprung masses and tyres at front and rear axles.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('z', 'theta', 'front_travel', 'rear_travel', 'front_tyre_deflection',
 INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'z_uf', 'z_ur', 'z_dot', 'theta_dot', 'p_z_uf', 'p_z_ur')
 NONLINEAR_STATES = ('z', 'theta', 'z_uf', 'z_ur', 'z_dot', 'theta_dot', 'z_uf_dot', 'z_ur_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 NUM_DEGREE = ((6, 6), (6, 6), (7, 6), (6, 7), (8, 5), (5, 8), (8, 8), (8, 8))
 OPERATING_POINT = 'closed form'
 

@@ -2,7 +2,7 @@
 # model-sha256: 6f60a0d3c9197dbf846c6a9af7c05f4a5feda71ea692bd6d25308c528d89f529
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 7616ca511d5201f1fa3e3c90afc5c175d21319ea37573d6225d0979b2319ab66
+# body-sha256: 7466d46b435b9391929c67539b05fe40124c094dbc4eb74bf0dafc239bd1dade
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('X1', 'X2', 'Y1', 'tyre_deflection', 'body_acceleration')
 INTERNAL_STATES = ()
 STATES = ('X1', 'X2', 'X1_dot', 'p_X2')
 NONLINEAR_STATES = ('X1', 'X2', 'X1_dot', 'X2_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 NUM_DEGREE = ((2, 2), (2, 3), (2, 3), (2, 4), (4, 4))
 OPERATING_POINT = 'closed form'
 

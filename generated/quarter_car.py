@@ -2,7 +2,7 @@
 # model-sha256: 81744f72649845cfc99f5afc4596d136109f3aa70c5b58349be77a2a020fa578
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 6244b49023a13f9c9ec4d76fee58234a8196a9d5d30b64efe1e6897475c0b9b5
+# body-sha256: ca39d3067977a866d02edbc1bc448b2d86d53b8331059765bfac9895b67cb7f7
 """Generated numeric code for the model 'quarter_car': Quarter car (dual spring-mass-damper) on a road input.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('z_s', 'z_u', 'travel', 'tyre_deflection', 'body_acceleration')
 INTERNAL_STATES = ()
 STATES = ('z_s', 'z_u', 'z_s_dot', 'p_z_u')
 NONLINEAR_STATES = ('z_s', 'z_u', 'z_s_dot', 'z_u_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 NUM_DEGREE = ((2,), (3,), (3,), (4,), (4,))
 OPERATING_POINT = 'closed form'
 

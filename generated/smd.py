@@ -2,7 +2,7 @@
 # model-sha256: 6f3ee13d29149238acb82400d7e34e92d3f2f8dda08b126f8361ad7acbca8efd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: eac77b5a15d0c24b68a0adc1b34a605df1f1cf9b089a9f58e11b2beda635ccd0
+# body-sha256: 207274b6d0f3722df2f8904aff5afa1c994045d4764b7f5e2604e71e3dffd00f
 """Generated numeric code for the model 'smd': Single spring-mass-damper driven by a force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -21,6 +21,8 @@ OUTPUTS = ('x', 'velocity', 'acceleration')
 INTERNAL_STATES = ()
 STATES = ('x', 'x_dot')
 NONLINEAR_STATES = ('x', 'x_dot')
+FORMS = 'agree'
+FORMS_DETAIL = 'Newton and Lagrange forms agree for every coordinate.'
 NUM_DEGREE = ((0,), (1,), (2,))
 OPERATING_POINT = 'closed form'
 

@@ -137,22 +137,53 @@ class Disagreement:
         )
 
 
+#: What :attr:`Agreement.status` can be.
+AGREE, DISAGREE, NEWTON_ONLY = "agree", "disagree", "newton only"
+
+
 @dataclass(frozen=True)
 class Agreement:
-    """Result of comparing the Newton and Lagrange forms coordinate by coordinate."""
+    """Result of comparing the Newton and Lagrange forms coordinate by coordinate.
+
+    Attributes
+    ----------
+    disagreements : tuple of Disagreement
+        One per coordinate whose two equations differ.
+    lagrange_declared : bool
+        False for a model that declares only its Newton equations (no T, V, D
+        or generalized force), which leaves nothing to compare.
+    """
 
     disagreements: tuple[Disagreement, ...]
+    lagrange_declared: bool = True
 
     @property
     def agree(self) -> bool:
-        """True when every coordinate's two equations are identical."""
-        return not self.disagreements
+        """True when a Lagrange form is declared and every coordinate's two equations are identical."""
+        return self.lagrange_declared and not self.disagreements
+
+    @property
+    def status(self) -> str:
+        """``"agree"``, ``"disagree"`` or ``"newton only"``."""
+        if not self.lagrange_declared:
+            return NEWTON_ONLY
+        return DISAGREE if self.disagreements else AGREE
 
     def describe(self) -> str:
-        """A short report: agreement, or each differing equation and its terms."""
+        """A short report: agreement, each differing equation and its terms, or the missing Lagrange side."""
+        if not self.lagrange_declared:
+            return ("it declares only its Newton equations, so nothing cross-checks them (declare the Lagrange "
+                    "side with spec.mass, spec.spring, spec.damper and spec.generalized_force, or "
+                    "spec.kinetic, spec.potential and spec.dissipation)")
         if self.agree:
             return "Newton and Lagrange forms agree for every coordinate."
         return "; ".join(d.describe() for d in self.disagreements)
+
+
+def declares_lagrange(model: Model) -> bool:
+    """True when the model declares any part of its Lagrange form (T, V, D or a generalized force)."""
+    parts = (model.kinetic, model.potential, model.dissipation, *model.generalized_forces)
+    return any(sp.S(part) != 0 for part in parts)
 
 
 def compare(model: Model, newton: EquationsOfMotion, lagrange: EquationsOfMotion) -> Agreement:
@@ -202,7 +233,9 @@ class Derivation:
 
     @cached_property
     def agreement(self) -> Agreement:
-        """Newton against Lagrange."""
+        """Newton against Lagrange (nothing to compare for a Newton-only model)."""
+        if not declares_lagrange(self.model):
+            return Agreement((), lagrange_declared=False)
         return compare(self.model, self.newton, self.lagrange)
 
     @cached_property

@@ -165,7 +165,7 @@ def show_json(d: Derivation) -> dict:
             "generalized_forces": [str(f) for f in m.generalized_forces],
             "equations": [str(r) for r in d.lagrange.residuals],
         },
-        "agreement": {"agree": d.agreement.agree, "detail": d.agreement.describe()},
+        "agreement": {"agree": d.agreement.agree, "status": d.agreement.status, "detail": d.agreement.describe()},
         "linear": {
             "exact": lin.exact,
             "operating_point": {str(k): str(v) for k, v in lin.operating_point.items()},

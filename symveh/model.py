@@ -46,7 +46,7 @@ RESERVED = frozenset({
     "params", "shape", "num", "den",
     # module constants
     "PARAMETERS", "UNITS", "DEFAULTS", "COORDINATES", "INPUTS", "OUTPUTS", "INTERNAL_STATES", "STATES",
-    "NONLINEAR_STATES", "NUM_DEGREE", "OPERATING_POINT", "EquilibriumError",
+    "NONLINEAR_STATES", "NUM_DEGREE", "OPERATING_POINT", "FORMS", "FORMS_DETAIL", "EquilibriumError",
     # module functions
     "mass_matrix", "damping_matrix", "stiffness_matrix", "input_matrix", "input_rate_matrix", "state_space",
     "state_matrix", "state_input_matrix", "output_matrix", "feedthrough_matrix", "output_maps", "tf_num", "tf_den",

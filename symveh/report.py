@@ -289,8 +289,8 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
     out += _lagrange_steps(d)
 
     out.append(Block("heading", "Agreement"))
-    out.append(Block("text", d.agreement.describe() if d.agreement.agree else
-                     f"The forms DISAGREE: {d.agreement.describe()}"))
+    lead = {"agree": "", "disagree": "The forms DISAGREE: ", "newton only": "Not cross-checked: "}
+    out.append(Block("text", lead[d.agreement.status] + d.agreement.describe()))
 
     out.append(Block("heading", "Linear model"))
     point = ", ".join(f"${tex(k)} = {tex(v)}$" for k, v in lin.operating_point.items())

@@ -12,7 +12,7 @@ from symveh.errors import SymvehError
 
 def register(sub, parents) -> None:
     """Add ``bode`` to the command line."""
-    p = sub.add_parser("bode", parents=[parents.common, parents.settable, parents.as_json],
+    p = sub.add_parser("bode", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="frequency response of one input/output pair, with its resonance peaks")
     p.add_argument("model")
     p.add_argument("--input", required=True, help="input name")

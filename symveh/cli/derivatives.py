@@ -32,7 +32,7 @@ def cmd_derivatives(args: argparse.Namespace) -> int:
 
 def register(sub, parents: Parents) -> None:
     """Add ``derivatives`` to the command line."""
-    p = sub.add_parser("derivatives", parents=[parents.common, parents.as_json],
+    p = sub.add_parser("derivatives", parents=[parents.common, parents.numeric, parents.as_json],
                        help="the six stability and control derivatives of a handling model")
     p.add_argument("model")
     p.add_argument("--format", choices=["text", "latex"], default="text")

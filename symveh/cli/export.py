@@ -71,7 +71,7 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     """Add the ``export`` subcommand."""
-    p = sub.add_parser("export", parents=[parents.common],
+    p = sub.add_parser("export", parents=[parents.common, parents.numeric],
                        help="state-space and transfer-function functions in Octave/MATLAB, C or Julia")
     p.add_argument("model", help="built-in model name or path to a model file")
     p.add_argument("--lang", choices=LANGUAGES, required=True)

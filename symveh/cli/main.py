@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import warnings
 from collections.abc import Sequence
 
 from symveh.cli import (
@@ -29,6 +30,7 @@ from symveh.cli import (
 )
 from symveh.cli.support import make_parents
 from symveh.errors import SymvehError
+from symveh.numeric.forms import UncheckedFormsWarning
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
@@ -100,7 +102,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     # Only real file descriptors can be redirected (not pytest's capture or a StringIO).
     sys.stdout, sys.stderr = (_PipeSafe(s) if _has_fd(s) else s for s in real)
     try:
-        status = _run(args)
+        with warnings.catch_warnings():
+            # Numeric commands refuse an unchecked model outright (or were told to use it): no warning on top.
+            warnings.simplefilter("ignore", UncheckedFormsWarning)
+            status = _run(args)
         sys.stdout.flush()
         return status
     finally:
@@ -120,7 +125,7 @@ def _run(args: argparse.Namespace) -> int:
         return args.func(args)
     except SymvehError as exc:
         print(f"symveh: error: {exc}", file=sys.stderr)
-        return 2
+        return getattr(exc, "exit_status", 2)
     except RuntimeError as exc:
         # Generated modules (plain numpy, no symveh import) raise their own EquilibriumError.
         if type(exc).__name__ != "EquilibriumError":

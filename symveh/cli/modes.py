@@ -25,7 +25,7 @@ def cmd_modes(args) -> int:
 
 def register(sub, parents: Parents) -> None:
     """Add ``modes`` to the command line."""
-    p = sub.add_parser("modes", parents=[parents.common, parents.settable, parents.as_json],
+    p = sub.add_parser("modes", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="natural frequencies, mode shapes, poles")
     p.add_argument("model")
     p.set_defaults(func=cmd_modes)

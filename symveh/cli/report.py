@@ -28,7 +28,7 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     """Add the ``report`` subcommand."""
-    p = sub.add_parser("report", parents=[parents.common],
+    p = sub.add_parser("report", parents=[parents.common, parents.numeric],
                        help="the whole derivation step by step as LaTeX, Markdown or HTML")
     p.add_argument("model", help="built-in model name or path to a model file")
     p.add_argument("--format", choices=["latex", "markdown", "html"], default="markdown")

@@ -13,7 +13,7 @@ def register(sub, parents) -> None:
     """Add ``simulate`` to the command line."""
     from symveh.analysis.roads import ROAD_SYNTAX
 
-    p = sub.add_parser("simulate", parents=[parents.common, parents.settable, parents.as_json],
+    p = sub.add_parser("simulate", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="time response to a step, ramp, bump, sine or ISO 8608 road",
                        description="Simulate a model: exact first-order-hold discretization of the linear model, or with "
                                    "--nonlinear the generated right-hand side through scipy's solve_ivp.")

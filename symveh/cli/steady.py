@@ -123,7 +123,7 @@ def cmd_steady(args: argparse.Namespace) -> int:
 
 def register(sub, parents: Parents) -> None:
     """Add ``steady`` to the command line."""
-    p = sub.add_parser("steady", parents=[parents.common, parents.settable, parents.as_json],
+    p = sub.add_parser("steady", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="steady-state handling, stability factor, characteristic/critical speed")
     p.add_argument("model", help="a handling model, e.g. bicycle")
     p.add_argument("--speed", required=True, help="a speed with unit (88ft/s) or a sweep start:stop:step[unit] (0:80:5km/h)")

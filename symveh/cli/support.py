@@ -23,11 +23,15 @@ class Parents:
         ``--set NAME=VALUE`` (repeatable).
     as_json : argparse.ArgumentParser
         ``--json``.
+    numeric : argparse.ArgumentParser
+        ``--unchecked-forms``: a command computing numbers from the model, which
+        refuses a model whose Newton and Lagrange forms do not agree unless given.
     """
 
     common: argparse.ArgumentParser
     settable: argparse.ArgumentParser
     as_json: argparse.ArgumentParser
+    numeric: argparse.ArgumentParser
 
 
 def make_parents() -> Parents:
@@ -39,7 +43,11 @@ def make_parents() -> Parents:
                           help="override a parameter, optionally with a unit (m_s=500lb)")
     as_json = argparse.ArgumentParser(add_help=False)
     as_json.add_argument("--json", action="store_true", help="print JSON")
-    return Parents(common, settable, as_json)
+    numeric = argparse.ArgumentParser(add_help=False)
+    numeric.add_argument("--unchecked-forms", action="store_true",
+                         help="use the model even though its Newton and Lagrange forms disagree "
+                              "(or only the Newton form is declared)")
+    return Parents(common, settable, as_json, numeric)
 
 
 def load_model_arg(args: argparse.Namespace) -> Model:
@@ -47,10 +55,19 @@ def load_model_arg(args: argparse.Namespace) -> Model:
 
     A name is looked up in ``--root DIR`` only when it is given; without it a
     name missing from the current project comes from the installed package.
+    A command with the ``numeric`` options refuses, with exit status 1, a model
+    whose Newton and Lagrange forms were not shown to agree, unless
+    ``--unchecked-forms`` is given (:mod:`symveh.numeric.forms`).
     """
     from symveh.loader import find_root, load_model
 
-    return load_model(args.model, find_root(args.root), fallback=args.root is None)
+    model = load_model(args.model, find_root(args.root), fallback=args.root is None)
+    if hasattr(args, "unchecked_forms"):
+        from symveh.numeric.forms import require_cross_checked
+        from symveh.numeric.loader import load_generated
+
+        require_cross_checked(load_generated(model), allow=args.unchecked_forms)
+    return model
 
 
 def emit(data: Any, as_json: bool, text: str) -> None:

@@ -13,7 +13,7 @@ from symveh.errors import SymvehError
 
 def register(sub, parents) -> None:
     """Add ``sweep`` to the command line."""
-    p = sub.add_parser("sweep", parents=[parents.common, parents.settable, parents.as_json],
+    p = sub.add_parser("sweep", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="ride metrics over a grid of parameter values (batched)")
     p.add_argument("model")
     p.add_argument("--param", action="append", required=True, metavar="NAME=START:STOP:NUM",

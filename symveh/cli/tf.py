@@ -61,7 +61,7 @@ def _poly_text(coeffs: list[float]) -> str:
 
 def register(sub, parents: Parents) -> None:
     """Add ``tf`` to the command line."""
-    p = sub.add_parser("tf", parents=[parents.common, parents.settable, parents.as_json],
+    p = sub.add_parser("tf", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="one exact transfer function")
     p.add_argument("model")
     p.add_argument("--input", required=True, help="input name")

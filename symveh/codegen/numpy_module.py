@@ -213,6 +213,9 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
         f"INTERNAL_STATES = {tuple(w.name for w in model.states)!r}",
         f"STATES = {d.state_space.states!r}",
         f"NONLINEAR_STATES = {_nonlinear_states(model)!r}",
+        # Numeric commands refuse a model whose two forms were not shown to agree (see symveh.numeric.forms).
+        f"FORMS = {d.agreement.status!r}",
+        f"FORMS_DETAIL = {d.agreement.describe()!r}",
     ]
     if expanded:
         degree = tuple(tuple(d.transfer.num[(y.name, u.name)].degree() for u in model.inputs) for y in model.outputs)

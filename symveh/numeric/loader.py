@@ -17,6 +17,7 @@ from pathlib import Path
 
 from symveh.codegen.files import generated_path, header_problem, installed, read_generated, render_file
 from symveh.model import Model
+from symveh.numeric.forms import warn_if_unchecked
 from symveh.numeric.protocol import GeneratedModule, members
 
 _CACHE: dict[tuple[str, str, Path | None], GeneratedModule] = {}
@@ -83,10 +84,15 @@ def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
     edit, or a file lacking members an older generator did not write) is not
     used: a note on stderr, once per file and process, names the command that
     fixes it.  A missing file is built in memory silently (a model file
-    loaded from anywhere works without ``symveh generate``).
+    loaded from anywhere works without ``symveh generate``).  A model whose
+    Newton and Lagrange forms were not shown to agree gives an
+    :class:`~symveh.numeric.forms.UncheckedFormsWarning` (which Python's
+    default filter shows once per process).
     """
     key = (model.name, model.source_hash, root)  # the file's path follows from the model and root
     if key in _CACHE:
+        # Each use warns; Python's default filter shows the warning once per process.
+        warn_if_unchecked(_CACHE[key])
         return _CACHE[key]
     path = generated_path(model, root)
     module = None
@@ -101,5 +107,6 @@ def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
             _note(model, path, why)
     if module is None:
         module = _build(model)
+    warn_if_unchecked(module)
     _CACHE[key] = module
     return module

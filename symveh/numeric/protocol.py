@@ -49,6 +49,11 @@ class GeneratedModule(Protocol):
         ``NUM_DEGREE[k][j]``: degree in s of the numerator of output k over input j.
     OPERATING_POINT : str
         ``"closed form"`` or ``"static equilibrium, solved numerically"``.
+    FORMS : str
+        ``"agree"`` when the Newton and Lagrange forms were shown to agree at
+        generation, ``"disagree"``, or ``"newton only"`` (no Lagrange side).
+    FORMS_DETAIL : str
+        One line: the agreement, or the disagreeing equations and terms.
     EquilibriumError : type
         A ``RuntimeError`` raised by ``static_equilibrium`` where no
         equilibrium is found.
@@ -66,6 +71,8 @@ class GeneratedModule(Protocol):
     INTERNAL_STATES: tuple[str, ...]
     NUM_DEGREE: tuple[tuple[int, ...], ...]
     OPERATING_POINT: str
+    FORMS: str
+    FORMS_DETAIL: str
     EquilibriumError: type[RuntimeError]
 
     def mass_matrix(self, **params) -> Array:
