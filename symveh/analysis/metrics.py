@@ -7,7 +7,7 @@ domain ``sigma^2 = int |W(f)|^2 |H(f)|^2 G(f) df`` over the road's band, with
 ``H = sum_i H_i(j w) e^{-j w tau_i}`` over the driven inputs and their delays
 (``|H|^2`` summed over independent profiles, such as a right track with a seed
 of its own) and ``G`` the temporal ISO 8608 PSD (:func:`symveh.analysis.road_psd.temporal_psd`).
-In time it is the RMS of the ZOH simulation after a settling interval.
+In time it is the RMS of the simulation (first-order hold by default) after a settling interval.
 """
 
 from __future__ import annotations
@@ -194,10 +194,13 @@ def frequency_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric],
 
 def time_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric], t_end: float, dt: float = 1e-3,
                 params: Mapping[str, object] | None = None, input: str | None = None,
-                settle: float = 2.0) -> dict[str, np.ndarray]:
-    """Metrics as RMS of a ZOH simulation over ``road`` from ``settle`` to ``t_end`` (batched over designs).
+                settle: float = 2.0, hold: str = "foh") -> dict[str, np.ndarray]:
+    """Metrics as RMS of a simulation over ``road`` from ``settle`` to ``t_end`` (batched over designs).
 
-    A batch too big for the memory budget (:mod:`symveh.analysis.budget`) is simulated in pieces.
+    ``hold`` is that of :func:`symveh.analysis.simulate.simulate_linear`: the
+    first-order hold (exact for the piecewise-linear sampled road) by default,
+    ``"zoh"`` by choice.  A batch too big for the memory budget
+    (:mod:`symveh.analysis.budget`) is simulated in pieces.
     """
     if settle >= t_end:
         raise SymvehError(f"the settling interval {settle:g} s is not shorter than the run {t_end:g} s; "
@@ -211,12 +214,12 @@ def time_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric], t_end
     if designs > per_piece:
         flat = {k: (np.broadcast_to(v, shape).reshape(-1) if np.ndim(v) else v) for k, v in values.items()}
         parts = [time_domain(model, road, metrics, t_end, dt, {k: (v[lo:lo + per_piece] if np.ndim(v) else v)
-                                                               for k, v in flat.items()}, input, settle)
+                                                               for k, v in flat.items()}, input, settle, hold)
                  for lo in range(0, designs, per_piece)]
         return {m.name: np.concatenate([np.broadcast_to(p[m.name], (min(per_piece, designs - i * per_piece),))
                                         for i, p in enumerate(parts)]).reshape(shape) for m in metrics}
     signals = _signals(model, road, values, input)
-    r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs, hold="zoh")
+    r = simulate_linear(model, signals, t_end, dt, values, outputs=outputs, hold=hold)
     keep = r.t >= settle
     out = {}
     for metric in metrics:

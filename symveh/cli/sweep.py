@@ -22,7 +22,7 @@ def register(sub, parents) -> None:
                    help="rms, wk, wd or tyre_load of an output (default: the model's standard ride metrics)")
     p.add_argument("--road", default="iso:C,speed=20,seed=1", help="an ISO 8608 road (default iso:C,speed=20,seed=1)")
     p.add_argument("--input", help="drive this one road input instead of all")
-    p.add_argument("--time", action="store_true", help="simulate (ZOH) instead of integrating the road PSD")
+    p.add_argument("--time", action="store_true", help="simulate (first-order hold) instead of integrating the road PSD")
     p.add_argument("--t-end", default="30", help="simulated time with --time (default 30 s)")
     p.add_argument("--csv", metavar="FILE", help="write the grid and the metrics as CSV")
     p.add_argument("--plot", metavar="FILE", help="write metrics against the first swept parameter (.png, .pdf, .svg, ...)")
@@ -90,7 +90,7 @@ def cmd_sweep(args) -> int:
             results[key][lo:lo + chunk] = np.broadcast_to(val, combos[lo:lo + chunk, 0].shape)
         if show:
             _progress(min(lo + chunk, len(combos)), len(combos))
-    data = {"model": model.name, "road": road.describe(), "domain": "time (zoh)" if args.time else "frequency (PSD)",
+    data = {"model": model.name, "road": road.describe(), "domain": "time (foh)" if args.time else "frequency (PSD)",
             "parameters": base, "swept": {n: v.tolist() for n, v in grid},
             "grid": {n: combos[:, k].tolist() for k, n in enumerate(names)},
             "metrics": {k: v.tolist() for k, v in results.items()},
