@@ -312,3 +312,23 @@ def test_generate_with_a_root_refuses_a_model_from_outside_it(tmp_path):
     with pytest.raises(SymvehError, match="is not in"):
         files.generate(load_model(str(loose)), project)
     assert list((project / "generated").iterdir()) == [] and not (loose.parent / "generated").exists()
+
+
+@pytest.mark.parametrize(("target", "kind"), [("models/smd.py", "model file"), ("generated/smd.py", "generated module")])
+def test_an_output_never_replaces_a_file_commands_read(cli, target, kind):
+    before = (ROOT / target).read_bytes()
+    status, out, err = cli("report", "smd", "--output", target)
+    assert status == 2 and f"is a {kind}" in err and _one_line(err) and out == ""
+    assert (ROOT / target).read_bytes() == before
+
+
+def test_handling_plots_from_python_are_written_whole(tmp_path):
+    from symveh.handling.plots import plot_curvature_response
+    from symveh.handling.steady import steady_state
+
+    sweep = steady_state(load_model("bicycle", ROOT), [10.0, 20.0])
+    plot_curvature_response([sweep], path=tmp_path / "curvature.svg")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["curvature.svg"]  # no temp file beside it
+    with pytest.raises(SymvehError, match="not a plot format"):
+        plot_curvature_response([sweep], path=tmp_path / "curvature")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["curvature.svg"]

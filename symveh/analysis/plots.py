@@ -29,7 +29,7 @@ def _figure(rows: int, cols: int = 1, height: float = 2.2, width: float = 7.0):
     return fig, axes[:, 0] if cols == 1 else axes
 
 
-def save(fig: Figure, path: str | Path, dpi: int = 120) -> Path:
+def save(fig: Figure, path: str | Path, dpi: int = 120, bbox_inches: str | None = None) -> Path:
     """Write ``fig`` to ``path`` whole, in the format its suffix names (``.png``, ``.pdf``, ``.svg``, ...).
 
     The figure is rendered in memory and written through a temporary file
@@ -53,7 +53,7 @@ def save(fig: Figure, path: str | Path, dpi: int = 120) -> Path:
         raise SymvehError(f"cannot write a plot to {path}: {'.' + fmt if fmt else 'no suffix'} is not a plot format; "
                           f"end the name in .png, .pdf or .svg.")
     buffer = io.BytesIO()
-    fig.savefig(buffer, format=fmt, dpi=dpi)
+    fig.savefig(buffer, format=fmt, dpi=dpi, bbox_inches=bbox_inches)
     try:
         tmp = write_temp(path, buffer.getvalue())
         try:

@@ -85,6 +85,9 @@ class Outputs:
                 named = f"format .{suffix}" if suffix else "no format suffix"
                 raise SymvehError(f"{option} {text} has {named}; end the name in one of "
                                   f"{', '.join('.' + f for f in PLOT_FORMATS[:3])} (or .{', .'.join(PLOT_FORMATS[3:])}).")
+        source = _symveh_source(resolved)
+        if source:
+            raise SymvehError(f"{option} {text} is a {source}, which this would overwrite; give the output another name.")
         parent = path.parent
         if not parent.is_dir():
             if parent.exists():
@@ -175,3 +178,23 @@ def _remove_empty(folder: Path) -> None:
         folder.rmdir()
     except OSError:  # not empty, or already gone: leave it
         pass
+
+
+def _symveh_source(path: Path) -> str | None:
+    """What kind of symveh input ``path`` is (a model file, a generated module), or None.
+
+    Outputs never replace the files commands read: ``report -o models/smd.py`` is refused.
+    """
+    if path.suffix != ".py" or not path.is_file():
+        return None
+    try:
+        with path.open("rb") as fh:
+            head = fh.read(1 << 16)
+    except OSError:
+        return None
+    if head.startswith(b"# symveh-generated"):
+        return "generated module"
+    if b"ModelSpec(" in head:
+        return "model file"
+    return None
+

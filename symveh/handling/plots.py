@@ -58,7 +58,9 @@ def plot_curvature_response(
     ax.grid(True, alpha=0.3)
     ax.legend()
     if path is not None:
-        fig.savefig(path, dpi=120, bbox_inches="tight")
+        from symveh.analysis.plots import save
+
+        save(fig, path, dpi=120, bbox_inches="tight")  # whole or not at all
     return fig
 
 
@@ -84,5 +86,7 @@ def plot_step_steer(runs: Sequence, path: str | None = None) -> matplotlib.figur
     axes[0].set_title(f"Step steer ({runs[0].convention} convention inputs)")
     axes[-1].set_xlabel("t [s]")
     if path is not None:
-        fig.savefig(path, dpi=110, bbox_inches="tight")
+        from symveh.analysis.plots import save
+
+        save(fig, path, dpi=110, bbox_inches="tight")  # whole or not at all
     return fig
