@@ -12,23 +12,12 @@ from typing import Any
 #: At most this many non-finite places are named in ``non_finite`` (the count is always exact).
 _NAMED = 20
 
+_REASON = ("these values are not finite numbers (an infinite gain at an undamped pole, or an overflow); "
+           "they are null")
 
-def finite_json(data: Any, reason: str | None = None) -> Any:
-    """``data`` with every NaN or infinite float replaced by None and, if any was, a reason.
 
-    A dict at the top level gains ``non_finite``: ``{"count": N, "at": [paths],
-    "reason": ...}``, the paths in JSON-pointer style (``/magnitude/17``), so
-    a script can tell a missing number from a zero.  JSON has no NaN or
-    Infinity; printing them would make the output unreadable to strict parsers.
-
-    Parameters
-    ----------
-    data : object
-        Dicts, lists, tuples and scalars.
-    reason : str, optional
-        Why values are not finite, in words (default: a general sentence).
-        Data cleaned before keeps its ``non_finite`` when nothing new is found.
-    """
+def _clean(data: Any) -> tuple[Any, list[str]]:
+    """``data`` with non-finite floats replaced by None, and the JSON pointers of those places."""
     places: list[str] = []
 
     def clean(value: Any, where: str) -> Any:
@@ -41,13 +30,37 @@ def finite_json(data: Any, reason: str | None = None) -> Any:
             return [clean(v, f"{where}/{i}") for i, v in enumerate(value)]
         return value
 
-    cleaned = clean(data, "")
+    return clean(data, ""), places
+
+
+def finite_json(data: Any, reason: str | None = None) -> Any:
+    """``data`` with every NaN or infinite float replaced by None and, if any was, a reason.
+
+    A dict at the top level gains ``non_finite``: ``{"count": N, "at": [paths],
+    "reason": ...}``, the paths in JSON-pointer style (``/magnitude/17``), so
+    a script can tell a missing number from a zero.  JSON has no NaN or
+    Infinity; printing them would make the output unreadable to strict parsers.
+    A list at the top level has no room for the key: :func:`non_finite_note`
+    gives the same facts as one line for stderr.
+
+    Parameters
+    ----------
+    data : object
+        Dicts, lists, tuples and scalars.
+    reason : str, optional
+        Why values are not finite, in words (default: a general sentence).
+        Data cleaned before keeps its ``non_finite`` when nothing new is found.
+    """
+    cleaned, places = _clean(data)
     if places and isinstance(cleaned, dict):
-        cleaned["non_finite"] = {
-            "count": len(places), "at": places[:_NAMED],
-            "reason": reason or "these values are not finite numbers (an infinite gain at an undamped pole, or an "
-                                "overflow); they are null",
-        }
+        cleaned["non_finite"] = {"count": len(places), "at": places[:_NAMED], "reason": reason or _REASON}
     return cleaned
 
 
+def non_finite_note(data: Any) -> str | None:
+    """One line naming the non-finite values of ``data`` (count and first places), or None if all are finite."""
+    _, places = _clean(data)
+    if not places:
+        return None
+    more = f" and {len(places) - _NAMED} more" if len(places) > _NAMED else ""
+    return f"{len(places)} value(s) are not finite and are printed as null: {', '.join(places[:_NAMED])}{more}"

@@ -282,6 +282,17 @@ def test_finite_json_replaces_nan_and_inf_by_null_with_a_reason():
     assert "non_finite" not in finite_json({"a": [1.0, 0.0]})
 
 
+def test_a_top_level_list_gets_nulls_and_a_note_on_stderr(capsys):
+    from symveh.cli.support import emit
+
+    emit([{"value": 1.0}, {"value": float("inf")}], True, "")
+    out, err = capsys.readouterr()
+    assert json.loads(out) == [{"value": 1.0}, {"value": None}]
+    assert err.startswith("symveh: note: 1 value(s) are not finite") and "/1/value" in err
+    emit([{"value": 1.0}], True, "")
+    assert capsys.readouterr().err == ""
+
+
 def _strict(text: str):
     def refuse(token):
         raise ValueError(f"{token} is not JSON")

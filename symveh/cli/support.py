@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from dataclasses import dataclass
 from typing import Any
 
-from symveh.finite import finite_json
+from symveh.finite import finite_json, non_finite_note
 from symveh.model import Model
 
 
@@ -74,6 +75,9 @@ def emit(data: Any, as_json: bool, text: str) -> None:
     """Print ``data`` as strict JSON when asked, else the human-readable ``text``.
 
     Non-finite numbers become null with a reason (:func:`finite_json`); the
-    JSON is never written with NaN or Infinity tokens.
+    JSON is never written with NaN or Infinity tokens.  A top-level list has no
+    place for the reason, so it goes to stderr as a note.
     """
+    if as_json and isinstance(data, (list, tuple)) and (note := non_finite_note(data)):
+        print(f"symveh: note: {note}", file=sys.stderr)
     print(json.dumps(finite_json(data), indent=2, allow_nan=False) if as_json else text)
