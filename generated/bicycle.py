@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from bicycle.py; do not edit by hand.
-# model-sha256: 8735af0afa3a39b67a37e9003a38e36b5949e212951604985c661a4a2ec5aaac
+# model-sha256: b34a10d1943ac4f8dd842877731402fff737ddf7582c595982b21f6cce417140
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: 1064eab130881fe465295e475056e7c20852ce8ead90bcaf54aa9950e2a65646

@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from full_car_nl.py; do not edit by hand.
-# model-sha256: 19e120794f9905033d4c365f3b023b1768e411fbc55c9848eda3cde612ce5558
+# model-sha256: f7d8909a701ea26db0230cd2b5bd8b241e3ffc68ae1c50273567070cbba8048c
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: 5cb31fc8f5c32c65a073ed06b864f1146090423756fa433b65de3511a13e7267

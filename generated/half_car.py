@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from half_car.py; do not edit by hand.
-# model-sha256: 6c1af186f4dc1e4f139066ed2c23b2c5a7980abcc32fb6aad5b7d8379a01c72b
+# model-sha256: 8e5f7319251c26572645977b67161f38e63f946fb953e52056c1e90292cd895f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: a24d16a9faa424be8d0acc34d6593b88445ae1360edd72efb555260d565f5dda

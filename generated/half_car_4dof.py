@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from half_car_4dof.py; do not edit by hand.
-# model-sha256: 20b6e30c58df527a80f601c812a35ad2fd363ec729ce60f71d8d0e447673881e
+# model-sha256: f10db07c3327620c6b1a2d4ed24e821ec2226a52e61a955fcc5fb0a676b3502d
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: aa28bbd8feba0cddd34864f8234a26908b56c7091fdb9b58d1f6ec7a237c04b5

@@ -75,6 +75,7 @@ d_tr = spec.param("d_tr", N_T * (W_R + M_U * G) / K_T, "m", "rear tyre reference
 c_t = spec.param("c_t", 10.0, "N*s/m", "tyre damping per corner", constraint="nonnegative")
 a = spec.param("a", A, "m", "CG to front axle")
 b = spec.param("b", B, "m", "CG to rear axle")
+spec.alias("l", a + b, "m", "wheelbase a + b")
 track = spec.param("track", 3.0, "m", "track width (left to right wheel centre)")
 g = spec.param("g", G, "m/s**2", "gravitational acceleration", constraint="nonnegative")
 x_d = spec.param("x_d", 0.3, "m", "driver seat position ahead of the CG", constraint="real")

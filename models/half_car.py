@@ -50,6 +50,7 @@ c_f = spec.param("c_f", 3000.0, "N*s/m", "front damping coefficient", constraint
 c_r = spec.param("c_r", 3000.0, "N*s/m", "rear damping coefficient", constraint="nonnegative")
 a = spec.param("a", 1.5, "m", "CG to front axle")
 b = spec.param("b", 1.0, "m", "CG to rear axle")
+spec.alias("l", a + b, "m", "wheelbase a + b")
 
 z = spec.coordinate("z", "m", "body heave at the CG, up from static equilibrium")
 theta = spec.coordinate("theta", "rad", "body pitch, positive nose-up")

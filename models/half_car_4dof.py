@@ -68,6 +68,7 @@ c_r = spec.param("c_r", 3000.0, "N*s/m", "rear suspension damping coefficient (b
                  constraint="nonnegative")
 a = spec.param("a", 1.5, "m", "CG to front axle")
 b = spec.param("b", 1.0, "m", "CG to rear axle")
+spec.alias("l", a + b, "m", "wheelbase a + b")
 m_uf = spec.param("m_uf", 80.0, "kg", "front unsprung mass (both front wheels, 2 x 40 kg)")
 m_ur = spec.param("m_ur", 80.0, "kg", "rear unsprung mass (both rear wheels, 2 x 40 kg)")
 k_tf = spec.param("k_tf", 380000.0, "N/m", "front tyre vertical stiffness (both front tyres, 2 x 190000 N/m)")

@@ -139,6 +139,21 @@ class Output:
 
 
 @dataclass(frozen=True)
+class Alias:
+    """A name for an expression in the parameters, as texts write it (``l`` for ``a + b``).
+
+    Aliases are for people: ``verify`` accepts them in a hand-derived
+    expression.  They are not parameters: nothing sets them, and the
+    derivation and the generated code use the expression.
+    """
+
+    name: str
+    expr: sp.Expr
+    unit: str
+    description: str
+
+
+@dataclass(frozen=True)
 class NewtonEquation:
     """One free-body equation, written as by hand: ``lhs = rhs``.
 
@@ -210,6 +225,7 @@ class Model:
     roles: Roles = Roles()
     states: tuple[Signal, ...] = ()
     first_order: tuple[FirstOrderEquation, ...] = ()
+    aliases: tuple[Alias, ...] = ()
     source: str = ""
     path: Path | None = field(default=None, compare=False)
 
@@ -309,6 +325,7 @@ class ModelSpec:
         self._handling: HandlingCoordinates | None = None
         self._states: list[Signal] = []
         self._first_order: list[FirstOrderEquation] = []
+        self._aliases: list[Alias] = []
 
     def _claim(self, name: str) -> None:
         if not name.isidentifier() or keyword.iskeyword(name) or "__" in name or name.startswith("_"):
@@ -468,6 +485,25 @@ class ModelSpec:
         if name in {y.name for y in self._outputs} or name in {p.name for p in self._params}:
             raise SymvehError(f"output name {name!r} in model {self.name!r} is already used; rename it.")
         self._outputs.append(Output(name, sp.sympify(expr), description, unit))
+
+    def alias(self, name: str, expr: sp.Expr, unit: str, description: str) -> sp.Expr:
+        """Name an expression in the parameters (``spec.alias("l", a + b, "m", "wheelbase")``); return it.
+
+        Hand-derived expressions given to ``verify`` may use the name; it
+        stands for ``expr`` everywhere.  Use the returned expression (not a
+        new symbol) in the model's equations.
+        """
+        self._claim(name)
+        expr = sp.sympify(expr)
+        params = {q.symbol for q in self._params}
+        stray = sorted(str(x) for x in expr.free_symbols - params)  # a signal brings t
+        if stray:
+            raise SymvehError(f"alias {name!r} in model {self.name!r} uses {', '.join(stray)}; an alias is an "
+                              "expression in the declared parameters only.")
+        if not description.strip() or not unit.strip():
+            raise SymvehError(f"alias {name!r} in model {self.name!r} needs a description and a unit.")
+        self._aliases.append(Alias(name, expr, _unit(unit), description))
+        return expr
 
     def newton(self, coordinate: sp.Expr, lhs: sp.Expr, rhs: sp.Expr, body: str = "") -> NewtonEquation:
         """Declare the free-body equation that governs ``coordinate``.
@@ -683,6 +719,7 @@ class ModelSpec:
             checks=tuple(self._checks),
             roles=self._roles(),
             states=tuple(self._states),
+            aliases=tuple(self._aliases),
             first_order=tuple(sorted(self._first_order, key=lambda eq: [w.function for w in self._states].index(eq.state))),
         )
 

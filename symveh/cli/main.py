@@ -97,7 +97,14 @@ class _PipeSafe:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args, extra = parser.parse_known_args(argv)
+    # `verify MODEL TARGET -k_s`: an expression that starts with '-' looks like an option to argparse.
+    if getattr(args, "dash_expression", False) and args.expression is None and len(extra) == 1 \
+            and extra[0].startswith("-") and extra[0] not in ("-", "--"):
+        args.expression, extra = extra[0], []
+    if extra:
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
     real = sys.stdout, sys.stderr
     # Only real file descriptors can be redirected (not pytest's capture or a StringIO).
     sys.stdout, sys.stderr = (_PipeSafe(s) if _has_fd(s) else s for s in real)

@@ -20,9 +20,14 @@ CLI_TIME_LIMIT = 2.5
 
 def cmd_verify(args: argparse.Namespace) -> int:
     """Compare the expression with the target; print the verdict."""
+    from symveh.numeric.parameters import split_assignment
     from symveh.verify import verify
 
-    verdict = verify(load_model_arg(args), args.target, args.expression, seed=args.seed, seconds=args.timeout)
+    if args.expression is None:
+        raise SymvehError("verify needs an expression after the target, e.g. symveh verify quarter_car K[0,1] -k_s.")
+    settings = dict(split_assignment(item) for item in args.set)
+    verdict = verify(load_model_arg(args), args.target, args.expression, seed=args.seed, seconds=args.timeout,
+                     settings=settings, convention=args.convention)
     if verdict.status == "undecided":
         if args.json:
             emit(verdict.to_json(), True, "")
@@ -45,7 +50,7 @@ def _seconds(text: str) -> float:
 def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     """Add the ``verify`` subcommand."""
     p = sub.add_parser(
-        "verify", parents=[parents.common, parents.as_json],
+        "verify", parents=[parents.common, parents.settable, parents.as_json],
         help="check a hand-derived expression against the derivation (exit 0 equal, 1 not)",
         description="Targets: eom:Q, T, V, D, M|C|K|B0|B1|A|B|C_ss|D_ss[i,j], tf:IN->OUT, dc:IN->OUT, charpoly, "
                     "wn, wn:i, zeta, wd, and model-specific ones. Write derivatives with primes (z_s', z_s''), "
@@ -53,7 +58,13 @@ def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     )
     p.add_argument("model", help="built-in model name or path to a model file")
     p.add_argument("target", help="what to compare with, e.g. eom:z_s, K[0,1], tf:z_r->travel, charpoly, wn:0")
-    p.add_argument("expression", help="the expression as written by hand, e.g. \"-k_s\" or \"m_s z_s'' = ...\"")
+    # nargs="?": an expression starting with '-' (-k_s) is taken up by the command line itself (see main).
+    p.add_argument("expression", nargs="?",
+                   help="the expression as written by hand, e.g. -k_s or \"m_s z_s'' = ...\"")
+    p.add_argument("--convention", choices=("derivative", "positive"), default="derivative",
+                   help="sign convention of cornering stiffnesses in the expression and --set (handling models; "
+                        "default derivative: C_F, C_R negative)")
+    p.set_defaults(dash_expression=True)
     p.add_argument("--seed", type=int, default=0, help="seed of the random parameter points (0 or more; default 0)")
     p.add_argument("--timeout", type=_seconds, default=CLI_TIME_LIMIT, metavar="SECONDS",
                    help=f"time budget of the comparison (default {CLI_TIME_LIMIT:g} s); beyond it: undecided, exit 2")

@@ -7,7 +7,9 @@ factor, a differing point and the missing, extra or differing terms.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -103,6 +105,11 @@ class Verdict:
         return self.status == "equal" or (self.status == "factor" and self.scale_free)
 
     @property
+    def sign_error(self) -> bool:
+        """True when yours is the derived value with its sign flipped (and the sign matters)."""
+        return self.status == "factor" and not self.scale_free and self.factor == -1
+
+    @property
     def exit_code(self) -> int:
         """0 when :attr:`equal`, 2 when undecided, else 1 (the command line's status)."""
         if self.status == "undecided":
@@ -119,6 +126,9 @@ class Verdict:
             f"numerically, at {self.compared or NUMERIC_POINTS} random physical parameter points"
         if self.status == "equal":
             lines.append(f"EQUAL ({how}).")
+        elif self.sign_error:
+            lines.append(f"NOT EQUAL: A SIGN ERROR ({how}): yours = -(derived).")
+            lines.append(f"  derived:              {_short(self.derived)}")
         elif self.status == "factor":
             name = _factor_name(self.factor)
             same = " (the same equation)" if self.scale_free else ""
@@ -142,7 +152,7 @@ class Verdict:
         """JSON-ready data (expressions in sympy syntax)."""
         return {
             "model": self.model, "target": self.target, "description": self.description, "expression": self.text,
-            "status": self.status, "equal": self.equal, "proof": self.proof,
+            "status": self.status, "equal": self.equal, "sign_error": self.sign_error, "proof": self.proof,
             "yours": None if self.yours is None else _show(self.yours),
             "derived": None if self.derived is None else _show(self.derived),
             "factor": None if self.factor is None else _show(self.factor),
@@ -199,6 +209,72 @@ def _is_zero(expr: sp.Expr) -> bool | None:
     return True if sp.simplify(e) == 0 else None
 
 
+@dataclass(frozen=True)
+class _Frame:
+    """The setting a comparison happens in: fixed parameter values and the stiffness sign convention.
+
+    ``flip`` rewrites a derived expression (in the model's derivative
+    convention) for positive cornering stiffnesses; ``fixed`` then holds the
+    values of ``settings`` in the user's convention.
+    """
+
+    fixed: dict
+    flip: dict
+    positive: frozenset
+    notes: tuple[str, ...]
+    label: str
+    stiffnesses: frozenset = frozenset()
+    convention_note: str = ""
+
+    def notes_for(self, tgt: Target) -> list[str]:
+        """The notes a verdict on ``tgt`` carries (the convention only where stiffnesses appear)."""
+        uses = bool(tgt.expr.free_symbols & self.stiffnesses) or self.flip
+        return ([self.convention_note] if self.convention_note and uses else []) + list(self.notes)
+
+    def rewrite(self, expr: sp.Expr) -> sp.Expr:
+        """``expr`` (derived) in the user's convention, with the fixed values put in."""
+        return expr.xreplace(self.flip).xreplace(self.fixed) if (self.flip or self.fixed) else expr
+
+    def apply(self, tgt: Target) -> Target:
+        """The target rewritten in this frame."""
+        if not (self.flip or self.fixed):
+            return tgt
+        expr = self.rewrite(tgt.expr)
+        if expr.has(*_NOT_FINITE):
+            raise SymvehError(f"{tgt.name} is undefined with {self.label} (a division by zero); set another value.")
+        others = tuple((name, self.rewrite(alt)) for name, alt in tgt.alternatives)
+        described = tgt.description + (f", with {self.label}" if self.fixed else "")
+        return dataclasses.replace(tgt, expr=expr, alternatives=others, description=described)
+
+
+def _frame(model: Model, settings: Mapping[str, object] | None, convention: str) -> _Frame:
+    """The frame of a :func:`verify` call, its inputs checked."""
+    from symveh.handling.conventions import CONVENTIONS, check_convention, handling_parameters, stiffness_names
+    from symveh.numeric.parameters import parameter_values
+
+    check_convention(convention)
+    stiffnesses = stiffness_names(model)
+    if convention != "derivative" and not stiffnesses:
+        raise SymvehError(f"convention {convention!r} is about cornering stiffnesses, and {model.name!r} declares "
+                          "no axle; leave the convention out.")
+    flipped = frozenset(model.param(n).symbol for n in stiffnesses) if convention == "positive" else frozenset()
+    settings = dict(settings or {})
+    fixed = {}
+    if settings:
+        for name in settings:
+            model.param(name)  # an unknown name is one clear sentence
+        values = handling_parameters(model, settings, convention) if stiffnesses else parameter_values(model, settings)
+        for name in settings:
+            symbol = model.param(name).symbol
+            value = -values[name] if symbol in flipped else values[name]
+            fixed[symbol] = sp.Rational(repr(float(value)))
+    label = ", ".join(f"{k.name} = {float(v):.6g} {model.param(k.name).unit}" for k, v in fixed.items())
+    note = f"cornering stiffnesses read in the {convention} convention ({CONVENTIONS[convention]})" if stiffnesses else ""
+    notes = (f"compared with {label} in both expressions",) if fixed else ()
+    return _Frame(fixed, {c: -c for c in flipped}, flipped, notes, label,
+                  frozenset(model.param(n).symbol for n in stiffnesses), note)
+
+
 def _simplified(expr: sp.Expr) -> sp.Expr:
     e = sp.cancel(sp.together(sp.expand(expr)))
     if sp.count_ops(e) <= SIMPLIFY_MAX_OPS:
@@ -206,13 +282,18 @@ def _simplified(expr: sp.Expr) -> sp.Expr:
     return sp.factor_terms(e)
 
 
-def _random_values(model: Model, variables: tuple, rng: np.random.Generator) -> dict:
-    """A physical point: parameters within [0.5, 2] x their default (sign by constraint), 3 digits."""
+def _random_values(model: Model, variables: tuple, rng: np.random.Generator,
+                   positive: frozenset = frozenset()) -> dict:
+    """A physical point: parameters within [0.5, 2] x their default (sign by constraint), 3 digits.
+
+    Parameters in ``positive`` are positive whatever their constraint (the
+    cornering stiffnesses read in the positive convention).
+    """
     point: dict = {}
     for p in model.params:
         scale = abs(p.default) if p.default != 0 else 1.0
         value = float(f"{scale * rng.uniform(0.5, 2.0):.3g}")
-        point[p.symbol] = -value if p.constraint == "negative" else value
+        point[p.symbol] = -value if p.constraint == "negative" and p.symbol not in positive else value
     for v in variables:
         if v == s:
             point[v] = complex(float(f"{rng.uniform(0.2, 2.0):.3g}"), float(f"{rng.uniform(1.0, 20.0):.3g}"))
@@ -249,7 +330,7 @@ def _variables(model: Model, *exprs: sp.Expr) -> tuple:
 
 
 def _numeric_equal(model: Model, yours: sp.Expr, derived: sp.Expr, variables: tuple,
-                   seed: int) -> tuple[bool, dict | None, tuple | None, int]:
+                   seed: int, positive: frozenset = frozenset()) -> tuple[bool, dict | None, tuple | None, int]:
     """Compare at random physical points where both sides are finite.
 
     Returns (all compared points agree, a differing point or None, its values,
@@ -259,7 +340,7 @@ def _numeric_equal(model: Model, yours: sp.Expr, derived: sp.Expr, variables: tu
     rng = np.random.default_rng(seed)
     compared = 0
     for _ in range(NUMERIC_TRIES):
-        point = _random_values(model, variables, rng)
+        point = _random_values(model, variables, rng, positive)
         a, b = _evaluate(yours, point), _evaluate(derived, point)
         if not np.isfinite(a) or not np.isfinite(b):
             continue
@@ -372,7 +453,8 @@ def _align(yours: sp.Expr, derived: sp.Expr, group_by: tuple) -> sp.Expr | None:
 
 
 def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: float = TIME_LIMIT,
-           memory: int = MEMORY_LIMIT) -> Verdict:
+           memory: int = MEMORY_LIMIT, settings: Mapping[str, object] | None = None,
+           convention: str = "derivative") -> Verdict:
     """Compare a hand-derived expression with what symveh derives.
 
     Parameters
@@ -390,6 +472,15 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
         beyond what the process already holds (parsing and comparison run in a
         forked worker, see :mod:`symveh.verify.budget`; the target is derived
         before, outside the budget).  Beyond it the verdict is ``undecided``.
+    settings : mapping, optional
+        Parameter name -> value (a number, or a string with a unit) fixed in
+        both sides before comparing: ``{"c_t": 0}`` compares with the
+        textbook form without tyre damping.
+    convention : {"derivative", "positive"}
+        For a model with axles: the sign convention of the cornering
+        stiffnesses in ``text`` (and ``settings``).  ``"positive"`` (Gillespie,
+        Wong) compares with the target rewritten for positive stiffnesses;
+        the verdict notes the convention it used.
 
     Returns
     -------
@@ -416,8 +507,10 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
         raise SymvehError(f"memory limit {memory!r} is not a positive number of bytes; give e.g. {MEMORY_LIMIT}.")
     d = derive(model)
     tgt = resolve_target(d, target)  # the model's own work, outside the budget of the comparison
+    frame = _frame(model, settings, convention)
+    tgt = frame.apply(tgt)
     try:
-        return run_bounded(lambda: _verify(d, tgt, text, int(seed)), seconds=seconds, memory=memory)
+        return run_bounded(lambda: _verify(d, tgt, text, int(seed), frame), seconds=seconds, memory=memory)
     except BudgetExceeded as exc:
         limit = f"within {seconds:g} s" if exc.resource == "time" else f"within {memory / 2**20:.0f} MB of memory"
         reason = (f"too complex to check {limit}; simplify the expression by hand, compare a part of it "
@@ -426,17 +519,17 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
                        proof="none", yours=None, derived=tgt.expr, reason=reason)
 
 
-def _verify(d: Derivation, tgt: Target, text: str, seed: int) -> Verdict:
-    """:func:`verify` without its budget."""
+def _verify(d: Derivation, tgt: Target, text: str, seed: int, frame: _Frame) -> Verdict:
+    """:func:`verify` without its budget, in the frame (settings, convention) of the call."""
     model = d.model
-    yours = parse_expression(text, tgt.namespace, equation=tgt.scale_free)
+    yours = parse_expression(text, tgt.namespace, equation=tgt.scale_free).xreplace(frame.fixed)
     if tgt.kind == "frequency":
-        return _verify_frequency(d, tgt, text, yours, seed)
+        return _verify_frequency(d, tgt, text, yours, seed, frame)
     derived = tgt.expr
     base = dict(model=model.name, target=tgt.name, description=tgt.description, text=text,
                 yours=yours, derived=derived, scale_free=tgt.scale_free, kind=tgt.kind)
     variables = _variables(model, yours, derived)
-    notes: list[str] = []
+    notes: list[str] = frame.notes_for(tgt)
 
     if tgt.kind == "rational":
         ny, dy = sp.fraction(sp.together(yours))
@@ -445,15 +538,18 @@ def _verify(d: Derivation, tgt: Target, text: str, seed: int) -> Verdict:
     else:
         zero = _is_zero(yours - derived)
     if zero:
-        return Verdict(status="equal", proof="symbolic", **base)
+        return Verdict(status="equal", proof="symbolic", notes=tuple(notes), **base)
 
     factor = _factor(yours, derived, variables, parameters_allowed=bool(tgt.group_by))
     if factor is not None:
         if tgt.scale_free:
             notes.append("an equation or characteristic polynomial multiplied by a nonzero factor is unchanged")
+        elif factor == -1 and not frame.flip and tgt.expr.free_symbols & frame.stiffnesses:
+            notes.append("a sign flipped in an expression of cornering stiffnesses is often the other convention: "
+                         "with positive C_F, C_R give --convention positive")
         return Verdict(status="factor", proof="symbolic", factor=factor, notes=tuple(notes), **base)
 
-    same, point, values, compared = _numeric_equal(model, yours, derived, variables, seed)
+    same, point, values, compared = _numeric_equal(model, yours, derived, variables, seed, frame.positive)
     if same and zero is None and compared < NUMERIC_POINTS:
         return Verdict(status="undecided", proof="none", compared=compared, reason=_too_few(compared), **base)
     if same and zero is None:
@@ -525,7 +621,7 @@ def _rational_terms(yours: sp.Expr, derived: sp.Expr) -> list[str]:
     return lines
 
 
-def _verify_frequency(d: Derivation, tgt: Target, text: str, yours: sp.Expr, seed: int) -> Verdict:
+def _verify_frequency(d: Derivation, tgt: Target, text: str, yours: sp.Expr, seed: int, frame: _Frame) -> Verdict:
     """A natural frequency: a root of det(K - w^2 M); its rank checked at random points."""
     model = d.model
     base = dict(model=model.name, target=tgt.name, description=tgt.description, text=text,
@@ -533,17 +629,17 @@ def _verify_frequency(d: Derivation, tgt: Target, text: str, yours: sp.Expr, see
     residual = tgt.expr.xreplace({LAMBDA: yours**2})
     root = _is_zero(residual)
     rng = np.random.default_rng(seed)
-    notes = []
+    notes = frame.notes_for(tgt)
     params = [p.symbol for p in model.params]
-    M = sp.lambdify(params, d.linear.M, "numpy")
-    K = sp.lambdify(params, d.linear.K, "numpy")
+    M = sp.lambdify(params, frame.rewrite(d.linear.M), "numpy")
+    K = sp.lambdify(params, frame.rewrite(d.linear.K), "numpy")
     import scipy.linalg
 
     compared = 0
     for _ in range(NUMERIC_TRIES):
         if compared == NUMERIC_POINTS:
             break
-        point = _random_values(model, (), rng)
+        point = _random_values(model, (), rng, frame.positive)
         args = [point[p] for p in params]
         w = np.sort(np.sqrt(np.clip(scipy.linalg.eigvals(np.asarray(K(*args), float), np.asarray(M(*args), float)).real,
                                     0, None)))

@@ -76,7 +76,9 @@ class Namespace:
 
     def listing(self) -> str:
         """The usable names, for error messages."""
-        names = sorted(self.names, key=str.lower)
+        # An alias (l for a + b) is listed with what it stands for.
+        names = sorted((n if isinstance(v, sp.Symbol) else f"{n} (= {_show(v)})" for n, v in self.names.items()),
+                       key=str.lower)
         primed = [n + "'" * k for n, syms in self.primes.items() for k in range(1, len(syms) + 1)]
         return ", ".join(names + primed)
 
@@ -95,6 +97,7 @@ def namespace(model: Model, *, signals: bool = False, laplace: bool = False) -> 
     """
     d = derive(model)
     names: dict = {p.name: p.symbol for p in model.params}
+    names.update({a.name: a.expr for a in model.aliases})  # l for a + b: the expression itself
     primes: dict = {}
     what = "parameters"
     if signals:
