@@ -86,6 +86,17 @@ class NestedForm:
 
     def transfer(self, input: str, output: str) -> sp.Expr:
         """``output/input`` as ``c~^T adj(S) r~ / det S + d + sum_j c_j r_j / z_j`` (nested, exact)."""
+        c_t, r_t, direct = self.parts(input, output)
+        adj = self.S.adjugate(method="berkowitz") if self.S.rows > 3 else _small_adjugate(self.S)
+        through = (c_t * adj * r_t)[0, 0]
+        return through / self.det_S + direct if through != 0 else direct
+
+    def parts(self, input: str, output: str) -> tuple[sp.Matrix, sp.Matrix, sp.Expr]:
+        """``(c~^T, r~, direct)`` of :meth:`transfer`: the output row and input column reduced to the core.
+
+        ``r~_i = r_i - sum_j Z_ij r_j / z_j`` and ``c~_i = c_i - sum_j c_j Z_ji / z_j``
+        over the core coordinates; ``direct = d + sum_j c_j r_j / z_j``.
+        """
         lin, model = self.lin, self.model
         j_in, k_out = model.input_index(input), model.output_index(output)
         names = [q.name for q in (*model.coordinates, *model.states)]   # internal states extend Z
@@ -100,9 +111,7 @@ class NestedForm:
         r_t = sp.Matrix([r[i] - sum((Z[i, j] * r[j] / zj for j, zj in zip(leaves, zs)), sp.S.Zero) for i in core])
         c_t = sp.Matrix([[c[i] - sum((c[j] * Z[j, i] / zj for j, zj in zip(leaves, zs)), sp.S.Zero) for i in core]])
         direct = d + sum((c[j] * r[j] / zj for j, zj in zip(leaves, zs)), sp.S.Zero)
-        adj = self.S.adjugate(method="berkowitz") if self.S.rows > 3 else _small_adjugate(self.S)
-        through = (c_t * adj * r_t)[0, 0]
-        return through / self.det_S + direct if through != 0 else direct
+        return c_t, r_t, direct
 
     def expand(self, expr: sp.Expr) -> tuple[sp.Poly, sp.Poly]:
         """Numerator and denominator polynomials in ``s`` of a nested expression (slow for large models)."""

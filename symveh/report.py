@@ -35,7 +35,7 @@ import sympy as sp
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model, t
-from symveh.report_breaks import LINE_WIDTH, aligned, poly_rows, width
+from symveh.report_breaks import LINE_WIDTH, aligned, matrix_math, poly_rows, width
 from symveh.report_breaks import rows as broken
 from symveh.transfer_policy import tf_policy
 from symveh.typeset import escape_tex, tex, tex_name, tex_unit
@@ -88,6 +88,15 @@ def _coefficients(poly: sp.Poly) -> list[tuple[int, sp.Expr]]:
 def _poly_math(lhs: str, poly: sp.Poly) -> str:
     """``lhs = poly`` in descending powers of ``s``, one power per line when it is too wide for one."""
     return aligned(poly_rows(lhs, _coefficients(poly)))
+
+
+def _equation_rows(lhs: sp.Expr, rhs: sp.Expr) -> list[str]:
+    """``lhs = rhs`` as aligned rows; a left side too long to stand before ``=`` gets rows of its own first."""
+    if width(tex(lhs)) <= LINE_WIDTH // 3:
+        return broken(tex(lhs), rhs)
+    left = broken("", lhs)
+    right = broken("", rhs)
+    return [r.replace("&=", "&", 1) for r in left] + right
 
 
 def _lagrange_steps(d: Derivation) -> list[Block]:
@@ -167,21 +176,24 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
             if _size(num) > PRINT_MAX_TERMS:
                 skipped.append(f"{y.name}/{u.name} ({_size(num)} terms)")
                 continue
-            out.append(Block("math", _tf_math(rf"\frac{{{tex_name(y.name)}}}{{{tex_name(u.name)}}}(s)", num)))
+            out += [Block("math", f) for f in _tf_math(rf"\frac{{{tex_name(y.name)}}}{{{tex_name(u.name)}}}(s)", num)]
     if skipped:
         out.append(Block("text", f"Numerators too long to typeset (more than {PRINT_MAX_TERMS} terms): "
                                  f"{', '.join(skipped)}; print one with `symveh tf {m.name} --input IN --output OUT`."))
     return out
 
 
-def _tf_math(lhs: str, num: sp.Poly) -> str:
-    """``lhs = N(s) / Delta(s)``; a numerator too wide for one line is set out below, a power per line."""
+def _tf_math(lhs: str, num: sp.Poly) -> list[str]:
+    """``lhs = N(s) / Delta(s)``; a numerator too wide for one line is set out below, a power per line.
+
+    The numerator is a formula of its own, so its rows align on ``N(s) =``, not on the wider ``lhs``.
+    """
     if num.is_zero:
-        return f"{lhs} = 0"
+        return [f"{lhs} = 0"]
     numerator = poly_rows("N(s)", _coefficients(num), room=10**6)[0].split("&= ", 1)[1]
     if width(lhs) + width(numerator) + 4 <= LINE_WIDTH:
-        return rf"{lhs} = \frac{{{numerator}}}{{\Delta(s)}}"
-    return aligned([rf"{lhs} &= \frac{{N(s)}}{{\Delta(s)}}, \quad \text{{with}}", *poly_rows("N(s)", _coefficients(num))])
+        return [rf"{lhs} = \frac{{{numerator}}}{{\Delta(s)}}"]
+    return [rf"{lhs} = \frac{{N(s)}}{{\Delta(s)}}, \quad \text{{with}}", aligned(poly_rows("N(s)", _coefficients(num)))]
 
 
 def _nested_blocks(d: Derivation) -> list[Block]:
@@ -206,9 +218,41 @@ def _nested_blocks(d: Derivation) -> list[Block]:
                 out.append(Block("math", aligned(broken(rf"S_{{{sub(row)}\,{sub(col)}}}(s)", nf.S[a, b]))))
     shown = [(u, q) for u in m.roles.road_inputs for q in nf.core if q in {y.name for y in m.outputs}]
     for u, y in shown[:len(nf.core)]:
-        out.append(Block("math", rf"\frac{{{tex_name(y)}}}{{{tex_name(u)}}}(s) = {tex(nf.transfer(u, y))}"))
+        out += _named_transfer(nf, u, y, sub)
     out.append(Block("text", f"Any other pair, nested: `symveh tf {m.name} --input IN --output OUT --nested`; "
                              "expanded: the same without `--nested`."))
+    return out
+
+
+def _named_transfer(nf, u: str, y: str, sub) -> list[Block]:
+    """``y/u`` in the named entries of ``S`` and the reduced input ``r~``: every term kept, each line short.
+
+    Written out in the model's parameters the nested form of a 7-DOF car runs to a thousand
+    characters in one fraction; in the names ``S_ab`` (listed above) and ``r~_i`` (listed
+    here) it is a few lines, and exactly the same function.
+    """
+    c_t, r_t, direct = nf.parts(u, y)
+    n = len(nf.core)
+
+    def s_name(a: int, b: int) -> sp.Expr:
+        a, b = min(a, b), max(a, b)  # S is symmetric; the entries above list b >= a
+        return sp.Symbol(rf"S_{{{sub(nf.core[a])}\,{sub(nf.core[b])}}}") if nf.S[a, b] != 0 else sp.S.Zero
+
+    S = sp.Matrix(n, n, s_name)
+    r = sp.Matrix([sp.Symbol(rf"\tilde r_{{{sub(q)}}}") if r_t[i] != 0 else 0 for i, q in enumerate(nf.core)])
+    c = sp.Matrix([[ci if ci.is_number else sp.Symbol(rf"\tilde c_{{{sub(q)}}}") for ci, q in zip(c_t, nf.core)]])
+    numerator = sp.expand((c * S.adjugate() * r)[0, 0])
+    lhs = rf"\frac{{{tex_name(y)}}}{{{tex_name(u)}}}(s)"
+    direct_tex = "" if direct == 0 else r" + d(s)"
+    out = [Block("math", rf"{lhs} = \frac{{N(s)}}{{\det S(s)}}{direct_tex}, \quad \text{{with}}"),
+           Block("math", aligned(broken("N(s)", numerator))),
+           Block("math", aligned(broken(r"\det S(s)", sp.expand(S.det()))))]
+    out += [Block("math", aligned(broken(rf"\tilde r_{{{sub(q)}}}(s)", r_t[i]))) for i, q in enumerate(nf.core)
+            if r_t[i] != 0]
+    out += [Block("math", aligned(broken(rf"\tilde c_{{{sub(q)}}}(s)", ci))) for ci, q in zip(c_t, nf.core)
+            if not ci.is_number]
+    if direct != 0:
+        out.append(Block("math", aligned(broken("d(s)", direct))))
     return out
 
 
@@ -262,19 +306,26 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
     rows = [(f"${tex(q.function)}$", "coordinate", _unit_cell(q.unit), q.description) for q in m.coordinates]
     rows += [(f"${tex(w.function)}$", "internal state", _unit_cell(w.unit), w.description) for w in m.states]
     rows += [(f"${tex(u.function)}$", "input", _unit_cell(u.unit), u.description) for u in m.inputs]
-    rows += [(y.name, f"output ${tex(y.expr)}$", _unit_cell(y.unit), y.description) for y in m.outputs]
+    # An output too long for a table cell is named there and set out as a formula below the table.
+    long_outputs = [y for y in m.outputs if width(tex(y.expr)) > TABLE_MATH_WIDTH]
+    rows += [(y.name, "output (below)" if y in long_outputs else f"output ${tex(y.expr)}$", _unit_cell(y.unit),
+              y.description) for y in m.outputs]
     out.append(Block("table", header=("name", "kind", "unit", "description"), rows=tuple(rows)))
+    out += [Block("math", aligned(broken(tex_name(y.name), y.expr))) for y in long_outputs]
 
     out.append(Block("heading", "Free-body forces"))
     for eq in m.newton:
         forces = sp.Add.make_args(eq.rhs)
         out.append(Block("text", f"On the {eq.body} (coordinate ${tex(eq.coordinate)}$), "
                                  f"{len(forces)} force term(s), from the model's equation (in sympy's term order):"))
-        out.append(Block("table", header=("#", "force"), rows=tuple((str(i + 1), f"${tex(f)}$")
-                                                                   for i, f in enumerate(forces))))
+        if max(width(tex(f)) for f in forces) <= TABLE_MATH_WIDTH:
+            out.append(Block("table", header=("#", "force"), rows=tuple((str(i + 1), f"${tex(f)}$")
+                                                                       for i, f in enumerate(forces))))
+        else:  # terms too long for a cell: one broken formula each
+            out += [Block("math", aligned(broken(f"F_{{{i + 1}}}", f))) for i, f in enumerate(forces)]
     out.append(Block("heading", "Newton equations"))
     out.append(Block("text", "Mass times acceleration equals the sum of the forces, one equation per body:"))
-    out += [Block("math", aligned(broken(tex(eq.lhs), eq.rhs))) for eq in m.newton]
+    out += [Block("math", aligned(_equation_rows(eq.lhs, eq.rhs))) for eq in m.newton]
     if m.first_order:
         out.append(Block("heading", "First-order equations"))
         out.append(Block("text", "Each internal state follows its own first-order equation, common to the Newton and "
@@ -300,14 +351,14 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
                      f"$u = ({', '.join(tex(u.function) for u in m.inputs)})$; "
                      f"the linearization is {'exact' if lin.exact else 'approximate'}:"))
     for name, matrix in (("M", lin.M), ("C", lin.C), ("K", lin.K), ("B_0", lin.B0), ("B_1", lin.B1)):
-        out.append(Block("math", f"{name} = {tex(matrix)}"))
+        out += [Block("math", f) for f in matrix_math(name, matrix)]
     if lin.n_states:
         out.append(Block("text", r"The internal states $w = (" + ", ".join(tex(w.function) for w in m.states)
                          + r")$ add $K_w w$ to the left and follow "
                          r"$E \dot w = G_q q + G_v \dot q + G_w w + H_u u + H_d \dot u$ with"))
         for name, matrix in (("K_w", lin.Kw), ("E", lin.E), ("G_q", lin.Gq), ("G_v", lin.Gv), ("G_w", lin.Gw),
                              ("H_u", lin.Hu), ("H_d", lin.Hd)):
-            out.append(Block("math", f"{name} = {tex(matrix)}"))
+            out += [Block("math", f) for f in matrix_math(name, matrix)]
 
     out.append(Block("heading", "State space"))
     out.append(Block("text", r"$\dot x = A x + B u$, $y = C x + D u$ with the states:"))
@@ -315,7 +366,7 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
                      rows=tuple((n, desc) for n, desc in zip(ss.states, ss.state_descriptions))))
     out.append(Block("text", f"and the outputs {', '.join(ss.outputs)}:"))
     for name, matrix in (("A", ss.A), ("B", ss.B), ("C", ss.C), ("D", ss.D)):
-        out.append(Block("math", f"{name} = {tex(matrix)}"))
+        out += [Block("math", f) for f in matrix_math(name, matrix)]
 
     if transfer:
         out += _transfer_blocks(d)
@@ -355,10 +406,43 @@ def _tex_text(text: str) -> str:
     return "".join(f"${p}$" if is_math else escape_tex(p) for is_math, p in _split_inline(text))
 
 
+#: The printed text width (A4, 2 cm margins) in points, and a visible character's width in it (10 pt).
+TEXT_WIDTH_PT, CHAR_PT = 483.0, 5.5
+#: The narrowest a wrapped table column is made.
+MIN_WRAPPED_PT = 80.0
+#: Visible characters of the widest formula set inside a table cell (inline math cannot break
+#: inside brackets); a longer one is set as a display formula instead.
+TABLE_MATH_WIDTH = 40
+
+
+def _column_spec(header: tuple, rows: tuple) -> str:
+    """Column types of a table that fits the text width: short columns ``l``, the widest wrapped in ``p{..}``."""
+    cells = [header, *rows]
+    natural = [max(width(_tex_text(row[i])) for row in cells) * CHAR_PT for i in range(len(header))]
+    room = TEXT_WIDTH_PT - 12.0 * len(header) - 12.0  # \tabcolsep on both sides of every column, and a margin
+    wrapped: set[int] = set()
+    for i in sorted(range(len(natural)), key=lambda i: -natural[i]):
+        # Wrap the widest columns until the rest fit beside them with a useful width each.
+        if sum(w for k, w in enumerate(natural) if k not in wrapped) + MIN_WRAPPED_PT * len(wrapped) <= room:
+            break
+        wrapped.add(i)
+    left = room - sum(w for k, w in enumerate(natural) if k not in wrapped)
+    share = sum(natural[i] for i in wrapped) or 1.0
+    return "".join(f"p{{{max(MIN_WRAPPED_PT, left * natural[i] / share):.0f}pt}}" if i in wrapped else "l"
+                   for i in range(len(header)))
+
+
 def render_latex(blocks: list[Block]) -> str:
-    """A complete LaTeX document (``article``, ``amsmath``, ``amssymb``)."""
-    out = [r"\documentclass[10pt]{article}", r"\usepackage{amsmath}", r"\usepackage{amssymb}",
-           r"\setlength{\parindent}{0pt}", r"\allowdisplaybreaks", r"\begin{document}"]
+    """A complete LaTeX document (``article`` on A4 with 2 cm margins, ``amsmath``, ``amssymb``, ``longtable``).
+
+    Everything is set to fit :data:`TEXT_WIDTH_PT`: formulas are broken by
+    :mod:`symveh.report_breaks`, tables wrap their widest columns and break
+    across pages, and the model's description is set small.
+    """
+    out = [r"\documentclass[10pt]{article}", r"\usepackage[a4paper,margin=2cm]{geometry}",
+           r"\usepackage{amsmath}", r"\usepackage{amssymb}", r"\usepackage{longtable}",
+           r"\setlength{\parindent}{0pt}", r"\setlength{\emergencystretch}{3em}", r"\allowdisplaybreaks",
+           r"\begin{document}"]
     for b in blocks:
         if b.kind == "heading":
             cmd = {1: "section*", 2: "subsection*"}.get(b.level, "subsubsection*")
@@ -371,13 +455,14 @@ def render_latex(blocks: list[Block]) -> str:
         elif b.kind == "math":
             out += [r"\begin{equation*}", b.text, r"\end{equation*}"]
         elif b.kind == "pre":
-            out += [r"\begin{verbatim}", b.text.replace(r"\end{verbatim}", r"\end {verbatim}"), r"\end{verbatim}"]
+            # Small type: 110 characters of a model's ASCII sketch fit the line.
+            out += [r"{\footnotesize", r"\begin{verbatim}", b.text.replace(r"\end{verbatim}", r"\end {verbatim}"),
+                    r"\end{verbatim}", "}"]
         elif b.kind == "table":
-            cols = len(b.header)
-            out += [r"\begin{tabular}{" + "l" * (cols - 1) + "p{0.45\\textwidth}}",
-                    " & ".join(_tex_text(h) for h in b.header) + r" \\ \hline"]
+            out += [r"\begin{longtable}{" + _column_spec(b.header, b.rows) + "}",
+                    " & ".join(_tex_text(h) for h in b.header) + r" \\ \hline \endhead"]
             out += [" & ".join(_tex_text(c) for c in row) + r" \\" for row in b.rows]
-            out += [r"\end{tabular}", ""]
+            out += [r"\end{longtable}", ""]
     out.append(r"\end{document}")
     return "\n".join(out) + "\n"
 

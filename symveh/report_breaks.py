@@ -16,14 +16,63 @@ import sympy as sp
 
 from symveh.typeset import tex
 
-#: Visible characters of a formula on one line of the LaTeX report (10 pt article), with room for
-#: the spacing around operators that :func:`width` does not count.
-LINE_WIDTH = 56
+#: Visible characters of a formula on one line of the LaTeX report (10 pt article on A4 with 2 cm
+#: margins, 483 pt), with room for the spacing around operators that :func:`width` does not count.
+LINE_WIDTH = 72
+
+
+#: Commands that print nothing of their own (sizing, fonts, fraction and accent wrappers).
+_SILENT = frozenset({"left", "right", "mathrm", "text", "bigl", "bigr", "frac", "dot", "ddot", "tilde", "hat",
+                     "begin", "end", "operatorname", "mathbf", "bmatrix", "matrix", "cases", "aligned"})
+
+
+_GREEK = frozenset("alpha beta gamma delta epsilon varepsilon zeta eta theta vartheta iota kappa lambda mu nu xi "
+                   "omicron pi rho sigma tau upsilon phi varphi chi psi omega".split())
+
+
+def _command_width(match: re.Match) -> str:
+    name = match.group(1)
+    if name in _SILENT:
+        return ""
+    if name in ("quad", "qquad"):
+        return "xx" if name == "quad" else "xxxx"
+    if name.lower() in _GREEK:
+        return "x"  # one glyph
+    return "x" * min(len(name), 3)  # a function name or a symbol like langle: about three letters
 
 
 def width(latex: str) -> int:
-    """Visible characters of a LaTeX formula, roughly: commands, braces, ``^``, ``_`` and spaces left out."""
-    return len(re.sub(r"\\[A-Za-z]+|[{}^_\s]|\\[,;:!]", "", latex))
+    """Visible characters of a LaTeX formula, roughly: braces, ``^``, ``_`` and spaces left out.
+
+    Function names count three letters, a Greek letter one; sizing and font commands count
+    nothing, and a fraction its wider part.
+    """
+    latex = _fractions_as_widest_part(latex)
+    plain = re.sub(r"\\([A-Za-z]+)", _command_width, latex)
+    return len(re.sub(r"[{}^_\s&]|\\[,;:!]", "", plain))
+
+
+def _group(text: str, start: int) -> int:
+    """Index just past the brace group opening at ``text[start]`` (or past one character)."""
+    if start >= len(text) or text[start] != "{":
+        return start + 1
+    depth = 0
+    for i in range(start, len(text)):
+        depth += {"{": 1, "}": -1}.get(text[i], 0)
+        if depth == 0:
+            return i + 1
+    return len(text)
+
+
+def _fractions_as_widest_part(latex: str) -> str:
+    """Each ``\\frac{a}{b}`` replaced by as many placeholder letters as its wider part is wide."""
+    while (i := latex.find(r"\frac")) >= 0:
+        a0 = i + len(r"\frac")
+        a1 = _group(latex, a0)
+        b1 = _group(latex, a1)
+        wide = max(width(latex[a0 + 1:a1 - 1]), width(latex[a1 + 1:b1 - 1]))
+        latex = latex[:i] + "x" * wide + latex[b1:]
+    return latex
 
 
 def _signed(term: sp.Expr) -> tuple[str, str]:
@@ -86,10 +135,51 @@ def rows(lhs: str, expr: sp.Expr, room: int = LINE_WIDTH) -> list[str]:
     list of str
         One row when it fits.
     """
+    out = _term_rows(lhs, expr, room)
+    if all(width(r) <= room for r in out):
+        return out
+    # A term too wide to break: a piecewise law becomes a name with its cases set out
+    # below, and repeated parts of what is left are named xi_0, xi_1, ... (common
+    # subexpressions).  Signals become plain symbols first, so no name is put inside a
+    # derivative.
+    plain = _plain_signals(expr)
+    pieces = sorted(plain.atoms(sp.Piecewise), key=sp.default_sort_key)
+    cases = {pw: sp.Symbol(rf"P_{{{k + 1}}}") for k, pw in enumerate(pieces)}
+    reduced = plain.xreplace(cases)
+    replacements: list = []
+    if any(width(r) > room for r in _term_rows(lhs, reduced, room)):
+        replacements, (reduced,) = sp.cse(reduced, symbols=sp.numbered_symbols("xi_"), order="none")
+    out = _term_rows(lhs, reduced, room)
+    if cases or replacements:
+        out.append(r"&\quad \text{with}")
+    for pw, name in cases.items():
+        for k, (value, condition) in enumerate(pw.args):
+            out += _term_rows(tex(name) if k == 0 else "", value, room)
+            out.append(r"&\qquad \text{otherwise}" if condition == sp.true else
+                       rf"&\qquad \text{{if }} {tex(condition)}")
+    for symbol, value in replacements:
+        out += _term_rows(tex(symbol), value, room)
+    return out
+
+
+def _plain_signals(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with every time derivative and signal ``q(t)`` replaced by a symbol printing the same."""
+    derivatives = sorted(expr.atoms(sp.Derivative), key=lambda d: -d.derivative_count)
+    out = expr.xreplace({d: sp.Symbol("{" + tex(d) + "}") for d in derivatives})
+    signals = [f for f in out.atoms(sp.Function) if isinstance(f, sp.core.function.AppliedUndef)]
+    return out.xreplace({f: sp.Symbol("{" + tex(f) + "}") for f in signals})
+
+
+def _term_rows(lhs: str, expr: sp.Expr, room: int) -> list[str]:
+    """``lhs = expr`` broken between terms (a long product opened at its widest sum)."""
     whole = tex(expr)
-    if not isinstance(expr, sp.Add) or width(lhs) + width(whole) <= room:
+    if width(lhs) + width(whole) <= room:
         return [rf"{lhs} &= {whole}"]
-    pieces = _chunks(list(expr.as_ordered_terms()), room - min(width(lhs) + 2, room // 3))
+    if not isinstance(expr, sp.Add):
+        pieces = _pieces(expr, room - min(width(lhs) + 2, room // 3))
+        pieces[0] = pieces[0].removeprefix("+ ")
+    else:
+        pieces = _chunks(list(expr.as_ordered_terms()), room - min(width(lhs) + 2, room // 3))
     return [rf"{lhs} &= {pieces[0]}"] + [rf"&\quad {p}" for p in pieces[1:]]
 
 
@@ -140,3 +230,56 @@ def aligned(lines: list[str]) -> str:
     if len(lines) == 1:
         return lines[0].replace("&=", "=", 1)
     return r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"
+
+
+def _matrix_width(matrix: sp.Matrix, cols: range) -> int:
+    """Visible width of the widest row of ``matrix`` restricted to ``cols``, with room between columns."""
+    return max((sum(width(tex(matrix[i, j])) + 3 for j in cols) for i in range(matrix.rows)), default=0) + 4
+
+
+def _column_blocks(matrix: sp.Matrix, room: int) -> list[range] | None:
+    """Consecutive column ranges whose sub-matrices each fit ``room``; None when one column alone is too wide."""
+    blocks, start = [], 0
+    for j in range(matrix.cols):
+        if _matrix_width(matrix, range(j, j + 1)) > room:
+            return None
+        if j > start and _matrix_width(matrix, range(start, j + 1)) > room:
+            blocks.append(range(start, j))
+            start = j
+    blocks.append(range(start, matrix.cols))
+    return blocks
+
+
+def matrix_math(name: str, matrix: sp.Matrix, room: int = LINE_WIDTH) -> list[str]:
+    """``name = matrix`` as display formulas that fit the page, every entry kept.
+
+    A matrix that fits is one formula.  A wider one is set in column blocks
+    ("columns 0 to 3 of K = ...", "columns 4 to 6 of K = ..."), each a
+    sub-matrix with its column numbers; when a single column is too wide, its nonzero entries are listed
+    one per row (``K_{0,1} = ...``, broken between terms), zero entries said.
+
+    Parameters
+    ----------
+    name : str
+        LaTeX of the matrix's name (``B_0``).
+    matrix : sympy.Matrix
+    room : int
+        Visible characters a line may hold.
+
+    Returns
+    -------
+    list of str
+        One or more formulas (LaTeX, each a display equation or an ``aligned`` block).
+    """
+    if matrix.cols == 0 or matrix.rows == 0 or width(name) + _matrix_width(matrix, range(matrix.cols)) <= room:
+        return [f"{name} = {tex(matrix)}"]
+    blocks = _column_blocks(matrix, room - width(name) - 20)
+    if blocks is not None:
+        return [(rf"\text{{columns {c.start} to {c.stop - 1} of }} {name} = " if len(c) > 1 else
+                 rf"\text{{column {c.start} of }} {name} = ") + tex(matrix[:, c.start:c.stop]) for c in blocks]
+    entries = [rows(f"{{{name}}}_{{{i},{j}}}", matrix[i, j], room) for i in range(matrix.rows)
+               for j in range(matrix.cols) if matrix[i, j] != 0]
+    zeros = matrix.rows * matrix.cols - len(entries)
+    lines = [r for entry in entries for r in entry]
+    note = [rf"&\text{{(the other {zeros} entries are zero)}}"] if zeros else []
+    return [aligned(lines + note) if len(lines + note) > 1 else aligned(lines)]

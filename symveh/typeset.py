@@ -11,6 +11,7 @@ unit string: ``N*s/m`` -> ``\\mathrm{N\\,s/m}``, ``m/s**2`` -> ``\\mathrm{m/s^{2
 
 from __future__ import annotations
 
+import functools
 import re
 
 import sympy as sp
@@ -48,6 +49,15 @@ def tex(expr: sp.Basic) -> str:
     >>> tex(sp.Symbol("track") * sp.Symbol("k_sf") / sp.Symbol("m_s"))
     '\\\\frac{k_{\\\\mathrm{sf}} \\\\mathrm{track}}{m_{s}}'
     """
+    try:
+        return _tex(expr)
+    except TypeError:  # unhashable: a mutable matrix
+        return _PRINTER.doprint(expr)
+
+
+@functools.lru_cache(maxsize=1 << 14)
+def _tex(expr: sp.Basic) -> str:
+    # A report breaks and measures the same terms many times; printing dominates its time.
     return _PRINTER.doprint(expr)
 
 

@@ -199,11 +199,10 @@ def test_every_model_renders_sound_latex_with_names_and_units_typeset(name):
         assert f"& ${tex_unit(p.unit)}$ &" in tex and "*" not in tex_unit(p.unit)
     shown = show_latex(derive(model))
     assert latex_structure_problems(shown) == [] and typesetting_problems(shown) == []
-    # Rows of equations fit the page (matrices and the nested forms of the large models are not broken).
-    wide = [r for f in math_segments(tex) if "matrix" not in f and "array" not in f for r in _rows_of(f)
-            if width(r) > LINE_WIDTH + 3]
-    if name in ("smd", "quarter_car", "quarter_bus", "half_car", "half_car_4dof", "bicycle"):
-        assert wide == []
+    # Every row of every formula fits the page by the width estimate: long sums and polynomials
+    # broken, wide matrices in column blocks or entry by entry, nested transfer functions named.
+    wide = [r for f in math_segments(tex) for r in _rows_of(f) if width(r) > LINE_WIDTH + 3]
+    assert wide == []
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
@@ -225,14 +224,34 @@ def test_large_models_report_nested_transfer_functions():
     assert r"\frac{z}{r_{\mathrm{fl}}}(s)" in tex and "--nested" in tex
 
 
+#: The widest overfull box a printed report may have, in points (a few: invisible in print).
+OVERFULL_PT = 3.0
+
+
+def _pdflatex_overfull(tex: str, folder) -> list[float]:
+    """Compile ``tex`` twice (longtable settles its column widths on the second run); the overfull boxes in pt."""
+    (folder / "r.tex").write_text(tex)
+    for _ in range(2):
+        proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "r.tex"], cwd=folder,
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 0, proc.stdout[-3000:]
+    assert (folder / "r.pdf").stat().st_size > 10_000
+    log = (folder / "r.log").read_text(errors="replace")
+    return [float(x) for x in re.findall(r"Overfull \\hbox \(([\d.]+)pt too wide\)", log)]
+
+
 @pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed (texlive-latex-base)")
-@pytest.mark.parametrize("name", ["smd", "quarter_car"])
-def test_latex_compiles_with_pdflatex(name, tmp_path):
-    (tmp_path / "r.tex").write_text(report(load_model(name, ROOT), "latex"))
-    proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "r.tex"], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 0, proc.stdout[-3000:]
-    assert (tmp_path / "r.pdf").stat().st_size > 10_000
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_every_report_prints_with_no_term_off_the_page(name, tmp_path):
+    boxes = _pdflatex_overfull(render_latex(list(model_blocks(name))), tmp_path)
+    assert [b for b in boxes if b > OVERFULL_PT] == []
+
+
+@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed (texlive-latex-base)")
+def test_a_whole_report_with_checks_and_modes_prints_within_the_page(tmp_path):
+    # The checks table has the longest cells of any table.
+    boxes = _pdflatex_overfull(report(load_model("quarter_bus", ROOT), "latex"), tmp_path)
+    assert [b for b in boxes if b > OVERFULL_PT] == []
 
 
 class _Nesting(HTMLParser):
