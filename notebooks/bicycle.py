@@ -19,6 +19,7 @@ import math
 
 import matplotlib.pyplot as plt
 import numpy as np
+from IPython.display import Latex, display
 
 from symveh import load_model
 from symveh.handling.derivatives import handling_model
@@ -27,7 +28,7 @@ from symveh.handling.transient import step_steer
 
 bike = load_model("bicycle")
 h = handling_model(bike)
-print(h.latex())  # paste into a Markdown cell, or use IPython.display.Math
+display(Latex(h.latex()))  # the stability and control derivatives, typeset
 
 # %% [markdown]
 # ## Case R5: neutral steer, entered in imperial units

@@ -17,14 +17,16 @@
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
+from IPython.display import Math, display
 
 from symveh import derive, load_model, numeric
 from symveh.analysis.roads import Bump
 from symveh.analysis.simulate import simulate_linear
+from symveh.typeset import tex
 
 car = load_model("full_car")
 d = derive(car)
-print(d.agreement.describe())
+display(d)  # the seven Newton equations, typeset, and their agreement with the Lagrange form
 assert d.agreement.agree
 
 # %% [markdown]
@@ -32,7 +34,7 @@ assert d.agreement.agree
 
 # %%
 K = d.linear.K
-sp.pprint(K[:3, :3])
+display(Math(r"K_{\text{body}} = " + tex(K[:3, :3])))
 assert K[0, 2] == 0 and K[1, 2] == 0
 
 # %% [markdown]
@@ -40,8 +42,7 @@ assert K[0, 2] == 0 and K[1, 2] == 0
 
 # %%
 modes = numeric.modes(car)
-for wn, shape in zip(modes.undamped_wn_hz, modes.mode_shapes):
-    print(f"{wn:7.3f} Hz  " + "  ".join(f"{c}={v:+.3f}" for c, v in zip(modes.coordinates, shape)))
+display(modes)
 # Three body modes below 5 Hz (roll is high: the reference track of 3 m), four wheel-hop modes near 10 Hz.
 assert np.sum(modes.undamped_wn_hz < 5) == 3 and np.sum(modes.undamped_wn_hz > 8) == 4
 
@@ -68,7 +69,7 @@ assert np.isclose(n[-1] / dd[-1], p["b"] / (2 * (p["a"] + p["b"])), rtol=1e-9)
 from symveh.nested import nested_form  # noqa: E402
 
 nf = nested_form(d.linear, car)
-print("S[z, z] =", nf.S[0, 0])
+display(Math(r"S_{z z}(s) = " + tex(nf.S[0, 0])))
 nested = nf.characteristic()
 print(sp.count_ops(nested), "operations nested against", sp.count_ops(den.as_expr()), "expanded")
 # Exact: equal at a random rational point, and roll stays decoupled in S.

@@ -19,16 +19,18 @@
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
+from IPython.display import Math, display
 
 from symveh import derive, equilibrium, load_model, numeric
 from symveh.analysis.roads import Bump
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
 from symveh.numeric.loader import load_generated
+from symveh.typeset import tex
 
 car = load_model("full_car_nl")
 d = derive(car)
-print(d.agreement.describe())  # Newton-Euler against Lagrange, large angles and all
-sp.pprint(d.newton.mass_matrix[:3, :3])
+display(Math(r"\text{" + d.agreement.describe() + "}"))  # Newton-Euler against Lagrange, large angles and all
+display(Math(r"M(q)_{\text{body}} = " + tex(d.newton.mass_matrix[:3, :3])))
 
 # %% [markdown]
 # ## The equilibrium at the design load and with 300 kg more

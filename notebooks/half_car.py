@@ -18,17 +18,16 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from sympy.physics.vector.printing import vlatex
+from IPython.display import display
 
 from symveh import derive, load_model, numeric
 from symveh.verify import verify
 
 model = load_model("half_car")
 d = derive(model)
-for eq in model.newton:
-    print(f"{eq.body}:  ${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$")
+display(d)  # the Newton equations, typeset, and their agreement with the Lagrange form
 assert d.agreement.agree
-print("M =", d.linear.M, "\nK =", d.linear.K)
+display(d.linear)  # M, C, K, B0, B1
 
 # %% [markdown]
 # ## Bounce and pitch frequencies (Gillespie), verified symbolically
@@ -41,7 +40,7 @@ alpha, beta, gamma = "(k_f + k_r)/m", "(k_r b - k_f a)/m", "(k_f a^2 + k_r b^2)/
 root = f"sqrt((({alpha}) - ({gamma}))^2/4 + ({beta})^2 m/J_y)"
 for i, sign in enumerate("-+"):
     v = verify(model, f"wn:{i}", f"sqrt((({alpha}) + ({gamma}))/2 {sign} {root})")
-    print(v.describe())
+    display(v)
     assert v.equal
 
 # %% [markdown]
@@ -49,12 +48,10 @@ for i, sign in enumerate("-+"):
 
 # %%
 modes = numeric.modes(model)
-print("undamped wn:", modes.undamped_wn_rad_s, "rad/s")
+display(modes)  # undamped modes with their shapes, and the damped poles
 assert np.allclose(modes.undamped_wn_rad_s, [5.14026, 6.52516], rtol=1e-5)
 ratios = modes.mode_shapes[:, 0] / modes.mode_shapes[:, 1]  # Z/Theta, m/rad
-print("Z/Theta:", ratios)
 assert np.allclose(np.abs(ratios), [2.0963, 0.5963], rtol=1e-4) and ratios[0] * ratios[1] < 0
-print("poles:", modes.poles)
 assert np.allclose(sorted(modes.poles, key=lambda p: (abs(p), p.imag)),
                    [-1.3211 - 4.9676j, -1.3211 + 4.9676j, -2.1289 - 6.1681j, -2.1289 + 6.1681j], atol=1e-4)
 

@@ -22,15 +22,15 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from sympy.physics.vector.printing import vlatex
+from IPython.display import Math, display
 
 from symveh import derive, load_model, numeric, s
+from symveh.typeset import tex
 from symveh.verify import verify
 
 model = load_model("quarter_bus")
 d = derive(model)
-for eq in model.newton:
-    print(f"{eq.body}:  ${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$")
+display(d)  # the Newton equations, typeset, and their agreement with the Lagrange form
 assert d.agreement.agree
 
 # %% [markdown]
@@ -42,11 +42,11 @@ for target, text in [("tf:U->Y1", f"((M1 + M2) s^2 + B2 s + K2) / {delta}"),
                      ("tf:W->Y1", f"(-M1 B2 s^3 - M1 K2 s^2) / {delta}"),
                      ("dc:U->Y1", "1/K1")]:
     v = verify(model, target, text)
-    print(v.describe())
+    display(v)
     assert v.equal
 
 num, den = d.transfer.get("U", "Y1")
-print("Delta(s) =", sp.collect(den.as_expr(), s))
+display(Math(r"\Delta(s) = " + tex(sp.collect(den.as_expr(), s))))
 
 # %% [markdown]
 # ## At the reference parameters (case R3)

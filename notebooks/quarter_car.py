@@ -18,9 +18,10 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from sympy.physics.vector.printing import vlatex
+from IPython.display import Math, display
 
 from symveh import derive, load_model, numeric
+from symveh.typeset import tex
 from symveh.verify import verify
 
 model = load_model("quarter_car")
@@ -30,18 +31,16 @@ d = derive(model)
 # ## Newton and Lagrange agree
 
 # %%
-for eq in model.newton:
-    print(f"{eq.body}:  ${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$")
-print(d.agreement.describe())
+display(d)  # the Newton equations, typeset, and their agreement with the Lagrange form
 assert d.agreement.agree
 
 # %% [markdown]
 # ## Matrices and the exact transfer function road -> body
 
 # %%
-print("M =", d.linear.M, "\nC =", d.linear.C, "\nK =", d.linear.K)
+display(d.linear)  # M, C, K, B0, B1
 num, den = d.transfer.get("z_r", "z_s")
-print("z_s/z_r =", sp.factor(num.as_expr()), "/ (", den.as_expr(), ")")
+display(Math(r"\frac{z_s}{z_r}(s) = " + tex(sp.factor(num.as_expr()) / den.as_expr())))
 # Springs in series (REFERENCE R7): the static body rate is k_s k_t / (k_s + k_t).
 k_s, k_t = (model.param(n).symbol for n in ("k_s", "k_t"))
 assert sp.simplify(1 / d.linear.K.inv()[0, 0] - k_s * k_t / (k_s + k_t)) == 0
@@ -51,7 +50,7 @@ assert sp.simplify(1 / d.linear.K.inv()[0, 0] - k_s * k_t / (k_s + k_t)) == 0
 
 # %%
 modes = numeric.modes(model)
-print("undamped:", np.round(modes.undamped_wn_hz, 3), "Hz")
+display(modes)
 assert np.allclose(modes.undamped_wn_hz, [2.704, 21.97], rtol=1e-3)
 
 # %% [markdown]
@@ -79,10 +78,10 @@ print("peak gain", gain.max().round(3), "at", f[gain.argmax()].round(2), "Hz")
 
 # %%
 v = verify(model, "ride_rate", "k_s k_t / (k_s + k_t)")
-print(v.describe())
+display(v)
 assert v.equal
 v = verify(model, "ride_rate", "k_s + k_t")  # springs in parallel: the classic slip
-print(v.describe())
+display(v)
 assert not v.equal
 
 p = model.defaults

@@ -18,15 +18,14 @@
 import control
 import matplotlib.pyplot as plt
 import numpy as np
-from sympy.physics.vector.printing import vlatex
+from IPython.display import display
 
 from symveh import derive, load_model, numeric
 from symveh.verify import verify
 
 model = load_model("smd")
 d = derive(model)
-for eq in model.newton:
-    print(f"{eq.body}:  ${vlatex(eq.lhs)} = {vlatex(eq.rhs)}$")
+display(d)  # the Newton equations, typeset, and their agreement with the Lagrange form
 assert d.agreement.agree
 
 # %% [markdown]
@@ -36,7 +35,7 @@ assert d.agreement.agree
 for target, text in [("wn", "sqrt(k/m)"), ("zeta", "c/(2 sqrt(k m))"), ("tf:F->x", "1/(m s^2 + c s + k)"),
                      ("charpoly", "s^2 + 2 (c/(2 sqrt(k m))) sqrt(k/m) s + k/m")]:  # s^2 + 2 zeta wn s + wn^2
     v = verify(model, target, text)
-    print(v.describe())
+    display(v)
     assert v.equal
 
 # %% [markdown]

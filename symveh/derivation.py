@@ -216,6 +216,12 @@ class Derivation:
         self.model = model
         self.symbols = PlainSymbols.of(model)
 
+    def _repr_latex_(self) -> str:
+        """Jupyter: the Newton equations and their agreement (:mod:`symveh.rich_display`)."""
+        from symveh.rich_display import derivation_latex
+
+        return derivation_latex(self)
+
     @cached_property
     def newton(self) -> EquationsOfMotion:
         """The Newton (free-body) form."""

@@ -114,6 +114,12 @@ class LinearModel:
         """The operating-point symbols, coordinates then internal states (empty for a closed-form point)."""
         return tuple(self.operating_point.values()) if self.numeric_equilibrium else ()
 
+    def _repr_latex_(self) -> str:
+        """Jupyter: the linear equations and their matrices (:mod:`symveh.rich_display`)."""
+        from symveh.rich_display import linear_latex
+
+        return linear_latex(self)
+
 
 @dataclass(frozen=True)
 class ExtendedModel:
@@ -334,6 +340,12 @@ class StateSpaceModel:
     inputs: tuple[str, ...]
     outputs: tuple[str, ...]
     state_descriptions: tuple[str, ...]
+
+    def _repr_latex_(self) -> str:
+        """Jupyter: the state equations and their matrices (:mod:`symveh.rich_display`)."""
+        from symveh.rich_display import state_space_latex
+
+        return state_space_latex(self)
 
 
 def _with_internal_states(lin: LinearModel, Minv, N, MiK, MiC, tidy):

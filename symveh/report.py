@@ -35,7 +35,7 @@ import sympy as sp
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model, t
-from symveh.report_breaks import LINE_WIDTH, aligned, matrix_math, poly_rows, width
+from symveh.report_breaks import LINE_WIDTH, aligned, equation_rows, matrix_math, poly_rows, width
 from symveh.report_breaks import rows as broken
 from symveh.transfer_policy import tf_policy
 from symveh.typeset import escape_tex, tex, tex_name, tex_unit
@@ -88,15 +88,6 @@ def _coefficients(poly: sp.Poly) -> list[tuple[int, sp.Expr]]:
 def _poly_math(lhs: str, poly: sp.Poly) -> str:
     """``lhs = poly`` in descending powers of ``s``, one power per line when it is too wide for one."""
     return aligned(poly_rows(lhs, _coefficients(poly)))
-
-
-def _equation_rows(lhs: sp.Expr, rhs: sp.Expr) -> list[str]:
-    """``lhs = rhs`` as aligned rows; a left side too long to stand before ``=`` gets rows of its own first."""
-    if width(tex(lhs)) <= LINE_WIDTH // 3:
-        return broken(tex(lhs), rhs)
-    left = broken("", lhs)
-    right = broken("", rhs)
-    return [r.replace("&=", "&", 1) for r in left] + right
 
 
 def _lagrange_steps(d: Derivation) -> list[Block]:
@@ -325,7 +316,7 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
             out += [Block("math", aligned(broken(f"F_{{{i + 1}}}", f))) for i, f in enumerate(forces)]
     out.append(Block("heading", "Newton equations"))
     out.append(Block("text", "Mass times acceleration equals the sum of the forces, one equation per body:"))
-    out += [Block("math", aligned(_equation_rows(eq.lhs, eq.rhs))) for eq in m.newton]
+    out += [Block("math", aligned(equation_rows(eq.lhs, eq.rhs))) for eq in m.newton]
     if m.first_order:
         out.append(Block("heading", "First-order equations"))
         out.append(Block("text", "Each internal state follows its own first-order equation, common to the Newton and "

@@ -283,3 +283,12 @@ def matrix_math(name: str, matrix: sp.Matrix, room: int = LINE_WIDTH) -> list[st
     lines = [r for entry in entries for r in entry]
     note = [rf"&\text{{(the other {zeros} entries are zero)}}"] if zeros else []
     return [aligned(lines + note) if len(lines + note) > 1 else aligned(lines)]
+
+
+def equation_rows(lhs: sp.Expr, rhs: sp.Expr, room: int = LINE_WIDTH) -> list[str]:
+    """``lhs = rhs`` as aligned rows; a left side too long to stand before ``=`` gets rows of its own first."""
+    if width(tex(lhs)) <= room // 3:
+        return rows(tex(lhs), rhs, room)
+    left = rows("", lhs, room)
+    return [r.replace("&=", "&", 1) for r in left] + rows("", rhs, room)
+

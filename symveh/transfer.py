@@ -179,6 +179,12 @@ class TransferFunctions:
         Z[:, i] = input_column(self.linear, j)
         return determinant_poly(Z)
 
+    def _repr_latex_(self) -> str:
+        """Jupyter: the denominator and the first transfer functions (:mod:`symveh.rich_display`)."""
+        from symveh.rich_display import transfer_latex
+
+        return transfer_latex(self)
+
 
 def transfer_functions(lin: LinearModel, model: Model) -> TransferFunctions:
     """Every input/output transfer function of ``model`` (derived lazily, pair by pair)."""

@@ -67,6 +67,12 @@ class Modes:
             "zeta": finite(self.zeta),
         }
 
+    def _repr_html_(self) -> str:
+        """Jupyter: tables of the undamped modes and the damped poles (:mod:`symveh.rich_display`)."""
+        from symveh.rich_display import modes_html
+
+        return modes_html(self)
+
 
 def modes(model: Model, params: Overrides | ParameterSet | None = None) -> Modes:
     """Undamped modes from ``K v = w^2 M v`` and damped poles from ``eig(A)``."""

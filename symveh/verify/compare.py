@@ -163,6 +163,12 @@ class Verdict:
             "compared_points": self.compared, "reason": self.reason or None,
         }
 
+    def _repr_markdown_(self) -> str:
+        """Jupyter: the verdict in words with both expressions typeset (:mod:`symveh.rich_display`)."""
+        from symveh.rich_display import verdict_markdown
+
+        return verdict_markdown(self)
+
 
 def _short(thing: object, limit: int = 300) -> str:
     text = _show(thing)
