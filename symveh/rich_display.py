@@ -81,6 +81,13 @@ def transfer_latex(tf: Any) -> str:
     return _display(formulas)
 
 
+def _noise_free(value: float, scale: float) -> float:
+    """``value`` with rounding noise (below 1e-12 of ``scale``) and a negative zero shown as 0."""
+    if not np.isfinite(value):
+        return float(value)
+    return 0.0 if abs(value) <= 1e-12 * max(scale, 1e-300) else float(value)
+
+
 def _cell(value: float, digits: int = 5) -> str:
     return "&ndash;" if not np.isfinite(value) else f"{value:.{digits}g}"
 
@@ -94,12 +101,14 @@ def modes_html(m: Any) -> str:
         freq = (f"<td>{_cell(wn)}</td><td>{_cell(hz)}</td>" if grow == 0 else
                 f'<td colspan="2">imaginary: grows as e<sup>{grow:.4g} t</sup></td>')
         # Components below 1e-12 of the largest (+1) are rounding noise.
-        cells = "".join(f"<td>{0.0 if abs(v) < 1e-12 else v:+.4g}</td>" for v in shape)
+        cells = "".join(f"<td>{_noise_free(v, 1.0):+.4g}</td>" for v in shape)
         rows.append(f"<tr><td>{i}</td>{freq}{cells}</tr>")
     poles = []
     for p, wn, z in zip(m.poles, m.wn_rad_s, m.zeta):
-        kind = "unstable" if p.real > 0 else ("oscillatory" if abs(p.imag) > 0 else "non-oscillatory")
-        poles.append(f"<tr><td>{p.real:+.5g} {p.imag:+.5g}j</td><td>{_cell(wn)}</td><td>{_cell(z, 4)}</td>"
+        re_, im_, z = (_noise_free(x, abs(p)) for x in (p.real, p.imag, z))
+        kind = "unstable" if re_ > 0 else ("non-oscillatory" if im_ == 0 else
+                                           "oscillatory, undamped" if re_ == 0 else "oscillatory")
+        poles.append(f"<tr><td>{re_:+.5g} {im_:+.5g}j</td><td>{_cell(wn)}</td><td>{_cell(z, 4)}</td>"
                      f"<td>{kind}</td></tr>")
     return (f"<table><caption>Undamped modes (shapes scaled to +1)</caption><tr><th>mode</th><th>rad/s</th>"
             f"<th>Hz</th>{head}</tr>{''.join(rows)}</table>"
