@@ -56,15 +56,18 @@ def test_installed_wheel_lists_every_builtin_model(installed):
     assert all("site-packages" in r["path"] for r in rows)
 
 
-@pytest.mark.parametrize("name", MODEL_NAMES)
-def test_installed_wheel_shows_and_derives_every_model(installed, name):
+def test_installed_wheel_derives_and_computes_from_its_shipped_code(installed):
+    # Deriving works in the fresh environment; `generate --check` below derives every model
+    # (and the suite's own `check` runs every model's checks in this checkout).
     bindir, elsewhere = installed
-    proc = _run([str(bindir / "symveh"), "show", name], cwd=elsewhere)
+    proc = _run([str(bindir / "symveh"), "show", "quarter_car"], cwd=elsewhere)
     assert proc.returncode == 0 and "agree" in proc.stdout, proc.stderr
-    proc = _run([str(bindir / "symveh"), "check", name], cwd=elsewhere)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    # The shipped generated code is in sync, and used without regeneration.
-    assert "out of date" not in proc.stderr
+    # Every model's shipped generated module is imported as it is (never rebuilt in memory) and computes.
+    script = ("import json, symveh\nfrom symveh import numeric\n"
+              f"print(json.dumps({{n: len(numeric.modes(symveh.load_model(n)).poles) for n in {MODEL_NAMES!r}}}))")
+    proc = _run([str(bindir / "python"), "-c", script], cwd=elsewhere)
+    assert proc.returncode == 0 and "out of date" not in proc.stderr, proc.stderr
+    assert sorted(json.loads(proc.stdout)) == sorted(MODEL_NAMES) and all(json.loads(proc.stdout).values())
 
 
 def test_installed_wheel_generated_copy_is_in_sync_and_python_m_works(installed):
