@@ -3,6 +3,10 @@
 Equations print in dotted notation (``z_s''`` in text, ``\\ddot{z}_{s}`` in
 LaTeX) through :mod:`sympy.physics.vector.printing`; in LaTeX and Markdown,
 multi-letter names are upright and units typeset as units (:mod:`symveh.typeset`).
+The text is laid out for a terminal by :mod:`symveh.text_layout`: long
+equations broken between terms, polynomials in descending powers of ``s``,
+matrices too wide for a line given entry by entry.  Every equation says whether
+it is as the model writes it or rearranged by the derivation.
 """
 
 from __future__ import annotations
@@ -10,6 +14,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.physics.vector.printing import vsprint
 
+from symveh import text_layout as tl
 from symveh.derivation import Derivation
 from symveh.report_breaks import rows as broken
 from symveh.typeset import escape_tex, tex, tex_unit
@@ -40,6 +45,43 @@ def _matrices(d: Derivation) -> list[tuple[str, str, sp.Matrix]]:
     ]
 
 
+def _labels(d: Derivation) -> dict[str, tuple[list[str], list[str]]]:
+    """Row and column names of each matrix of :func:`_matrices` (entries of a wide matrix are named by them)."""
+    m, ss = d.model, d.state_space
+    q = [c.name for c in m.coordinates]
+    w = [x.name for x in m.states]
+    u = [x.name for x in m.inputs]
+    x, y = list(ss.states), list(ss.outputs)
+    return {"M": (q, q), "C": (q, q), "K": (q, q), "B0": (q, u), "B1": (q, u), "Kw": (q, w), "E": (w, w),
+            "Gq": (w, q), "Gv": (w, q), "Gw": (w, w), "Hu": (w, u), "Hd": (w, u), "A": (x, x), "B": (x, u),
+            "C_out": (y, x), "D": (y, u)}
+
+
+#: A characteristic polynomial with more terms in its coefficients than this is described, not printed.
+CHARPOLY_MAX_TERMS = 120
+
+#: Where the equations shown come from (printed with them).
+AS_WRITTEN = "as written in the model; sympy orders the terms"
+REARRANGED = "rearranged by the derivation: expanded, every term on the left"
+
+
+def _charpoly_text(d: Derivation, width: int) -> list[str]:
+    """The characteristic polynomial det Z(s) in descending powers of s, or why it is not printed."""
+    from symveh.transfer_policy import tf_policy
+
+    head = "Characteristic polynomial det(M s^2 + C s + K)" + (" (with the internal states)" if d.linear.n_states else "")
+    if not tf_policy(d.linear).symbolic:
+        return tl.prose(f"{head}: not expanded at a numerically solved equilibrium (`symveh tf` gives its coefficients "
+                "at a parameter set).", width)
+    den = d.transfer.den
+    size = sum(len(sp.Add.make_args(c)) for c in den.coeffs())
+    if size > CHARPOLY_MAX_TERMS:
+        return tl.prose(f"{head}: degree {den.degree()} in s, {size} terms in its coefficients (too long to print; "
+                        f"`symveh tf {d.model.name} --input IN --output OUT --nested` gives the nested form).", width)
+    lines = tl.equation("det Z(s)", tl.poly_lines(den, width - 13), width=width)
+    return [f"{head}, descending powers of s (derived, expanded):", *lines]
+
+
 def _signals(d: Derivation) -> list[tuple[str, list[tuple[str, str, str]]]]:
     m = d.model
     internal = [("Internal states", [(w.name, w.unit, w.description) for w in m.states])] if m.states else []
@@ -64,9 +106,18 @@ def _tex_part(name: str) -> str:
     return rf"Q_{{{tex(sp.Symbol(name[2:]))}}}" if name.startswith("Q_") else name
 
 
-def show_text(d: Derivation) -> str:
-    """Plain-text report: parameters, both forms and their agreement, matrices."""
+def show_text(d: Derivation, width: int | None = None) -> str:
+    """Plain-text report: parameters, both forms and their agreement, matrices, the characteristic polynomial.
+
+    Parameters
+    ----------
+    d : Derivation
+    width : int, optional
+        Line width; the terminal's (:func:`symveh.text_layout.line_width`) when omitted.  Long
+        equations break between terms, a matrix too wide is given entry by entry; nothing is cut.
+    """
     m = d.model
+    width = tl.line_width() if width is None else width
     out = [f"{m.name}: {m.title}", "", "Parameters"]
     name_w = max([10, *(len(p.name) for p in m.params)])
     unit_w = max([10, *(len(p.unit) for p in m.params)])
@@ -74,29 +125,37 @@ def show_text(d: Derivation) -> str:
         out.append(f"  {p.name:<{name_w}} = {p.default:<12g} {p.unit:<{unit_w}} {p.constraint:<11} {p.description}")
     for title, rows in _signals(d):
         out += ["", title]
-        out += [f"  {n:<18} {u:<8} {desc}" for n, u, desc in rows]
-    out += ["", "Newton form (free-body equations as written)"]
+        for n, u, desc in rows:
+            out += tl.prose(f"  {n:<18} {u:<8} {desc}", width, indent=" " * 31)
+    out += ["", *tl.prose(f"Newton form: the free-body equations ({AS_WRITTEN})", width)]
     for eq in m.newton:
-        out.append(f"  [{eq.body}] {vsprint(eq.lhs)} = {vsprint(eq.rhs)}")
+        out += tl.equation(eq.lhs, eq.rhs, width=width, label=f"[{eq.body}]")
     if m.first_order:
-        out += ["", "First-order equations of the internal states (common to both forms)"]
-        out += [f"  [{eq.element}] {vsprint(eq.lhs)} = {vsprint(eq.rhs)}" for eq in m.first_order]
-    out += ["", "Lagrange form"]
-    out += [f"  {name} = {vsprint(expr)}" for name, expr in _lagrange_parts(d)]
+        out += ["", *tl.prose(f"First-order equations of the internal states, common to both forms ({AS_WRITTEN})",
+                              width)]
+        for eq in m.first_order:
+            out += tl.equation(eq.lhs, eq.rhs, width=width, label=f"[{eq.element}]")
+    out += ["", *tl.prose(f"Lagrange form: T, V, D and the generalized forces Q ({AS_WRITTEN})", width)]
+    for name, expr in _lagrange_parts(d):
+        out += tl.equation(name, expr, width=width)
+    out += ["", *tl.prose(f"Lagrange equations d/dt dT/dq' - dT/dq + dV/dq + dD/dq' - Q = 0 ({REARRANGED})", width)]
     for q, r in zip(m.coordinates, d.lagrange.residuals):
-        out.append(f"  [{q.name}] {vsprint(r)} = 0")
-    out += ["", f"Agreement: {d.agreement.describe()}", ""]
+        out += tl.zero_equation(f"[{q.name}]", r, width=width)
+    out += ["", *tl.prose(f"Agreement: {d.agreement.describe()}", width), ""]
     point = ", ".join(f"{k} = {v}" for k, v in d.linear.operating_point.items())
-    out.append(f"Linear model about the static equilibrium ({point}); exact: {d.linear.exact}")
+    out += tl.prose(f"Linear model about the static equilibrium ({point}); exact: {d.linear.exact}", width)
     if d.linear.numeric_equilibrium:
         from symveh.numeric.loader import load_generated
 
         rest = load_generated(m).static_equilibrium()
         at = ", ".join(f"{q.name} = {v:.6g}" for q, v in zip((*m.coordinates, *m.states), rest))
-        out.append("  The equilibrium is solved numerically for each parameter set (generated static_equilibrium); "
-                   f"at the defaults {at}.")
+        out += tl.prose("  The equilibrium is solved numerically for each parameter set (generated static_equilibrium); "
+                        f"at the defaults {at}.", width, indent="  ")
+    labels = _labels(d)
     for name, what, matrix in _matrices(d):
-        out += ["", f"{name} ({what}):", sp.pretty(matrix, use_unicode=False)]
+        rows, cols = labels.get(name, (None, None))
+        out += ["", f"{name} ({what}):", *tl.matrix_lines(name.replace("_out", ""), matrix, rows, cols, width)]
+    out += ["", *_charpoly_text(d, width)]
     return "\n".join(out) + "\n"
 
 

@@ -166,17 +166,21 @@ def nested_form(lin: LinearModel, model: Model) -> NestedForm:
 
 def describe(nf: NestedForm, input: str, output: str) -> tuple[list[str], dict]:
     """Text lines and a JSON-ready dict of the nested form of ``output/input`` (the ``tf --nested`` view)."""
+    from symveh import text_layout as tl
+
     G = nf.transfer(input, output)
-    lines = [f"{output}/{input} of {nf.model.name}, nested (exact; the coordinates {', '.join(nf.leaves)} "
-             f"eliminated through their own impedances z_j):"]
-    lines += [f"  Z[{name},{name}](s) = {expr}" for name, expr in nf.z.items()]
+    width = tl.line_width()
+    lines = tl.prose(f"{output}/{input} of {nf.model.name}, nested (exact; the coordinates {', '.join(nf.leaves)} "
+                     f"eliminated through their own impedances z_j):", width)
+    for name, expr in nf.z.items():
+        lines += tl.equation(f"Z[{name},{name}](s)", tl.poly_lines(sp.Poly(expr, s), width - 20), width=width)
     lines.append(f"  S(s) = Z_bb - sum_j Z_bj Z_jb / z_j over ({', '.join(nf.core)}):")
     for a, row in enumerate(nf.core):
         for b, col in enumerate(nf.core):
             if nf.S[a, b] != 0 and b >= a:
-                lines.append(f"    S[{row},{col}] = {nf.S[a, b]}")
+                lines += tl.equation(f"S[{row},{col}]", nf.S[a, b], indent="    ", width=width)
     lines.append(f"  det Z = {' * '.join(f'Z[{name},{name}]' for name in nf.z)} * det S")
-    lines.append(f"  {output}/{input} = {G}")
+    lines += tl.equation(f"{output}/{input}", G, width=width)
     lines.append(f"  ({sp.count_ops(G)} operations; the expanded form is given by `symveh tf` without --nested)")
     data = {
         "leaves": list(nf.leaves), "core": list(nf.core),

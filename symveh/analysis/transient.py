@@ -28,6 +28,11 @@ class TransientMeasures:
         First time ``y`` reaches 50 % of the final value [s].
     rise_time : float
         From 10 % to 90 % of the final value (first crossings) [s].
+    rise_time_0_100 : float
+        From the start of the input to the first time ``y`` reaches the final
+        value (0 to 100 %, the rise time of underdamped responses) [s]; ``nan``
+        when ``y`` never passes it (an overdamped or critically damped
+        response only approaches it), and ``note`` says so.
     response_time : float
         First time ``y`` reaches ``1 - 1/e`` (63.2 %) of the final value [s].
     peak_time : float
@@ -52,6 +57,7 @@ class TransientMeasures:
     final_value: float
     delay_time: float
     rise_time: float
+    rise_time_0_100: float
     response_time: float
     peak_time: float
     peak: float
@@ -94,7 +100,7 @@ def _settling(t: np.ndarray, y: np.ndarray, target: float, band: float) -> float
 
 def transient_measures(t: np.ndarray, y: np.ndarray, final_value: float | None = None, t0: float = 0.0,
                        initial_value: float = 0.0) -> TransientMeasures:
-    """Delay, rise, response, peak and settling times and overshoot of a step response.
+    """Delay, rise (10-90 % and 0-100 %), response, peak and settling times and overshoot of a step response.
 
     Parameters
     ----------
@@ -125,12 +131,12 @@ def transient_measures(t: np.ndarray, y: np.ndarray, final_value: float | None =
         raise SymvehError("transient measures need one response: 1-D t and y of the same length (two samples or more).")
     if not (np.all(np.isfinite(y)) and np.isfinite(t0) and (final_value is None or np.isfinite(final_value))):
         nan = np.nan
-        return TransientMeasures(nan, nan, nan, nan, nan, nan, nan, nan, nan,
+        return TransientMeasures(nan, nan, nan, nan, nan, nan, nan, nan, nan, nan,
                                  note="the response or its final value is not finite: no measures")
     keep = t >= t0
     if np.count_nonzero(keep) < 2:
         nan = np.nan
-        return TransientMeasures(nan, nan, nan, nan, nan, nan, nan, nan, nan,
+        return TransientMeasures(nan, nan, nan, nan, nan, nan, nan, nan, nan, nan,
                                  note=f"the input starts at {t0:g} s, after the last sample: nothing to measure")
     t, y = t[keep] - t0, y[keep] - initial_value
     final = float(y[-1]) if final_value is None else float(final_value) - initial_value
@@ -139,7 +145,7 @@ def transient_measures(t: np.ndarray, y: np.ndarray, final_value: float | None =
     # A simulation's rounding reaches about 1e-12 of its peak; a final change below 1e-9 of it is noise.
     if abs(final) <= 1e-9 * abs(peak) or peak == 0:
         band = abs(peak)
-        return TransientMeasures(initial_value, np.nan, np.nan, np.nan, peak_time, peak + initial_value, np.nan,
+        return TransientMeasures(initial_value, np.nan, np.nan, np.nan, np.nan, peak_time, peak + initial_value, np.nan,
                                  _settling(t, y, 0.0, 0.02 * band), _settling(t, y, 0.0, 0.05 * band),
                                  note="the step leaves this output where it started (final value 0 to within "
                                       "the noise floor of the computation): delay, rise, response time and "
@@ -147,16 +153,23 @@ def transient_measures(t: np.ndarray, y: np.ndarray, final_value: float | None =
     sign = np.sign(final)
     t10, t90 = _first_crossing(t, y, 0.1 * final, sign), _first_crossing(t, y, 0.9 * final, sign)
     over = abs(peak) - abs(final)
+    # Reaching the final value takes passing it: a monotone approach touches it only at rounding level.
+    passes = np.sign(peak) == sign and over > 1e-9 * abs(final)
+    t100 = _first_crossing(t, y, final, sign) if passes else np.nan
+    note = "" if passes else ("the response approaches its final value without passing it (no overshoot): "
+                              "the 0-100 % rise time is undefined")
     return TransientMeasures(
         final_value=final + initial_value,
         delay_time=_first_crossing(t, y, 0.5 * final, sign),
         rise_time=t90 - t10,
+        rise_time_0_100=t100,
         response_time=_first_crossing(t, y, (1 - np.exp(-1)) * final, sign),
         peak_time=peak_time,
         peak=peak + initial_value,
         overshoot_percent=100 * over / abs(final) if over > 0 and np.sign(peak) == sign else 0.0,
         settling_time_2=_settling(t, y, final, 0.02 * abs(final)),
         settling_time_5=_settling(t, y, final, 0.05 * abs(final)),
+        note=note,
     )
 
 

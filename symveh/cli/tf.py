@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import re
+
 from symveh.cli.support import Parents, emit, load_model_arg
+
+#: What the symbolic polynomials are, printed with them.
+ORIGIN = ("exact, from det(M s^2 + C s + K) by Cramer's rule; descending powers of s, coefficients factored "
+          "where shorter")
 
 
 def cmd_tf(args) -> int:
     """Print one transfer function, symbolic and at a parameter set."""
-    import sympy as sp
-
     from symveh import numeric
     from symveh.derivation import derive
     from symveh.transfer_policy import tf_policy
@@ -21,42 +25,116 @@ def cmd_tf(args) -> int:
     num, den = numeric.tf_coefficients(model, args.input, args.output, values)
     data = {"model": model.name, "input": args.input, "output": args.output, "parameters": values,
             "num": num, "den": den}
+    symbolic = nested = None
     if args.nested:
         from symveh.nested import describe, nested_form
 
-        head, data["nested"] = describe(nested_form(d.linear, model), args.input, args.output)
+        nested = nested_form(d.linear, model)
+        head, data["nested"] = describe(nested, args.input, args.output)
     elif not tf_policy(d.linear).symbolic:
         # Symbolic polynomials at a numerically solved equilibrium are not expanded (see Derivation.transfer).
         data.update(num_symbolic=None, den_symbolic=None, operating_point="static equilibrium, solved numerically")
         head = [f"{args.output}/{args.input} of {model.name} at its static equilibrium (solved numerically; "
                 "coefficients from det(M s^2 + C s + K) evaluated there, no symbolic form):"]
     else:
-        num_sym, den_sym = d.transfer.get(args.input, args.output)
-        data.update(num_symbolic=str(num_sym.as_expr()), den_symbolic=str(den_sym.as_expr()))
-        head = [f"{args.output}/{args.input} of {model.name} (exact, from det(M s^2 + C s + K)):",
-                sp.pretty(num_sym.as_expr() / den_sym.as_expr(), use_unicode=False)]
-    text = "\n".join([
-        *head,
-        "",
-        "at the parameters " + ", ".join(f"{k}={v:g}" for k, v in values.items()) + ":",
-        f"  num = {_poly_text(num)}",
-        f"  den = {_poly_text(den)}",
-    ])
-    emit(data, args.json, text)
+        symbolic = d.transfer.get(args.input, args.output)
+        data.update(num_symbolic=str(symbolic[0].as_expr()), den_symbolic=str(symbolic[1].as_expr()))
+        head = _symbolic_text(args, model.name, *symbolic)
+    if args.json:
+        emit(data, True, "")
+        return 0
+    if args.format == "text":
+        emit(data, False, _text(head, values, num, den))
+    else:
+        emit(data, False, _typeset(args, model.name, values, num, den, symbolic, nested))
     return 0
 
 
-def _poly_text(coeffs: list[float]) -> str:
-    """``[1.0, 4.0, 400.0]`` -> ``1*s**2 + 4*s + 400`` (exact digits, highest power first)."""
+def _symbolic_text(args, model: str, num, den) -> list[str]:
+    from symveh import text_layout as tl
+
+    width = tl.line_width()
+    room = width - 9
+    return [*tl.prose(f"{args.output}/{args.input} of {model} ({ORIGIN}):", width),
+            f"  {args.output}/{args.input} = N(s)/D(s)",
+            *tl.equation("N(s)", tl.poly_lines(num, room), width=width),
+            *tl.equation("D(s)", tl.poly_lines(den, room), width=width)]
+
+
+def _text(head: list[str], values: dict, num: list[float], den: list[float]) -> str:
+    from symveh import text_layout as tl
+
+    width = tl.line_width()
+    settings = ", ".join(f"{k}={v:g}" for k, v in values.items())
+    return "\n".join([
+        *head,
+        "",
+        *tl.prose(f"at the parameters {settings}:", width),
+        *tl.equation("num", tl.number_poly_lines(num, width - 8), width=width),
+        *tl.equation("den", tl.number_poly_lines(den, width - 8), width=width),
+    ])
+
+
+def _tex_number(value: float) -> str:
+    """``2698500000.0`` -> ``2.6985 \\times 10^{9}`` (12 significant digits)."""
+    body = f"{value + 0.0:.12g}"
+    match = re.fullmatch(r"(-?[0-9.]+)e([+-])0*([0-9]+)", body)
+    if match:
+        mantissa, sign, exponent = match.groups()
+        body = rf"{mantissa} \times 10^{{{'-' if sign == '-' else ''}{exponent}}}"
+    return body
+
+
+def _tex_numbers(lhs: str, coeffs: list[float], per_row: int = 4) -> list[str]:
+    """``lhs &= ...`` rows of numeric coefficients, highest power first, ``per_row`` terms to a row."""
     degree = len(coeffs) - 1
     terms = []
     for i, c in enumerate(coeffs):
         power = degree - i
         if c == 0 and len(coeffs) > 1:
             continue
-        base = f"{c:.12g}"
-        terms.append(base if power == 0 else f"{base}*s" if power == 1 else f"{base}*s**{power}")
-    return " + ".join(terms).replace("+ -", "- ") or "0"
+        s = "" if power == 0 else "s" if power == 1 else f"s^{{{power}}}"
+        terms.append(("-" if c < 0 else "+") + " " + _tex_number(abs(c)) + (rf"\, {s}" if s else ""))
+    if not terms:
+        return [f"{lhs} &= 0"]
+    terms[0] = terms[0][2:] if terms[0].startswith("+") else "-" + terms[0][2:]
+    rows = [" ".join(terms[k:k + per_row]) for k in range(0, len(terms), per_row)]
+    return [f"{lhs} &= {rows[0]}", *(rf"&\quad {row}" for row in rows[1:])]
+
+
+def _typeset(args, model: str, values: dict, num: list[float], den: list[float], symbolic, nested) -> str:
+    """The transfer function as LaTeX (``align*``) or Markdown (``$$`` blocks)."""
+    from symveh import text_layout as tl
+    from symveh.report_breaks import aligned, poly_rows
+    from symveh.report_breaks import rows as broken
+    from symveh.typeset import escape_tex, tex_name
+
+    lhs = rf"\frac{{{tex_name(args.output)}}}{{{tex_name(args.input)}}}(s)"
+    blocks: list[list[str]] = []
+    if symbolic is not None:
+        intro = f"{args.output}/{args.input} of {model} ({ORIGIN})"
+        blocks.append([rf"{lhs} &= \frac{{N(s)}}{{\Delta(s)}}"])
+        blocks.append(poly_rows("N(s)", tl.coefficients(symbolic[0])))
+        blocks.append(poly_rows(r"\Delta(s)", tl.coefficients(symbolic[1])))
+    elif nested is not None:
+        intro = (f"{args.output}/{args.input} of {model}, nested (exact; the coordinates "
+                 f"{', '.join(nested.leaves)} eliminated through their own impedances)")
+        blocks.append(broken(lhs, nested.transfer(args.input, args.output)))
+    else:
+        intro = f"{args.output}/{args.input} of {model} at its static equilibrium (solved numerically; no symbolic form)"
+    settings = ", ".join(f"{k} = {v:g}" for k, v in values.items())
+    numbers = [*_tex_numbers("N(s)", num), *_tex_numbers(r"\Delta(s)", den)]
+    if args.format == "latex":
+        out = [f"% {intro}", r"\begin{align*}", " \\\\\n".join(row for block in blocks for row in block),
+               r"\end{align*}", f"At the parameters {escape_tex(settings)}:", r"\begin{align*}",
+               " \\\\\n".join(numbers), r"\end{align*}"]
+        if not blocks:
+            out = out[:1] + out[4:]
+        return "\n".join(out)
+    out = [f"**{intro}**", ""]
+    out += [f"$${aligned(block)}$$" for block in blocks]
+    out += ["", f"At the parameters {settings}:", "", f"$${aligned(numbers)}$$"]
+    return "\n".join(out)
 
 
 def register(sub, parents: Parents) -> None:
@@ -68,4 +146,6 @@ def register(sub, parents: Parents) -> None:
     p.add_argument("--output", required=True, help="output name")
     p.add_argument("--nested", action="store_true",
                    help="the compact exact form: wheels eliminated through a Schur complement (see symveh.nested)")
+    p.add_argument("--format", choices=["text", "latex", "markdown"], default="text",
+                   help="plain text for a terminal (default), LaTeX or Markdown")
     p.set_defaults(func=cmd_tf)
