@@ -24,7 +24,8 @@ class Modes:
         Undamped natural frequencies, ascending.
     mode_shapes : numpy.ndarray, shape (modes, coordinates)
         One row per mode, in coordinate order, scaled so that the largest
-        component is +1.
+        component is +1; components below 1e-12 of it (rounding, not motion)
+        are exactly 0.
     poles : numpy.ndarray of complex
         Eigenvalues of A, ascending by natural frequency (then imaginary part).
     wn_rad_s, zeta : numpy.ndarray
@@ -47,6 +48,31 @@ class Modes:
     undamped_unstable: np.ndarray | None = None
     undamped_growth_rate: np.ndarray | None = None
 
+    def pole_kinds(self) -> tuple[list[str], list[bool]]:
+        """What each pole is, and whether it grows.
+
+        Returns
+        -------
+        kinds : list of str
+            ``"oscillatory"`` (a complex pair), ``"real"`` (non-oscillatory:
+            overdamped or first order) or ``"free"`` (zero to rounding: a
+            rigid-body or integrating mode that neither decays nor grows).
+        unstable : list of bool
+            Real part positive beyond rounding (``1e-9`` of the largest ``|p|``).
+        """
+        scale = float(np.max(np.abs(self.poles))) if len(self.poles) else 0.0
+        tol = 1e-9 * scale
+        kinds, unstable = [], []
+        for p in self.poles:
+            if abs(p) <= tol:
+                kinds.append("free")
+            elif abs(p.imag) <= 1e-9 * abs(p):
+                kinds.append("real")
+            else:
+                kinds.append("oscillatory")
+            unstable.append(bool(p.real > tol))
+        return kinds, unstable
+
     def to_json(self) -> dict:
         """The command line's JSON contract for ``symveh modes``."""
         def finite(values):
@@ -65,6 +91,8 @@ class Modes:
             "poles": [[float(p.real), float(p.imag)] for p in self.poles],
             "wn_rad_s": finite(self.wn_rad_s),
             "zeta": finite(self.zeta),
+            "pole_kind": self.pole_kinds()[0],
+            "pole_unstable": self.pole_kinds()[1],
         }
 
 
@@ -96,6 +124,8 @@ def modes(model: Model, params: Overrides | ParameterSet | None = None) -> Modes
     for row in shapes:
         big = row[np.argmax(np.abs(row))]
         row /= big
+        row[np.abs(row) < 1e-12] = 0.0   # rounding of a component that does not move (1e-18, not motion)
+    shapes += 0.0                        # and never -0
     poles = np.linalg.eigvals(A)
     pole_wn = np.abs(poles)
     idx = np.lexsort((poles.imag, pole_wn))
