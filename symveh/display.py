@@ -62,7 +62,7 @@ CHARPOLY_MAX_TERMS = 120
 
 #: Where the equations shown come from (printed with them).
 AS_WRITTEN = "as written in the model; sympy orders the terms"
-REARRANGED = "rearranged by the derivation: expanded, every term on the left"
+REARRANGED = "rearranged by the derivation: expanded, every term on one side"
 
 
 def _charpoly_text(d: Derivation, width: int) -> list[str]:
@@ -165,13 +165,14 @@ def show_latex(d: Derivation) -> str:
     out = [f"% {m.name}: {m.title}", r"\begin{tabular}{llll}", r"parameter & default & unit & description \\"]
     for p in m.params:
         out.append(rf"${tex(p.symbol)}$ & {p.default:g} & ${tex_unit(p.unit)}$ & {escape_tex(p.description)} \\")
-    out += [r"\end{tabular}", "", r"Newton form:", r"\begin{align*}"]
+    out += [r"\end{tabular}", "", f"Newton form: the free-body equations ({AS_WRITTEN}):", r"\begin{align*}"]
     out += [rf"{row} \\" for eq in m.newton for row in broken(tex(eq.lhs), eq.rhs)]
     if m.first_order:
-        out += [r"\end{align*}", r"First-order equations of the internal states:", r"\begin{align*}"]
+        out += [r"\end{align*}", f"First-order equations of the internal states ({AS_WRITTEN}):", r"\begin{align*}"]
         out += [rf"{row} \\" for eq in m.first_order for row in broken(tex(eq.lhs), eq.rhs)]
-    out += [r"\end{align*}", r"Lagrange form:", r"\begin{align*}"]
+    out += [r"\end{align*}", f"Lagrange form: T, V, D and the generalized forces ({AS_WRITTEN}):", r"\begin{align*}"]
     out += [rf"{row} \\" for name, expr in _lagrange_parts(d) for row in broken(_tex_part(name), expr)]
+    out += [r"\end{align*}", f"Lagrange equations ({REARRANGED}):", r"\begin{align*}"]
     out += [rf"{row} \\" for r in d.lagrange.residuals for row in broken("0", r)]
     out += [r"\end{align*}", f"Agreement: {escape_tex(d.agreement.describe())}", r"\begin{align*}"]
     out += [rf"{name.replace('_out', '')} &= {tex(matrix)} \\" for name, _, matrix in _matrices(d)]
@@ -186,13 +187,14 @@ def show_markdown(d: Derivation) -> str:
     out += [f"| ${tex(p.symbol)}$ | {p.default:g} | ${tex_unit(p.unit)}$ | {p.description} |" for p in m.params]
     for title, rows in _signals(d):
         out += ["", f"**{title}**: " + ", ".join(f"`{n}` ({desc})" for n, _, desc in rows)]
-    out += ["", "## Newton form", ""]
+    out += ["", "## Newton form", "", f"The free-body equations ({AS_WRITTEN}).", ""]
     out += [f"$${tex(eq.lhs)} = {tex(eq.rhs)}$$" for eq in m.newton]
     if m.first_order:
-        out += ["", "## First-order equations of the internal states", ""]
+        out += ["", "## First-order equations of the internal states", "", f"({AS_WRITTEN})", ""]
         out += [f"$${tex(eq.lhs)} = {tex(eq.rhs)}$$" for eq in m.first_order]
-    out += ["", "## Lagrange form", ""]
+    out += ["", "## Lagrange form", "", f"T, V, D and the generalized forces ({AS_WRITTEN}):", ""]
     out += [f"$${_tex_part(name)} = {tex(expr)}$$" for name, expr in _lagrange_parts(d)]
+    out += ["", f"The Lagrange equations ({REARRANGED}):", ""]
     out += [f"$${tex(r)} = 0$$" for r in d.lagrange.residuals]
     out += ["", f"**Agreement**: {d.agreement.describe()}", "", "## Matrices", ""]
     out += [f"$${name.replace('_out', '')} = {tex(matrix)}$$" for name, _, matrix in _matrices(d)]
