@@ -70,7 +70,11 @@ def _charpoly_text(d: Derivation, width: int) -> list[str]:
     from symveh.transfer_policy import tf_policy
 
     head = "Characteristic polynomial det(M s^2 + C s + K)" + (" (with the internal states)" if d.linear.n_states else "")
-    if not tf_policy(d.linear).symbolic:
+    policy = tf_policy(d.linear)
+    if policy.nested_report:  # large: not expanded here (seconds of work, thousands of terms)
+        return tl.prose(f"{head}: not expanded for a model this large; `symveh tf {d.model.name} --input IN "
+                        "--output OUT --nested` gives it in nested form.", width)
+    if not policy.symbolic:
         return tl.prose(f"{head}: not expanded at a numerically solved equilibrium (`symveh tf` gives its coefficients "
                 "at a parameter set).", width)
     den = d.transfer.den
@@ -162,7 +166,7 @@ def show_text(d: Derivation, width: int | None = None) -> str:
 def show_latex(d: Derivation) -> str:
     """LaTeX fragment (an ``align*`` per section) for a report or a notebook; long equations broken between terms."""
     m = d.model
-    out = [f"% {m.name}: {m.title}", r"\begin{tabular}{llll}", r"parameter & default & unit & description \\"]
+    out = [f"% {m.name}: {m.title}", r"\begin{tabular}{lllp{0.45\linewidth}}", r"parameter & default & unit & description \\"]
     for p in m.params:
         out.append(rf"${tex(p.symbol)}$ & {p.default:g} & ${tex_unit(p.unit)}$ & {escape_tex(p.description)} \\")
     out += [r"\end{tabular}", "", f"Newton form: the free-body equations ({AS_WRITTEN}):", r"\begin{align*}"]

@@ -345,7 +345,7 @@ def poly_lines(poly: sp.Poly | sp.Expr, room: int, var: sp.Symbol | None = None)
         elif not power:
             lines = layout(body, room - 2)
         else:
-            inner = layout(body, room - 4 - len(power))
+            inner = layout(body, room - 6 - len(power))   # sign, parentheses, *s**k
             lines = _wrap("(", inner, f")*{power}") if isinstance(body, sp.Add) else \
                 [*inner[:-1], f"{inner[-1]}*{power}"]
         pieces.append(_wrap(f"{sign} ", lines, ""))

@@ -26,10 +26,11 @@ def _parse(lines: list[str]) -> sp.Expr:
 def _same(a: sp.Expr, b: sp.Expr) -> bool:
     """Equal at random points (by symbol name, as the text has no assumptions)."""
     names = sorted({x.name for x in a.free_symbols | b.free_symbols})
+    fa = sp.lambdify([sp.Symbol(n) for n in names], a.subs({x: sp.Symbol(x.name) for x in a.free_symbols}))
+    fb = sp.lambdify([sp.Symbol(n) for n in names], b.subs({x: sp.Symbol(x.name) for x in b.free_symbols}))
     for _ in range(3):
-        point = {n: random.uniform(0.5, 2.0) for n in names}
-        va = complex(a.subs({x: point[x.name] for x in a.free_symbols}))
-        vb = complex(b.subs({x: point[x.name] for x in b.free_symbols}))
+        point = [random.uniform(0.5, 2.0) for _ in names]
+        va, vb = complex(fa(*point)), complex(fb(*point))
         if not np.isclose(va, vb, rtol=1e-10):
             return False
     return True
@@ -195,3 +196,27 @@ def test_simulate_reports_rise_time_0_100(cli):
     zeta, wn = 0.1, 20.0
     expected = (np.pi - np.arctan(np.sqrt(1 - zeta**2) / zeta)) / (wn * np.sqrt(1 - zeta**2))
     assert tr["rise_time_0_100"] == pytest.approx(expected, abs=1e-5)
+
+
+def test_tf_and_modes_latex_compile_without_overfull_boxes(cli, tmp_path):
+    import re
+    import shutil
+    import subprocess
+
+    if shutil.which("pdflatex") is None:
+        pytest.skip("pdflatex is not installed: the LaTeX of tf and modes is checked structurally only")
+    parts = []
+    for args in (("tf", "quarter_car", "--input", "z_r", "--output", "z_s"),
+                 ("tf", "half_car_4dof", "--input", "y_f", "--output", "z"),
+                 ("modes", "full_car"), ("modes", "bicycle")):
+        status, out, _ = cli(*args, "--format", "latex")
+        assert status == 0
+        parts.append(out)
+    (tmp_path / "t.tex").write_text("\\documentclass{article}\\usepackage{amsmath}\\begin{document}\n"
+                                    + "\n".join(parts) + "\n\\end{document}\n")
+    proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "t.tex"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    log = (tmp_path / "t.log").read_text(errors="replace")
+    assert proc.returncode == 0, log[-2000:]
+    widths = [float(w) for w in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide\)", log)]
+    assert all(w < 5 for w in widths), widths

@@ -75,13 +75,19 @@ def modes_typeset(name: str, result, fmt: str) -> str:
     kinds, unstable = result.pole_kinds()
     scale = float(np.max(np.abs(result.poles))) if len(result.poles) else 1.0
     mode_rows = []
+    wide = len(coords) > 4   # a column per coordinate would run off a printed page
     for wn, hz, shape, grow, f in zip(result.undamped_wn_rad_s, result.undamped_wn_hz, result.mode_shapes,
                                       result.undamped_growth_rate, free):
         if grow > 0:
-            freq, note = ("imaginary", "-"), f"negative stiffness: grows as e^({grow:.4g} t)"
+            rate = f"$e^{{{grow:.4g} t}}$" if fmt == "latex" else f"e^({grow:.4g} t)"
+            freq, note = ("imaginary", "-"), f"negative stiffness: grows as {rate}"
         else:
             freq, note = (f"{0.0 if f else wn:.6g}", f"{0.0 if f else hz:.5g}"), "free (rigid-body)" if f else ""
-        mode_rows.append([*freq, *(_shape(v) for v in shape), note])
+        if wide:  # one cell per mode: "z +1, theta +0.19, ..." wraps inside the page
+            cells = [", ".join(f"${c}$ {_shape(v)}" for c, v in zip(coords, shape))]
+        else:
+            cells = [_shape(v) for v in shape]
+        mode_rows.append([*freq, *cells, note])
     pole_rows = []
     for p, wn, z, kind, grows in zip(result.poles, result.wn_rad_s, result.zeta, kinds, unstable):
         re, im = _clean(p.real, scale), _clean(p.imag, scale)
@@ -90,27 +96,36 @@ def modes_typeset(name: str, result, fmt: str) -> str:
         osc = kind == "oscillatory"
         pole_rows.append([f"{re:+.6g} {im:+.6g}j", f"{wn:.6g}" if osc else "-", f"{_clean(z, 1.0):.4g}" if osc else "-",
                           what])
-    mode_head = ["omega_n [rad/s]", "f_n [Hz]", *result.coordinates, "note"]
+    mode_head = ["omega_n [rad/s]", "f_n [Hz]", *(["shape"] if wide else result.coordinates), "note"]
     pole_head = ["pole", "omega_n [rad/s]", "zeta", "kind"]
     if fmt == "markdown":
         def table(head, rows):
             return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head), *("| " + " | ".join(r) + " |" for r in rows)]
 
-        mode_head[2:2 + len(coords)] = [f"${c}$" for c in coords]
+        if not wide:
+            mode_head[2:2 + len(coords)] = [f"${c}$" for c in coords]
         return "\n".join([f"**Undamped modes of {name}** ($K v = \\omega^2 M v$; shapes with the largest component +1)",
                           "", *table(mode_head, mode_rows), "", "**Poles** (eigenvalues of $A$)", "",
                           *table(pole_head, pole_rows)])
 
-    def tabular(head, rows):
-        return [r"\begin{tabular}{" + "l" * len(head) + "}", " & ".join(head) + r" \\ \hline",
-                *(" & ".join(escape_tex(c) for c in r) + r" \\" for r in rows), r"\end{tabular}"]
+    def tabular(head, rows, paragraphs):
+        # The last columns (a shape list, a note) are paragraphs, so long ones wrap inside the page.
+        spec = "l" * (len(head) - len(paragraphs)) + "".join(rf"p{{{w}\linewidth}}" for w in paragraphs)
+        return [r"\begin{tabular}{" + spec + "}", " & ".join(head) + r" \\ \hline",
+                *(" & ".join(_tex_note(c, escape_tex) for c in r) + r" \\" for r in rows), r"\end{tabular}"]
 
-    mode_head = [r"$\omega_n$ [rad/s]", r"$f_n$ [Hz]", *(f"${c}$" for c in coords), "note"]
+    mode_head = [r"$\omega_n$ [rad/s]", r"$f_n$ [Hz]", *(["shape"] if wide else (f"${c}$" for c in coords)), "note"]
     pole_head = ["pole", r"$\omega_n$ [rad/s]", r"$\zeta$", "kind"]
     return "\n".join([f"% undamped modes and poles of {name}",
                       r"Undamped modes ($K v = \omega^2 M v$; shapes with the largest component $+1$):", "",
-                      *tabular(mode_head, mode_rows), "", r"Poles (eigenvalues of $A$):", "",
-                      *tabular(pole_head, pole_rows)])
+                      *tabular(mode_head, mode_rows, (0.43, 0.15) if wide else (0.25,)), "",
+                      r"Poles (eigenvalues of $A$):", "", *tabular(pole_head, pole_rows, (0.3,))])
+
+
+def _tex_note(note: str, escape) -> str:
+    """A note with inline math (``$e^{...}$``) kept as math, the rest escaped."""
+    parts = note.split("$")
+    return "".join(f"${part}$" if k % 2 else escape(part) for k, part in enumerate(parts))
 
 
 def cmd_modes(args) -> int:

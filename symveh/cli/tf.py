@@ -10,6 +10,9 @@ from symveh.cli.support import Parents, emit, load_model_arg
 ORIGIN = ("exact, from det(M s^2 + C s + K) by Cramer's rule; descending powers of s, coefficients factored "
           "where shorter")
 
+#: Visible characters of a LaTeX row: the report's line, less a margin for wide letters (subscripted names).
+TEX_ROOM = 50
+
 
 def cmd_tf(args) -> int:
     """Print one transfer function, symbolic and at a parameter set."""
@@ -34,8 +37,10 @@ def cmd_tf(args) -> int:
     elif not tf_policy(d.linear).symbolic:
         # Symbolic polynomials at a numerically solved equilibrium are not expanded (see Derivation.transfer).
         data.update(num_symbolic=None, den_symbolic=None, operating_point="static equilibrium, solved numerically")
-        head = [f"{args.output}/{args.input} of {model.name} at its static equilibrium (solved numerically; "
-                "coefficients from det(M s^2 + C s + K) evaluated there, no symbolic form):"]
+        from symveh import text_layout as tl
+
+        head = tl.prose(f"{args.output}/{args.input} of {model.name} at its static equilibrium (solved numerically; "
+                        "coefficients from det(M s^2 + C s + K) evaluated there, no symbolic form):", tl.line_width())
     else:
         symbolic = d.transfer.get(args.input, args.output)
         data.update(num_symbolic=str(symbolic[0].as_expr()), den_symbolic=str(symbolic[1].as_expr()))
@@ -85,8 +90,10 @@ def _tex_number(value: float) -> str:
     return body
 
 
-def _tex_numbers(lhs: str, coeffs: list[float], per_row: int = 4) -> list[str]:
-    """``lhs &= ...`` rows of numeric coefficients, highest power first, ``per_row`` terms to a row."""
+def _tex_numbers(lhs: str, coeffs: list[float]) -> list[str]:
+    """``lhs &= ...`` rows of numeric coefficients, highest power first, as many terms to a row as fit a line."""
+    from symveh.report_breaks import width
+
     degree = len(coeffs) - 1
     terms = []
     for i, c in enumerate(coeffs):
@@ -98,7 +105,12 @@ def _tex_numbers(lhs: str, coeffs: list[float], per_row: int = 4) -> list[str]:
     if not terms:
         return [f"{lhs} &= 0"]
     terms[0] = terms[0][2:] if terms[0].startswith("+") else "-" + terms[0][2:]
-    rows = [" ".join(terms[k:k + per_row]) for k in range(0, len(terms), per_row)]
+    rows = [terms[0]]
+    for term in terms[1:]:
+        if width(rows[-1] + term) + 2 * (rows[-1] + term).count(r"\times") > TEX_ROOM:  # a times sign is wide
+            rows.append(term)
+        else:
+            rows[-1] += " " + term
     return [f"{lhs} &= {rows[0]}", *(rf"&\quad {row}" for row in rows[1:])]
 
 
@@ -114,8 +126,8 @@ def _typeset(args, model: str, values: dict, num: list[float], den: list[float],
     if symbolic is not None:
         intro = f"{args.output}/{args.input} of {model} ({ORIGIN})"
         blocks.append([rf"{lhs} &= \frac{{N(s)}}{{\Delta(s)}}"])
-        blocks.append(poly_rows("N(s)", tl.coefficients(symbolic[0])))
-        blocks.append(poly_rows(r"\Delta(s)", tl.coefficients(symbolic[1])))
+        blocks.append(poly_rows("N(s)", tl.coefficients(symbolic[0]), room=TEX_ROOM))
+        blocks.append(poly_rows(r"\Delta(s)", tl.coefficients(symbolic[1]), room=TEX_ROOM))
     elif nested is not None:
         intro = (f"{args.output}/{args.input} of {model}, nested (exact; the coordinates "
                  f"{', '.join(nested.leaves)} eliminated through their own impedances)")
