@@ -62,7 +62,7 @@ CHARPOLY_MAX_TERMS = 120
 
 #: Where the equations shown come from (printed with them).
 AS_WRITTEN = "as written in the model; sympy orders the terms"
-REARRANGED = "rearranged by the derivation: expanded, every term on one side"
+REARRANGED = "rearranged by the derivation: expanded, every term on one side, highest derivative first"
 
 
 def _charpoly_text(d: Derivation, width: int) -> list[str]:
@@ -143,8 +143,9 @@ def show_text(d: Derivation, width: int | None = None) -> str:
     for name, expr in _lagrange_parts(d):
         out += tl.equation(name, expr, width=width)
     out += ["", *tl.prose(f"Lagrange equations d/dt dT/dq' - dT/dq + dV/dq + dD/dq' - Q = 0 ({REARRANGED})", width)]
+    inputs = tuple(u.function for u in m.inputs)
     for q, r in zip(m.coordinates, d.lagrange.residuals):
-        out += tl.zero_equation(f"[{q.name}]", r, width=width)
+        out += tl.zero_equation(f"[{q.name}]", r, width=width, inputs=inputs)
     out += ["", *tl.prose(f"Agreement: {d.agreement.describe()}", width), ""]
     point = ", ".join(f"{k} = {v}" for k, v in d.linear.operating_point.items())
     out += tl.prose(f"Linear model about the static equilibrium ({point}); exact: {d.linear.exact}", width)

@@ -288,15 +288,34 @@ def equation(lhs: str | sp.Expr, rhs: str | sp.Expr | list[str], indent: str = "
     return [head + body[0], *(" " * pad + line for line in body[1:])]
 
 
-def zero_equation(label: str, expr: sp.Expr, indent: str = "  ", width: int | None = None) -> list[str]:
-    """``label expr = 0`` (a rearranged equation) as lines, ``= 0`` after the last term."""
+def zero_equation(label: str, expr: sp.Expr, indent: str = "  ", width: int | None = None,
+                  inputs: tuple = ()) -> list[str]:
+    """``label expr = 0`` (a rearranged equation) as lines, ``= 0`` after the last term.
+
+    The terms of a sum come in the order of a textbook equation of motion:
+    highest time derivative first (``m*x''``, then ``c*x'``, then ``k*x``),
+    the terms in the ``inputs`` (functions of time such as a road or a force) last.
+    """
     width = line_width() if width is None else width
     head = f"{indent}{label} " if label else indent
     pad = len(head) if len(head) <= width // 2 else len(indent) + 4
-    body = layout(expr, max(20, width - pad - 4))
+    room = max(20, width - pad - 4)
+    if isinstance(expr, sp.Add):
+        terms = sorted(expr.as_ordered_terms(), key=lambda term: -_derivative_order(term, inputs))
+        body = _sum_lines(terms, room)
+    else:
+        body = layout(expr, room)
     lines = [head + body[0], *(" " * pad + line for line in body[1:])]
     lines[-1] += " = 0"
     return lines
+
+
+def _derivative_order(term: sp.Expr, inputs: tuple) -> int:
+    """Highest time derivative in a term (0 for a coordinate itself), -1 for a term in an input only."""
+    if inputs and term.has(*inputs) and not any(f not in inputs for f in term.atoms(AppliedUndef)):
+        return -1
+    orders = [sum(n for _, n in d.variable_count) for d in term.atoms(sp.Derivative)]
+    return max(orders, default=0)
 
 
 def coefficients(poly: sp.Poly) -> list[tuple[int, sp.Expr]]:

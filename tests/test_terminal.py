@@ -108,6 +108,10 @@ def test_show_says_as_written_or_rearranged_and_has_no_continuation_marks(cli):
     assert "K[z, theta] = 2*a*k_sf - 2*b*k_sr" in out        # the 7x7 stiffness matrix, entry by entry
     status, out, _ = cli("show", "quarter_car")
     assert "det Z(s) = m_s*m_u*s**4\n" in out                 # characteristic polynomial, descending
+    # The rearranged Lagrange equations read like a textbook: m z'' first, the road terms last.
+    assert "[z_s] m_s*z_s'' + c_s*z_s' - c_s*z_u' + k_s*z_s - k_s*z_u = 0" in out
+    z_u = out[out.index("[z_u] m_u*z_u''"):]
+    assert z_u.index("c_t*z_u'") < z_u.index("k_t*z_u") < z_u.index("c_t*z_r'") < z_u.index("k_t*z_r = 0")
 
 
 def test_tf_text_descending_and_formats(cli):
