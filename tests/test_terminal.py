@@ -36,6 +36,12 @@ def _same(a: sp.Expr, b: sp.Expr) -> bool:
     return True
 
 
+@pytest.fixture(autouse=True)
+def _hundred_columns(monkeypatch):
+    """Text written to a pipe is laid out for 100 columns unless $COLUMNS says otherwise: pin it."""
+    monkeypatch.setenv("COLUMNS", "100")
+
+
 @pytest.fixture(scope="module")
 def full_car():
     return derive(load_model("full_car", ROOT))
@@ -158,6 +164,8 @@ def test_modes_marks_free_unstable_and_real_poles(cli):
     assert data["pole_kind"].count("free") == 2 and sum(data["pole_unstable"]) == 1
     status, out, _ = cli("modes", "smd", "--set", "c=100")       # overdamped: two real poles, no oscillation
     assert out.count("real: non-oscillatory") == 2
+    status, out, _ = cli("modes", "smd", "--set", "c=0")         # undamped: +-20j, zeta 0, no decay
+    assert out.count("undamped: oscillates without decay") == 2 and "-0 " not in out
 
 
 def test_an_unstable_oscillatory_pole_says_it_grows():
@@ -211,11 +219,16 @@ def test_tf_and_modes_latex_compile_without_overfull_boxes(cli, tmp_path):
         pytest.skip("pdflatex is not installed: the LaTeX of tf and modes is checked structurally only")
     parts = []
     for args in (("tf", "quarter_car", "--input", "z_r", "--output", "z_s"),
-                 ("tf", "half_car_4dof", "--input", "y_f", "--output", "z"),
+                 ("tf", "half_car", "--input", "y_f", "--output", "z"),
                  ("modes", "full_car"), ("modes", "bicycle")):
         status, out, _ = cli(*args, "--format", "latex")
         assert status == 0
         parts.append(out)
+    from symveh.cli.tf import _tex_numbers
+
+    rows = _tex_numbers(r"\Delta(s)", [1.80597148344e16 * 10.0**k for k in range(15)])   # degree 14, 12 digits
+    assert len(rows) > 3
+    parts.append("\\begin{align*}" + " \\\\\n".join(rows) + "\\end{align*}")
     (tmp_path / "t.tex").write_text("\\documentclass{article}\\usepackage{amsmath}\\begin{document}\n"
                                     + "\n".join(parts) + "\n\\end{document}\n")
     proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "t.tex"], cwd=tmp_path,

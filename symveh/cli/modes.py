@@ -28,7 +28,9 @@ def pole_text(p: complex, wn: float, zeta: float, kind: str, unstable: bool, sca
             return f"{value}   real, UNSTABLE: grows as e^({re:.4g} t), doubling every {np.log(2) / re:.4g} s"
         return f"{value}   real: non-oscillatory, decays with time constant {-1 / re:.4g} s"
     line = f"{value}   wn {wn:10.6g} rad/s   zeta {_clean(zeta, 1.0):8.4g}"
-    return line + (f"   UNSTABLE: oscillation grows as e^({re:.4g} t)" if unstable else "")
+    if unstable:
+        return line + f"   UNSTABLE: oscillation grows as e^({re:.4g} t)"
+    return line + ("   undamped: oscillates without decay" if re == 0 else "")
 
 
 def _mode_frequency(wn: float, hz: float, grow: float, free: bool) -> str:
