@@ -237,3 +237,34 @@ def test_tf_and_modes_latex_compile_without_overfull_boxes(cli, tmp_path):
     assert proc.returncode == 0, log[-2000:]
     widths = [float(w) for w in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide\)", log)]
     assert all(w < 5 for w in widths), widths
+
+
+def _plain(expr: sp.Expr) -> sp.Expr:
+    """Time derivatives and functions of time as plain symbols (``z_s''`` -> ``z_s__dd``), so text can be parsed."""
+    derivs = sorted(expr.atoms(sp.Derivative), key=lambda d: -sum(n for _, n in d.variable_count))
+    expr = expr.subs({d: sp.Symbol(f"{d.expr.func.__name__}__{sum(n for _, n in d.variable_count)}") for d in derivs})
+    expr = expr.subs({f: sp.Symbol(f.func.__name__) for f in expr.atoms(sp.core.function.AppliedUndef)})
+    return expr.subs({x: sp.Symbol(x.name) for x in expr.free_symbols})   # parsed text has no assumptions
+
+
+@pytest.mark.parametrize("name", ["quarter_car", "full_car", "full_car_nl"])
+def test_every_equation_laid_out_narrow_reads_back_the_same(name):
+    """Broken at 60 columns, each right side and Lagrange equation, joined again, is the same expression.
+
+    full_car_nl brings functions (one-sided powers), Piecewise dampers and relations; only its Newton
+    side is read back (its expanded Lagrange equations are large and add no new kind of term).
+    """
+    from symveh.laws import __dict__ as laws
+
+    model = load_model(name, ROOT)
+    names = {k: v for k, v in laws.items() if isinstance(v, type) and issubclass(v, sp.Function)}
+    newton = [eq.rhs for eq in model.newton]
+    residuals = [] if name == "full_car_nl" else list(derive(model).lagrange.residuals)
+    for expr in (newton[:1] if name == "full_car_nl" else newton) + residuals + [model.potential]:
+        plain = _plain(expr)
+        back = sp.sympify(" ".join(line.strip() for line in tl.layout(plain, 60)), locals=names)
+        assert back == plain
+    for r in residuals:   # reordered terms (highest derivative first) are still the same sum
+        lines = tl.zero_equation("", _plain(r), width=60)
+        joined = " ".join(line.strip() for line in lines).removesuffix(" = 0")
+        assert sp.sympify(joined) == _plain(r)
