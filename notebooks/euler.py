@@ -35,8 +35,9 @@
 import matplotlib.pyplot as plt
 import numpy as np
 import scipy.linalg
+from IPython.display import Math, display
 
-from symveh import load_model, numeric
+from symveh import derive, load_model, numeric
 from symveh.analysis.roads import Step
 from symveh.analysis.simulate import simulate_linear
 
@@ -80,6 +81,9 @@ def exact(A, B, u, dt, n):
 
 # %%
 smd = load_model("smd")
+display(derive(smd))  # the equation of motion, typeset
+display(Math(r"x_{k+1} = x_k + \Delta t\,(A x_k + B u_k), \qquad \text{stable while } |1 + \lambda \Delta t| \le 1 "
+             r"\iff \Delta t \le -\frac{2\,\mathrm{Re}\,\lambda}{|\lambda|^2} \text{ for every pole } \lambda"))
 p = smd.defaults
 m, c, k, F = p["m"], p["c"], p["k"], 1.0
 dt, t_end = 1e-3, 2.0
