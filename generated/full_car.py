@@ -1,8 +1,8 @@
 # symveh-generated: written by `symveh generate` from full_car.py; do not edit by hand.
-# model-sha256: c9ad3f09a99522eda7bf1751cdfa11f76f9ebaab450df45d4eaa9c66b7315f47
+# model-sha256: 6850380e082c7b7a43395d763a7b20a1300de5c4864eb8b21a1b4d160ce906b0
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 9ab5940b2b92059555dbf4da7ba5c76e260fd566bec45ddc8f3488354769f25a
+# body-sha256: 6534b6c30cd11f312385637e5d2e5c93f762a595bca64fffece915154bf8249c
 """Generated numeric code for the model 'full_car': Full car 7-DOF ride model: heave, pitch, roll and four wheels.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -12,16 +12,16 @@ and every matrix comes back with its axes last, shape (..., rows, cols).
 import numpy
 
 MODEL = 'full_car'
-PARAMETERS = ('m_s', 'I_roll', 'I_pitch', 'm_u', 'k_sf', 'k_sr', 'c_s', 'k_t', 'c_t', 'a', 'b', 'track', 'x_d', 'y_d')
-UNITS = {'m_s': 'kg', 'I_roll': 'kg*m**2', 'I_pitch': 'kg*m**2', 'm_u': 'kg', 'k_sf': 'N/m', 'k_sr': 'N/m', 'c_s': 'N*s/m', 'k_t': 'N/m', 'c_t': 'N*s/m', 'a': 'm', 'b': 'm', 'track': 'm', 'x_d': 'm', 'y_d': 'm'}
-DEFAULTS = {'m_s': 1500.0, 'I_roll': 460.0, 'I_pitch': 2160.0, 'm_u': 59.0, 'k_sf': 35000.0, 'k_sr': 38000.0, 'c_s': 1000.0, 'k_t': 190000.0, 'c_t': 10.0, 'a': 1.4, 'b': 1.7, 'track': 3.0, 'x_d': 0.3, 'y_d': 0.4}
+PARAMETERS = ('m_s', 'I_roll', 'I_pitch', 'm_u', 'k_sf', 'k_sr', 'c_s', 'k_t', 'c_t', 'a', 'b', 'track', 'x_d', 'y_d', 'k_arb_f', 'k_arb_r')
+UNITS = {'m_s': 'kg', 'I_roll': 'kg*m**2', 'I_pitch': 'kg*m**2', 'm_u': 'kg', 'k_sf': 'N/m', 'k_sr': 'N/m', 'c_s': 'N*s/m', 'k_t': 'N/m', 'c_t': 'N*s/m', 'a': 'm', 'b': 'm', 'track': 'm', 'x_d': 'm', 'y_d': 'm', 'k_arb_f': 'N/m', 'k_arb_r': 'N/m'}
+DEFAULTS = {'m_s': 1500.0, 'I_roll': 460.0, 'I_pitch': 2160.0, 'm_u': 59.0, 'k_sf': 35000.0, 'k_sr': 38000.0, 'c_s': 1000.0, 'k_t': 190000.0, 'c_t': 10.0, 'a': 1.4, 'b': 1.7, 'track': 3.0, 'x_d': 0.3, 'y_d': 0.4, 'k_arb_f': 0.0, 'k_arb_r': 0.0}
 COORDINATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr')
 INPUTS = ('r_fl', 'r_fr', 'r_rl', 'r_rr', 'u_fl', 'u_fr', 'u_rl', 'u_rr')
 OUTPUTS = ('z', 'theta', 'phi', 'travel_fl', 'tyre_fl', 'travel_fr', 'tyre_fr', 'travel_rl', 'tyre_rl', 'travel_rr', 'tyre_rr', 'body_acceleration', 'seat_acceleration')
 INTERNAL_STATES = ()
 STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'p_z_fl', 'p_z_fr', 'p_z_rl', 'p_z_rr')
 NONLINEAR_STATES = ('z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr', 'z_dot', 'theta_dot', 'phi_dot', 'z_fl_dot', 'z_fr_dot', 'z_rl_dot', 'z_rr_dot')
-_Z_PATTERN = ((1, 1, 0, 1, 1, 1, 1), (1, 1, 0, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1), (1, 1, 1, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1))
+_Z_PATTERN = ((1, 1, 0, 1, 1, 1, 1), (1, 1, 0, 1, 1, 1, 1), (0, 0, 1, 1, 1, 1, 1), (1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 1, 1, 0, 0), (1, 1, 1, 0, 0, 1, 1), (1, 1, 1, 0, 0, 1, 1))
 _R_PATTERN = ((0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (0, 0, 0, 0, 1, 1, 1, 1), (1, 0, 0, 0, 1, 0, 0, 0), (0, 1, 0, 0, 0, 1, 0, 0), (0, 0, 1, 0, 0, 0, 1, 0), (0, 0, 0, 1, 0, 0, 0, 1))
 _C_PATTERN = ((1, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0), (1, 1, 1, 1, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0), (1, 1, 1, 0, 1, 0, 0), (0, 0, 0, 0, 1, 0, 0), (1, 1, 1, 0, 0, 1, 0), (0, 0, 0, 0, 0, 1, 0), (1, 1, 1, 0, 0, 0, 1), (0, 0, 0, 0, 0, 0, 1), (1, 0, 0, 0, 0, 0, 0), (1, 1, 1, 0, 0, 0, 0))
 _D_PATTERN = ((0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (1, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 1, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 1, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 1, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0), (0, 0, 0, 0, 0, 0, 0, 0))
@@ -35,7 +35,7 @@ OPERATING_POINT = 'closed form'
 class EquilibriumError(RuntimeError):
     """No static equilibrium the model can rest in, for some parameter set."""
 
-def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -68,6 +68,10 @@ def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -89,7 +93,9 @@ def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _M = numpy.zeros((49,) + shape)
     _M[0] = m_s
     _M[8] = I_pitch
@@ -102,7 +108,7 @@ def mass_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     return _M
 
 
-def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -135,6 +141,10 @@ def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -156,7 +166,9 @@ def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c1 = a*c_s
     _c2 = 2*_c1
     _c3 = b*c_s
@@ -212,7 +224,7 @@ def damping_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3
     return _C
 
 
-def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -245,6 +257,10 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -266,7 +282,9 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c7 = a**2
     _c10 = b**2
     _c14 = track**2
@@ -283,16 +301,26 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
     _c31 = a*k_sf
     _c32 = -_c31
     _c33 = b*k_sr
-    _c34 = _c14*k_sf
-    _c35 = (1/2)*_c34
-    _c36 = _c14*k_sr
-    _c37 = (1/2)*_c36
-    _c39 = _c16*k_sf
-    _c40 = -_c39
-    _c41 = _c16*k_sr
-    _c42 = -_c41
-    _c43 = k_sf + k_t
-    _c44 = k_sr + k_t
+    _c34 = (1/2)*k_arb_f
+    _c35 = _c14*_c34
+    _c36 = (1/2)*k_arb_r
+    _c37 = _c14*_c36
+    _c38 = _c14*k_sf
+    _c39 = (1/2)*_c38
+    _c40 = _c14*k_sr
+    _c41 = (1/2)*_c40
+    _c43 = _c34*track
+    _c44 = _c16*k_sf
+    _c45 = _c43 + _c44
+    _c46 = -_c45
+    _c47 = _c36*track
+    _c48 = _c16*k_sr
+    _c49 = _c47 + _c48
+    _c50 = -_c49
+    _c51 = _c34 + k_sf + k_t
+    _c52 = -_c34
+    _c53 = _c36 + k_sr + k_t
+    _c54 = -_c36
     _K = numpy.zeros((49,) + shape)
     numpy.add(_c20, _c21, out=_K[0:1])
     _K[1] = _c25
@@ -306,32 +334,36 @@ def stiffness_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf
     _K[11] = _c32
     _K[12] = _c33
     _K[13] = _c33
-    numpy.add(_c35, _c37, out=_K[16:17])
-    _K[17] = _c40
-    _K[18] = _c39
-    _K[19] = _c42
-    _K[20] = _c41
+    numpy.add(_c35 + _c37 + _c39, _c41, out=_K[16:17])
+    _K[17] = _c46
+    _K[18] = _c45
+    _K[19] = _c50
+    _K[20] = _c49
     _K[21] = _c26
     _K[22] = _c32
-    _K[23] = _c40
-    _K[24] = _c43
+    _K[23] = _c46
+    _K[24] = _c51
+    _K[25] = _c52
     _K[28] = _c26
     _K[29] = _c32
-    _K[30] = _c39
-    _K[32] = _c43
+    _K[30] = _c45
+    _K[31] = _c52
+    _K[32] = _c51
     _K[35] = _c27
     _K[36] = _c33
-    _K[37] = _c42
-    _K[40] = _c44
+    _K[37] = _c50
+    _K[40] = _c53
+    _K[41] = _c54
     _K[42] = _c27
     _K[43] = _c33
-    _K[44] = _c41
-    _K[48] = _c44
+    _K[44] = _c49
+    _K[47] = _c54
+    _K[48] = _c53
     _K = numpy.moveaxis(_K.reshape((7, 7) + shape), (0, 1), (-2, -1))
     return _K
 
 
-def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -364,6 +396,10 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -385,10 +421,12 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c16 = (1/2)*track
-    _c45 = -b
-    _c46 = -_c16
+    _c55 = -b
+    _c56 = -_c16
     _B0 = numpy.zeros((56,) + shape)
     _B0[4] = 1
     _B0[5] = 1
@@ -396,12 +434,12 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     _B0[7] = 1
     _B0[12] = a
     _B0[13] = a
-    _B0[14] = _c45
-    _B0[15] = _c45
+    _B0[14] = _c55
+    _B0[15] = _c55
     _B0[20] = _c16
-    _B0[21] = _c46
+    _B0[21] = _c56
     _B0[22] = _c16
-    _B0[23] = _c46
+    _B0[23] = _c56
     _B0[24] = k_t
     _B0[28] = -1
     _B0[33] = k_t
@@ -414,7 +452,7 @@ def input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     return _B0
 
 
-def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -447,6 +485,10 @@ def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -468,7 +510,9 @@ def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _B1 = numpy.zeros((56,) + shape)
     _B1[24] = c_t
     _B1[33] = c_t
@@ -478,7 +522,7 @@ def input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
     return _B1
 
 
-def state_coupling_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_coupling_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Coupling Kw of the internal states into the coordinates' equations.
 
     Parameters
@@ -511,6 +555,10 @@ def state_coupling_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0,
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -534,13 +582,15 @@ def state_coupling_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0,
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _Kw = numpy.zeros((0,) + shape)
     _Kw = numpy.moveaxis(_Kw.reshape((7, 0) + shape), (0, 1), (-2, -1))
     return _Kw
 
 
-def state_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Rate matrix E of the internal states' first-order equations.
 
     Parameters
@@ -573,6 +623,10 @@ def state_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -596,13 +650,15 @@ def state_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _E = numpy.zeros((0,) + shape)
     _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
     return _E
 
 
-def state_coordinate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_coordinate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Coordinate matrix Gq of the internal states' equations.
 
     Parameters
@@ -635,6 +691,10 @@ def state_coordinate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -658,13 +718,15 @@ def state_coordinate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _Gq = numpy.zeros((0,) + shape)
     _Gq = numpy.moveaxis(_Gq.reshape((0, 7) + shape), (0, 1), (-2, -1))
     return _Gq
 
 
-def state_velocity_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_velocity_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Velocity matrix Gv of the internal states' equations.
 
     Parameters
@@ -697,6 +759,10 @@ def state_velocity_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0,
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -720,13 +786,15 @@ def state_velocity_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0,
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _Gv = numpy.zeros((0,) + shape)
     _Gv = numpy.moveaxis(_Gv.reshape((0, 7) + shape), (0, 1), (-2, -1))
     return _Gv
 
 
-def state_self_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_self_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Matrix Gw of the internal states in their own equations.
 
     Parameters
@@ -759,6 +827,10 @@ def state_self_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -782,13 +854,15 @@ def state_self_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_s
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _Gw = numpy.zeros((0,) + shape)
     _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
     return _Gw
 
 
-def state_equation_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_equation_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Input matrix Hu of the internal states' equations.
 
     Parameters
@@ -821,6 +895,10 @@ def state_equation_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -844,13 +922,15 @@ def state_equation_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _Hu = numpy.zeros((0,) + shape)
     _Hu = numpy.moveaxis(_Hu.reshape((0, 8) + shape), (0, 1), (-2, -1))
     return _Hu
 
 
-def state_equation_input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_equation_input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Input-rate matrix Hd of the internal states' equations.
 
     Parameters
@@ -883,6 +963,10 @@ def state_equation_input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -906,13 +990,15 @@ def state_equation_input_rate_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _Hd = numpy.zeros((0,) + shape)
     _Hd = numpy.moveaxis(_Hd.reshape((0, 8) + shape), (0, 1), (-2, -1))
     return _Hd
 
 
-def internal_states_at_rest(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def internal_states_at_rest(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """The internal states at the static equilibrium (the linear model's operating point).
 
     Parameters
@@ -945,6 +1031,10 @@ def internal_states_at_rest(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -966,13 +1056,15 @@ def internal_states_at_rest(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _w = numpy.zeros((0,) + shape)
     _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
     return _w
 
 
-def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -1005,6 +1097,10 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -1026,7 +1122,9 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c0 = 4*c_s
     _c1 = a*c_s
     _c2 = 2*_c1
@@ -1055,44 +1153,52 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     _c30 = _c28 + _c29
     _c31 = a*k_sf
     _c33 = b*k_sr
-    _c34 = _c14*k_sf
-    _c36 = _c14*k_sr
-    _c39 = _c16*k_sf
-    _c41 = _c16*k_sr
-    _c43 = k_sf + k_t
-    _c44 = k_sr + k_t
-    _c47 = m_s**(-1.0)
-    _c50 = _c47*k_sf
-    _c51 = _c47*k_sr
-    _c54 = _c47*c_s
-    _c55 = I_pitch**(-1.0)
-    _c58 = _c31*_c55
-    _c59 = -_c33*_c55
-    _c62 = _c1*_c55
-    _c63 = _c3*_c55
-    _c64 = -_c63
-    _c65 = I_roll**(-1.0)
-    _c66 = (1/2)*_c65
-    _c68 = _c39*_c65
-    _c70 = _c41*_c65
-    _c72 = _c15*_c65
-    _c74 = _c17*_c65
-    _c75 = -_c74
-    _c76 = m_u**(-1.0)
-    _c77 = _c76*k_sf
-    _c78 = _c31*_c76
-    _c79 = _c16*_c77
-    _c80 = -_c43*_c76
-    _c81 = _c76*c_s
-    _c82 = _c1*_c76
-    _c83 = _c16*_c81
-    _c84 = -_c19*_c76
-    _c86 = -_c83
-    _c87 = _c76*k_sr
-    _c88 = -_c33*_c76
-    _c89 = _c16*_c87
-    _c90 = -_c44*_c76
-    _c91 = -_c3*_c76
+    _c34 = (1/2)*k_arb_f
+    _c36 = (1/2)*k_arb_r
+    _c38 = _c14*k_sf
+    _c40 = _c14*k_sr
+    _c57 = m_s**(-1.0)
+    _c60 = _c57*k_sf
+    _c61 = _c57*k_sr
+    _c64 = _c57*c_s
+    _c65 = I_pitch**(-1.0)
+    _c68 = _c31*_c65
+    _c69 = -_c33*_c65
+    _c72 = _c1*_c65
+    _c73 = _c3*_c65
+    _c74 = -_c73
+    _c75 = _c14*k_arb_f
+    _c76 = _c14*k_arb_r
+    _c77 = I_roll**(-1.0)
+    _c78 = (1/2)*_c77
+    _c80 = k_arb_f*track
+    _c81 = k_sf*track
+    _c82 = _c80 + _c81
+    _c83 = -_c82
+    _c86 = k_arb_r*track
+    _c87 = k_sr*track
+    _c88 = _c86 + _c87
+    _c89 = -_c88
+    _c92 = _c15*_c77
+    _c94 = _c17*_c77
+    _c95 = -_c94
+    _c96 = m_u**(-1.0)
+    _c97 = _c96*k_sf
+    _c98 = _c31*_c96
+    _c99 = (1/2)*_c96
+    _c101 = 2*k_t
+    _c102 = -_c99*(_c101 + _c20 + k_arb_f)
+    _c103 = _c34*_c96
+    _c104 = _c96*c_s
+    _c105 = _c1*_c96
+    _c106 = _c104*_c16
+    _c107 = -_c19*_c96
+    _c109 = -_c106
+    _c110 = _c96*k_sr
+    _c111 = -_c33*_c96
+    _c113 = -_c99*(_c101 + _c21 + k_arb_r)
+    _c114 = _c36*_c96
+    _c115 = -_c3*_c96
     _A = numpy.zeros((196,) + shape)
     _A[7] = 1
     _A[22] = 1
@@ -1101,77 +1207,81 @@ def state_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=350
     _A[67] = 1
     _A[82] = 1
     _A[97] = 1
-    numpy.multiply(-_c22, _c47, out=_A[98:99])
-    numpy.multiply(-_c25, _c47, out=_A[99:100])
-    _A[101] = _c50
-    _A[102] = _c50
-    _A[103] = _c51
-    _A[104] = _c51
-    numpy.multiply(-_c0, _c47, out=_A[105:106])
-    numpy.multiply(-_c47, _c5, out=_A[106:107])
-    _A[108] = _c54
-    _A[109] = _c54
-    _A[110] = _c54
-    _A[111] = _c54
-    numpy.multiply(-_c25, _c55, out=_A[112:113])
-    numpy.multiply(-_c30, _c55, out=_A[113:114])
-    _A[115] = _c58
-    _A[116] = _c58
-    _A[117] = _c59
-    _A[118] = _c59
-    numpy.multiply(-_c5, _c55, out=_A[119:120])
-    numpy.multiply(-_c12, _c55, out=_A[120:121])
-    _A[122] = _c62
-    _A[123] = _c62
-    _A[124] = _c64
-    _A[125] = _c64
-    numpy.multiply(-_c66, _c34 + _c36, out=_A[128:129])
-    _A[129] = _c68
-    numpy.negative(_c68, out=_A[130:131])
-    _A[131] = _c70
-    numpy.negative(_c70, out=_A[132:133])
-    numpy.negative(_c72, out=_A[135:136])
-    _A[136] = _c74
-    _A[137] = _c75
-    _A[138] = _c74
-    _A[139] = _c75
-    _A[140] = _c77
-    _A[141] = _c78
-    _A[142] = _c79
-    _A[143] = _c80
-    _A[147] = _c81
-    _A[148] = _c82
-    _A[149] = _c83
-    _A[150] = _c84
-    _A[154] = _c77
-    _A[155] = _c78
-    numpy.negative(_c79, out=_A[156:157])
-    _A[158] = _c80
-    _A[161] = _c81
-    _A[162] = _c82
-    _A[163] = _c86
-    _A[165] = _c84
-    _A[168] = _c87
-    _A[169] = _c88
-    _A[170] = _c89
-    _A[173] = _c90
-    _A[175] = _c81
-    _A[176] = _c91
-    _A[177] = _c83
-    _A[180] = _c84
-    _A[182] = _c87
-    _A[183] = _c88
-    numpy.negative(_c89, out=_A[184:185])
-    _A[188] = _c90
-    _A[189] = _c81
-    _A[190] = _c91
-    _A[191] = _c86
-    _A[195] = _c84
+    numpy.multiply(-_c22, _c57, out=_A[98:99])
+    numpy.multiply(-_c25, _c57, out=_A[99:100])
+    _A[101] = _c60
+    _A[102] = _c60
+    _A[103] = _c61
+    _A[104] = _c61
+    numpy.multiply(-_c0, _c57, out=_A[105:106])
+    numpy.multiply(-_c5, _c57, out=_A[106:107])
+    _A[108] = _c64
+    _A[109] = _c64
+    _A[110] = _c64
+    _A[111] = _c64
+    numpy.multiply(-_c25, _c65, out=_A[112:113])
+    numpy.multiply(-_c30, _c65, out=_A[113:114])
+    _A[115] = _c68
+    _A[116] = _c68
+    _A[117] = _c69
+    _A[118] = _c69
+    numpy.multiply(-_c5, _c65, out=_A[119:120])
+    numpy.multiply(-_c12, _c65, out=_A[120:121])
+    _A[122] = _c72
+    _A[123] = _c72
+    _A[124] = _c74
+    _A[125] = _c74
+    numpy.multiply(-_c78, _c38 + _c40 + _c75 + _c76, out=_A[128:129])
+    numpy.multiply(-_c78, _c83, out=_A[129:130])
+    numpy.multiply(-_c78, _c82, out=_A[130:131])
+    numpy.multiply(-_c78, _c89, out=_A[131:132])
+    numpy.multiply(-_c78, _c88, out=_A[132:133])
+    numpy.negative(_c92, out=_A[135:136])
+    _A[136] = _c94
+    _A[137] = _c95
+    _A[138] = _c94
+    _A[139] = _c95
+    _A[140] = _c97
+    _A[141] = _c98
+    numpy.multiply(-_c83, _c99, out=_A[142:143])
+    _A[143] = _c102
+    _A[144] = _c103
+    _A[147] = _c104
+    _A[148] = _c105
+    _A[149] = _c106
+    _A[150] = _c107
+    _A[154] = _c97
+    _A[155] = _c98
+    numpy.multiply(-_c82, _c99, out=_A[156:157])
+    _A[157] = _c103
+    _A[158] = _c102
+    _A[161] = _c104
+    _A[162] = _c105
+    _A[163] = _c109
+    _A[165] = _c107
+    _A[168] = _c110
+    _A[169] = _c111
+    numpy.multiply(-_c89, _c99, out=_A[170:171])
+    _A[173] = _c113
+    _A[174] = _c114
+    _A[175] = _c104
+    _A[176] = _c115
+    _A[177] = _c106
+    _A[180] = _c107
+    _A[182] = _c110
+    _A[183] = _c111
+    numpy.multiply(-_c88, _c99, out=_A[184:185])
+    _A[187] = _c114
+    _A[188] = _c113
+    _A[189] = _c104
+    _A[190] = _c115
+    _A[191] = _c109
+    _A[195] = _c107
     _A = numpy.moveaxis(_A.reshape((14, 14) + shape), (0, 1), (-2, -1))
     return _A
 
 
-def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -1204,6 +1314,10 @@ def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -1225,73 +1339,75 @@ def state_input_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c1 = a*c_s
     _c3 = b*c_s
     _c16 = (1/2)*track
-    _c47 = m_s**(-1.0)
-    _c54 = _c47*c_s
-    _c55 = I_pitch**(-1.0)
-    _c62 = _c1*_c55
-    _c63 = _c3*_c55
-    _c65 = I_roll**(-1.0)
-    _c76 = m_u**(-1.0)
-    _c81 = _c76*c_s
-    _c93 = _c76*c_t
-    _c94 = _c54*_c93
-    _c95 = _c62*_c93
-    _c96 = -_c63*_c93
-    _c97 = _c55*a
-    _c98 = -_c55*b
-    _c99 = _c16*_c65
-    _c100 = _c81*_c99*c_t
-    _c101 = -_c100
-    _c102 = -_c99
-    _c103 = c_s*c_t
-    _c104 = (-_c103 - c_t**2 + k_t*m_u)/m_u**2
-    _c105 = -_c76
+    _c57 = m_s**(-1.0)
+    _c64 = _c57*c_s
+    _c65 = I_pitch**(-1.0)
+    _c72 = _c1*_c65
+    _c73 = _c3*_c65
+    _c77 = I_roll**(-1.0)
+    _c96 = m_u**(-1.0)
+    _c104 = _c96*c_s
+    _c117 = _c96*c_t
+    _c118 = _c117*_c64
+    _c119 = _c117*_c72
+    _c120 = -_c117*_c73
+    _c121 = _c65*a
+    _c122 = -_c65*b
+    _c123 = _c16*_c77
+    _c124 = _c104*_c123*c_t
+    _c125 = -_c124
+    _c126 = -_c123
+    _c127 = c_s*c_t
+    _c128 = (-_c127 - c_t**2 + k_t*m_u)/m_u**2
+    _c129 = -_c96
     _B = numpy.zeros((112,) + shape)
-    _B[24] = _c93
-    _B[33] = _c93
-    _B[42] = _c93
-    _B[51] = _c93
-    _B[56] = _c94
-    _B[57] = _c94
-    _B[58] = _c94
-    _B[59] = _c94
-    _B[60] = _c47
-    _B[61] = _c47
-    _B[62] = _c47
-    _B[63] = _c47
-    _B[64] = _c95
-    _B[65] = _c95
-    _B[66] = _c96
-    _B[67] = _c96
-    _B[68] = _c97
-    _B[69] = _c97
-    _B[70] = _c98
-    _B[71] = _c98
-    _B[72] = _c100
-    _B[73] = _c101
-    _B[74] = _c100
-    _B[75] = _c101
-    _B[76] = _c99
-    _B[77] = _c102
-    _B[78] = _c99
-    _B[79] = _c102
-    _B[80] = _c104
-    _B[84] = _c105
-    _B[89] = _c104
-    _B[93] = _c105
-    _B[98] = _c104
-    _B[102] = _c105
-    _B[107] = _c104
-    _B[111] = _c105
+    _B[24] = _c117
+    _B[33] = _c117
+    _B[42] = _c117
+    _B[51] = _c117
+    _B[56] = _c118
+    _B[57] = _c118
+    _B[58] = _c118
+    _B[59] = _c118
+    _B[60] = _c57
+    _B[61] = _c57
+    _B[62] = _c57
+    _B[63] = _c57
+    _B[64] = _c119
+    _B[65] = _c119
+    _B[66] = _c120
+    _B[67] = _c120
+    _B[68] = _c121
+    _B[69] = _c121
+    _B[70] = _c122
+    _B[71] = _c122
+    _B[72] = _c124
+    _B[73] = _c125
+    _B[74] = _c124
+    _B[75] = _c125
+    _B[76] = _c123
+    _B[77] = _c126
+    _B[78] = _c123
+    _B[79] = _c126
+    _B[80] = _c128
+    _B[84] = _c129
+    _B[89] = _c128
+    _B[93] = _c129
+    _B[98] = _c128
+    _B[102] = _c129
+    _B[107] = _c128
+    _B[111] = _c129
     _B = numpy.moveaxis(_B.reshape((14, 8) + shape), (0, 1), (-2, -1))
     return _B
 
 
-def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -1324,6 +1440,10 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -1345,7 +1465,9 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c0 = 4*c_s
     _c1 = a*c_s
     _c2 = 2*_c1
@@ -1368,38 +1490,46 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
     _c25 = _c23 - _c24
     _c28 = _c20*_c7
     _c29 = _c10*_c21
-    _c34 = _c14*k_sf
-    _c36 = _c14*k_sr
-    _c45 = -b
-    _c46 = -_c16
-    _c47 = m_s**(-1.0)
-    _c50 = _c47*k_sf
-    _c51 = _c47*k_sr
-    _c54 = _c47*c_s
-    _c55 = I_pitch**(-1.0)
-    _c65 = I_roll**(-1.0)
-    _c66 = (1/2)*_c65
-    _c72 = _c15*_c65
-    _c107 = -_c25
-    _c109 = -_c5
-    _c111 = I_pitch*_c20
-    _c112 = I_pitch*_c21
-    _c113 = m_s*x_d
-    _c114 = _c113*_c23
-    _c115 = _c47*_c55
-    _c119 = I_pitch*m_s*track*y_d
-    _c120 = _c119*k_sf
-    _c121 = I_roll*_c111 + I_roll*_c114
-    _c122 = _c115*_c66
-    _c125 = _c119*k_sr
-    _c126 = I_roll*_c113*_c24
-    _c129 = _c113*_c2
-    _c133 = _c119*c_s
-    _c134 = I_pitch*I_roll
-    _c135 = _c134*_c8
-    _c136 = I_roll*_c129
-    _c137 = _c135 + _c136
-    _c140 = I_roll*_c113*_c4
+    _c38 = _c14*k_sf
+    _c40 = _c14*k_sr
+    _c55 = -b
+    _c56 = -_c16
+    _c57 = m_s**(-1.0)
+    _c60 = _c57*k_sf
+    _c61 = _c57*k_sr
+    _c64 = _c57*c_s
+    _c65 = I_pitch**(-1.0)
+    _c75 = _c14*k_arb_f
+    _c76 = _c14*k_arb_r
+    _c77 = I_roll**(-1.0)
+    _c78 = (1/2)*_c77
+    _c80 = k_arb_f*track
+    _c81 = k_sf*track
+    _c86 = k_arb_r*track
+    _c87 = k_sr*track
+    _c92 = _c15*_c77
+    _c131 = -_c25
+    _c133 = -_c5
+    _c135 = I_pitch*_c20
+    _c136 = I_pitch*_c21
+    _c137 = m_s*x_d
+    _c138 = _c137*_c23
+    _c139 = _c57*_c65
+    _c143 = I_pitch*m_s*y_d
+    _c144 = _c143*_c80
+    _c145 = _c143*_c81
+    _c146 = I_roll*_c135 + I_roll*_c138
+    _c147 = _c139*_c78
+    _c150 = I_roll*_c137*_c24
+    _c151 = _c143*_c86 + _c143*_c87
+    _c154 = _c137*_c2
+    _c158 = _c143*track
+    _c159 = _c158*c_s
+    _c160 = I_pitch*I_roll
+    _c161 = _c160*_c8
+    _c162 = I_roll*_c154
+    _c163 = _c161 + _c162
+    _c166 = I_roll*_c137*_c4
     _C = numpy.zeros((182,) + shape)
     _C[0] = 1
     _C[15] = 1
@@ -1411,50 +1541,50 @@ def output_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35
     _C[59] = 1
     _C[70] = 1
     _C[71] = a
-    _C[72] = _c46
+    _C[72] = _c56
     _C[74] = -1
     _C[88] = 1
     _C[98] = 1
-    _C[99] = _c45
+    _C[99] = _c55
     _C[100] = _c16
     _C[103] = -1
     _C[117] = 1
     _C[126] = 1
-    _C[127] = _c45
-    _C[128] = _c46
+    _C[127] = _c55
+    _C[128] = _c56
     _C[132] = -1
     _C[146] = 1
-    numpy.multiply(-_c22, _c47, out=_C[154:155])
-    numpy.multiply(_c107, _c47, out=_C[155:156])
-    _C[157] = _c50
-    _C[158] = _c50
-    _C[159] = _c51
-    _C[160] = _c51
-    numpy.multiply(-_c0, _c47, out=_C[161:162])
-    numpy.multiply(_c109, _c47, out=_C[162:163])
-    _C[164] = _c54
-    _C[165] = _c54
-    _C[166] = _c54
-    _C[167] = _c54
-    numpy.multiply(_c115, -_c111 - _c112 - _c114 + 2*b*k_sr*m_s*x_d, out=_C[168:169])
-    numpy.multiply(_c115, -I_pitch*_c23 + 2*I_pitch*b*k_sr - _c113*_c28 - _c113*_c29, out=_C[169:170])
-    numpy.multiply(_c66, -_c34*y_d - _c36*y_d, out=_C[170:171])
-    numpy.multiply(_c122, _c120 + _c121, out=_C[171:172])
-    numpy.multiply(_c122, -_c120 + _c121, out=_C[172:173])
-    numpy.multiply(_c122, I_roll*_c112 + _c125 - _c126, out=_C[173:174])
-    numpy.multiply(_c122, 2*I_pitch*I_roll*k_sr - _c125 - _c126, out=_C[174:175])
-    numpy.multiply(_c115, -I_pitch*_c0 - _c129 + 2*b*c_s*m_s*x_d, out=_C[175:176])
-    numpy.multiply(_c115, -I_pitch*_c2 + 2*I_pitch*b*c_s - _c11*_c113 - _c113*_c9, out=_C[176:177])
-    numpy.multiply(-_c72, y_d, out=_C[177:178])
-    numpy.multiply(_c122, _c133 + _c137, out=_C[178:179])
-    numpy.multiply(_c122, -_c133 + _c137, out=_C[179:180])
-    numpy.multiply(_c122, _c133 + _c135 - _c140, out=_C[180:181])
-    numpy.multiply(_c122, 2*I_pitch*I_roll*c_s - _c133 - _c140, out=_C[181:182])
+    numpy.multiply(-_c22, _c57, out=_C[154:155])
+    numpy.multiply(_c131, _c57, out=_C[155:156])
+    _C[157] = _c60
+    _C[158] = _c60
+    _C[159] = _c61
+    _C[160] = _c61
+    numpy.multiply(-_c0, _c57, out=_C[161:162])
+    numpy.multiply(_c133, _c57, out=_C[162:163])
+    _C[164] = _c64
+    _C[165] = _c64
+    _C[166] = _c64
+    _C[167] = _c64
+    numpy.multiply(_c139, -_c135 - _c136 - _c138 + 2*b*k_sr*m_s*x_d, out=_C[168:169])
+    numpy.multiply(_c139, -I_pitch*_c23 + 2*I_pitch*b*k_sr - _c137*_c28 - _c137*_c29, out=_C[169:170])
+    numpy.multiply(_c78, -_c38*y_d - _c40*y_d - _c75*y_d - _c76*y_d, out=_C[170:171])
+    numpy.multiply(_c147, _c144 + _c145 + _c146, out=_C[171:172])
+    numpy.multiply(_c147, -_c144 - _c145 + _c146, out=_C[172:173])
+    numpy.multiply(_c147, I_roll*_c136 - _c150 + _c151, out=_C[173:174])
+    numpy.multiply(_c147, 2*I_pitch*I_roll*k_sr - _c150 - _c151, out=_C[174:175])
+    numpy.multiply(_c139, -I_pitch*_c0 - _c154 + 2*b*c_s*m_s*x_d, out=_C[175:176])
+    numpy.multiply(_c139, -I_pitch*_c2 + 2*I_pitch*b*c_s - _c11*_c137 - _c137*_c9, out=_C[176:177])
+    numpy.multiply(-_c92, y_d, out=_C[177:178])
+    numpy.multiply(_c147, _c159 + _c163, out=_C[178:179])
+    numpy.multiply(_c147, -_c159 + _c163, out=_C[179:180])
+    numpy.multiply(_c147, _c159 + _c161 - _c166, out=_C[180:181])
+    numpy.multiply(_c147, 2*I_pitch*I_roll*c_s - _c159 - _c166, out=_C[181:182])
     _C = numpy.moveaxis(_C.reshape((13, 14) + shape), (0, 1), (-2, -1))
     return _C
 
 
-def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -1487,6 +1617,10 @@ def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -1508,63 +1642,66 @@ def feedthrough_matrix(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c1 = a*c_s
     _c2 = 2*_c1
     _c3 = b*c_s
     _c4 = 2*_c3
-    _c47 = m_s**(-1.0)
-    _c54 = _c47*c_s
-    _c55 = I_pitch**(-1.0)
-    _c65 = I_roll**(-1.0)
-    _c66 = (1/2)*_c65
-    _c76 = m_u**(-1.0)
-    _c93 = _c76*c_t
-    _c94 = _c54*_c93
-    _c103 = c_s*c_t
-    _c113 = m_s*x_d
-    _c115 = _c47*_c55
-    _c119 = I_pitch*m_s*track*y_d
-    _c122 = _c115*_c66
-    _c129 = _c113*_c2
-    _c134 = I_pitch*I_roll
-    _c136 = I_roll*_c129
-    _c140 = I_roll*_c113*_c4
-    _c143 = _c103*_c119
-    _c144 = 2*_c134
-    _c145 = _c103*_c144
-    _c146 = _c136*c_t + _c145
-    _c147 = _c122*_c76
-    _c150 = _c140*c_t
-    _c153 = 2*I_roll*_c113
-    _c154 = _c144 + _c153*a
-    _c157 = _c153*b
+    _c57 = m_s**(-1.0)
+    _c64 = _c57*c_s
+    _c65 = I_pitch**(-1.0)
+    _c77 = I_roll**(-1.0)
+    _c78 = (1/2)*_c77
+    _c96 = m_u**(-1.0)
+    _c117 = _c96*c_t
+    _c118 = _c117*_c64
+    _c127 = c_s*c_t
+    _c137 = m_s*x_d
+    _c139 = _c57*_c65
+    _c143 = I_pitch*m_s*y_d
+    _c147 = _c139*_c78
+    _c154 = _c137*_c2
+    _c158 = _c143*track
+    _c160 = I_pitch*I_roll
+    _c162 = I_roll*_c154
+    _c166 = I_roll*_c137*_c4
+    _c169 = _c127*_c158
+    _c170 = 2*_c160
+    _c171 = _c127*_c170
+    _c172 = _c162*c_t + _c171
+    _c173 = _c147*_c96
+    _c176 = _c166*c_t
+    _c179 = 2*I_roll*_c137
+    _c180 = _c170 + _c179*a
+    _c183 = _c179*b
     _D = numpy.zeros((104,) + shape)
     _D[32] = -1
     _D[49] = -1
     _D[66] = -1
     _D[83] = -1
-    _D[88] = _c94
-    _D[89] = _c94
-    _D[90] = _c94
-    _D[91] = _c94
-    _D[92] = _c47
-    _D[93] = _c47
-    _D[94] = _c47
-    _D[95] = _c47
-    numpy.multiply(_c147, _c143 + _c146, out=_D[96:97])
-    numpy.multiply(_c147, -_c143 + _c146, out=_D[97:98])
-    numpy.multiply(_c147, _c143 + _c145 - _c150, out=_D[98:99])
-    numpy.multiply(_c147, 2*I_pitch*I_roll*c_s*c_t - _c143 - _c150, out=_D[99:100])
-    numpy.multiply(_c122, _c119 + _c154, out=_D[100:101])
-    numpy.multiply(_c122, -_c119 + _c154, out=_D[101:102])
-    numpy.multiply(_c122, _c119 + _c144 - _c157, out=_D[102:103])
-    numpy.multiply(_c122, 2*I_pitch*I_roll - _c119 - _c157, out=_D[103:104])
+    _D[88] = _c118
+    _D[89] = _c118
+    _D[90] = _c118
+    _D[91] = _c118
+    _D[92] = _c57
+    _D[93] = _c57
+    _D[94] = _c57
+    _D[95] = _c57
+    numpy.multiply(_c173, _c169 + _c172, out=_D[96:97])
+    numpy.multiply(_c173, -_c169 + _c172, out=_D[97:98])
+    numpy.multiply(_c173, _c169 + _c171 - _c176, out=_D[98:99])
+    numpy.multiply(_c173, 2*I_pitch*I_roll*c_s*c_t - _c169 - _c176, out=_D[99:100])
+    numpy.multiply(_c147, _c158 + _c180, out=_D[100:101])
+    numpy.multiply(_c147, -_c158 + _c180, out=_D[101:102])
+    numpy.multiply(_c147, _c158 + _c170 - _c183, out=_D[102:103])
+    numpy.multiply(_c147, 2*I_pitch*I_roll - _c158 - _c183, out=_D[103:104])
     _D = numpy.moveaxis(_D.reshape((13, 8) + shape), (0, 1), (-2, -1))
     return _D
 
 
-def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -1597,6 +1734,10 @@ def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -1621,7 +1762,9 @@ def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c0 = 4*c_s
     _c1 = a*c_s
     _c2 = 2*_c1
@@ -1650,89 +1793,99 @@ def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     _c30 = _c28 + _c29
     _c31 = a*k_sf
     _c33 = b*k_sr
-    _c34 = _c14*k_sf
-    _c36 = _c14*k_sr
-    _c39 = _c16*k_sf
-    _c41 = _c16*k_sr
-    _c43 = k_sf + k_t
-    _c44 = k_sr + k_t
-    _c45 = -b
-    _c46 = -_c16
-    _c47 = m_s**(-1.0)
-    _c50 = _c47*k_sf
-    _c51 = _c47*k_sr
-    _c52 = -_c0*_c47
-    _c54 = _c47*c_s
-    _c55 = I_pitch**(-1.0)
-    _c58 = _c31*_c55
-    _c59 = -_c33*_c55
-    _c62 = _c1*_c55
-    _c63 = _c3*_c55
-    _c64 = -_c63
-    _c65 = I_roll**(-1.0)
-    _c66 = (1/2)*_c65
-    _c68 = _c39*_c65
-    _c70 = _c41*_c65
-    _c72 = _c15*_c65
-    _c74 = _c17*_c65
-    _c75 = -_c74
-    _c76 = m_u**(-1.0)
-    _c77 = _c76*k_sf
-    _c78 = _c31*_c76
-    _c79 = _c16*_c77
-    _c80 = -_c43*_c76
-    _c81 = _c76*c_s
-    _c82 = _c1*_c76
-    _c83 = _c16*_c81
-    _c84 = -_c19*_c76
-    _c86 = -_c83
-    _c87 = _c76*k_sr
-    _c88 = -_c33*_c76
-    _c89 = _c16*_c87
-    _c90 = -_c44*_c76
-    _c91 = -_c3*_c76
-    _c93 = _c76*c_t
-    _c94 = _c54*_c93
-    _c95 = _c62*_c93
-    _c96 = -_c63*_c93
-    _c97 = _c55*a
-    _c98 = -_c55*b
-    _c99 = _c16*_c65
-    _c100 = _c81*_c99*c_t
-    _c101 = -_c100
-    _c102 = -_c99
-    _c103 = c_s*c_t
-    _c104 = (-_c103 - c_t**2 + k_t*m_u)/m_u**2
-    _c105 = -_c76
-    _c107 = -_c25
-    _c109 = -_c5
-    _c111 = I_pitch*_c20
-    _c112 = I_pitch*_c21
-    _c113 = m_s*x_d
-    _c114 = _c113*_c23
-    _c115 = _c47*_c55
-    _c119 = I_pitch*m_s*track*y_d
-    _c120 = _c119*k_sf
-    _c121 = I_roll*_c111 + I_roll*_c114
-    _c122 = _c115*_c66
-    _c125 = _c119*k_sr
-    _c126 = I_roll*_c113*_c24
-    _c129 = _c113*_c2
-    _c133 = _c119*c_s
-    _c134 = I_pitch*I_roll
-    _c135 = _c134*_c8
-    _c136 = I_roll*_c129
-    _c137 = _c135 + _c136
-    _c140 = I_roll*_c113*_c4
-    _c143 = _c103*_c119
-    _c144 = 2*_c134
-    _c145 = _c103*_c144
-    _c146 = _c136*c_t + _c145
-    _c147 = _c122*_c76
-    _c150 = _c140*c_t
-    _c153 = 2*I_roll*_c113
-    _c154 = _c144 + _c153*a
-    _c157 = _c153*b
+    _c34 = (1/2)*k_arb_f
+    _c36 = (1/2)*k_arb_r
+    _c38 = _c14*k_sf
+    _c40 = _c14*k_sr
+    _c55 = -b
+    _c56 = -_c16
+    _c57 = m_s**(-1.0)
+    _c60 = _c57*k_sf
+    _c61 = _c57*k_sr
+    _c62 = -_c0*_c57
+    _c64 = _c57*c_s
+    _c65 = I_pitch**(-1.0)
+    _c68 = _c31*_c65
+    _c69 = -_c33*_c65
+    _c72 = _c1*_c65
+    _c73 = _c3*_c65
+    _c74 = -_c73
+    _c75 = _c14*k_arb_f
+    _c76 = _c14*k_arb_r
+    _c77 = I_roll**(-1.0)
+    _c78 = (1/2)*_c77
+    _c80 = k_arb_f*track
+    _c81 = k_sf*track
+    _c82 = _c80 + _c81
+    _c83 = -_c82
+    _c86 = k_arb_r*track
+    _c87 = k_sr*track
+    _c88 = _c86 + _c87
+    _c89 = -_c88
+    _c92 = _c15*_c77
+    _c94 = _c17*_c77
+    _c95 = -_c94
+    _c96 = m_u**(-1.0)
+    _c97 = _c96*k_sf
+    _c98 = _c31*_c96
+    _c99 = (1/2)*_c96
+    _c101 = 2*k_t
+    _c102 = -_c99*(_c101 + _c20 + k_arb_f)
+    _c103 = _c34*_c96
+    _c104 = _c96*c_s
+    _c105 = _c1*_c96
+    _c106 = _c104*_c16
+    _c107 = -_c19*_c96
+    _c109 = -_c106
+    _c110 = _c96*k_sr
+    _c111 = -_c33*_c96
+    _c113 = -_c99*(_c101 + _c21 + k_arb_r)
+    _c114 = _c36*_c96
+    _c115 = -_c3*_c96
+    _c117 = _c96*c_t
+    _c118 = _c117*_c64
+    _c119 = _c117*_c72
+    _c120 = -_c117*_c73
+    _c121 = _c65*a
+    _c122 = -_c65*b
+    _c123 = _c16*_c77
+    _c124 = _c104*_c123*c_t
+    _c125 = -_c124
+    _c126 = -_c123
+    _c127 = c_s*c_t
+    _c128 = (-_c127 - c_t**2 + k_t*m_u)/m_u**2
+    _c129 = -_c96
+    _c131 = -_c25
+    _c133 = -_c5
+    _c135 = I_pitch*_c20
+    _c136 = I_pitch*_c21
+    _c137 = m_s*x_d
+    _c138 = _c137*_c23
+    _c139 = _c57*_c65
+    _c143 = I_pitch*m_s*y_d
+    _c144 = _c143*_c80
+    _c145 = _c143*_c81
+    _c146 = I_roll*_c135 + I_roll*_c138
+    _c147 = _c139*_c78
+    _c150 = I_roll*_c137*_c24
+    _c151 = _c143*_c86 + _c143*_c87
+    _c154 = _c137*_c2
+    _c158 = _c143*track
+    _c159 = _c158*c_s
+    _c160 = I_pitch*I_roll
+    _c161 = _c160*_c8
+    _c162 = I_roll*_c154
+    _c163 = _c161 + _c162
+    _c166 = I_roll*_c137*_c4
+    _c169 = _c127*_c158
+    _c170 = 2*_c160
+    _c171 = _c127*_c170
+    _c172 = _c162*c_t + _c171
+    _c173 = _c147*_c96
+    _c176 = _c166*c_t
+    _c179 = 2*I_roll*_c137
+    _c180 = _c170 + _c179*a
+    _c183 = _c179*b
     _A = numpy.zeros((196,) + shape)
     _A[7] = 1
     _A[22] = 1
@@ -1741,110 +1894,114 @@ def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     _A[67] = 1
     _A[82] = 1
     _A[97] = 1
-    numpy.multiply(-_c22, _c47, out=_A[98:99])
-    numpy.multiply(-_c25, _c47, out=_A[99:100])
-    _A[101] = _c50
-    _A[102] = _c50
-    _A[103] = _c51
-    _A[104] = _c51
-    _A[105] = _c52
-    numpy.multiply(-_c47, _c5, out=_A[106:107])
-    _A[108] = _c54
-    _A[109] = _c54
-    _A[110] = _c54
-    _A[111] = _c54
-    numpy.multiply(-_c25, _c55, out=_A[112:113])
-    numpy.multiply(-_c30, _c55, out=_A[113:114])
-    _A[115] = _c58
-    _A[116] = _c58
-    _A[117] = _c59
-    _A[118] = _c59
-    numpy.multiply(-_c5, _c55, out=_A[119:120])
-    numpy.multiply(-_c12, _c55, out=_A[120:121])
-    _A[122] = _c62
-    _A[123] = _c62
-    _A[124] = _c64
-    _A[125] = _c64
-    numpy.multiply(-_c66, _c34 + _c36, out=_A[128:129])
-    _A[129] = _c68
-    numpy.negative(_c68, out=_A[130:131])
-    _A[131] = _c70
-    numpy.negative(_c70, out=_A[132:133])
-    numpy.negative(_c72, out=_A[135:136])
-    _A[136] = _c74
-    _A[137] = _c75
-    _A[138] = _c74
-    _A[139] = _c75
-    _A[140] = _c77
-    _A[141] = _c78
-    _A[142] = _c79
-    _A[143] = _c80
-    _A[147] = _c81
-    _A[148] = _c82
-    _A[149] = _c83
-    _A[150] = _c84
-    _A[154] = _c77
-    _A[155] = _c78
-    numpy.negative(_c79, out=_A[156:157])
-    _A[158] = _c80
-    _A[161] = _c81
-    _A[162] = _c82
-    _A[163] = _c86
-    _A[165] = _c84
-    _A[168] = _c87
-    _A[169] = _c88
-    _A[170] = _c89
-    _A[173] = _c90
-    _A[175] = _c81
-    _A[176] = _c91
-    _A[177] = _c83
-    _A[180] = _c84
-    _A[182] = _c87
-    _A[183] = _c88
-    numpy.negative(_c89, out=_A[184:185])
-    _A[188] = _c90
-    _A[189] = _c81
-    _A[190] = _c91
-    _A[191] = _c86
-    _A[195] = _c84
+    numpy.multiply(-_c22, _c57, out=_A[98:99])
+    numpy.multiply(-_c25, _c57, out=_A[99:100])
+    _A[101] = _c60
+    _A[102] = _c60
+    _A[103] = _c61
+    _A[104] = _c61
+    _A[105] = _c62
+    numpy.multiply(-_c5, _c57, out=_A[106:107])
+    _A[108] = _c64
+    _A[109] = _c64
+    _A[110] = _c64
+    _A[111] = _c64
+    numpy.multiply(-_c25, _c65, out=_A[112:113])
+    numpy.multiply(-_c30, _c65, out=_A[113:114])
+    _A[115] = _c68
+    _A[116] = _c68
+    _A[117] = _c69
+    _A[118] = _c69
+    numpy.multiply(-_c5, _c65, out=_A[119:120])
+    numpy.multiply(-_c12, _c65, out=_A[120:121])
+    _A[122] = _c72
+    _A[123] = _c72
+    _A[124] = _c74
+    _A[125] = _c74
+    numpy.multiply(-_c78, _c38 + _c40 + _c75 + _c76, out=_A[128:129])
+    numpy.multiply(-_c78, _c83, out=_A[129:130])
+    numpy.multiply(-_c78, _c82, out=_A[130:131])
+    numpy.multiply(-_c78, _c89, out=_A[131:132])
+    numpy.multiply(-_c78, _c88, out=_A[132:133])
+    numpy.negative(_c92, out=_A[135:136])
+    _A[136] = _c94
+    _A[137] = _c95
+    _A[138] = _c94
+    _A[139] = _c95
+    _A[140] = _c97
+    _A[141] = _c98
+    numpy.multiply(-_c83, _c99, out=_A[142:143])
+    _A[143] = _c102
+    _A[144] = _c103
+    _A[147] = _c104
+    _A[148] = _c105
+    _A[149] = _c106
+    _A[150] = _c107
+    _A[154] = _c97
+    _A[155] = _c98
+    numpy.multiply(-_c82, _c99, out=_A[156:157])
+    _A[157] = _c103
+    _A[158] = _c102
+    _A[161] = _c104
+    _A[162] = _c105
+    _A[163] = _c109
+    _A[165] = _c107
+    _A[168] = _c110
+    _A[169] = _c111
+    numpy.multiply(-_c89, _c99, out=_A[170:171])
+    _A[173] = _c113
+    _A[174] = _c114
+    _A[175] = _c104
+    _A[176] = _c115
+    _A[177] = _c106
+    _A[180] = _c107
+    _A[182] = _c110
+    _A[183] = _c111
+    numpy.multiply(-_c88, _c99, out=_A[184:185])
+    _A[187] = _c114
+    _A[188] = _c113
+    _A[189] = _c104
+    _A[190] = _c115
+    _A[191] = _c109
+    _A[195] = _c107
     _A = numpy.moveaxis(_A.reshape((14, 14) + shape), (0, 1), (-2, -1))
     _B = numpy.zeros((112,) + shape)
-    _B[24] = _c93
-    _B[33] = _c93
-    _B[42] = _c93
-    _B[51] = _c93
-    _B[56] = _c94
-    _B[57] = _c94
-    _B[58] = _c94
-    _B[59] = _c94
-    _B[60] = _c47
-    _B[61] = _c47
-    _B[62] = _c47
-    _B[63] = _c47
-    _B[64] = _c95
-    _B[65] = _c95
-    _B[66] = _c96
-    _B[67] = _c96
-    _B[68] = _c97
-    _B[69] = _c97
-    _B[70] = _c98
-    _B[71] = _c98
-    _B[72] = _c100
-    _B[73] = _c101
-    _B[74] = _c100
-    _B[75] = _c101
-    _B[76] = _c99
-    _B[77] = _c102
-    _B[78] = _c99
-    _B[79] = _c102
-    _B[80] = _c104
-    _B[84] = _c105
-    _B[89] = _c104
-    _B[93] = _c105
-    _B[98] = _c104
-    _B[102] = _c105
-    _B[107] = _c104
-    _B[111] = _c105
+    _B[24] = _c117
+    _B[33] = _c117
+    _B[42] = _c117
+    _B[51] = _c117
+    _B[56] = _c118
+    _B[57] = _c118
+    _B[58] = _c118
+    _B[59] = _c118
+    _B[60] = _c57
+    _B[61] = _c57
+    _B[62] = _c57
+    _B[63] = _c57
+    _B[64] = _c119
+    _B[65] = _c119
+    _B[66] = _c120
+    _B[67] = _c120
+    _B[68] = _c121
+    _B[69] = _c121
+    _B[70] = _c122
+    _B[71] = _c122
+    _B[72] = _c124
+    _B[73] = _c125
+    _B[74] = _c124
+    _B[75] = _c125
+    _B[76] = _c123
+    _B[77] = _c126
+    _B[78] = _c123
+    _B[79] = _c126
+    _B[80] = _c128
+    _B[84] = _c129
+    _B[89] = _c128
+    _B[93] = _c129
+    _B[98] = _c128
+    _B[102] = _c129
+    _B[107] = _c128
+    _B[111] = _c129
     _B = numpy.moveaxis(_B.reshape((14, 8) + shape), (0, 1), (-2, -1))
     _C = numpy.zeros((182,) + shape)
     _C[0] = 1
@@ -1857,72 +2014,72 @@ def state_space(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     _C[59] = 1
     _C[70] = 1
     _C[71] = a
-    _C[72] = _c46
+    _C[72] = _c56
     _C[74] = -1
     _C[88] = 1
     _C[98] = 1
-    _C[99] = _c45
+    _C[99] = _c55
     _C[100] = _c16
     _C[103] = -1
     _C[117] = 1
     _C[126] = 1
-    _C[127] = _c45
-    _C[128] = _c46
+    _C[127] = _c55
+    _C[128] = _c56
     _C[132] = -1
     _C[146] = 1
-    numpy.multiply(-_c22, _c47, out=_C[154:155])
-    numpy.multiply(_c107, _c47, out=_C[155:156])
-    _C[157] = _c50
-    _C[158] = _c50
-    _C[159] = _c51
-    _C[160] = _c51
-    _C[161] = _c52
-    numpy.multiply(_c109, _c47, out=_C[162:163])
-    _C[164] = _c54
-    _C[165] = _c54
-    _C[166] = _c54
-    _C[167] = _c54
-    numpy.multiply(_c115, -_c111 - _c112 - _c114 + 2*b*k_sr*m_s*x_d, out=_C[168:169])
-    numpy.multiply(_c115, -I_pitch*_c23 + 2*I_pitch*b*k_sr - _c113*_c28 - _c113*_c29, out=_C[169:170])
-    numpy.multiply(_c66, -_c34*y_d - _c36*y_d, out=_C[170:171])
-    numpy.multiply(_c122, _c120 + _c121, out=_C[171:172])
-    numpy.multiply(_c122, -_c120 + _c121, out=_C[172:173])
-    numpy.multiply(_c122, I_roll*_c112 + _c125 - _c126, out=_C[173:174])
-    numpy.multiply(_c122, 2*I_pitch*I_roll*k_sr - _c125 - _c126, out=_C[174:175])
-    numpy.multiply(_c115, -I_pitch*_c0 - _c129 + 2*b*c_s*m_s*x_d, out=_C[175:176])
-    numpy.multiply(_c115, -I_pitch*_c2 + 2*I_pitch*b*c_s - _c11*_c113 - _c113*_c9, out=_C[176:177])
-    numpy.multiply(-_c72, y_d, out=_C[177:178])
-    numpy.multiply(_c122, _c133 + _c137, out=_C[178:179])
-    numpy.multiply(_c122, -_c133 + _c137, out=_C[179:180])
-    numpy.multiply(_c122, _c133 + _c135 - _c140, out=_C[180:181])
-    numpy.multiply(_c122, 2*I_pitch*I_roll*c_s - _c133 - _c140, out=_C[181:182])
+    numpy.multiply(-_c22, _c57, out=_C[154:155])
+    numpy.multiply(_c131, _c57, out=_C[155:156])
+    _C[157] = _c60
+    _C[158] = _c60
+    _C[159] = _c61
+    _C[160] = _c61
+    _C[161] = _c62
+    numpy.multiply(_c133, _c57, out=_C[162:163])
+    _C[164] = _c64
+    _C[165] = _c64
+    _C[166] = _c64
+    _C[167] = _c64
+    numpy.multiply(_c139, -_c135 - _c136 - _c138 + 2*b*k_sr*m_s*x_d, out=_C[168:169])
+    numpy.multiply(_c139, -I_pitch*_c23 + 2*I_pitch*b*k_sr - _c137*_c28 - _c137*_c29, out=_C[169:170])
+    numpy.multiply(_c78, -_c38*y_d - _c40*y_d - _c75*y_d - _c76*y_d, out=_C[170:171])
+    numpy.multiply(_c147, _c144 + _c145 + _c146, out=_C[171:172])
+    numpy.multiply(_c147, -_c144 - _c145 + _c146, out=_C[172:173])
+    numpy.multiply(_c147, I_roll*_c136 - _c150 + _c151, out=_C[173:174])
+    numpy.multiply(_c147, 2*I_pitch*I_roll*k_sr - _c150 - _c151, out=_C[174:175])
+    numpy.multiply(_c139, -I_pitch*_c0 - _c154 + 2*b*c_s*m_s*x_d, out=_C[175:176])
+    numpy.multiply(_c139, -I_pitch*_c2 + 2*I_pitch*b*c_s - _c11*_c137 - _c137*_c9, out=_C[176:177])
+    numpy.multiply(-_c92, y_d, out=_C[177:178])
+    numpy.multiply(_c147, _c159 + _c163, out=_C[178:179])
+    numpy.multiply(_c147, -_c159 + _c163, out=_C[179:180])
+    numpy.multiply(_c147, _c159 + _c161 - _c166, out=_C[180:181])
+    numpy.multiply(_c147, 2*I_pitch*I_roll*c_s - _c159 - _c166, out=_C[181:182])
     _C = numpy.moveaxis(_C.reshape((13, 14) + shape), (0, 1), (-2, -1))
     _D = numpy.zeros((104,) + shape)
     _D[32] = -1
     _D[49] = -1
     _D[66] = -1
     _D[83] = -1
-    _D[88] = _c94
-    _D[89] = _c94
-    _D[90] = _c94
-    _D[91] = _c94
-    _D[92] = _c47
-    _D[93] = _c47
-    _D[94] = _c47
-    _D[95] = _c47
-    numpy.multiply(_c147, _c143 + _c146, out=_D[96:97])
-    numpy.multiply(_c147, -_c143 + _c146, out=_D[97:98])
-    numpy.multiply(_c147, _c143 + _c145 - _c150, out=_D[98:99])
-    numpy.multiply(_c147, 2*I_pitch*I_roll*c_s*c_t - _c143 - _c150, out=_D[99:100])
-    numpy.multiply(_c122, _c119 + _c154, out=_D[100:101])
-    numpy.multiply(_c122, -_c119 + _c154, out=_D[101:102])
-    numpy.multiply(_c122, _c119 + _c144 - _c157, out=_D[102:103])
-    numpy.multiply(_c122, 2*I_pitch*I_roll - _c119 - _c157, out=_D[103:104])
+    _D[88] = _c118
+    _D[89] = _c118
+    _D[90] = _c118
+    _D[91] = _c118
+    _D[92] = _c57
+    _D[93] = _c57
+    _D[94] = _c57
+    _D[95] = _c57
+    numpy.multiply(_c173, _c169 + _c172, out=_D[96:97])
+    numpy.multiply(_c173, -_c169 + _c172, out=_D[97:98])
+    numpy.multiply(_c173, _c169 + _c171 - _c176, out=_D[98:99])
+    numpy.multiply(_c173, 2*I_pitch*I_roll*c_s*c_t - _c169 - _c176, out=_D[99:100])
+    numpy.multiply(_c147, _c158 + _c180, out=_D[100:101])
+    numpy.multiply(_c147, -_c158 + _c180, out=_D[101:102])
+    numpy.multiply(_c147, _c158 + _c170 - _c183, out=_D[102:103])
+    numpy.multiply(_c147, 2*I_pitch*I_roll - _c158 - _c183, out=_D[103:104])
     _D = numpy.moveaxis(_D.reshape((13, 8) + shape), (0, 1), (-2, -1))
     return _A, _B, _C, _D
 
 
-def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0):
     """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
 
     Parameters
@@ -1961,6 +2118,10 @@ def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0,
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
 
     Returns
     -------
@@ -1980,6 +2141,8 @@ def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0,
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
     state = numpy.asarray(state, dtype=float)
     inputs = numpy.asarray(inputs, dtype=float)
     input_rates = numpy.asarray(input_rates, dtype=float)
@@ -2013,7 +2176,7 @@ def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0,
     u_fr__dot = input_rates[..., 5]
     u_rl__dot = input_rates[..., 6]
     u_rr__dot = input_rates[..., 7]
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
     _c0 = 4*c_s
     _c1 = a*c_s
     _c2 = 2*_c1
@@ -2035,32 +2198,41 @@ def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0,
     _c29 = _c10*_c21
     _c31 = a*k_sf
     _c33 = b*k_sr
-    _c34 = _c14*k_sf
-    _c35 = (1/2)*_c34
-    _c36 = _c14*k_sr
-    _c37 = (1/2)*_c36
-    _c39 = _c16*k_sf
-    _c41 = _c16*k_sr
-    _c47 = m_s**(-1.0)
-    _c55 = I_pitch**(-1.0)
-    _c65 = I_roll**(-1.0)
-    _c76 = m_u**(-1.0)
-    _c160 = k_sf*z_fl
-    _c161 = c_s*z_fl__dot
-    _c162 = a*theta
-    _c163 = b*theta
-    _c164 = k_sf*z_fr
-    _c165 = c_s*z_fr__dot
-    _c166 = _c164 + _c165 + u_fr
-    _c167 = c_s*z_rl__dot + k_sr*z_rl + u_rl
-    _c168 = k_sr*z_rr
-    _c169 = c_s*z_rr__dot
-    _c170 = _c168 + _c169 + u_rr
-    _c174 = _c17*phi__dot
-    _c175 = _c174 + _c39*phi
-    _c176 = -c_s*z__dot
-    _c177 = _c41*phi
-    _c178 = _c176 + _c3*theta__dot + _c33*theta - k_sr*z
+    _c34 = (1/2)*k_arb_f
+    _c35 = _c14*_c34
+    _c36 = (1/2)*k_arb_r
+    _c37 = _c14*_c36
+    _c38 = _c14*k_sf
+    _c39 = (1/2)*_c38
+    _c40 = _c14*k_sr
+    _c41 = (1/2)*_c40
+    _c43 = _c34*track
+    _c44 = _c16*k_sf
+    _c47 = _c36*track
+    _c48 = _c16*k_sr
+    _c57 = m_s**(-1.0)
+    _c65 = I_pitch**(-1.0)
+    _c77 = I_roll**(-1.0)
+    _c96 = m_u**(-1.0)
+    _c186 = k_sf*z_fl
+    _c187 = c_s*z_fl__dot
+    _c188 = a*theta
+    _c189 = b*theta
+    _c190 = k_sf*z_fr
+    _c191 = c_s*z_fr__dot
+    _c192 = _c190 + _c191 + u_fr
+    _c193 = c_s*z_rl__dot + k_sr*z_rl + u_rl
+    _c194 = k_sr*z_rr
+    _c195 = c_s*z_rr__dot
+    _c196 = _c194 + _c195 + u_rr
+    _c200 = _c17*phi__dot
+    _c201 = _c200 - _c34*z_fl + _c34*z_fr + _c43*phi + _c44*phi
+    _c202 = -c_s*z__dot
+    _c203 = _c36*z_rl
+    _c204 = _c36*z_rr
+    _c205 = _c47*phi
+    _c206 = _c48*phi
+    _c207 = _c202 + _c3*theta__dot + _c33*theta - k_sr*z
     _xdot = numpy.zeros((14,) + shape)
     _xdot[0] = z__dot
     _xdot[1] = theta__dot
@@ -2069,18 +2241,18 @@ def rhs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0,
     _xdot[4] = z_fr__dot
     _xdot[5] = z_rl__dot
     _xdot[6] = z_rr__dot
-    numpy.multiply(_c47, -_c0*z__dot + _c160 + _c161 - _c162*_c20 + _c163*_c21 + _c166 + _c167 + _c170 - _c2*theta__dot - _c20*z - _c21*z + _c4*theta__dot + u_fl, out=_xdot[7:8])
-    numpy.multiply(_c55, -_c11*theta__dot - _c2*z__dot - _c23*z - _c28*theta - _c29*theta - _c3*z_rl__dot - _c3*z_rr__dot - _c33*z_rl - _c33*z_rr - _c9*theta__dot + a*c_s*z_fl__dot + a*c_s*z_fr__dot + a*k_sf*z_fl + a*k_sf*z_fr + a*u_fl + a*u_fr + 2*b*c_s*z__dot + 2*b*k_sr*z - b*u_rl - b*u_rr, out=_xdot[8:9])
-    numpy.multiply(_c65, -_c15*phi__dot - _c16*_c164 - _c16*_c165 - _c16*_c168 - _c16*_c169 - _c16*u_fr - _c16*u_rr - _c35*phi - _c37*phi + (1/2)*c_s*track*z_fl__dot + (1/2)*c_s*track*z_rl__dot + (1/2)*k_sf*track*z_fl + (1/2)*k_sr*track*z_rl + (1/2)*track*u_fl + (1/2)*track*u_rl, out=_xdot[9:10])
-    numpy.multiply(_c76, _c1*theta__dot - _c160 - _c161 + _c175 + _c31*theta + c_s*z__dot + c_t*r_fl__dot - c_t*z_fl__dot + k_sf*z + k_t*r_fl - k_t*z_fl - u_fl, out=_xdot[10:11])
-    numpy.multiply(_c76, -_c166 - _c175 - _c176 + a*c_s*theta__dot + a*k_sf*theta + c_t*r_fr__dot - c_t*z_fr__dot + k_sf*z + k_t*r_fr - k_t*z_fr, out=_xdot[11:12])
-    numpy.multiply(_c76, -_c167 + _c174 + _c177 - _c178 + c_t*r_rl__dot - c_t*z_rl__dot + k_t*r_rl - k_t*z_rl, out=_xdot[12:13])
-    numpy.multiply(_c76, -_c170 - _c174 - _c177 - _c178 + c_t*r_rr__dot - c_t*z_rr__dot + k_t*r_rr - k_t*z_rr, out=_xdot[13:14])
+    numpy.multiply(_c57, -_c0*z__dot + _c186 + _c187 - _c188*_c20 + _c189*_c21 + _c192 + _c193 + _c196 - _c2*theta__dot - _c20*z - _c21*z + _c4*theta__dot + u_fl, out=_xdot[7:8])
+    numpy.multiply(_c65, -_c11*theta__dot - _c2*z__dot - _c23*z - _c28*theta - _c29*theta - _c3*z_rl__dot - _c3*z_rr__dot - _c33*z_rl - _c33*z_rr - _c9*theta__dot + a*c_s*z_fl__dot + a*c_s*z_fr__dot + a*k_sf*z_fl + a*k_sf*z_fr + a*u_fl + a*u_fr + 2*b*c_s*z__dot + 2*b*k_sr*z - b*u_rl - b*u_rr, out=_xdot[8:9])
+    numpy.multiply(_c77, -_c15*phi__dot - _c16*_c190 - _c16*_c191 - _c16*_c194 - _c16*_c195 - _c16*u_fr - _c16*u_rr - _c35*phi - _c37*phi - _c39*phi - _c41*phi - _c43*z_fr - _c47*z_rr + (1/2)*c_s*track*z_fl__dot + (1/2)*c_s*track*z_rl__dot + (1/2)*k_arb_f*track*z_fl + (1/2)*k_arb_r*track*z_rl + (1/2)*k_sf*track*z_fl + (1/2)*k_sr*track*z_rl + (1/2)*track*u_fl + (1/2)*track*u_rl, out=_xdot[9:10])
+    numpy.multiply(_c96, _c1*theta__dot - _c186 - _c187 + _c201 + _c31*theta + c_s*z__dot + c_t*r_fl__dot - c_t*z_fl__dot + k_sf*z + k_t*r_fl - k_t*z_fl - u_fl, out=_xdot[10:11])
+    numpy.multiply(_c96, -_c192 - _c201 - _c202 + a*c_s*theta__dot + a*k_sf*theta + c_t*r_fr__dot - c_t*z_fr__dot + k_sf*z + k_t*r_fr - k_t*z_fr, out=_xdot[11:12])
+    numpy.multiply(_c96, -_c193 + _c200 - _c203 + _c204 + _c205 + _c206 - _c207 + c_t*r_rl__dot - c_t*z_rl__dot + k_t*r_rl - k_t*z_rl, out=_xdot[12:13])
+    numpy.multiply(_c96, -_c196 - _c200 + _c203 - _c204 - _c205 - _c206 - _c207 + c_t*r_rr__dot - c_t*z_rr__dot + k_t*r_rr - k_t*z_rr, out=_xdot[13:14])
     _xdot = numpy.moveaxis(_xdot.reshape((14,) + shape), (0,), (-1,))
     return _xdot
 
 
-def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0):
     """Jacobian dF/dx of the nonlinear right-hand side.
 
     Parameters
@@ -2119,6 +2291,10 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitc
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
 
     Returns
     -------
@@ -2138,6 +2314,8 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitc
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
     state = numpy.asarray(state, dtype=float)
     inputs = numpy.asarray(inputs, dtype=float)
     input_rates = numpy.asarray(input_rates, dtype=float)
@@ -2171,7 +2349,7 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitc
     u_fr__dot = input_rates[..., 5]
     u_rl__dot = input_rates[..., 6]
     u_rr__dot = input_rates[..., 7]
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
     _c0 = 4*c_s
     _c1 = a*c_s
     _c2 = 2*_c1
@@ -2200,48 +2378,56 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitc
     _c30 = _c28 + _c29
     _c31 = a*k_sf
     _c33 = b*k_sr
-    _c34 = _c14*k_sf
-    _c35 = (1/2)*_c34
-    _c36 = _c14*k_sr
-    _c37 = (1/2)*_c36
-    _c38 = _c35 + _c37
-    _c39 = _c16*k_sf
-    _c41 = _c16*k_sr
-    _c43 = k_sf + k_t
-    _c44 = k_sr + k_t
-    _c47 = m_s**(-1.0)
-    _c50 = _c47*k_sf
-    _c51 = _c47*k_sr
-    _c54 = _c47*c_s
-    _c55 = I_pitch**(-1.0)
-    _c58 = _c31*_c55
-    _c59 = -_c33*_c55
-    _c62 = _c1*_c55
-    _c63 = _c3*_c55
-    _c64 = -_c63
-    _c65 = I_roll**(-1.0)
-    _c68 = _c39*_c65
-    _c70 = _c41*_c65
-    _c72 = _c15*_c65
-    _c74 = _c17*_c65
-    _c75 = -_c74
-    _c76 = m_u**(-1.0)
-    _c77 = _c76*k_sf
-    _c78 = _c31*_c76
-    _c79 = _c16*_c77
-    _c81 = _c76*c_s
-    _c82 = _c1*_c76
-    _c83 = _c16*_c81
-    _c86 = -_c83
-    _c87 = _c76*k_sr
-    _c88 = -_c33*_c76
-    _c89 = _c16*_c87
-    _c91 = -_c3*_c76
-    _c107 = -_c25
-    _c109 = -_c5
-    _c179 = -_c43*_c76
-    _c180 = -_c19*_c76
-    _c181 = -_c44*_c76
+    _c34 = (1/2)*k_arb_f
+    _c35 = _c14*_c34
+    _c36 = (1/2)*k_arb_r
+    _c37 = _c14*_c36
+    _c38 = _c14*k_sf
+    _c39 = (1/2)*_c38
+    _c40 = _c14*k_sr
+    _c41 = (1/2)*_c40
+    _c42 = _c35 + _c37 + _c39 + _c41
+    _c43 = _c34*track
+    _c44 = _c16*k_sf
+    _c45 = _c43 + _c44
+    _c46 = -_c45
+    _c47 = _c36*track
+    _c48 = _c16*k_sr
+    _c49 = _c47 + _c48
+    _c50 = -_c49
+    _c51 = _c34 + k_sf + k_t
+    _c53 = _c36 + k_sr + k_t
+    _c57 = m_s**(-1.0)
+    _c60 = _c57*k_sf
+    _c61 = _c57*k_sr
+    _c64 = _c57*c_s
+    _c65 = I_pitch**(-1.0)
+    _c68 = _c31*_c65
+    _c69 = -_c33*_c65
+    _c72 = _c1*_c65
+    _c73 = _c3*_c65
+    _c74 = -_c73
+    _c77 = I_roll**(-1.0)
+    _c92 = _c15*_c77
+    _c94 = _c17*_c77
+    _c95 = -_c94
+    _c96 = m_u**(-1.0)
+    _c97 = _c96*k_sf
+    _c98 = _c31*_c96
+    _c103 = _c34*_c96
+    _c104 = _c96*c_s
+    _c105 = _c1*_c96
+    _c106 = _c104*_c16
+    _c109 = -_c106
+    _c110 = _c96*k_sr
+    _c111 = -_c33*_c96
+    _c114 = _c36*_c96
+    _c115 = -_c3*_c96
+    _c131 = -_c25
+    _c133 = -_c5
+    _c208 = -_c51*_c96
+    _c209 = -_c19*_c96
+    _c210 = -_c53*_c96
     _jacobian = numpy.zeros((196,) + shape)
     _jacobian[7] = 1
     _jacobian[22] = 1
@@ -2250,77 +2436,81 @@ def rhs_jacobian(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitc
     _jacobian[67] = 1
     _jacobian[82] = 1
     _jacobian[97] = 1
-    numpy.multiply(-_c22, _c47, out=_jacobian[98:99])
-    numpy.multiply(_c107, _c47, out=_jacobian[99:100])
-    _jacobian[101] = _c50
-    _jacobian[102] = _c50
-    _jacobian[103] = _c51
-    _jacobian[104] = _c51
-    numpy.multiply(-_c0, _c47, out=_jacobian[105:106])
-    numpy.multiply(_c109, _c47, out=_jacobian[106:107])
-    _jacobian[108] = _c54
-    _jacobian[109] = _c54
-    _jacobian[110] = _c54
-    _jacobian[111] = _c54
-    numpy.multiply(_c107, _c55, out=_jacobian[112:113])
-    numpy.multiply(-_c30, _c55, out=_jacobian[113:114])
-    _jacobian[115] = _c58
-    _jacobian[116] = _c58
-    _jacobian[117] = _c59
-    _jacobian[118] = _c59
-    numpy.multiply(_c109, _c55, out=_jacobian[119:120])
-    numpy.multiply(-_c12, _c55, out=_jacobian[120:121])
-    _jacobian[122] = _c62
-    _jacobian[123] = _c62
-    _jacobian[124] = _c64
-    _jacobian[125] = _c64
-    numpy.multiply(-_c38, _c65, out=_jacobian[128:129])
-    _jacobian[129] = _c68
-    numpy.negative(_c68, out=_jacobian[130:131])
-    _jacobian[131] = _c70
-    numpy.negative(_c70, out=_jacobian[132:133])
-    numpy.negative(_c72, out=_jacobian[135:136])
-    _jacobian[136] = _c74
-    _jacobian[137] = _c75
-    _jacobian[138] = _c74
-    _jacobian[139] = _c75
-    _jacobian[140] = _c77
-    _jacobian[141] = _c78
-    _jacobian[142] = _c79
-    _jacobian[143] = _c179
-    _jacobian[147] = _c81
-    _jacobian[148] = _c82
-    _jacobian[149] = _c83
-    _jacobian[150] = _c180
-    _jacobian[154] = _c77
-    _jacobian[155] = _c78
-    numpy.negative(_c79, out=_jacobian[156:157])
-    _jacobian[158] = _c179
-    _jacobian[161] = _c81
-    _jacobian[162] = _c82
-    _jacobian[163] = _c86
-    _jacobian[165] = _c180
-    _jacobian[168] = _c87
-    _jacobian[169] = _c88
-    _jacobian[170] = _c89
-    _jacobian[173] = _c181
-    _jacobian[175] = _c81
-    _jacobian[176] = _c91
-    _jacobian[177] = _c83
-    _jacobian[180] = _c180
-    _jacobian[182] = _c87
-    _jacobian[183] = _c88
-    numpy.negative(_c89, out=_jacobian[184:185])
-    _jacobian[188] = _c181
-    _jacobian[189] = _c81
-    _jacobian[190] = _c91
-    _jacobian[191] = _c86
-    _jacobian[195] = _c180
+    numpy.multiply(-_c22, _c57, out=_jacobian[98:99])
+    numpy.multiply(_c131, _c57, out=_jacobian[99:100])
+    _jacobian[101] = _c60
+    _jacobian[102] = _c60
+    _jacobian[103] = _c61
+    _jacobian[104] = _c61
+    numpy.multiply(-_c0, _c57, out=_jacobian[105:106])
+    numpy.multiply(_c133, _c57, out=_jacobian[106:107])
+    _jacobian[108] = _c64
+    _jacobian[109] = _c64
+    _jacobian[110] = _c64
+    _jacobian[111] = _c64
+    numpy.multiply(_c131, _c65, out=_jacobian[112:113])
+    numpy.multiply(-_c30, _c65, out=_jacobian[113:114])
+    _jacobian[115] = _c68
+    _jacobian[116] = _c68
+    _jacobian[117] = _c69
+    _jacobian[118] = _c69
+    numpy.multiply(_c133, _c65, out=_jacobian[119:120])
+    numpy.multiply(-_c12, _c65, out=_jacobian[120:121])
+    _jacobian[122] = _c72
+    _jacobian[123] = _c72
+    _jacobian[124] = _c74
+    _jacobian[125] = _c74
+    numpy.multiply(-_c42, _c77, out=_jacobian[128:129])
+    numpy.multiply(_c45, _c77, out=_jacobian[129:130])
+    numpy.multiply(_c46, _c77, out=_jacobian[130:131])
+    numpy.multiply(_c49, _c77, out=_jacobian[131:132])
+    numpy.multiply(_c50, _c77, out=_jacobian[132:133])
+    numpy.negative(_c92, out=_jacobian[135:136])
+    _jacobian[136] = _c94
+    _jacobian[137] = _c95
+    _jacobian[138] = _c94
+    _jacobian[139] = _c95
+    _jacobian[140] = _c97
+    _jacobian[141] = _c98
+    numpy.multiply(_c45, _c96, out=_jacobian[142:143])
+    _jacobian[143] = _c208
+    _jacobian[144] = _c103
+    _jacobian[147] = _c104
+    _jacobian[148] = _c105
+    _jacobian[149] = _c106
+    _jacobian[150] = _c209
+    _jacobian[154] = _c97
+    _jacobian[155] = _c98
+    numpy.multiply(_c46, _c96, out=_jacobian[156:157])
+    _jacobian[157] = _c103
+    _jacobian[158] = _c208
+    _jacobian[161] = _c104
+    _jacobian[162] = _c105
+    _jacobian[163] = _c109
+    _jacobian[165] = _c209
+    _jacobian[168] = _c110
+    _jacobian[169] = _c111
+    numpy.multiply(_c49, _c96, out=_jacobian[170:171])
+    _jacobian[173] = _c210
+    _jacobian[174] = _c114
+    _jacobian[175] = _c104
+    _jacobian[176] = _c115
+    _jacobian[177] = _c106
+    _jacobian[180] = _c209
+    _jacobian[182] = _c110
+    _jacobian[183] = _c111
+    numpy.multiply(_c50, _c96, out=_jacobian[184:185])
+    _jacobian[187] = _c114
+    _jacobian[188] = _c210
+    _jacobian[189] = _c104
+    _jacobian[190] = _c115
+    _jacobian[191] = _c109
+    _jacobian[195] = _c209
     _jacobian = numpy.moveaxis(_jacobian.reshape((14, 14) + shape), (0, 1), (-2, -1))
     return _jacobian
 
 
-def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
     Parameters
@@ -2359,6 +2549,10 @@ def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=216
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
 
     Returns
     -------
@@ -2378,6 +2572,8 @@ def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=216
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
     state = numpy.asarray(state, dtype=float)
     inputs = numpy.asarray(inputs, dtype=float)
     input_rates = numpy.asarray(input_rates, dtype=float)
@@ -2411,7 +2607,7 @@ def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=216
     u_fr__dot = input_rates[..., 5]
     u_rl__dot = input_rates[..., 6]
     u_rr__dot = input_rates[..., 7]
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r), numpy.shape(z), numpy.shape(theta), numpy.shape(phi), numpy.shape(z_fl), numpy.shape(z_fr), numpy.shape(z_rl), numpy.shape(z_rr), numpy.shape(z__dot), numpy.shape(theta__dot), numpy.shape(phi__dot), numpy.shape(z_fl__dot), numpy.shape(z_fr__dot), numpy.shape(z_rl__dot), numpy.shape(z_rr__dot), numpy.shape(r_fl), numpy.shape(r_fr), numpy.shape(r_rl), numpy.shape(r_rr), numpy.shape(u_fl), numpy.shape(u_fr), numpy.shape(u_rl), numpy.shape(u_rr), numpy.shape(r_fl__dot), numpy.shape(r_fr__dot), numpy.shape(r_rl__dot), numpy.shape(r_rr__dot), numpy.shape(u_fl__dot), numpy.shape(u_fr__dot), numpy.shape(u_rl__dot), numpy.shape(u_rr__dot))
     _c0 = 4*c_s
     _c1 = a*c_s
     _c2 = 2*_c1
@@ -2431,52 +2627,58 @@ def outputs(state, inputs, input_rates, *, m_s=1500.0, I_roll=460.0, I_pitch=216
     _c28 = _c20*_c7
     _c29 = _c10*_c21
     _c33 = b*k_sr
-    _c34 = _c14*k_sf
-    _c35 = (1/2)*_c34
-    _c36 = _c14*k_sr
-    _c37 = (1/2)*_c36
-    _c47 = m_s**(-1.0)
-    _c55 = I_pitch**(-1.0)
-    _c65 = I_roll**(-1.0)
-    _c160 = k_sf*z_fl
-    _c161 = c_s*z_fl__dot
-    _c162 = a*theta
-    _c163 = b*theta
-    _c164 = k_sf*z_fr
-    _c165 = c_s*z_fr__dot
-    _c166 = _c164 + _c165 + u_fr
-    _c167 = c_s*z_rl__dot + k_sr*z_rl + u_rl
-    _c168 = k_sr*z_rr
-    _c169 = c_s*z_rr__dot
-    _c170 = _c168 + _c169 + u_rr
-    _c171 = _c47*(-_c0*z__dot + _c160 + _c161 - _c162*_c20 + _c163*_c21 + _c166 + _c167 + _c170 - _c2*theta__dot - _c20*z - _c21*z + _c4*theta__dot + u_fl)
-    _c172 = _c55*(-_c11*theta__dot - _c2*z__dot - _c23*z - _c28*theta - _c29*theta - _c3*z_rl__dot - _c3*z_rr__dot - _c33*z_rl - _c33*z_rr - _c9*theta__dot + a*c_s*z_fl__dot + a*c_s*z_fr__dot + a*k_sf*z_fl + a*k_sf*z_fr + a*u_fl + a*u_fr + 2*b*c_s*z__dot + 2*b*k_sr*z - b*u_rl - b*u_rr)
-    _c173 = _c65*(-_c15*phi__dot - _c16*_c164 - _c16*_c165 - _c16*_c168 - _c16*_c169 - _c16*u_fr - _c16*u_rr - _c35*phi - _c37*phi + (1/2)*c_s*track*z_fl__dot + (1/2)*c_s*track*z_rl__dot + (1/2)*k_sf*track*z_fl + (1/2)*k_sr*track*z_rl + (1/2)*track*u_fl + (1/2)*track*u_rl)
-    _c182 = -z_fl
-    _c183 = _c16*phi
-    _c184 = _c162 + z
-    _c185 = -z_fr
-    _c186 = -_c183
-    _c187 = _c163 - z
+    _c34 = (1/2)*k_arb_f
+    _c35 = _c14*_c34
+    _c36 = (1/2)*k_arb_r
+    _c37 = _c14*_c36
+    _c38 = _c14*k_sf
+    _c39 = (1/2)*_c38
+    _c40 = _c14*k_sr
+    _c41 = (1/2)*_c40
+    _c43 = _c34*track
+    _c47 = _c36*track
+    _c57 = m_s**(-1.0)
+    _c65 = I_pitch**(-1.0)
+    _c77 = I_roll**(-1.0)
+    _c186 = k_sf*z_fl
+    _c187 = c_s*z_fl__dot
+    _c188 = a*theta
+    _c189 = b*theta
+    _c190 = k_sf*z_fr
+    _c191 = c_s*z_fr__dot
+    _c192 = _c190 + _c191 + u_fr
+    _c193 = c_s*z_rl__dot + k_sr*z_rl + u_rl
+    _c194 = k_sr*z_rr
+    _c195 = c_s*z_rr__dot
+    _c196 = _c194 + _c195 + u_rr
+    _c197 = _c57*(-_c0*z__dot + _c186 + _c187 - _c188*_c20 + _c189*_c21 + _c192 + _c193 + _c196 - _c2*theta__dot - _c20*z - _c21*z + _c4*theta__dot + u_fl)
+    _c198 = _c65*(-_c11*theta__dot - _c2*z__dot - _c23*z - _c28*theta - _c29*theta - _c3*z_rl__dot - _c3*z_rr__dot - _c33*z_rl - _c33*z_rr - _c9*theta__dot + a*c_s*z_fl__dot + a*c_s*z_fr__dot + a*k_sf*z_fl + a*k_sf*z_fr + a*u_fl + a*u_fr + 2*b*c_s*z__dot + 2*b*k_sr*z - b*u_rl - b*u_rr)
+    _c199 = _c77*(-_c15*phi__dot - _c16*_c190 - _c16*_c191 - _c16*_c194 - _c16*_c195 - _c16*u_fr - _c16*u_rr - _c35*phi - _c37*phi - _c39*phi - _c41*phi - _c43*z_fr - _c47*z_rr + (1/2)*c_s*track*z_fl__dot + (1/2)*c_s*track*z_rl__dot + (1/2)*k_arb_f*track*z_fl + (1/2)*k_arb_r*track*z_rl + (1/2)*k_sf*track*z_fl + (1/2)*k_sr*track*z_rl + (1/2)*track*u_fl + (1/2)*track*u_rl)
+    _c211 = -z_fl
+    _c212 = _c16*phi
+    _c213 = _c188 + z
+    _c214 = -z_fr
+    _c215 = -_c212
+    _c216 = _c189 - z
     _y = numpy.zeros((13,) + shape)
     _y[0] = z
     _y[1] = theta
     _y[2] = phi
-    numpy.add(_c182 + _c183, _c184, out=_y[3:4])
-    numpy.add(-_c182, -r_fl, out=_y[4:5])
-    numpy.add(_c184 + _c185, _c186, out=_y[5:6])
-    numpy.add(-_c185, -r_fr, out=_y[6:7])
-    numpy.add(-_c186 - _c187, -z_rl, out=_y[7:8])
+    numpy.add(_c211 + _c212, _c213, out=_y[3:4])
+    numpy.add(-_c211, -r_fl, out=_y[4:5])
+    numpy.add(_c213 + _c214, _c215, out=_y[5:6])
+    numpy.add(-_c214, -r_fr, out=_y[6:7])
+    numpy.add(-_c215 - _c216, -z_rl, out=_y[7:8])
     numpy.add(z_rl, -r_rl, out=_y[8:9])
-    numpy.add(-_c183 - _c187, -z_rr, out=_y[9:10])
+    numpy.add(-_c212 - _c216, -z_rr, out=_y[9:10])
     numpy.add(z_rr, -r_rr, out=_y[10:11])
-    _y[11] = _c171
-    numpy.add(_c171 + _c172*x_d, _c173*y_d, out=_y[12:13])
+    _y[11] = _c197
+    numpy.add(_c197 + _c198*x_d, _c199*y_d, out=_y[12:13])
     _y = numpy.moveaxis(_y.reshape((13,) + shape), (0,), (-1,))
     return _y
 
 
-def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4):
+def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0):
     """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
 
     Parameters
@@ -2509,6 +2711,10 @@ def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
 
     Returns
     -------
@@ -2528,13 +2734,15 @@ def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _coordinates = numpy.zeros((7,) + shape)
     _coordinates = numpy.moveaxis(_coordinates.reshape((7,) + shape), (0,), (-1,))
     return _coordinates
 
 
-def impedance_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def impedance_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
 
     Parameters
@@ -2567,6 +2775,10 @@ def impedance_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -2590,7 +2802,9 @@ def impedance_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c1 = a*c_s
     _c2 = 2*_c1
     _c3 = b*c_s
@@ -2620,16 +2834,26 @@ def impedance_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     _c31 = a*k_sf
     _c32 = -_c31
     _c33 = b*k_sr
-    _c34 = _c14*k_sf
-    _c35 = (1/2)*_c34
-    _c36 = _c14*k_sr
-    _c37 = (1/2)*_c36
-    _c39 = _c16*k_sf
-    _c40 = -_c39
-    _c41 = _c16*k_sr
-    _c42 = -_c41
-    _c43 = k_sf + k_t
-    _c44 = k_sr + k_t
+    _c34 = (1/2)*k_arb_f
+    _c35 = _c14*_c34
+    _c36 = (1/2)*k_arb_r
+    _c37 = _c14*_c36
+    _c38 = _c14*k_sf
+    _c39 = (1/2)*_c38
+    _c40 = _c14*k_sr
+    _c41 = (1/2)*_c40
+    _c43 = _c34*track
+    _c44 = _c16*k_sf
+    _c45 = _c43 + _c44
+    _c46 = -_c45
+    _c47 = _c36*track
+    _c48 = _c16*k_sr
+    _c49 = _c47 + _c48
+    _c50 = -_c49
+    _c51 = _c34 + k_sf + k_t
+    _c52 = -_c34
+    _c53 = _c36 + k_sr + k_t
+    _c54 = -_c36
     _M = numpy.zeros((49,) + shape)
     _M[0] = m_s
     _M[8] = I_pitch
@@ -2687,32 +2911,36 @@ def impedance_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_
     _K[11] = _c32
     _K[12] = _c33
     _K[13] = _c33
-    numpy.add(_c35, _c37, out=_K[16:17])
-    _K[17] = _c40
-    _K[18] = _c39
-    _K[19] = _c42
-    _K[20] = _c41
+    numpy.add(_c35 + _c37 + _c39, _c41, out=_K[16:17])
+    _K[17] = _c46
+    _K[18] = _c45
+    _K[19] = _c50
+    _K[20] = _c49
     _K[21] = _c26
     _K[22] = _c32
-    _K[23] = _c40
-    _K[24] = _c43
+    _K[23] = _c46
+    _K[24] = _c51
+    _K[25] = _c52
     _K[28] = _c26
     _K[29] = _c32
-    _K[30] = _c39
-    _K[32] = _c43
+    _K[30] = _c45
+    _K[31] = _c52
+    _K[32] = _c51
     _K[35] = _c27
     _K[36] = _c33
-    _K[37] = _c42
-    _K[40] = _c44
+    _K[37] = _c50
+    _K[40] = _c53
+    _K[41] = _c54
     _K[42] = _c27
     _K[43] = _c33
-    _K[44] = _c41
-    _K[48] = _c44
+    _K[44] = _c49
+    _K[47] = _c54
+    _K[48] = _c53
     _K = numpy.moveaxis(_K.reshape((7, 7) + shape), (0, 1), (-2, -1))
     return _M, _C, _K
 
 
-def impedance_input_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def impedance_input_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
 
     Parameters
@@ -2745,6 +2973,10 @@ def impedance_input_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -2767,10 +2999,12 @@ def impedance_input_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c16 = (1/2)*track
-    _c45 = -b
-    _c46 = -_c16
+    _c55 = -b
+    _c56 = -_c16
     _B0 = numpy.zeros((56,) + shape)
     _B0[4] = 1
     _B0[5] = 1
@@ -2778,12 +3012,12 @@ def impedance_input_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59
     _B0[7] = 1
     _B0[12] = a
     _B0[13] = a
-    _B0[14] = _c45
-    _B0[15] = _c45
+    _B0[14] = _c55
+    _B0[15] = _c55
     _B0[20] = _c16
-    _B0[21] = _c46
+    _B0[21] = _c56
     _B0[22] = _c16
-    _B0[23] = _c46
+    _B0[23] = _c56
     _B0[24] = k_t
     _B0[28] = -1
     _B0[33] = k_t
@@ -2802,7 +3036,7 @@ def impedance_input_matrices(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59
     return _B0, _B1
 
 
-def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
 
     Parameters
@@ -2835,6 +3069,10 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -2860,10 +3098,12 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     track = numpy.asarray(track, dtype=float)
     x_d = numpy.asarray(x_d, dtype=float)
     y_d = numpy.asarray(y_d, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d))
+    k_arb_f = numpy.asarray(k_arb_f, dtype=float)
+    k_arb_r = numpy.asarray(k_arb_r, dtype=float)
+    shape = numpy.broadcast_shapes(numpy.shape(m_s), numpy.shape(I_roll), numpy.shape(I_pitch), numpy.shape(m_u), numpy.shape(k_sf), numpy.shape(k_sr), numpy.shape(c_s), numpy.shape(k_t), numpy.shape(c_t), numpy.shape(a), numpy.shape(b), numpy.shape(track), numpy.shape(x_d), numpy.shape(y_d), numpy.shape(k_arb_f), numpy.shape(k_arb_r))
     _c16 = (1/2)*track
-    _c45 = -b
-    _c46 = -_c16
+    _c55 = -b
+    _c56 = -_c16
     _Cq = numpy.zeros((91,) + shape)
     _Cq[0] = 1
     _Cq[8] = 1
@@ -2875,17 +3115,17 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=3500
     _Cq[31] = 1
     _Cq[35] = 1
     _Cq[36] = a
-    _Cq[37] = _c46
+    _Cq[37] = _c56
     _Cq[39] = -1
     _Cq[46] = 1
     _Cq[49] = 1
-    _Cq[50] = _c45
+    _Cq[50] = _c55
     _Cq[51] = _c16
     _Cq[54] = -1
     _Cq[61] = 1
     _Cq[63] = 1
-    _Cq[64] = _c45
-    _Cq[65] = _c46
+    _Cq[64] = _c55
+    _Cq[65] = _c56
     _Cq[69] = -1
     _Cq[76] = 1
     _Cq = numpy.moveaxis(_Cq.reshape((13, 7) + shape), (0, 1), (-2, -1))
@@ -3018,7 +3258,7 @@ def _tf_num(params):
     return out
 
 
-def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first (numeric minor expansion).
 
     Parameters
@@ -3051,6 +3291,10 @@ def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -3058,11 +3302,11 @@ def tf_den(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
     -------
     den : numpy.ndarray, shape (..., denominator degree + 1)
     """
-    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
+    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d, k_arb_f=k_arb_f, k_arb_r=k_arb_r)
     return _tf_den(params)
 
 
-def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -3095,6 +3339,10 @@ def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -3102,11 +3350,11 @@ def tf_num(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, 
     -------
     num : numpy.ndarray, shape (..., outputs, inputs, denominator degree + 1)
     """
-    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
+    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d, k_arb_f=k_arb_f, k_arb_r=k_arb_r)
     return _tf_num(params)
 
 
-def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, equilibrium=None):
+def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, c_s=1000.0, k_t=190000.0, c_t=10.0, a=1.4, b=1.7, track=3.0, x_d=0.3, y_d=0.4, k_arb_f=0.0, k_arb_r=0.0, equilibrium=None):
     """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
 
     Parameters
@@ -3139,6 +3387,10 @@ def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0
         driver seat position ahead of the CG [m]
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
+    k_arb_f : float or array_like, default 0.0
+        front anti-roll bar rate at the wheels in roll [N/m]
+    k_arb_r : float or array_like, default 0.0
+        rear anti-roll bar rate at the wheels in roll [N/m]
     equilibrium : array_like, optional
         Not used: the operating point is in closed form (see static_equilibrium).
 
@@ -3146,5 +3398,5 @@ def tf_pair(output, input, *, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, m_u=59.0
     -------
     (num, den) : tuple of numpy.ndarray
     """
-    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d)
+    params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, m_u=m_u, k_sf=k_sf, k_sr=k_sr, c_s=c_s, k_t=k_t, c_t=c_t, a=a, b=b, track=track, x_d=x_d, y_d=y_d, k_arb_f=k_arb_f, k_arb_r=k_arb_r)
     return _tf_pair(output, input, params)

@@ -13,13 +13,19 @@
 
     corner i: suspension k_s,i (k_sf front, k_sr rear) and c_s between body and
     unsprung mass m_u; tyre k_t, c_t between unsprung mass and road r_i; an
-    active force u_i between body and unsprung mass, pushing them apart.
+    active force u_i between body and unsprung mass, pushing them apart; an
+    anti-roll bar on each axle (k_arb_f, k_arb_r, rates at the wheels in roll)
+    on the travels x_i = z_c,i - z_i of its left and right corners.
 
-    F_i = -k_s,i (z_c,i - z_i) - c_s (z_c,i' - z_i') + u_i      (force on the body, up)
+    B_i = -k_arb (x_i - x_j) / 2      (bar force at corner i, j the other corner of the axle)
+    F_i = -k_s,i x_i - c_s x_i' + u_i + B_i      (force on the body, up)
     m_s z''        = sum F_i
     I_pitch theta''= sum x_i F_i
     I_roll phi''   = sum y_i F_i
     m_u z_i''      = -F_i + k_t (r_i - z_i) + c_t (r_i' - z_i')
+
+Roll stiffness of an axle (symveh.elements.roll_stiffness): (k_s + k_arb) track^2 / 2.
+With k_arb_f = k_arb_r = 0 (the defaults) the model is the car without bars.
 
 Reference parameters of REFERENCE model 6 (the track of 3 m is as given there).
 The rear road inputs follow the front ones by the wheelbase delay (a + b)/V and
@@ -32,6 +38,8 @@ import scipy.linalg
 import sympy as sp
 
 from symveh import ModelSpec, t
+from symveh.elements.interconnect import anti_roll_bar
+from symveh.elements.roll_stiffness import axle_roll_stiffness
 
 spec = ModelSpec("full_car", "Full car 7-DOF ride model: heave, pitch, roll and four wheels", __doc__)
 
@@ -49,6 +57,8 @@ b = spec.param("b", 1.7, "m", "CG to rear axle")
 track = spec.param("track", 3.0, "m", "track width (left to right wheel centre)")
 x_d = spec.param("x_d", 0.3, "m", "driver seat position ahead of the CG", constraint="real")
 y_d = spec.param("y_d", 0.4, "m", "driver seat position left of the CG", constraint="real")
+k_arb_f = spec.param("k_arb_f", 0.0, "N/m", "front anti-roll bar rate at the wheels in roll", constraint="nonnegative")
+k_arb_r = spec.param("k_arb_r", 0.0, "N/m", "rear anti-roll bar rate at the wheels in roll", constraint="nonnegative")
 
 z = spec.coordinate("z", "m", "body heave at the CG, up from static equilibrium")
 theta = spec.coordinate("theta", "rad", "body pitch, positive nose-up")
@@ -67,10 +77,16 @@ def D(expr):
 spec.output("z", z, "m", "body heave at the CG")
 spec.output("theta", theta, "rad", "body pitch")
 spec.output("phi", phi, "rad", "body roll")
+#: Suspension travel at each corner, extension positive: the body point minus the wheel.
+TRAVEL = {c: z + x * theta + y * phi - wheel[c] for c, (x, y, _) in CORNERS.items()}
+BARS = (anti_roll_bar(TRAVEL["fl"], TRAVEL["fr"], k_arb_f, "front anti-roll bar"),
+        anti_roll_bar(TRAVEL["rl"], TRAVEL["rr"], k_arb_r, "rear anti-roll bar"))
+#: Force of the bars at each corner, pushing body and wheel apart (up on the body).
+bar_force = dict(zip(("fl", "fr", "rl", "rr"), BARS[0].forces + BARS[1].forces))
 heave, pitch_moment, roll_moment = sp.S.Zero, sp.S.Zero, sp.S.Zero
 for c, (x, y, k) in CORNERS.items():
     corner = z + x * theta + y * phi
-    F = -k * (corner - wheel[c]) - c_s * (D(corner) - D(wheel[c])) + force[c]
+    F = -k * (corner - wheel[c]) - c_s * (D(corner) - D(wheel[c])) + force[c] + bar_force[c]
     heave, pitch_moment, roll_moment = heave + F, pitch_moment + x * F, roll_moment + y * F
     spec.newton(wheel[c], m_u * D(D(wheel[c])), -F + k_t * (road[c] - wheel[c]) + c_t * (D(road[c]) - D(wheel[c])),
                 body=f"wheel {c}")
@@ -87,6 +103,8 @@ for c, (x, y, k) in CORNERS.items():
     spec.damper(c_t, D(wheel[c]) - D(road[c]))
     for q in (z, theta, phi, wheel[c]):
         spec.generalized_force(q, force[c] * sp.diff(corner - wheel[c], q))
+for bar in BARS:
+    bar.add_lagrange(spec)
 spec.newton(z, m_s * D(D(z)), heave, body="body, heave")
 spec.newton(theta, I_pitch * D(D(theta)), pitch_moment, body="body, pitch about the CG")
 spec.newton(phi, I_roll * D(D(phi)), roll_moment, body="body, roll about the CG")
@@ -122,6 +140,28 @@ def _stiff_tyres(context):
     got = context.modes({"k_t": p["k_t"] * 1e4}).undamped_wn_rad_s[:3]
     ok = np.allclose(got, want, rtol=1e-3)
     return bool(ok), f"closed form {np.round(want, 4).tolist()} rad/s vs stiff-tyre full car {np.round(got, 4).tolist()}"
+
+
+#: Bar rates of the roll checks: a front-heavy share, as with a front bar "in play".
+ROLL_CHECK_BARS = {"k_arb_f": 30000.0, "k_arb_r": 8000.0}
+
+
+@spec.check("roll_stiffness_with_bars",
+            "the body's roll stiffness with the wheels held is (k_s + k_arb) track^2 / 2 per axle, and with stiff "
+            "tyres the roll frequency is sqrt(K_phi / I_roll), with bars")
+def _roll_with_bars(context):
+    K = context.linear.K
+    want = axle_roll_stiffness(k_sf, track, k_arb_f) + axle_roll_stiffness(k_sr, track, k_arb_r)
+    symbolic = sp.simplify(K[2, 2] - want) == 0 and all(K[2, i] == 0 for i in (0, 1))
+    p = {**context.defaults, **ROLL_CHECK_BARS}
+    K_phi = float(want.xreplace({sym: p[sym.name] for sym in want.free_symbols}))
+    closed = np.sqrt(K_phi / p["I_roll"])
+    modes = context.modes({**ROLL_CHECK_BARS, "k_t": p["k_t"] * 1e4})
+    roll = int(np.argmax(np.abs(modes.mode_shapes[:, 2])))
+    got = float(modes.undamped_wn_rad_s[roll])
+    ok = symbolic and abs(got / closed - 1) < 1e-3
+    return bool(ok), (f"K[phi, phi] = sum of (k_s + k_arb) track^2/2 symbolically: {symbolic}; roll frequency with "
+                      f"bars {ROLL_CHECK_BARS} and stiff tyres {got:.4f} rad/s vs sqrt(K_phi/I_roll) {closed:.4f}")
 
 
 MODEL = spec.build()
