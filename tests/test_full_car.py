@@ -37,6 +37,11 @@ def _kane_matrices(model):
     half = p["track"] / 2
     where = {"fl": (p["a"], half, p["k_sf"]), "fr": (p["a"], -half, p["k_sf"]),
              "rl": (-p["b"], half, p["k_sr"]), "rr": (-p["b"], -half, p["k_sr"])}
+    # Anti-roll bars: a torsion spring on the difference of the axle's two travels, k_arb (x_l - x_r)^2 / 4.
+    stretches = {c: coords["z"] + x * coords["theta"] + y * coords["phi"] - coords[f"z_{c}"]
+                 for c, (x, y, _) in where.items()}
+    partner = {"fl": ("fr", p["k_arb_f"]), "fr": ("fl", p["k_arb_f"]), "rl": ("rr", p["k_arb_r"]),
+               "rr": ("rl", p["k_arb_r"])}
     for c, (x, y, k) in where.items():
         corner = Point(f"P_{c}")
         corner.set_vel(N, (speeds["z"] + x * speeds["theta"] + y * speeds["phi"]) * N.z)
@@ -45,7 +50,8 @@ def _kane_matrices(model):
         bodies.append(Particle(f"wheel_{c}", wheel, p["m_u"]))
         stretch = coords["z"] + x * coords["theta"] + y * coords["phi"] - coords[f"z_{c}"]
         rate = speeds["z"] + x * speeds["theta"] + y * speeds["phi"] - speeds[f"z_{c}"]
-        spring = -k * stretch - p["c_s"] * rate + roads[f"u_{c}"]
+        other, k_arb = partner[c]
+        spring = -k * stretch - p["c_s"] * rate + roads[f"u_{c}"] - k_arb * (stretch - stretches[other]) / 2
         tyre = p["k_t"] * (roads[f"r_{c}"] - coords[f"z_{c}"]) + p["c_t"] * (roads[f"r_{c}"].diff(t) - speeds[f"z_{c}"])
         loads += [(corner, spring * N.z), (wheel, (tyre - spring) * N.z)]
     kane = KanesMethod(N, q_ind=list(coords.values()), u_ind=list(speeds.values()),

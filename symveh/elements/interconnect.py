@@ -215,7 +215,8 @@ def front_rear_interconnection(front: sp.Expr, rear: sp.Expr, k_sum: sp.Expr, k_
                            sp.sympify(c_sum), sp.sympify(c_diff))
 
 
-def bar_rate_at_wheels(torsional_rate, arm, motion_ratio=1):
+def bar_rate_at_wheels(torsional_rate: float | sp.Expr, arm: float | sp.Expr,
+                       motion_ratio: float | sp.Expr = 1) -> float | sp.Expr:
     """An anti-roll bar's rate at the wheels, ``k_arb = 2 k_bar MR^2 / arm^2``, from its torsional rate.
 
     The bar's arms of length ``arm`` end at links that move ``MR`` times the

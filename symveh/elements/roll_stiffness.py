@@ -24,12 +24,18 @@ The front share of the roll stiffness is ``K_phi,f / (K_phi,f + K_phi,r)``
 
 from __future__ import annotations
 
+from typing import TypeAlias
+
+import numpy as np
 import sympy as sp
 
 from symveh.errors import SymvehError
 
+#: What the functions take and give: a float, a numpy array of designs or a sympy expression.
+Value: TypeAlias = float | np.ndarray | sp.Expr
 
-def _check(label: str, value, positive: bool) -> None:
+
+def _check(label: str, value: Value, positive: bool) -> None:
     """Refuse a plain number of the wrong sign (symbols carry their own assumptions)."""
     if isinstance(value, sp.Basic):
         return
@@ -42,7 +48,8 @@ def _check(label: str, value, positive: bool) -> None:
                           f"{'positive' if positive else 'nonnegative'} value.")
 
 
-def axle_roll_stiffness(spring_rate, track, bar_rate=0, tyre_rate=None):
+def axle_roll_stiffness(spring_rate: Value, track: Value, bar_rate: Value = 0,
+                        tyre_rate: Value | None = None) -> Value:
     """Roll stiffness of one axle, ``K_phi = (k_s + k_arb) t^2 / 2`` [N*m/rad].
 
     Parameters
@@ -83,7 +90,7 @@ def axle_roll_stiffness(spring_rate, track, bar_rate=0, tyre_rate=None):
     return suspension * tyres / (suspension + tyres)
 
 
-def front_roll_share(front, rear):
+def front_roll_share(front: Value, rear: Value) -> Value:
     """The front axle's share of the roll stiffness, ``K_phi,f / (K_phi,f + K_phi,r)``.
 
     Parameters
@@ -109,7 +116,8 @@ def front_roll_share(front, rear):
     return front / total
 
 
-def roll_stiffness_share(spring_front, spring_rear, track_front, track_rear, bar_front=0, bar_rear=0):
+def roll_stiffness_share(spring_front: Value, spring_rear: Value, track_front: Value, track_rear: Value,
+                         bar_front: Value = 0, bar_rear: Value = 0) -> Value:
     """The front share of the roll stiffness of a car from its springs and bars.
 
     Parameters
