@@ -4,6 +4,7 @@ interconnections, and the design API, against closed forms written out here."""
 from __future__ import annotations
 
 import importlib.util
+import json
 import shutil
 import subprocess
 
@@ -429,3 +430,31 @@ def test_closed_forms_here_agree_with_scipy():
     p = {"m": 1500.0, "J_y": 2100.0, "a": 1.2, "b": 1.5, "k_f": 25000.0, "k_r": 31000.0, "k_ic_sum": 4000.0}
     w = np.sqrt(scipy.linalg.eigvalsh(_body_closed_form(p), np.diag([p["m"], p["J_y"]])))
     assert np.allclose(w, _quadratic_roots(p, "J_y"), rtol=1e-12)
+
+
+def test_compare_command_prints_the_designs_side_by_side(cli):
+    status, out, _ = cli("compare", "half_car_interconnected", "--design", "independent:k_f=30 kN/m,k_r=30000,k_ic_sum=0",
+                         "--design", "interconnected:", "--metric", "rms:pitch_acceleration", "--json")
+    assert status == 0
+    data = json.loads(out)
+    assert set(data) == {"model", "road", "metrics", "units", "designs"}
+    assert data["designs"]["independent"]["parameters"] == {"k_f": 30000.0, "k_r": 30000.0, "k_ic_sum": 0.0}
+    assert data["designs"]["interconnected"]["parameters"] == {}
+    mine = ride_comparison(load_model("half_car_interconnected"),
+                           {"a": {"k_f": 30000.0, "k_r": 30000.0, "k_ic_sum": 0.0}}, parse_road("iso:C,speed=20,seed=1"),
+                           ["rms:pitch_acceleration"])
+    got = data["designs"]["independent"]["metrics"]["rms:pitch_acceleration"]
+    assert got == pytest.approx(mine.values["a"]["rms:pitch_acceleration"], rel=1e-12)
+    assert data["units"] == {"rms:pitch_acceleration": "rad/s**2"}
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--design", "nameless"], "is not NAME:P=V"),
+    (["--design", "a:k_q=1"], "unknown parameter 'k_q'"),
+    (["--design", "a:", "--design", "a:k_f=1"], "given twice"),
+    (["--design", "a:", "--road", "step:0.1"], "random road"),
+    (["--design", "a:k_ic_sum=-1"], "k_ic_sum"),
+])
+def test_compare_command_refuses_bad_input_in_one_line(cli, args, message):
+    status, out, err = cli("compare", "half_car_interconnected", *args)
+    assert status == 2 and message in err and len(err.strip().splitlines()) == 1

@@ -313,7 +313,8 @@ def ride_comparison(model: Model, designs: Mapping[str, Mapping[str, object]], r
     if not designs:
         raise SymvehError("ride comparison needs at least one design; give e.g. {'independent': {}}.")
     if not isinstance(road, RandomRoad):
-        raise SymvehError("ride metrics need a random road; give e.g. parse_road('iso:C,speed=20').")
+        raise SymvehError("ride metrics need a random road; give an ISO 8608 road such as iso:C,speed=20 "
+                          "(parse_road('iso:C,speed=20') in Python).")
     chosen = standard_metrics(model) if metrics is None else [
         m if isinstance(m, Metric) else parse_metric(model, m) for m in metrics]
     values = {}
