@@ -177,7 +177,7 @@ def project_copy(tmp_path):
 def test_check_names_hand_edited_stale_missing_and_orphan_files(project_copy):
     gen = project_copy / "generated"
     # The large models are not what this test is about, and each check re-renders every model.
-    for name in ("full_car", "full_car_nl", "half_car_4dof"):
+    for name in ("full_car", "full_car_nl", "half_car_4dof", "half_car_interconnected"):
         (project_copy / "models" / f"{name}.py").unlink()
         (gen / f"{name}.py").unlink()
     (gen / "smd.py").write_text((gen / "smd.py").read_text().replace("numpy.zeros", "numpy.ones", 1))
