@@ -1,5 +1,5 @@
 # symveh-generated: written by `symveh generate` from full_car.py; do not edit by hand.
-# model-sha256: 6850380e082c7b7a43395d763a7b20a1300de5c4864eb8b21a1b4d160ce906b0
+# model-sha256: bf77a2fdb1e9f6a470febcbeb2c9b528e40304233b9f81de92897909156e6588
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
 # body-sha256: 6534b6c30cd11f312385637e5d2e5c93f762a595bca64fffece915154bf8249c

@@ -135,7 +135,9 @@ def _stiff_tyres(context):
     M = np.diag([p["m_s"], p["I_pitch"]])
     K = np.array([[kf + kr, kf * l1 - kr * l2], [kf * l1 - kr * l2, kf * l1**2 + kr * l2**2]])
     half = np.sqrt(np.sort(scipy.linalg.eigvalsh(K, M)))
-    roll = np.sqrt((p["k_sf"] + p["k_sr"]) * p["track"] ** 2 / 2 / p["I_roll"])
+    K_phi = axle_roll_stiffness(p["k_sf"], p["track"], p["k_arb_f"]) + axle_roll_stiffness(p["k_sr"], p["track"],
+                                                                                            p["k_arb_r"])
+    roll = np.sqrt(K_phi / p["I_roll"])
     want = np.sort(np.append(half, roll))
     got = context.modes({"k_t": p["k_t"] * 1e4}).undamped_wn_rad_s[:3]
     ok = np.allclose(got, want, rtol=1e-3)
