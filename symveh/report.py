@@ -199,7 +199,11 @@ def _nested_blocks(d: Derivation) -> list[Block]:
     def sub(q):
         return tex(sp.Symbol(q))
 
-    out += [Block("math", aligned(broken(rf"Z_{{{sub(name)}}}(s)", z))) for name, z in nf.z.items()]
+    def label(name):
+        # A leaf ("z_fl") or a twin pair's common or opposed motion ("z_fl+z_fr").
+        return "".join(part if part in "+-" else sub(part) for part in re.split(r"([+-])", name))
+
+    out += [Block("math", aligned(broken(rf"Z_{{{label(name)}}}(s)", z))) for name, z in nf.z.items()]
     for a, row in enumerate(nf.core):
         for b, col in enumerate(nf.core):
             if b >= a and nf.S[a, b] != 0:

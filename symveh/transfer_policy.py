@@ -3,7 +3,7 @@
 Small models get everything expanded: symbolic polynomials, their symbolic
 check against the state space, expanded coefficients in the generated module.
 Beyond :data:`EXPANDED_MAX_DOF` degrees of freedom expanded numerators run to
-thousands of terms (the 7-DOF full car's denominator alone has 2638), so the
+thousands of terms (the 7-DOF full car's denominator alone has 5691), so the
 generated module evaluates the determinants numerically and reports typeset
 the nested (Schur-complement) form.  At a numerically solved operating point
 a large model's symbolic polynomials (in trigonometric and one-sided power

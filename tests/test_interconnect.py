@@ -458,3 +458,25 @@ def test_compare_command_prints_the_designs_side_by_side(cli):
 def test_compare_command_refuses_bad_input_in_one_line(cli, args, message):
     status, out, err = cli("compare", "half_car_interconnected", *args)
     assert status == 2 and message in err and len(err.strip().splitlines()) == 1
+
+
+# -- nested forms with coupled wheels ----------------------------------------------------------
+
+def test_nested_form_splits_a_barred_axle_into_its_heave_and_roll_motions(full_car):
+    from symveh.nested import nested_form
+
+    nf = nested_form(derive(full_car).linear, full_car)
+    p = {q.name: q.symbol for q in full_car.params}
+    assert nf.leaves == ("z_fl", "z_fr", "z_rl", "z_rr")
+    # The wheels' common motion does not twist the bar; their opposed motion does, by k_arb.
+    common, opposed = nf.z["z_fl+z_fr"], nf.z["z_fl-z_fr"]
+    assert p["k_arb_f"] not in common.free_symbols and sp.expand(opposed - common - p["k_arb_f"]) == 0
+    assert nf.S[0, 2] == 0 and nf.S[1, 2] == 0
+
+
+def test_nested_form_pairs_only_twins(half_ic):
+    from symveh.nested import nested_form
+
+    # The interconnection couples the two wheels, but front and rear differ: one of them stays in the core.
+    nf = nested_form(derive(half_ic).linear, half_ic)
+    assert nf.leaves == ("z_ur",) and nf.core == ("z", "theta", "z_uf")
