@@ -211,7 +211,7 @@ def poly_rows(lhs: str, coefficients: list[tuple[int, sp.Expr]], room: int = LIN
                 pieces[-1] = f"{pieces[-1]} {power}".rstrip()
                 out += pieces[:1] + [rf"\qquad {p}" for p in pieces[1:]]
             continue
-        pieces = _chunks(terms, room - 8) if power else _chunks(terms, room)
+        pieces = _chunks(terms, room - 8)  # room for the indent of continuation rows
         if power:
             pieces[0] = rf"+ {power} \bigl({pieces[0]}"
             pieces[-1] = rf"{pieces[-1]}\bigr)"

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from symveh.cli import (
     bode,
     check,
+    compare,
     derivatives,
     export,
     generate,
@@ -34,7 +35,7 @@ from symveh.numeric.forms import UncheckedFormsWarning
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
-            sweep, verify)
+            sweep, compare, verify)
 
 
 class _Parser(argparse.ArgumentParser):
