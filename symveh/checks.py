@@ -26,7 +26,7 @@ from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.numeric.loader import load_generated
-from symveh.transfer import state_space_transfer
+from symveh.transfer import bordered, determinant_poly, impedance, state_space_transfer
 from symveh.transfer_policy import tf_policy
 
 
@@ -142,9 +142,13 @@ def check_generated_code(d: Derivation) -> tuple[bool, str]:
     pairs = [(k, j) for k in range(len(model.outputs)) for j in range(len(model.inputs))]
     if not tf_policy(d.linear).symbolic_check:
         pairs = [(k, 0) for k in range(min(3, len(model.outputs)))]
+    # A large model's generated code evaluates its determinants numerically: compare it with the
+    # exact determinants at each point (the impedance matrix with the numbers put in), which is
+    # the same check without expanding polynomials of thousands of terms symbolically.
+    pointwise = not tf_policy(d.linear).expanded
     if lin.numeric_equilibrium:
         pairs = []
-    else:
+    elif not pointwise:
         tf = d.transfer
         functions["tf_den"] = (sp.Matrix([tf.den.all_coeffs()]), mod.tf_den)
     points = [model.defaults, *_random_points(model, np.random.default_rng(1), 1)]
@@ -170,9 +174,18 @@ def check_generated_code(d: Derivation) -> tuple[bool, str]:
             scale = max(float(np.max(np.abs(want), initial=0.0)), 1e-300)
             worst = max(worst, float(np.max(np.abs(got - want), initial=0.0)) / scale)
         num = mod.tf_num(**point) if pairs else None
+        rational = {sym: sp.Rational(repr(float(v))) for sym, v in subs.items()}
+        if pointwise and not lin.numeric_equilibrium:
+            want = np.array([float(c) for c in determinant_poly(impedance(lin).xreplace(rational)).all_coeffs()])
+            got = np.asarray(mod.tf_den(**point)).ravel()
+            worst = max(worst, float(np.max(np.abs(got[got.size - want.size:] - want))) / float(np.max(np.abs(want))))
         for k, j in pairs:
-            poly = tf.num[(model.outputs[k].name, model.inputs[j].name)]
-            want = np.array([float(c.xreplace(subs).evalf(17)) for c in poly.all_coeffs()])
+            if pointwise:
+                poly = determinant_poly(bordered(lin, k, j).xreplace(rational))
+                want = np.array([float(c) for c in poly.all_coeffs()])
+            else:
+                poly = tf.num[(model.outputs[k].name, model.inputs[j].name)]
+                want = np.array([float(c.xreplace(subs).evalf(17)) for c in poly.all_coeffs()])
             got = num[k, j, num.shape[-1] - len(want):]
             scale = max(float(np.max(np.abs(want))), 1e-300)
             worst = max(worst, float(np.max(np.abs(got - want))) / scale)

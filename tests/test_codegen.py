@@ -16,8 +16,9 @@ import sympy as sp
 from conftest import MODEL_NAMES, ROOT, run_symveh
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from sympy.polys.matrices import DomainMatrix
 
-from symveh import derive, load_model
+from symveh import derive, load_model, s
 from symveh.codegen import files
 from symveh.codegen.files import check_generated
 from symveh.numeric.loader import load_generated
@@ -59,6 +60,12 @@ def test_generated_code_of_large_models_equals_the_symbolic_expressions(name, sc
     _compare_generated_with_symbolic(name, scale)
 
 
+def _det_poly(matrix: sp.Matrix) -> sp.Poly:
+    """The determinant of a matrix of polynomials in s with rational coefficients, by sympy's DomainMatrix."""
+    dm = DomainMatrix.from_Matrix(matrix)
+    return sp.Poly(dm.domain.to_sympy(dm.det()), s)
+
+
 def _compare_generated_with_symbolic(name, scale):
     model = load_model(name)
     d = derive(model)
@@ -68,16 +75,32 @@ def _compare_generated_with_symbolic(name, scale):
     for fname, matrix in _symbolic(d).items():
         want = np.array(matrix.xreplace(subs).evalf(20), dtype=float)
         assert np.allclose(getattr(mod, fname)(**point), want, rtol=1e-12, atol=0), fname
-    den = [float(c.xreplace(subs).evalf(20)) for c in d.transfer.den.all_coeffs()]
+    small = tf_policy(d.linear).expanded
+    if small:
+        den = [float(c.xreplace(subs).evalf(20)) for c in d.transfer.den.all_coeffs()]
+    else:
+        # Large models: sympy's own determinant of M s^2 + C s + K with the numbers put in (exact),
+        # not the thousands-of-terms symbolic polynomial.
+        rational = {k: sp.Rational(repr(float(v))) for k, v in subs.items()}
+        lin = d.linear
+        Z = (lin.M * s**2 + lin.C * s + lin.K).xreplace(rational)
+        den = [float(c) for c in _det_poly(Z).all_coeffs()]
     assert _close(mod.tf_den(**point), den)
     num = mod.tf_num(**point)
-    # Large models: the numerators of the first input (each costs a 7x7 symbolic determinant).
-    small = tf_policy(d.linear).expanded
+    # Large models: the numerators of the first input's first outputs, at the point (Cramer's rule).
     inputs = model.inputs if small else model.inputs[:1]
     outputs = model.outputs if small else model.outputs[:3]
     for k, y in enumerate(outputs):
         for j, u in enumerate(inputs):
-            coeffs = [float(c.xreplace(subs).evalf(20)) for c in d.transfer.num[(y.name, u.name)].all_coeffs()]
+            if small:
+                coeffs = [float(c.xreplace(subs).evalf(20)) for c in d.transfer.num[(y.name, u.name)].all_coeffs()]
+            else:
+                # y = c q with c = Cq (these outputs are positions); q solves Z q = r.
+                r = (lin.B0[:, j] + lin.B1[:, j] * s).xreplace(rational)
+                assert lin.Cv[k, :].is_zero_matrix and lin.Ca[k, :].is_zero_matrix
+                bordered = Z.row_join(r).col_join((-lin.Cq[k, :].xreplace(rational)).row_join(
+                    sp.Matrix([[lin.Du[k, j].xreplace(rational)]])))
+                coeffs = [float(c) for c in _det_poly(bordered).all_coeffs()]
             assert _close(num[k, j, len(den) - len(coeffs):], coeffs), (y.name, u.name)
             assert not np.any(num[k, j, : len(den) - len(coeffs)])
 
