@@ -4,11 +4,16 @@ Axes as in REFERENCE: x forward, y left, roll ``phi`` positive when the left
 side rises (so a car turning left, ``a_y > 0``, rolls to the right with
 ``phi > 0`` and loads its right wheels).  The whole mass ``m`` is sprung and
 rolls about the roll axis through the front and rear roll centres (heights
-``h_rf``, ``h_rr``); ``h'`` is the CG height above that axis::
+``h_rf``, ``h_rr``); the CG lies ``h'`` (``h_roll``, Gillespie's ``h1``) above that
+axis, so its height is ``h``::
 
     h_ra = h_rf + (h_rr - h_rf) a / l          roll-axis height under the CG
-    h'   = h - h_ra
+    h    = h_ra + h'                           CG height
     phi  = m a_y h' / (K_phi - m g h')          steady roll angle (small angles)
+
+(``h'`` rather than ``h`` is the parameter: the linearized roll equations then
+hold polynomials in the parameters, which keeps the exact transfer functions
+of a model built on this cheap to form.)
 
 Each axle takes the lateral transfer of its share of the lateral force through
 its roll centre (the geometric path, no roll needed) and of its share of the
@@ -32,8 +37,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-#: Standard gravity [m/s^2].
-GRAVITY = sp.Float(9.80665)
+#: Standard gravity [m/s^2], 9.80665.
+GRAVITY = sp.Rational(980665, 100000)  # exact, so symbolic checks stay exact
 
 
 @dataclass(frozen=True)
@@ -42,8 +47,10 @@ class FourWheelGeometry:
 
     Attributes
     ----------
-    m, a, b, h : expr
-        Mass, CG to front and to rear axle, CG height.
+    m, a, b : expr
+        Mass, CG to front and to rear axle.
+    h_roll : expr
+        ``h'``, the CG height above the roll axis (negative below it).
     track_f, track_r : expr
         Track widths.
     h_rf, h_rr : expr
@@ -57,7 +64,7 @@ class FourWheelGeometry:
     m: sp.Expr
     a: sp.Expr
     b: sp.Expr
-    h: sp.Expr
+    h_roll: sp.Expr
     track_f: sp.Expr
     track_r: sp.Expr
     h_rf: sp.Expr
@@ -74,7 +81,17 @@ class FourWheelGeometry:
     @property
     def roll_arm(self) -> sp.Expr:
         """``h'``: the CG height above the roll axis."""
-        return self.h - (self.h_rf + (self.h_rr - self.h_rf) * self.a / self.wheelbase)
+        return self.h_roll
+
+    @property
+    def roll_axis_height(self) -> sp.Expr:
+        """``h_ra``: the roll axis's height under the CG."""
+        return self.h_rf + (self.h_rr - self.h_rf) * self.a / self.wheelbase
+
+    @property
+    def h(self) -> sp.Expr:
+        """The CG height, ``h_ra + h'``."""
+        return self.roll_axis_height + self.h_roll
 
     def steady_roll(self, a_y: sp.Expr) -> sp.Expr:
         """Steady roll angle [rad] at lateral acceleration ``a_y``."""

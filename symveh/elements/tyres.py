@@ -51,6 +51,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.core.function import ArgumentIndexError
 
 #: Degrees to radians, for stiffnesses given per degree.
 PER_DEGREE = 180 / sp.pi
@@ -99,7 +100,7 @@ class LoadSensitiveTyre:
 
     def stiffness(self, load: sp.Expr) -> sp.Expr:
         """Cornering stiffness at the load [N/rad]; zero for a wheel off the ground."""
-        ratio = sp.Max(load, 0) / sp.sympify(self.nominal_load)
+        ratio = smooth_max(load, 0) / sp.sympify(self.nominal_load)
         return sp.sympify(self.cornering_stiffness) * ratio ** sp.sympify(self.exponent)
 
     def lateral_force(self, alpha: sp.Expr, load: sp.Expr) -> sp.Expr:
@@ -181,7 +182,7 @@ class FialaSlope(sp.Function):
 
     def fdiff(self, argindex: int = 1):  # noqa: D102 - sympy's derivative hook
         z = self.args[0]
-        return -6 * sp.sign(z) * (1 - sp.Min(sp.Abs(z), 1))
+        return -6 * sp.sign(z) * (1 - smooth_min(sp.Abs(z), 1))
 
     def _numpycode(self, printer) -> str:
         z = printer._print(self.args[0])
@@ -201,6 +202,108 @@ class FialaSlope(sp.Function):
 
     def _latex(self, printer) -> str:
         return rf"G'_{{\mathrm{{Fiala}}}}\left({printer._print(self.args[0])}\right)"
+
+
+def smooth_min(x: sp.Expr, y: sp.Expr) -> sp.Expr:
+    """``min(x, y)`` as ``(x + y - |x - y|) / 2``: plain arithmetic and Abs, so every printer and derivative handles it."""
+    return (x + y - sp.Abs(x - y)) / 2
+
+
+def smooth_max(x: sp.Expr, y: sp.Expr) -> sp.Expr:
+    """``max(x, y)`` as ``(x + y + |x - y|) / 2``."""
+    return (x + y + sp.Abs(x - y)) / 2
+
+
+def fiala_force_explicit(alpha: sp.Expr, load: sp.Expr, calpha: sp.Expr, umax: sp.Expr, umin: sp.Expr) -> sp.Expr:
+    """The Fiala lateral force ``-U F_z G(z)`` written out (see the module docstring)."""
+    s = sp.tan(alpha)
+    u = umax - (umax - umin) * smooth_min(sp.Abs(s), 1)
+    fz = smooth_max(load, LOAD_FLOOR)
+    return -u * fz * FialaShape(calpha * s / (3 * u * fz))
+
+
+class _Explicit(sp.Function):
+    """A function sympy keeps whole (cheap to expand and substitute in) and code prints written out."""
+
+    def explicit(self) -> sp.Expr:  # pragma: no cover - each subclass defines it
+        raise NotImplementedError
+
+    def _numpycode(self, printer) -> str:
+        return printer._print(self.explicit())
+
+    def _ccode(self, printer) -> str:
+        return printer._print(self.explicit())
+
+    def _octave(self, printer) -> str:
+        return printer._print(self.explicit())
+
+    def _julia(self, printer) -> str:
+        return printer._print(self.explicit())
+
+
+class FialaForce(_Explicit):
+    """``FialaForce(alpha, F_z, CALPHA, UMAX, UMIN)``: the Fiala lateral force [N], kept whole.
+
+    Written out it is :func:`fiala_force_explicit`.  Kept as one function, a
+    model's equations stay small to differentiate and linearize: at zero slip it
+    is 0 and its slope is ``-CALPHA`` (:class:`FialaForceDerivative`), which is all
+    a linearization at straight running needs.
+
+    Examples
+    --------
+    >>> a, fz = sp.symbols("alpha F_z", positive=True)
+    >>> FialaForce(a, fz, 45000, 1, 0.9).diff(a).subs(a, 0)
+    -45000
+    """
+
+    nargs = 5
+
+    @classmethod
+    def eval(cls, alpha, load, calpha, umax, umin):  # noqa: D102 - sympy's evaluation hook
+        if alpha.is_zero:
+            return sp.S.Zero
+        if all(x.is_Number for x in (alpha, load, calpha, umax, umin)):
+            return fiala_force_explicit(alpha, load, calpha, umax, umin)
+        return None
+
+    def fdiff(self, argindex: int = 1):  # noqa: D102 - sympy's derivative hook
+        return FialaForceDerivative(argindex, *self.args)
+
+    def explicit(self) -> sp.Expr:
+        """The force written out."""
+        return fiala_force_explicit(*self.args)
+
+    def _latex(self, printer) -> str:
+        return rf"F_{{y,\mathrm{{Fiala}}}}\left({', '.join(printer._print(a) for a in self.args)}\right)"
+
+
+class FialaForceDerivative(_Explicit):
+    """``d FialaForce / d (argument k)`` at the other arguments (``k`` = 1 slip, 2 load, 3..5 parameters)."""
+
+    nargs = 6
+
+    @classmethod
+    def eval(cls, k, alpha, load, calpha, umax, umin):  # noqa: D102 - sympy's evaluation hook
+        if alpha.is_zero:
+            return -calpha if k == 1 else sp.S.Zero  # the force vanishes at zero slip for every load and parameter
+        return None
+
+    def explicit(self) -> sp.Expr:
+        """The derivative written out."""
+        k, *args = self.args
+        dummies = sp.symbols("x1:6", real=True)
+        form = sp.diff(fiala_force_explicit(*dummies), dummies[int(k) - 1])
+        return form.xreplace(dict(zip(dummies, args)))
+
+    def fdiff(self, argindex: int = 1):  # noqa: D102 - sympy's derivative hook
+        if argindex == 1:
+            raise ArgumentIndexError(self, argindex)
+        return sp.diff(self.explicit(), self.args[argindex - 1])
+
+    def _latex(self, printer) -> str:
+        k, *args = self.args
+        return (rf"\partial_{{{printer._print(k)}}} F_{{y,\mathrm{{Fiala}}}}"
+                rf"\left({', '.join(printer._print(a) for a in args)}\right)")
 
 
 @dataclass(frozen=True)
@@ -233,11 +336,11 @@ class FialaTyre:
     def friction(self, alpha: sp.Expr) -> sp.Expr:
         """``U``: ``UMAX`` at zero slip, ``UMIN`` from ``|tan(alpha)| = 1`` on."""
         umax, umin = sp.sympify(self.umax), sp.sympify(self.umin)
-        return umax - (umax - umin) * sp.Min(sp.Abs(sp.tan(alpha)), 1)
+        return umax - (umax - umin) * smooth_min(sp.Abs(sp.tan(alpha)), 1)
 
     def reduced_slip(self, alpha: sp.Expr, load: sp.Expr) -> sp.Expr:
         """``z = CALPHA tan(alpha) / (3 U F_z)``; ``|z| = 1`` at the critical slip angle."""
-        fz = sp.Max(load, LOAD_FLOOR)
+        fz = smooth_max(load, LOAD_FLOOR)
         return sp.sympify(self.calpha) * sp.tan(alpha) / (3 * self.friction(alpha) * fz)
 
     def critical_slip_angle(self, alpha: sp.Expr, load: sp.Expr) -> sp.Expr:
@@ -245,15 +348,17 @@ class FialaTyre:
         return sp.atan(3 * self.friction(alpha) * load / sp.sympify(self.calpha))
 
     def lateral_force(self, alpha: sp.Expr, load: sp.Expr) -> sp.Expr:
-        """Lateral force [N]: ``-U F_z G(z)``, partial adhesion below the critical slip angle, sliding beyond."""
-        fz = sp.Max(load, LOAD_FLOOR)
-        return -self.friction(alpha) * fz * FialaShape(self.reduced_slip(alpha, load))
+        """Lateral force [N]: ``-U F_z G(z)``, partial adhesion below the critical slip angle, sliding beyond.
+
+        A :class:`FialaForce` (written out by every code printer, kept whole by sympy).
+        """
+        return FialaForce(alpha, load, *(sp.sympify(x) for x in (self.calpha, self.umax, self.umin)))
 
     def aligning_moment(self, alpha: sp.Expr, load: sp.Expr) -> sp.Expr:
         """Aligning moment [N m], ``2 U F_z R2 z (1 - |z|)^3`` below the critical slip angle, zero beyond."""
-        fz = sp.Max(load, LOAD_FLOOR)
+        fz = smooth_max(load, LOAD_FLOOR)
         z = self.reduced_slip(alpha, load)
-        return 2 * self.friction(alpha) * fz * sp.sympify(self.width) / 2 * z * (1 - sp.Min(sp.Abs(z), 1)) ** 3
+        return 2 * self.friction(alpha) * fz * sp.sympify(self.width) / 2 * z * (1 - smooth_min(sp.Abs(z), 1)) ** 3
 
     def stiffness(self, load: sp.Expr) -> sp.Expr:
         """Cornering stiffness at zero slip [N/rad]: ``CALPHA`` at every load."""
@@ -263,5 +368,6 @@ class FialaTyre:
 #: The tyre models by name.
 TYRE_MODELS = {"linear": LinearTyre, "load_sensitive": LoadSensitiveTyre, "fiala": FialaTyre}
 
-__all__ = ["LOAD_FLOOR", "PER_DEGREE", "TYRE_MODELS", "FialaShape", "FialaSlope", "FialaTyre", "LinearTyre",
+__all__ = ["LOAD_FLOOR", "PER_DEGREE", "TYRE_MODELS", "FialaForce", "FialaForceDerivative", "FialaShape", "FialaSlope",
+           "FialaTyre", "fiala_force_explicit", "smooth_max", "smooth_min", "LinearTyre",
            "LoadSensitiveTyre"]

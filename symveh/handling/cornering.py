@@ -54,7 +54,7 @@ ITERATIONS = 52
 PEAK_ITERATIONS = 40
 
 #: The vehicle parameters the solver reads (the four_wheel model's names).
-VEHICLE = ("m", "I_z", "a", "b", "h", "track_f", "track_r", "h_rf", "h_rr", "K_phi", "roll_share_f", "eps_f",
+VEHICLE = ("m", "I_z", "a", "b", "h_roll", "track_f", "track_r", "h_rf", "h_rr", "K_phi", "roll_share_f", "eps_f",
            "eps_r", "a_x", "q_f", "q_r")
 
 Tyre = FialaTyre | LinearTyre | LoadSensitiveTyre
@@ -138,6 +138,9 @@ class Cornering:
     ``status`` is ``"ok"``, ``"friction_limit"`` or ``"roll_divergent"``; where it is
     not ``"ok"`` the solved quantities are NaN here and ``None`` in :meth:`point`.
     ``limit_axle`` is ``"front"``/``"rear"`` where an axle cannot carry its share.
+    A wheel load at or below zero means that wheel has lifted: the rigid-body
+    transfer is reported as computed (negative), its tyre carries no force, and
+    :meth:`point` lists it in ``lifted_wheels``.
     """
 
     V: np.ndarray
@@ -175,12 +178,13 @@ class Cornering:
             "steer_deg": num(self.steer, deg), "beta_deg": num(self.beta, deg), "roll_deg": num(self.roll, deg),
             "slip_deg": {"front": num(self.slip_f, deg), "rear": num(self.slip_r, deg)},
             "loads_N": {w: float(v[index]) for w, v in self.loads.items()},
+            "lifted_wheels": [w for w, v in self.loads.items() if v[index] <= 0],
         }
 
 
 def vehicle_geometry(p: Mapping[str, object]) -> FourWheelGeometry:
     """The load-transfer geometry of a parameter mapping (numbers or arrays)."""
-    return FourWheelGeometry(p["m"], p["a"], p["b"], p["h"], p["track_f"], p["track_r"], p["h_rf"], p["h_rr"],
+    return FourWheelGeometry(p["m"], p["a"], p["b"], p["h_roll"], p["track_f"], p["track_r"], p["h_rf"], p["h_rr"],
                              p["K_phi"], p["roll_share_f"], G)
 
 
@@ -315,7 +319,7 @@ def fit_stability_factor(result: Cornering, wheelbase: float, fit_range_g: tuple
 
 def bicycle_stability_factor(vehicle: Mapping[str, object], front: Tyre, rear: Tyre) -> float:
     """K [s^2/m^2] of the 2-DOF model with each axle's cornering stiffness at its static wheel loads."""
-    p = {n: float(np.asarray(vehicle[n])) for n in ("m", "a", "b", "h")}
+    p = {n: float(np.asarray(vehicle[n])) for n in ("m", "a", "b")}
     l = p["a"] + p["b"]
     static_f, static_r = p["m"] * G * p["b"] / (2 * l), p["m"] * G * p["a"] / (2 * l)
     c_f = 2 * float(sp.sympify(front.stiffness(sp.Float(static_f))))

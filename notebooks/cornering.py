@@ -1,0 +1,138 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # The virtual constant-radius cornering test: Fiala tyres, a four-wheel model and the bicycle
+#
+# The handling assignment of REFERENCE R10 done in symveh: a car with Fiala tyres read
+# from an ADAMS property file (CALPHA 800 N/deg, UMAX 1.0, UMIN 0.9) runs a quasi-static
+# constant-radius test (radius 50 m, lateral acceleration up to 0.9 g); its curvature
+# response from the test data is compared with the 2-DOF bicycle model for 0-80 km/h, K
+# is fitted from the data, and the front CALPHA is raised and lowered by 30 %. The
+# vehicle is the MDI demo vehicle of REFERENCE R6 (m = 1528.68 kg, a = 1.482 m,
+# b = 1.078 m, I_z = 6022.36 kg m^2); its CG height, tracks, roll centres and roll
+# stiffness are the four_wheel model's typical defaults (R6 does not give them).
+
+# %%
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from symveh import load_model
+from symveh.elements.tyres import FialaTyre, LinearTyre
+from symveh.handling.cornering import G, cornering_tests, lateral_force, scaled, solve_cornering
+from symveh.handling.cornering_plots import plot_curvature, plot_loads, plot_steer
+from symveh.numeric import parameter_values
+from symveh.tir import SAMPLE_TIR, read_tir
+
+# %% [markdown]
+# ## Task 1: the tyre property file and the Fiala tyre
+#
+# The reader honours the file's [UNITS] block: CALPHA = 800 with ANGLE = 'degrees' is
+# 45,837 N/rad. Below the critical slip angle the contact patch adheres in part; beyond
+# it the whole patch slides and the force is U F_z, with U falling from UMAX to UMIN.
+
+# %%
+tir = read_tir(SAMPLE_TIR)
+print({k: round(v, 4) for k, v in tir.si.items()}, "unknown keys:", tir.unknown)
+tyre = FialaTyre.from_tir(tir)
+alpha = np.radians(np.linspace(0, 20, 201))
+fig, ax = plt.subplots()
+for load in (2000.0, 3700.0, 6000.0):
+    ax.plot(np.degrees(alpha), -lateral_force(tyre, -alpha, load), label=f"F_z = {load:.0f} N")
+ax.plot(np.degrees(alpha[:40]), tyre.calpha * alpha[:40], "k--", label="CALPHA alpha")
+ax.set_xlabel("slip angle [deg]")
+ax.set_ylabel("lateral force [N]")
+ax.legend()
+
+# %% [markdown]
+# ## Task 2: the vehicle and its 2-DOF equivalent
+#
+# The four-wheel model's linearization at straight running is the bicycle model with
+# C_F = -2 CALPHA_f (checked in `symveh check four_wheel`). With the 2.67 factor of the
+# exercise the 2-DOF model would instead use 300 N/deg per tyre (REFERENCE R6): the
+# factor stands for the real car's compliances in series with the tyre (steering,
+# suspension, compliance steer), which this model does not have, so here the 2-DOF
+# model is built from the same tyres as the test.
+
+# %%
+car = parameter_values(load_model("four_wheel"), {})
+l = car["a"] + car["b"]
+print(f"wheelbase {l:.3f} m, static front share {car['b'] / l:.3f}")
+
+# %% [markdown]
+# ## Task 3: steer angle against lateral acceleration on 50 m
+
+# %%
+test = cornering_tests(car, tyre, tyre, radius=50.0, ay_max=0.9 * G, points=100)[0]
+plot_steer([test])
+print(f"friction limit {test.ay_limit / G:.3f} g, {test.limit_axle} axle first")
+
+# %% [markdown]
+# ## Tasks 4 and 5: curvature response against speed, and K from the data
+#
+# K is the slope of steer angle against lateral acceleration over 0-0.3 g divided by
+# the wheelbase; the bicycle's K comes from the same tyres' CALPHA.
+
+# %%
+plot_curvature([test])
+print(f"K from the data (0..0.3 g): {test.fit.K:.5f} s^2/m^2; bicycle model: {test.K_bicycle:.5f} s^2/m^2")
+linear = cornering_tests({**car, "h_roll": 0.0, "h_rf": 0.0, "h_rr": 0.0}, LinearTyre(tyre.calpha),
+                         LinearTyre(tyre.calpha), 50.0, 0.9 * G)[0]
+print(f"linear tyres, no load transfer: K = {linear.fit.K:.6f} (the bicycle's {linear.K_bicycle:.6f})")
+
+# %% [markdown]
+# ## Task 6: front CALPHA +30 % and -30 %
+
+# %%
+factors = np.array([0.7, 1.0, 1.3])
+tests = cornering_tests(car, scaled(tyre, {"calpha": factors}), tyre, 50.0, 0.9 * G, variants=3)
+labels = [f"CALPHA front x {f:g}" for f in factors]
+plot_steer(tests, labels)
+plot_curvature(tests, labels)
+for label, t in zip(labels, tests):
+    print(f"{label}: K data {t.fit.K:+.5f}, bicycle {t.K_bicycle:+.5f}, limit {t.ay_limit / G:.3f} g "
+          f"({t.limit_axle})")
+
+# %% [markdown]
+# ## Task 7: do the models agree, and why not?
+#
+# At small lateral acceleration they do: the Fiala tyre's slope at zero slip is CALPHA at
+# every load, so the test's K tends to the bicycle's. With growing lateral acceleration
+# they part: load moves to the outer wheels, and a Fiala axle's force at a given slip
+# falls when its loads are unequal (its friction limit is per wheel), the rear axle more
+# than the front here because it carries more of the weight, so this car (CG behind the
+# middle, K < 0) becomes more oversteering until its rear axle saturates; near the limit
+# the slopes of the tyre curves, not CALPHA, set the balance. Raising the front CALPHA
+# makes it more oversteering in both models; lowering it by 30 % makes it understeer
+# (K > 0), and then the front axle saturates first. What
+# the bicycle cannot show is the friction limit and which axle reaches it first.
+
+# %% [markdown]
+# ## The RCVD wheel-load example: 75 % of the roll stiffness at the front, 88 ft/s
+#
+# The race-car notes' nominal vehicle is not given numerically; this uses the demo car
+# at 88 ft/s on a 100 m radius (0.73 g), aero off. Without the front anti-roll bar the
+# front roll stiffness is assumed to fall to a third of its value (the bar carrying two
+# thirds of it), which lowers the total and the front share.
+
+# %%
+V = 88 * 0.3048
+K_total = car["K_phi"]
+with_bar = {**car, "roll_share_f": 0.75}
+k_front = 0.75 * K_total / 3
+without_bar = {**car, "K_phi": k_front + 0.25 * K_total, "roll_share_f": k_front / (k_front + 0.25 * K_total)}
+for name, p in (("with the front bar", with_bar), ("without the front bar", without_bar)):
+    res = solve_cornering(p, tyre, tyre, V, 100.0)
+    loads = {w: float(v) for w, v in res.loads.items()}
+    print(f"{name}: roll {np.degrees(float(res.roll)):.2f} deg, steer {np.degrees(float(res.steer)):.2f} deg, "
+          "loads " + ", ".join(f"{w} {v:.0f} N" for w, v in loads.items()), res.point(()).get("lifted_wheels"))
+plot_loads(cornering_tests(with_bar, tyre, tyre, 100.0, 0.9 * G)[0])
