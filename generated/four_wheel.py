@@ -1,8 +1,8 @@
 # symveh-generated: written by `symveh generate` from four_wheel.py; do not edit by hand.
-# model-sha256: 9036ce5551f849d01cb98c8b3153a0b41ce5ef8532be6ed8f50a744738a959cc
+# model-sha256: 7279fd193c650079106b031980f99586daf7dc4497492b076fef8515cd79bc61
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: e04d4ce2c265901eb6027a2613b8174212b4042a1f8bbb351de1514ca861ec77
+# body-sha256: 9d41f8c5962a3953582412f166f2cce031a1dd5c730f39d1609c042335784dd9
 """Generated numeric code for the model 'four_wheel': Four-wheel handling model: sideslip, yaw and roll on Fiala tyres with load transfer.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -12,9 +12,9 @@ and every matrix comes back with its axes last, shape (..., rows, cols).
 import numpy
 
 MODEL = 'four_wheel'
-PARAMETERS = ('m', 'I_z', 'I_x', 'a', 'b', 'track_f', 'track_r', 'h_rf', 'h_rr', 'h_roll', 'K_phi', 'roll_share_f', 'c_phi', 'eps_f', 'eps_r', 'a_x', 'q_f', 'q_r', 'CALPHA_f', 'CALPHA_r', 'UMAX_f', 'UMIN_f', 'UMAX_r', 'UMIN_r', 'V')
-UNITS = {'m': 'kg', 'I_z': 'kg*m**2', 'I_x': 'kg*m**2', 'a': 'm', 'b': 'm', 'track_f': 'm', 'track_r': 'm', 'h_rf': 'm', 'h_rr': 'm', 'h_roll': 'm', 'K_phi': 'N*m/rad', 'roll_share_f': '1', 'c_phi': 'N*m*s/rad', 'eps_f': '1', 'eps_r': '1', 'a_x': 'm/s**2', 'q_f': 'N*s**2/m**2', 'q_r': 'N*s**2/m**2', 'CALPHA_f': 'N/rad', 'CALPHA_r': 'N/rad', 'UMAX_f': '1', 'UMIN_f': '1', 'UMAX_r': '1', 'UMIN_r': '1', 'V': 'm/s'}
-DEFAULTS = {'m': 1528.68, 'I_z': 6022.36, 'I_x': 600.0, 'a': 1.482, 'b': 1.078, 'track_f': 1.52, 'track_r': 1.52, 'h_rf': 0.05, 'h_rr': 0.1, 'h_roll': 0.4711, 'K_phi': 90000.0, 'roll_share_f': 0.6, 'c_phi': 6000.0, 'eps_f': 0.0, 'eps_r': 0.0, 'a_x': 0.0, 'q_f': 0.0, 'q_r': 0.0, 'CALPHA_f': 45836.62361046586, 'CALPHA_r': 45836.62361046586, 'UMAX_f': 1.0, 'UMIN_f': 0.9, 'UMAX_r': 1.0, 'UMIN_r': 0.9, 'V': 20.0}
+PARAMETERS = ('m', 'I_z', 'I_x', 'a', 'b', 'track_f', 'track_r', 'h_rf', 'h_rr', 'h_roll', 'K_phi', 'roll_share_f', 'c_phi', 'eps_f', 'eps_r', 'a_x', 'q_aero', 'CALPHA_f', 'CALPHA_r', 'UMAX_f', 'UMIN_f', 'UMAX_r', 'UMIN_r', 'V')
+UNITS = {'m': 'kg', 'I_z': 'kg*m**2', 'I_x': 'kg*m**2', 'a': 'm', 'b': 'm', 'track_f': 'm', 'track_r': 'm', 'h_rf': 'm', 'h_rr': 'm', 'h_roll': 'm', 'K_phi': 'N*m/rad', 'roll_share_f': '1', 'c_phi': 'N*m*s/rad', 'eps_f': '1', 'eps_r': '1', 'a_x': 'm/s**2', 'q_aero': 'N*s**2/m**2', 'CALPHA_f': 'N/rad', 'CALPHA_r': 'N/rad', 'UMAX_f': '1', 'UMIN_f': '1', 'UMAX_r': '1', 'UMIN_r': '1', 'V': 'm/s'}
+DEFAULTS = {'m': 1528.68, 'I_z': 6022.36, 'I_x': 600.0, 'a': 1.482, 'b': 1.078, 'track_f': 1.52, 'track_r': 1.52, 'h_rf': 0.05, 'h_rr': 0.1, 'h_roll': 0.4711, 'K_phi': 90000.0, 'roll_share_f': 0.6, 'c_phi': 6000.0, 'eps_f': 0.0, 'eps_r': 0.0, 'a_x': 0.0, 'q_aero': 0.0, 'CALPHA_f': 45836.62361046586, 'CALPHA_r': 45836.62361046586, 'UMAX_f': 1.0, 'UMIN_f': 0.9, 'UMAX_r': 1.0, 'UMIN_r': 0.9, 'V': 20.0}
 COORDINATES = ('y', 'psi', 'phi')
 INPUTS = ('delta', 'F_y', 'M_z')
 OUTPUTS = ('beta', 'r', 'phi_out', 'a_y', 'alpha_f', 'alpha_r', 'F_yf', 'F_yr', 'Fz_fl', 'Fz_fr', 'Fz_rl', 'Fz_rr')
@@ -29,7 +29,7 @@ OPERATING_POINT = 'closed form'
 class EquilibriumError(RuntimeError):
     """No static equilibrium the model can rest in, for some parameter set."""
 
-def mass_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def mass_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Mass matrix M of the linear model.
 
     Parameters
@@ -66,10 +66,8 @@ def mass_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -107,8 +105,7 @@ def mass_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -116,7 +113,7 @@ def mass_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _M = numpy.zeros((9,) + shape)
     _M[0] = m
     _M[4] = I_z
@@ -125,7 +122,7 @@ def mass_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     return _M
 
 
-def damping_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def damping_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Damping matrix C of the linear model.
 
     Parameters
@@ -162,10 +159,8 @@ def damping_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -203,8 +198,7 @@ def damping_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -212,7 +206,7 @@ def damping_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c2 = _c0*_c1
@@ -238,7 +232,7 @@ def damping_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track
     return _C
 
 
-def stiffness_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def stiffness_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Stiffness matrix K of the linear model.
 
     Parameters
@@ -275,10 +269,8 @@ def stiffness_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tra
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -316,8 +308,7 @@ def stiffness_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tra
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -325,7 +316,7 @@ def stiffness_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tra
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c1 = 2*CALPHA_f
     _c3 = 2*CALPHA_r
     _c14 = h_roll*m
@@ -345,7 +336,7 @@ def stiffness_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tra
     return _K
 
 
-def input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Input matrix B0 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -382,10 +373,8 @@ def input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -423,8 +412,7 @@ def input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -432,7 +420,7 @@ def input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c1 = 2*CALPHA_f
     _B0 = numpy.zeros((9,) + shape)
     _B0[0] = _c1
@@ -443,7 +431,7 @@ def input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
     return _B0
 
 
-def input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Input-rate matrix B1 (M q'' + C q' + K q = B0 u + B1 u').
 
     Parameters
@@ -480,10 +468,8 @@ def input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -521,8 +507,7 @@ def input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -530,13 +515,13 @@ def input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _B1 = numpy.zeros((9,) + shape)
     _B1 = numpy.moveaxis(_B1.reshape((3, 3) + shape), (0, 1), (-2, -1))
     return _B1
 
 
-def state_coupling_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_coupling_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Coupling Kw of the internal states into the coordinates' equations.
 
     Parameters
@@ -573,10 +558,8 @@ def state_coupling_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -616,8 +599,7 @@ def state_coupling_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -625,13 +607,13 @@ def state_coupling_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _Kw = numpy.zeros((0,) + shape)
     _Kw = numpy.moveaxis(_Kw.reshape((3, 0) + shape), (0, 1), (-2, -1))
     return _Kw
 
 
-def state_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Rate matrix E of the internal states' first-order equations.
 
     Parameters
@@ -668,10 +650,8 @@ def state_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -711,8 +691,7 @@ def state_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -720,13 +699,13 @@ def state_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _E = numpy.zeros((0,) + shape)
     _E = numpy.moveaxis(_E.reshape((0, 0) + shape), (0, 1), (-2, -1))
     return _E
 
 
-def state_coordinate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_coordinate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Coordinate matrix Gq of the internal states' equations.
 
     Parameters
@@ -763,10 +742,8 @@ def state_coordinate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.0
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -806,8 +783,7 @@ def state_coordinate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.0
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -815,13 +791,13 @@ def state_coordinate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.0
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _Gq = numpy.zeros((0,) + shape)
     _Gq = numpy.moveaxis(_Gq.reshape((0, 3) + shape), (0, 1), (-2, -1))
     return _Gq
 
 
-def state_velocity_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_velocity_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Velocity matrix Gv of the internal states' equations.
 
     Parameters
@@ -858,10 +834,8 @@ def state_velocity_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -901,8 +875,7 @@ def state_velocity_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -910,13 +883,13 @@ def state_velocity_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _Gv = numpy.zeros((0,) + shape)
     _Gv = numpy.moveaxis(_Gv.reshape((0, 3) + shape), (0, 1), (-2, -1))
     return _Gv
 
 
-def state_self_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_self_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Matrix Gw of the internal states in their own equations.
 
     Parameters
@@ -953,10 +926,8 @@ def state_self_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -996,8 +967,7 @@ def state_self_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1005,13 +975,13 @@ def state_self_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, tr
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _Gw = numpy.zeros((0,) + shape)
     _Gw = numpy.moveaxis(_Gw.reshape((0, 0) + shape), (0, 1), (-2, -1))
     return _Gw
 
 
-def state_equation_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_equation_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Input matrix Hu of the internal states' equations.
 
     Parameters
@@ -1048,10 +1018,8 @@ def state_equation_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1091,8 +1059,7 @@ def state_equation_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1100,13 +1067,13 @@ def state_equation_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _Hu = numpy.zeros((0,) + shape)
     _Hu = numpy.moveaxis(_Hu.reshape((0, 3) + shape), (0, 1), (-2, -1))
     return _Hu
 
 
-def state_equation_input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_equation_input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Input-rate matrix Hd of the internal states' equations.
 
     Parameters
@@ -1143,10 +1110,8 @@ def state_equation_input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.4
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1186,8 +1151,7 @@ def state_equation_input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.4
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1195,13 +1159,13 @@ def state_equation_input_rate_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.4
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _Hd = numpy.zeros((0,) + shape)
     _Hd = numpy.moveaxis(_Hd.reshape((0, 3) + shape), (0, 1), (-2, -1))
     return _Hd
 
 
-def internal_states_at_rest(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def internal_states_at_rest(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """The internal states at the static equilibrium (the linear model's operating point).
 
     Parameters
@@ -1238,10 +1202,8 @@ def internal_states_at_rest(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.0
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1279,8 +1241,7 @@ def internal_states_at_rest(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.0
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1288,13 +1249,13 @@ def internal_states_at_rest(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.0
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _w = numpy.zeros((0,) + shape)
     _w = numpy.moveaxis(_w.reshape((0,) + shape), (0,), (-1,))
     return _w
 
 
-def state_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """State matrix A of x' = A x + B u.
 
     Parameters
@@ -1331,10 +1292,8 @@ def state_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1372,8 +1331,7 @@ def state_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1381,7 +1339,7 @@ def state_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c3 = 2*CALPHA_r
@@ -1428,7 +1386,7 @@ def state_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f
     return _A
 
 
-def state_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Input matrix B of x' = A x + B u.
 
     Parameters
@@ -1465,10 +1423,8 @@ def state_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1506,8 +1462,7 @@ def state_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1515,7 +1470,7 @@ def state_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c1 = 2*CALPHA_f
     _c23 = _c1*a
     _c28 = m**(-1.0)
@@ -1529,7 +1484,7 @@ def state_input_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     return _B
 
 
-def output_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def output_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Output matrix C of y = C x + D u.
 
     Parameters
@@ -1566,10 +1521,8 @@ def output_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1607,8 +1560,7 @@ def output_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1616,7 +1568,7 @@ def output_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c2 = _c0*_c1
@@ -1691,7 +1643,7 @@ def output_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_
     return _C
 
 
-def feedthrough_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def feedthrough_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Feedthrough matrix D of y = C x + D u.
 
     Parameters
@@ -1728,10 +1680,8 @@ def feedthrough_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1769,8 +1719,7 @@ def feedthrough_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1778,7 +1727,7 @@ def feedthrough_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c1 = 2*CALPHA_f
     _c28 = m**(-1.0)
     _D = numpy.zeros((36,) + shape)
@@ -1790,7 +1739,7 @@ def feedthrough_matrix(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     return _D
 
 
-def state_space(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def state_space(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """State space A, B, C, D in one call (shared subexpressions computed once).
 
     Parameters
@@ -1827,10 +1776,8 @@ def state_space(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -1871,8 +1818,7 @@ def state_space(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -1880,7 +1826,7 @@ def state_space(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c2 = _c0*_c1
@@ -1998,7 +1944,7 @@ def state_space(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     return _A, _B, _C, _D
 
 
-def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
+def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
     """Nonlinear right-hand side x' = F(x, u, u') with x = [q, q'] (Newton form).
 
     Parameters
@@ -2041,10 +1987,8 @@ def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.48
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -2080,8 +2024,7 @@ def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.48
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -2104,7 +2047,7 @@ def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.48
     delta__dot = input_rates[..., 0]
     F_y__dot = input_rates[..., 1]
     M_z__dot = input_rates[..., 2]
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(phi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(phi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(phi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(phi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
     _c0 = V**(-1.0)
     _c8 = _c0*b
     _c11 = a**2
@@ -2133,53 +2076,53 @@ def rhs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.48
     _c81 = _c76*_c80
     _c84 = -_c0*y__dot + psi
     _c85 = _c0*a*psi__dot - _c84 - delta - eps_f*phi
-    _c86 = V**2
-    _c87 = (1/2)*_c86
-    _c88 = _c87*q_f
-    _c89 = 40000*a
-    _c90 = 40000*b
-    _c91 = (_c89 + _c90)**(-1.0)
-    _c92 = 196133*_c91
-    _c93 = b*m
-    _c94 = a_x/(2*a + 2*b)
-    _c95 = _c67*_c94
-    _c96 = _c14*_c94
-    _c97 = 4*a
-    _c98 = _c97*b
-    _c99 = a_x/(2*_c11 + 2*_c12 + _c98)
-    _c100 = _c75*h_rf
-    _c101 = _c100*_c99
-    _c102 = _c76*_c99
-    _c103 = _c62*phi + _c70*psi__dot
-    _c104 = _c101 - _c102 + _c103 + _c88 + _c92*_c93 - _c95 - _c96
-    _c105 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c106 = -_c101 + _c102 + _c95 + _c96
-    _c107 = -_c103 - _c106 + (1/2)*_c86*q_f + 196133*_c91*b*m
-    _c108 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c109 = -_c8*psi__dot - _c84 - eps_r*phi
-    _c110 = K_phi*phi
-    _c111 = _c110*_c72
-    _c112 = _c61*_c72
-    _c113 = _c112*phi
-    _c114 = _c81*psi__dot
-    _c115 = _c87*q_r
-    _c116 = _c106 + _c115 + _c75*_c92
-    _c117 = _c111 - _c113 + _c114 + _c116
-    _c118 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c119 = -_c111 + _c113 - _c114 + _c116
-    _c120 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c86 = 40000*a
+    _c87 = 40000*b
+    _c88 = (_c86 + _c87)**(-1.0)
+    _c89 = 196133*_c88
+    _c90 = b*m
+    _c91 = (2*a + 2*b)**(-1.0)
+    _c92 = V**2
+    _c93 = _c92*q_aero
+    _c94 = _c91*_c93
+    _c95 = _c91*a_x
+    _c96 = _c67*_c95
+    _c97 = _c14*_c95
+    _c98 = 4*a
+    _c99 = _c98*b
+    _c100 = a_x/(2*_c11 + 2*_c12 + _c99)
+    _c101 = _c75*h_rf
+    _c102 = _c100*_c101
+    _c103 = _c100*_c76
+    _c104 = _c62*phi + _c70*psi__dot
+    _c105 = _c102 - _c103 + _c104 + _c89*_c90 + _c94*b - _c96 - _c97
+    _c106 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c107 = -_c102 + _c103 + _c96 + _c97
+    _c108 = -_c104 - _c107 + 196133*_c88*b*m + _c91*_c92*b*q_aero
+    _c109 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c110 = -_c8*psi__dot - _c84 - eps_r*phi
+    _c111 = K_phi*phi
+    _c112 = _c111*_c72
+    _c113 = _c61*_c72
+    _c114 = _c113*phi
+    _c115 = _c81*psi__dot
+    _c116 = _c107 + _c75*_c89 + _c94*a
+    _c117 = _c112 - _c114 + _c115 + _c116
+    _c118 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c119 = -_c112 + _c114 - _c115 + _c116
+    _c120 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
     _xdot = numpy.zeros((6,) + shape)
     _xdot[0] = y__dot
     _xdot[1] = psi__dot
     _xdot[2] = phi__dot
-    numpy.multiply(_c28, F_y + _c105 + _c108 + _c118 + _c120, out=_xdot[3:4])
-    numpy.multiply(_c36, M_z + _c105*a + _c108*a - _c118*b - _c120*b, out=_xdot[4:5])
-    numpy.multiply(_c43, V*h_roll*m*psi__dot - _c110 - c_phi*phi__dot + (196133/20000)*h_roll*m*phi, out=_xdot[5:6])
+    numpy.multiply(_c28, F_y + _c106 + _c109 + _c118 + _c120, out=_xdot[3:4])
+    numpy.multiply(_c36, M_z + _c106*a + _c109*a - _c118*b - _c120*b, out=_xdot[4:5])
+    numpy.multiply(_c43, V*h_roll*m*psi__dot - _c111 - c_phi*phi__dot + (196133/20000)*h_roll*m*phi, out=_xdot[5:6])
     _xdot = numpy.moveaxis(_xdot.reshape((6,) + shape), (0,), (-1,))
     return _xdot
 
 
-def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
+def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
     """Jacobian dF/dx of the nonlinear right-hand side.
 
     Parameters
@@ -2222,10 +2165,8 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -2261,8 +2202,7 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -2285,7 +2225,7 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.
     delta__dot = input_rates[..., 0]
     F_y__dot = input_rates[..., 1]
     M_z__dot = input_rates[..., 2]
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(phi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(phi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(phi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(phi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
     _c0 = V**(-1.0)
     _c6 = _c0*a
     _c8 = _c0*b
@@ -2317,50 +2257,50 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.
     _c81 = _c76*_c80
     _c84 = -_c0*y__dot + psi
     _c85 = _c0*a*psi__dot - _c84 - delta - eps_f*phi
-    _c86 = V**2
-    _c87 = (1/2)*_c86
-    _c88 = _c87*q_f
-    _c89 = 40000*a
-    _c90 = 40000*b
-    _c91 = (_c89 + _c90)**(-1.0)
-    _c92 = 196133*_c91
-    _c93 = b*m
-    _c94 = a_x/(2*a + 2*b)
-    _c95 = _c67*_c94
-    _c96 = _c14*_c94
-    _c97 = 4*a
-    _c98 = _c97*b
-    _c99 = a_x/(2*_c11 + 2*_c12 + _c98)
-    _c100 = _c75*h_rf
-    _c101 = _c100*_c99
-    _c102 = _c76*_c99
-    _c103 = _c62*phi + _c70*psi__dot
-    _c104 = _c101 - _c102 + _c103 + _c88 + _c92*_c93 - _c95 - _c96
-    _c106 = -_c101 + _c102 + _c95 + _c96
-    _c107 = -_c103 - _c106 + (1/2)*_c86*q_f + 196133*_c91*b*m
-    _c109 = -_c8*psi__dot - _c84 - eps_r*phi
-    _c110 = K_phi*phi
-    _c111 = _c110*_c72
-    _c112 = _c61*_c72
-    _c113 = _c112*phi
-    _c114 = _c81*psi__dot
-    _c115 = _c87*q_r
-    _c116 = _c106 + _c115 + _c75*_c92
-    _c117 = _c111 - _c113 + _c114 + _c116
-    _c119 = -_c111 + _c113 - _c114 + _c116
-    _c122 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(3*CALPHA_f*(UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))**2*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7)) + CALPHA_f*(numpy.tan(_c85)**2 + 1)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7)))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c123 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(3*CALPHA_f*(UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))**2*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7)) + CALPHA_f*(numpy.tan(_c85)**2 + 1)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7)))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c124 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*(3*CALPHA_r*(UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c109)**2 + 1)*numpy.sign(abs(numpy.tan(_c109)) - 1)*numpy.sign(numpy.tan(_c109)) + (1/2)*(numpy.tan(_c109)**2 + 1)*numpy.sign(numpy.tan(_c109)))*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))**2*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)) + CALPHA_r*(numpy.tan(_c109)**2 + 1)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c109)**2 + 1)*numpy.sign(abs(numpy.tan(_c109)) - 1)*numpy.sign(numpy.tan(_c109)) + (1/2)*(numpy.tan(_c109)**2 + 1)*numpy.sign(numpy.tan(_c109)))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c125 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*(3*CALPHA_r*(UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c109)**2 + 1)*numpy.sign(abs(numpy.tan(_c109)) - 1)*numpy.sign(numpy.tan(_c109)) + (1/2)*(numpy.tan(_c109)**2 + 1)*numpy.sign(numpy.tan(_c109)))*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))**2*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)) + CALPHA_r*(numpy.tan(_c109)**2 + 1)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c109)**2 + 1)*numpy.sign(abs(numpy.tan(_c109)) - 1)*numpy.sign(numpy.tan(_c109)) + (1/2)*(numpy.tan(_c109)**2 + 1)*numpy.sign(numpy.tan(_c109)))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c86 = 40000*a
+    _c87 = 40000*b
+    _c88 = (_c86 + _c87)**(-1.0)
+    _c89 = 196133*_c88
+    _c90 = b*m
+    _c91 = (2*a + 2*b)**(-1.0)
+    _c92 = V**2
+    _c93 = _c92*q_aero
+    _c94 = _c91*_c93
+    _c95 = _c91*a_x
+    _c96 = _c67*_c95
+    _c97 = _c14*_c95
+    _c98 = 4*a
+    _c99 = _c98*b
+    _c100 = a_x/(2*_c11 + 2*_c12 + _c99)
+    _c101 = _c75*h_rf
+    _c102 = _c100*_c101
+    _c103 = _c100*_c76
+    _c104 = _c62*phi + _c70*psi__dot
+    _c105 = _c102 - _c103 + _c104 + _c89*_c90 + _c94*b - _c96 - _c97
+    _c107 = -_c102 + _c103 + _c96 + _c97
+    _c108 = -_c104 - _c107 + 196133*_c88*b*m + _c91*_c92*b*q_aero
+    _c110 = -_c8*psi__dot - _c84 - eps_r*phi
+    _c111 = K_phi*phi
+    _c112 = _c111*_c72
+    _c113 = _c61*_c72
+    _c114 = _c113*phi
+    _c115 = _c81*psi__dot
+    _c116 = _c107 + _c75*_c89 + _c94*a
+    _c117 = _c112 - _c114 + _c115 + _c116
+    _c119 = -_c112 + _c114 - _c115 + _c116
+    _c122 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(3*CALPHA_f*(UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))**2*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)) + CALPHA_f*(numpy.tan(_c85)**2 + 1)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c123 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(3*CALPHA_f*(UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))**2*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)) + CALPHA_f*(numpy.tan(_c85)**2 + 1)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_f - UMIN_f)*(-1/2*(numpy.tan(_c85)**2 + 1)*numpy.sign(abs(numpy.tan(_c85)) - 1)*numpy.sign(numpy.tan(_c85)) + (1/2)*(numpy.tan(_c85)**2 + 1)*numpy.sign(numpy.tan(_c85)))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c124 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*(3*CALPHA_r*(UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c110)**2 + 1)*numpy.sign(abs(numpy.tan(_c110)) - 1)*numpy.sign(numpy.tan(_c110)) + (1/2)*(numpy.tan(_c110)**2 + 1)*numpy.sign(numpy.tan(_c110)))*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))**2*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)) + CALPHA_r*(numpy.tan(_c110)**2 + 1)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c110)**2 + 1)*numpy.sign(abs(numpy.tan(_c110)) - 1)*numpy.sign(numpy.tan(_c110)) + (1/2)*(numpy.tan(_c110)**2 + 1)*numpy.sign(numpy.tan(_c110)))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c125 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*(3*CALPHA_r*(UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c110)**2 + 1)*numpy.sign(abs(numpy.tan(_c110)) - 1)*numpy.sign(numpy.tan(_c110)) + (1/2)*(numpy.tan(_c110)**2 + 1)*numpy.sign(numpy.tan(_c110)))*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))**2*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)) + CALPHA_r*(numpy.tan(_c110)**2 + 1)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_r - UMIN_r)*(-1/2*(numpy.tan(_c110)**2 + 1)*numpy.sign(abs(numpy.tan(_c110)) - 1)*numpy.sign(numpy.tan(_c110)) + (1/2)*(numpy.tan(_c110)**2 + 1)*numpy.sign(numpy.tan(_c110)))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
     _c126 = _c122*eps_f
-    _c127 = CALPHA_f*(-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(-1/2*numpy.sign(_c104 - 1.0e-6) - 1/2)*numpy.tan(_c85)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7)) + (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*numpy.sign(_c104 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c128 = CALPHA_f*(-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(-1/2*numpy.sign(_c107 - 1.0e-6) - 1/2)*numpy.tan(_c85)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7)) + (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*numpy.sign(_c107 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c127 = CALPHA_f*(-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(-1/2*numpy.sign(_c105 - 1.0e-6) - 1/2)*numpy.tan(_c85)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)) + (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*numpy.sign(_c105 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c128 = CALPHA_f*(-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*(-1/2*numpy.sign(_c108 - 1.0e-6) - 1/2)*numpy.tan(_c85)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)) + (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*numpy.sign(_c108 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
     _c129 = _c123*eps_f + _c128*_c62
-    _c130 = -K_phi*_c72 + _c112
+    _c130 = -K_phi*_c72 + _c113
     _c131 = -_c130
-    _c132 = CALPHA_r*(-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*(-1/2*numpy.sign(_c117 - 1.0e-6) - 1/2)*numpy.tan(_c109)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)) + (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*numpy.sign(_c117 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c132 = CALPHA_r*(-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*(-1/2*numpy.sign(_c117 - 1.0e-6) - 1/2)*numpy.tan(_c110)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)) + (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*numpy.sign(_c117 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
     _c133 = _c124*eps_r - _c131*_c132
-    _c134 = CALPHA_r*(-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*(-1/2*numpy.sign(_c119 - 1.0e-6) - 1/2)*numpy.tan(_c109)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)) + (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*numpy.sign(_c119 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c134 = CALPHA_r*(-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*(-1/2*numpy.sign(_c119 - 1.0e-6) - 1/2)*numpy.tan(_c110)*(3.0 * (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)) + (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*numpy.sign(_c119 - 1.0e-6) + 1/2)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
     _c135 = _c125*eps_r - _c130*_c134
     _c136 = _c128*_c70
     _c137 = _c134*_c81
@@ -2389,7 +2329,7 @@ def rhs_jacobian(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.
     return _jacobian
 
 
-def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
+def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
     """Outputs y(x, u, u') of the nonlinear model (absolute values, q'' from rhs).
 
     Parameters
@@ -2432,10 +2372,8 @@ def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -2471,8 +2409,7 @@ def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -2495,7 +2432,7 @@ def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=
     delta__dot = input_rates[..., 0]
     F_y__dot = input_rates[..., 1]
     M_z__dot = input_rates[..., 2]
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(phi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(phi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V), numpy.shape(y), numpy.shape(psi), numpy.shape(phi), numpy.shape(y__dot), numpy.shape(psi__dot), numpy.shape(phi__dot), numpy.shape(delta), numpy.shape(F_y), numpy.shape(M_z), numpy.shape(delta__dot), numpy.shape(F_y__dot), numpy.shape(M_z__dot))
     _c0 = V**(-1.0)
     _c8 = _c0*b
     _c11 = a**2
@@ -2522,72 +2459,73 @@ def outputs(state, inputs, input_rates, *, m=1528.68, I_z=6022.36, I_x=600.0, a=
     _c81 = _c76*_c80
     _c84 = -_c0*y__dot + psi
     _c85 = _c0*a*psi__dot - _c84 - delta - eps_f*phi
-    _c86 = V**2
-    _c87 = (1/2)*_c86
-    _c88 = _c87*q_f
-    _c89 = 40000*a
-    _c90 = 40000*b
-    _c91 = (_c89 + _c90)**(-1.0)
-    _c92 = 196133*_c91
-    _c93 = b*m
-    _c94 = a_x/(2*a + 2*b)
-    _c95 = _c67*_c94
-    _c96 = _c14*_c94
-    _c97 = 4*a
-    _c98 = _c97*b
-    _c99 = a_x/(2*_c11 + 2*_c12 + _c98)
-    _c100 = _c75*h_rf
-    _c101 = _c100*_c99
-    _c102 = _c76*_c99
-    _c103 = _c62*phi + _c70*psi__dot
-    _c104 = _c101 - _c102 + _c103 + _c88 + _c92*_c93 - _c95 - _c96
-    _c105 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c104 + (1/2)*abs(_c104 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c106 = -_c101 + _c102 + _c95 + _c96
-    _c107 = -_c103 - _c106 + (1/2)*_c86*q_f + 196133*_c91*b*m
-    _c108 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c107 + (1/2)*abs(_c107 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c109 = -_c8*psi__dot - _c84 - eps_r*phi
-    _c110 = K_phi*phi
-    _c111 = _c110*_c72
-    _c112 = _c61*_c72
-    _c113 = _c112*phi
-    _c114 = _c81*psi__dot
-    _c115 = _c87*q_r
-    _c116 = _c106 + _c115 + _c75*_c92
-    _c117 = _c111 - _c113 + _c114 + _c116
-    _c118 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
-    _c119 = -_c111 + _c113 - _c114 + _c116
-    _c120 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c86 = 40000*a
+    _c87 = 40000*b
+    _c88 = (_c86 + _c87)**(-1.0)
+    _c89 = 196133*_c88
+    _c90 = b*m
+    _c91 = (2*a + 2*b)**(-1.0)
+    _c92 = V**2
+    _c93 = _c92*q_aero
+    _c94 = _c91*_c93
+    _c95 = _c91*a_x
+    _c96 = _c67*_c95
+    _c97 = _c14*_c95
+    _c98 = 4*a
+    _c99 = _c98*b
+    _c100 = a_x/(2*_c11 + 2*_c12 + _c99)
+    _c101 = _c75*h_rf
+    _c102 = _c100*_c101
+    _c103 = _c100*_c76
+    _c104 = _c62*phi + _c70*psi__dot
+    _c105 = _c102 - _c103 + _c104 + _c89*_c90 + _c94*b - _c96 - _c97
+    _c106 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c107 = -_c102 + _c103 + _c96 + _c97
+    _c108 = -_c104 - _c107 + 196133*_c88*b*m + _c91*_c92*b*q_aero
+    _c109 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c110 = -_c8*psi__dot - _c84 - eps_r*phi
+    _c111 = K_phi*phi
+    _c112 = _c111*_c72
+    _c113 = _c61*_c72
+    _c114 = _c113*phi
+    _c115 = _c81*psi__dot
+    _c116 = _c107 + _c75*_c89 + _c94*a
+    _c117 = _c112 - _c114 + _c115 + _c116
+    _c118 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
+    _c119 = -_c112 + _c114 - _c115 + _c116
+    _c120 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3))
     _c144 = (a + b)**(-1.0)
     _c145 = _c60*(_c144*_c69*psi__dot + _c61*phi)
-    _c146 = _c144*a
-    _c147 = (1/2)*_c144*a_x*m*(_c146*(-h_rf + h_rr) + h_rf + h_roll)
-    _c148 = (196133/40000)*_c144*_c93 - _c147 + _c88
-    _c149 = _c145 + _c148
-    _c150 = -_c145 + _c148
-    _c151 = _c146*m
-    _c152 = V*h_rr
-    _c153 = _c72*(_c110*(1 - roll_share_f) + _c151*_c152*psi__dot)
-    _c154 = _c115 + _c147 + (196133/40000)*_c151
-    _c155 = _c153 + _c154
-    _c156 = -_c153 + _c154
+    _c146 = (1/2)*_c144
+    _c147 = _c144*a
+    _c148 = _c146*a_x*m*(_c147*(-h_rf + h_rr) + h_rf + h_roll)
+    _c149 = (196133/40000)*_c144*_c90 + _c146*_c93*b - _c148
+    _c150 = _c145 + _c149
+    _c151 = -_c145 + _c149
+    _c152 = _c147*m
+    _c153 = V*h_rr
+    _c154 = _c72*(_c111*(1 - roll_share_f) + _c152*_c153*psi__dot)
+    _c155 = (1/2)*_c147*_c93 + _c148 + (196133/40000)*_c152
+    _c156 = _c154 + _c155
+    _c157 = -_c154 + _c155
     _y = numpy.zeros((12,) + shape)
     numpy.negative(_c84, out=_y[0:1])
     _y[1] = psi__dot
     _y[2] = phi
-    numpy.multiply(_c28, F_y + _c105 + _c108 + _c118 + _c120, out=_y[3:4])
+    numpy.multiply(_c28, F_y + _c106 + _c109 + _c118 + _c120, out=_y[3:4])
     _y[4] = _c85
-    _y[5] = _c109
-    numpy.add((-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c149 + (1/2)*abs(_c149 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c149 + (1/2)*abs(_c149 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c149 + (1/2)*abs(_c149 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), out=_y[6:7])
-    numpy.add((-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c155 + (1/2)*abs(_c155 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c155 + (1/2)*abs(_c155 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c155 + (1/2)*abs(_c155 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c109)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c109)) - 1) + (1/2)*abs(numpy.tan(_c109)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), out=_y[7:8])
-    _y[8] = _c150
-    _y[9] = _c149
-    _y[10] = _c156
-    _y[11] = _c155
+    _y[5] = _c110
+    numpy.add((-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c151 + (1/2)*abs(_c151 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c151 + (1/2)*abs(_c151 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_f*numpy.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(numpy.tan(_c85)) - 1) + (1/2)*abs(numpy.tan(_c85)) + 1/2))*((1/2)*_c151 + (1/2)*abs(_c151 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), out=_y[6:7])
+    numpy.add((-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c157 + (1/2)*abs(_c157 - 1.0e-6) + 5.0e-7)*(numpy.sign(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c157 + (1/2)*abs(_c157 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - numpy.minimum(numpy.abs(CALPHA_r*numpy.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(numpy.tan(_c110)) - 1) + (1/2)*abs(numpy.tan(_c110)) + 1/2))*((1/2)*_c157 + (1/2)*abs(_c157 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3)), out=_y[7:8])
+    _y[8] = _c151
+    _y[9] = _c150
+    _y[10] = _c157
+    _y[11] = _c156
     _y = numpy.moveaxis(_y.reshape((12,) + shape), (0,), (-1,))
     return _y
 
 
-def static_equilibrium(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
+def static_equilibrium(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0):
     """Static equilibrium: the coordinates (then the internal states) at rest (closed form).
 
     Parameters
@@ -2624,10 +2562,8 @@ def static_equilibrium(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -2663,8 +2599,7 @@ def static_equilibrium(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -2672,13 +2607,13 @@ def static_equilibrium(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _coordinates = numpy.zeros((3,) + shape)
     _coordinates = numpy.moveaxis(_coordinates.reshape((3,) + shape), (0,), (-1,))
     return _coordinates
 
 
-def tf_den(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def tf_den(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Denominator det(M s^2 + C s + K), highest power of s first.
 
     Parameters
@@ -2715,10 +2650,8 @@ def tf_den(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -2756,8 +2689,7 @@ def tf_den(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -2765,7 +2697,7 @@ def tf_den(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c3 = 2*CALPHA_r
@@ -2776,92 +2708,92 @@ def tf_den(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
     _c40 = _c1*_c11
     _c41 = _c12*_c3
     _c44 = 20000*K_phi
-    _c86 = V**2
-    _c89 = 40000*a
-    _c90 = 40000*b
-    _c157 = I_x*m
-    _c159 = I_x*I_z
-    _c160 = _c1*_c159
-    _c161 = _c157*_c40
-    _c162 = V*c_phi
-    _c163 = I_z*_c162
-    _c164 = _c163*m
-    _c165 = _c157*_c41
-    _c166 = _c159*_c3 + _c164 + _c165
-    _c167 = 40000*_c163
-    _c168 = CALPHA_f*CALPHA_r
-    _c169 = _c168*b
-    _c170 = _c169*a
-    _c171 = _c11*_c168
-    _c172 = 80000*I_x
-    _c173 = _c12*_c168
-    _c174 = _c86*m
-    _c175 = _c174*_c44
-    _c176 = _c157*_c86
-    _c177 = CALPHA_f*_c89
-    _c178 = _c162*m
-    _c179 = 40000*_c178
-    _c180 = CALPHA_f*_c11
-    _c181 = CALPHA_r*_c90
-    _c182 = CALPHA_r*_c12
-    _c183 = m**2
-    _c184 = _c183*h_roll
-    _c185 = 196133*_c184
-    _c186 = _c185*_c86
-    _c187 = _c86**(-1.0)
-    _c188 = (1/20000)*_c187
-    _c189 = _c174*c_phi
-    _c190 = 20000*_c189
-    _c191 = CALPHA_f*a
-    _c192 = -_c190*_c191
-    _c193 = V*_c184
-    _c194 = 196133*_c193
-    _c195 = CALPHA_r*b
-    _c196 = CALPHA_f*_c44
-    _c197 = _c11*_c196
-    _c198 = CALPHA_r*_c44
-    _c199 = _c12*_c198
-    _c200 = _c199*m
-    _c201 = 20000*eps_f
-    _c202 = V**3
-    _c203 = _c184*_c202
-    _c204 = _c201*_c203
-    _c205 = 20000*eps_r
-    _c206 = _c203*_c205
-    _c207 = I_z*_c196
-    _c208 = V*_c207
-    _c209 = 40000*c_phi
-    _c210 = CALPHA_f*_c209
-    _c211 = _c182*_c210
-    _c212 = 196133*I_z*_c15
-    _c213 = -CALPHA_f*_c212 + _c208 + _c211
-    _c214 = I_z*_c198
-    _c215 = _c11*_c210
-    _c216 = CALPHA_r*_c215
-    _c217 = -CALPHA_r*_c212 + V*_c214 + _c216
-    _c218 = (1/10000)*_c187
-    _c219 = 40000*K_phi
-    _c220 = 392266*_c14
-    _c221 = _c198*b
-    _c222 = K_phi*_c169
-    _c223 = _c168*_c89
-    _c224 = _c14*_c86
-    _c225 = _c224*eps_f
-    _c226 = CALPHA_f*_c181
-    _c227 = _c196*a
-    _c228 = _c224*eps_r
-    _c229 = _c173*_c219 - _c173*_c220 - _c174*_c227 + _c186*_c191 + _c223*_c228 + _c226*_c228
+    _c86 = 40000*a
+    _c87 = 40000*b
+    _c92 = V**2
+    _c158 = I_x*m
+    _c160 = I_x*I_z
+    _c161 = _c1*_c160
+    _c162 = _c158*_c40
+    _c163 = V*c_phi
+    _c164 = I_z*_c163
+    _c165 = _c164*m
+    _c166 = _c158*_c41
+    _c167 = _c160*_c3 + _c165 + _c166
+    _c168 = 40000*_c164
+    _c169 = CALPHA_f*CALPHA_r
+    _c170 = _c169*b
+    _c171 = _c170*a
+    _c172 = _c11*_c169
+    _c173 = 80000*I_x
+    _c174 = _c12*_c169
+    _c175 = _c92*m
+    _c176 = _c175*_c44
+    _c177 = _c158*_c92
+    _c178 = CALPHA_f*_c86
+    _c179 = _c163*m
+    _c180 = 40000*_c179
+    _c181 = CALPHA_f*_c11
+    _c182 = CALPHA_r*_c87
+    _c183 = CALPHA_r*_c12
+    _c184 = m**2
+    _c185 = _c184*h_roll
+    _c186 = 196133*_c185
+    _c187 = _c186*_c92
+    _c188 = _c92**(-1.0)
+    _c189 = (1/20000)*_c188
+    _c190 = _c175*c_phi
+    _c191 = 20000*_c190
+    _c192 = CALPHA_f*a
+    _c193 = -_c191*_c192
+    _c194 = V*_c185
+    _c195 = 196133*_c194
+    _c196 = CALPHA_r*b
+    _c197 = CALPHA_f*_c44
+    _c198 = _c11*_c197
+    _c199 = CALPHA_r*_c44
+    _c200 = _c12*_c199
+    _c201 = _c200*m
+    _c202 = 20000*eps_f
+    _c203 = V**3
+    _c204 = _c185*_c203
+    _c205 = _c202*_c204
+    _c206 = 20000*eps_r
+    _c207 = _c204*_c206
+    _c208 = I_z*_c197
+    _c209 = V*_c208
+    _c210 = 40000*c_phi
+    _c211 = CALPHA_f*_c210
+    _c212 = _c183*_c211
+    _c213 = 196133*I_z*_c15
+    _c214 = -CALPHA_f*_c213 + _c209 + _c212
+    _c215 = I_z*_c199
+    _c216 = _c11*_c211
+    _c217 = CALPHA_r*_c216
+    _c218 = -CALPHA_r*_c213 + V*_c215 + _c217
+    _c219 = (1/10000)*_c188
+    _c220 = 40000*K_phi
+    _c221 = 392266*_c14
+    _c222 = _c199*b
+    _c223 = K_phi*_c170
+    _c224 = _c169*_c86
+    _c225 = _c14*_c92
+    _c226 = _c225*eps_f
+    _c227 = CALPHA_f*_c182
+    _c228 = _c197*a
+    _c229 = _c225*eps_r
+    _c230 = _c174*_c220 - _c174*_c221 - _c175*_c228 + _c187*_c192 + _c224*_c229 + _c227*_c229
     _den = numpy.zeros((7,) + shape)
-    numpy.multiply(_c157, I_z, out=_den[0:1])
-    numpy.multiply(_c0, _c160 + _c161 + _c166, out=_den[1:2])
-    numpy.multiply(_c188, CALPHA_f*_c167 + CALPHA_r*_c167 + 160000*I_x*_c170 + I_z*_c175 - I_z*_c186 + _c171*_c172 + _c172*_c173 - _c176*_c177 + _c176*_c181 + _c179*_c180 + _c179*_c182, out=_den[2:3])
-    numpy.multiply(_c218, V*_c197*m + V*_c200 + 80000*_c170*c_phi - _c180*_c194 - _c182*_c194 + _c190*_c195 - _c191*_c204 + _c192 + _c195*_c206 + _c213 + _c217, out=_den[3:4])
-    numpy.multiply(_c218, -784532*_c14*_c170 + _c171*_c219 - _c171*_c220 + _c174*_c221 - _c186*_c195 + 80000*_c222*a - _c223*_c225 - _c225*_c226 + _c229, out=_den[4:5])
+    numpy.multiply(_c158, I_z, out=_den[0:1])
+    numpy.multiply(_c0, _c161 + _c162 + _c167, out=_den[1:2])
+    numpy.multiply(_c189, CALPHA_f*_c168 + CALPHA_r*_c168 + 160000*I_x*_c171 + I_z*_c176 - I_z*_c187 + _c172*_c173 + _c173*_c174 - _c177*_c178 + _c177*_c182 + _c180*_c181 + _c180*_c183, out=_den[2:3])
+    numpy.multiply(_c219, V*_c198*m + V*_c201 + 80000*_c171*c_phi - _c181*_c195 - _c183*_c195 + _c191*_c196 - _c192*_c205 + _c193 + _c196*_c207 + _c214 + _c218, out=_den[3:4])
+    numpy.multiply(_c219, -784532*_c14*_c171 + _c172*_c220 - _c172*_c221 + _c175*_c222 - _c187*_c196 + 80000*_c223*a - _c224*_c226 - _c226*_c227 + _c230, out=_den[4:5])
     _den = numpy.moveaxis(_den.reshape((7,) + shape), (0,), (-1,))
     return _den
 
 
-def tf_num(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def tf_num(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Numerators of every output/input pair, highest power first, zero-padded to the denominator's length.
 
     Parameters
@@ -2898,10 +2830,8 @@ def tf_num(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -2941,8 +2871,7 @@ def tf_num(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -2950,7 +2879,7 @@ def tf_num(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c2 = _c0*_c1
@@ -2982,391 +2911,391 @@ def tf_num(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52,
     _c78 = b*track_r
     _c79 = (_c77 + _c78)**(-1.0)
     _c80 = V*_c79
-    _c86 = V**2
-    _c89 = 40000*a
-    _c90 = 40000*b
-    _c93 = b*m
-    _c97 = 4*a
-    _c98 = _c97*b
-    _c100 = _c75*h_rf
-    _c152 = V*h_rr
-    _c157 = I_x*m
-    _c158 = I_z*_c157
-    _c159 = I_x*I_z
-    _c160 = _c1*_c159
-    _c161 = _c157*_c40
-    _c162 = V*c_phi
-    _c163 = I_z*_c162
-    _c164 = _c163*m
-    _c165 = _c157*_c41
-    _c166 = _c159*_c3 + _c164 + _c165
-    _c168 = CALPHA_f*CALPHA_r
-    _c169 = _c168*b
-    _c170 = _c169*a
-    _c171 = _c11*_c168
-    _c173 = _c12*_c168
-    _c174 = _c86*m
-    _c175 = _c174*_c44
-    _c176 = _c157*_c86
-    _c177 = CALPHA_f*_c89
-    _c178 = _c162*m
-    _c180 = CALPHA_f*_c11
-    _c181 = CALPHA_r*_c90
-    _c182 = CALPHA_r*_c12
-    _c183 = m**2
-    _c184 = _c183*h_roll
-    _c185 = 196133*_c184
-    _c186 = _c185*_c86
-    _c187 = _c86**(-1.0)
-    _c188 = (1/20000)*_c187
-    _c189 = _c174*c_phi
-    _c190 = 20000*_c189
-    _c191 = CALPHA_f*a
-    _c192 = -_c190*_c191
-    _c193 = V*_c184
-    _c194 = 196133*_c193
-    _c195 = CALPHA_r*b
-    _c196 = CALPHA_f*_c44
-    _c197 = _c11*_c196
-    _c198 = CALPHA_r*_c44
-    _c199 = _c12*_c198
-    _c200 = _c199*m
-    _c201 = 20000*eps_f
-    _c202 = V**3
-    _c203 = _c184*_c202
-    _c204 = _c201*_c203
-    _c205 = 20000*eps_r
-    _c206 = _c203*_c205
-    _c207 = I_z*_c196
-    _c208 = V*_c207
-    _c209 = 40000*c_phi
-    _c210 = CALPHA_f*_c209
-    _c211 = _c182*_c210
-    _c212 = 196133*I_z*_c15
-    _c213 = -CALPHA_f*_c212 + _c208 + _c211
-    _c214 = I_z*_c198
-    _c215 = _c11*_c210
-    _c216 = CALPHA_r*_c215
-    _c217 = -CALPHA_r*_c212 + V*_c214 + _c216
-    _c218 = (1/10000)*_c187
-    _c219 = 40000*K_phi
-    _c220 = 392266*_c14
-    _c221 = _c198*b
-    _c222 = K_phi*_c169
-    _c223 = _c168*_c89
-    _c224 = _c14*_c86
-    _c226 = CALPHA_f*_c181
-    _c227 = _c196*a
-    _c228 = _c224*eps_r
-    _c229 = _c173*_c219 - _c173*_c220 - _c174*_c227 + _c186*_c191 + _c223*_c228 + _c226*_c228
-    _c230 = _c159*_c2
-    _c231 = _c168*_c98
-    _c232 = I_x*_c231
-    _c233 = 4*I_x
-    _c234 = _c1*_c163 + _c173*_c233 + _c232
-    _c235 = _c89*c_phi
-    _c236 = CALPHA_r*_c235
-    _c237 = CALPHA_f*_c236
-    _c238 = _c237*b
-    _c239 = _c213 + _c238
-    _c240 = K_phi*_c89
-    _c241 = CALPHA_f*_c240
-    _c242 = _c220*a
-    _c243 = _c0*_c159
-    _c244 = I_x*_c40
-    _c245 = I_x*_c41 + _c163
-    _c246 = _c244 + _c245
-    _c247 = V*_c44
-    _c248 = I_z*_c247
-    _c249 = CALPHA_r*_c209
-    _c250 = _c12*_c249
-    _c251 = -_c212
-    _c252 = _c248 + _c250 + _c251
-    _c253 = _c215 + _c252
-    _c254 = CALPHA_r*_c45
-    _c255 = _c205*_c224
-    _c256 = -_c12*_c254 + _c195*_c255 + _c199
-    _c257 = CALPHA_f*_c45
-    _c258 = _c201*_c224
-    _c259 = -_c11*_c257 - _c191*_c258 + _c197
-    _c260 = _c256 + _c259
-    _c261 = I_x*_c23
-    _c262 = -2*CALPHA_r*I_x*b + _c261
-    _c263 = _c23*c_phi
-    _c264 = -2*CALPHA_r*b*c_phi + _c263
-    _c265 = 40000*_c224
-    _c266 = _c265*eps_f
-    _c267 = K_phi*_c181
-    _c268 = _c265*eps_r
-    _c269 = CALPHA_r*_c268 - _c175 + _c186 - _c195*_c220 + _c267
-    _c270 = _c157*_c23
-    _c271 = _c168*_c97
-    _c272 = I_x*_c271 + _c169*_c233
-    _c273 = _c178*_c23 + _c272
-    _c274 = _c194*a
-    _c275 = _c196*_c75
-    _c276 = _c181*c_phi
-    _c277 = CALPHA_f*_c276 + _c237
-    _c278 = -CALPHA_f*_c274 + V*_c275 + _c277
-    _c279 = (1/10000)*_c0
-    _c280 = CALPHA_r*_c227
-    _c281 = _c195*_c196
-    _c282 = _c257*a
-    _c283 = (1/5000)*_c0
-    _c284 = -_c0*_c262
-    _c285 = _c254*b
-    _c286 = I_x*_c1
-    _c287 = I_x*_c3
-    _c288 = (1/20000)*_c0
-    _c289 = _c14*_c169
-    _c290 = I_x*V
-    _c291 = _c181*_c290
-    _c292 = _c168*_c255*a
-    _c293 = 20000*_c162
-    _c294 = CALPHA_f*_c293
-    _c295 = _c294*a
-    _c296 = _c182*_c196
-    _c297 = _c195*_c227 - _c195*_c282
-    _c298 = _c169*_c255 - _c182*_c257 + _c296 + _c297
-    _c299 = K_phi*_c271
-    _c300 = _c14*a
-    _c301 = (196133/5000)*_c168
-    _c302 = CALPHA_r*_c293
-    _c303 = K_phi*_c23
-    _c304 = (196133/10000)*_c14
-    _c305 = CALPHA_r*_c304
-    _c306 = _c3*b
-    _c307 = _c306*c_phi
-    _c308 = V*_c157
-    _c309 = _c181*_c308
-    _c310 = _c178*b
-    _c311 = 20000*_c310
-    _c312 = _c205*_c86
-    _c313 = _c184*_c312
-    _c314 = I_x*_c306
-    _c315 = _c221*a
-    _c316 = _c178*a
-    _c317 = I_z*_c257
-    _c318 = 20000*_c316
-    _c319 = CALPHA_f*_c235
-    _c320 = _c227*b
-    _c321 = CALPHA_f*_c90
-    _c322 = _c321*c_phi
-    _c323 = 4*_c168
-    _c324 = _c159*_c323
-    _c325 = 4*_c157
-    _c326 = _c173*_c325
-    _c327 = CALPHA_r*_c207
-    _c328 = CALPHA_r*_c317
-    _c329 = _c169*_c184
-    _c330 = (1/5000)*_c187
-    _c331 = CALPHA_f*_c267 + CALPHA_r*_c241 - _c168*_c242 - _c168*_c266 + _c168*_c268 - _c169*_c220
-    _c332 = _c184*a
-    _c333 = _c68*h_rf
-    _c334 = _c333*_c66
-    _c335 = _c183*_c261*_c334
-    _c336 = _c157*_c231
-    _c337 = _c162*_c183
-    _c338 = b*h_rf
-    _c339 = _c337*_c338
-    _c340 = _c23*_c339 + _c326*h_rf + _c336*h_rf
-    _c341 = (10000*_c64 + 10000*_c65)**(-1.0)
-    _c342 = m**3
-    _c343 = _c193*_c320
-    _c344 = _c343*roll_share_f
-    _c345 = _c193*_c197
-    _c346 = _c345*roll_share_f
-    _c347 = -196133*CALPHA_f*V*_c342*a*b*h_rf*h_roll + _c183*_c227*_c333 + _c211*_c67 + _c238*_c67 + _c344 + _c346
-    _c348 = _c14*_c280
+    _c86 = 40000*a
+    _c87 = 40000*b
+    _c90 = b*m
+    _c92 = V**2
+    _c98 = 4*a
+    _c99 = _c98*b
+    _c101 = _c75*h_rf
+    _c153 = V*h_rr
+    _c158 = I_x*m
+    _c159 = I_z*_c158
+    _c160 = I_x*I_z
+    _c161 = _c1*_c160
+    _c162 = _c158*_c40
+    _c163 = V*c_phi
+    _c164 = I_z*_c163
+    _c165 = _c164*m
+    _c166 = _c158*_c41
+    _c167 = _c160*_c3 + _c165 + _c166
+    _c169 = CALPHA_f*CALPHA_r
+    _c170 = _c169*b
+    _c171 = _c170*a
+    _c172 = _c11*_c169
+    _c174 = _c12*_c169
+    _c175 = _c92*m
+    _c176 = _c175*_c44
+    _c177 = _c158*_c92
+    _c178 = CALPHA_f*_c86
+    _c179 = _c163*m
+    _c181 = CALPHA_f*_c11
+    _c182 = CALPHA_r*_c87
+    _c183 = CALPHA_r*_c12
+    _c184 = m**2
+    _c185 = _c184*h_roll
+    _c186 = 196133*_c185
+    _c187 = _c186*_c92
+    _c188 = _c92**(-1.0)
+    _c189 = (1/20000)*_c188
+    _c190 = _c175*c_phi
+    _c191 = 20000*_c190
+    _c192 = CALPHA_f*a
+    _c193 = -_c191*_c192
+    _c194 = V*_c185
+    _c195 = 196133*_c194
+    _c196 = CALPHA_r*b
+    _c197 = CALPHA_f*_c44
+    _c198 = _c11*_c197
+    _c199 = CALPHA_r*_c44
+    _c200 = _c12*_c199
+    _c201 = _c200*m
+    _c202 = 20000*eps_f
+    _c203 = V**3
+    _c204 = _c185*_c203
+    _c205 = _c202*_c204
+    _c206 = 20000*eps_r
+    _c207 = _c204*_c206
+    _c208 = I_z*_c197
+    _c209 = V*_c208
+    _c210 = 40000*c_phi
+    _c211 = CALPHA_f*_c210
+    _c212 = _c183*_c211
+    _c213 = 196133*I_z*_c15
+    _c214 = -CALPHA_f*_c213 + _c209 + _c212
+    _c215 = I_z*_c199
+    _c216 = _c11*_c211
+    _c217 = CALPHA_r*_c216
+    _c218 = -CALPHA_r*_c213 + V*_c215 + _c217
+    _c219 = (1/10000)*_c188
+    _c220 = 40000*K_phi
+    _c221 = 392266*_c14
+    _c222 = _c199*b
+    _c223 = K_phi*_c170
+    _c224 = _c169*_c86
+    _c225 = _c14*_c92
+    _c227 = CALPHA_f*_c182
+    _c228 = _c197*a
+    _c229 = _c225*eps_r
+    _c230 = _c174*_c220 - _c174*_c221 - _c175*_c228 + _c187*_c192 + _c224*_c229 + _c227*_c229
+    _c231 = _c160*_c2
+    _c232 = _c169*_c99
+    _c233 = I_x*_c232
+    _c234 = 4*I_x
+    _c235 = _c1*_c164 + _c174*_c234 + _c233
+    _c236 = _c86*c_phi
+    _c237 = CALPHA_r*_c236
+    _c238 = CALPHA_f*_c237
+    _c239 = _c238*b
+    _c240 = _c214 + _c239
+    _c241 = K_phi*_c86
+    _c242 = CALPHA_f*_c241
+    _c243 = _c221*a
+    _c244 = _c0*_c160
+    _c245 = I_x*_c40
+    _c246 = I_x*_c41 + _c164
+    _c247 = _c245 + _c246
+    _c248 = V*_c44
+    _c249 = I_z*_c248
+    _c250 = CALPHA_r*_c210
+    _c251 = _c12*_c250
+    _c252 = -_c213
+    _c253 = _c249 + _c251 + _c252
+    _c254 = _c216 + _c253
+    _c255 = CALPHA_r*_c45
+    _c256 = _c206*_c225
+    _c257 = -_c12*_c255 + _c196*_c256 + _c200
+    _c258 = CALPHA_f*_c45
+    _c259 = _c202*_c225
+    _c260 = -_c11*_c258 - _c192*_c259 + _c198
+    _c261 = _c257 + _c260
+    _c262 = I_x*_c23
+    _c263 = -2*CALPHA_r*I_x*b + _c262
+    _c264 = _c23*c_phi
+    _c265 = -2*CALPHA_r*b*c_phi + _c264
+    _c266 = 40000*_c225
+    _c267 = _c266*eps_f
+    _c268 = K_phi*_c182
+    _c269 = _c266*eps_r
+    _c270 = CALPHA_r*_c269 - _c176 + _c187 - _c196*_c221 + _c268
+    _c271 = _c158*_c23
+    _c272 = _c169*_c98
+    _c273 = I_x*_c272 + _c170*_c234
+    _c274 = _c179*_c23 + _c273
+    _c275 = _c195*a
+    _c276 = _c197*_c75
+    _c277 = _c182*c_phi
+    _c278 = CALPHA_f*_c277 + _c238
+    _c279 = -CALPHA_f*_c275 + V*_c276 + _c278
+    _c280 = (1/10000)*_c0
+    _c281 = CALPHA_r*_c228
+    _c282 = _c196*_c197
+    _c283 = _c258*a
+    _c284 = (1/5000)*_c0
+    _c285 = -_c0*_c263
+    _c286 = _c255*b
+    _c287 = I_x*_c1
+    _c288 = I_x*_c3
+    _c289 = (1/20000)*_c0
+    _c290 = _c14*_c170
+    _c291 = I_x*V
+    _c292 = _c182*_c291
+    _c293 = _c169*_c256*a
+    _c294 = 20000*_c163
+    _c295 = CALPHA_f*_c294
+    _c296 = _c295*a
+    _c297 = _c183*_c197
+    _c298 = _c196*_c228 - _c196*_c283
+    _c299 = _c170*_c256 - _c183*_c258 + _c297 + _c298
+    _c300 = K_phi*_c272
+    _c301 = _c14*a
+    _c302 = (196133/5000)*_c169
+    _c303 = CALPHA_r*_c294
+    _c304 = K_phi*_c23
+    _c305 = (196133/10000)*_c14
+    _c306 = CALPHA_r*_c305
+    _c307 = _c3*b
+    _c308 = _c307*c_phi
+    _c309 = V*_c158
+    _c310 = _c182*_c309
+    _c311 = _c179*b
+    _c312 = 20000*_c311
+    _c313 = _c206*_c92
+    _c314 = _c185*_c313
+    _c315 = I_x*_c307
+    _c316 = _c222*a
+    _c317 = _c179*a
+    _c318 = I_z*_c258
+    _c319 = 20000*_c317
+    _c320 = CALPHA_f*_c236
+    _c321 = _c228*b
+    _c322 = CALPHA_f*_c87
+    _c323 = _c322*c_phi
+    _c324 = 4*_c169
+    _c325 = _c160*_c324
+    _c326 = 4*_c158
+    _c327 = _c174*_c326
+    _c328 = CALPHA_r*_c208
+    _c329 = CALPHA_r*_c318
+    _c330 = _c170*_c185
+    _c331 = (1/5000)*_c188
+    _c332 = CALPHA_f*_c268 + CALPHA_r*_c242 - _c169*_c243 - _c169*_c267 + _c169*_c269 - _c170*_c221
+    _c333 = _c185*a
+    _c334 = _c68*h_rf
+    _c335 = _c334*_c66
+    _c336 = _c184*_c262*_c335
+    _c337 = _c158*_c232
+    _c338 = _c163*_c184
+    _c339 = b*h_rf
+    _c340 = _c338*_c339
+    _c341 = _c23*_c340 + _c327*h_rf + _c337*h_rf
+    _c342 = (10000*_c64 + 10000*_c65)**(-1.0)
+    _c343 = m**3
+    _c344 = _c194*_c321
+    _c345 = _c344*roll_share_f
+    _c346 = _c194*_c198
+    _c347 = _c346*roll_share_f
+    _c348 = -196133*CALPHA_f*V*_c343*a*b*h_rf*h_roll + _c184*_c228*_c334 + _c212*_c67 + _c239*_c67 + _c345 + _c347
     _c349 = _c14*_c281
-    _c350 = _c348*roll_share_f + _c349*roll_share_f
-    _c351 = -196133*CALPHA_f*CALPHA_r*_c183*b*h_rf*h_roll + _c281*_c67 + _c350
-    _c352 = (1/5000)*_c60
-    _c353 = -_c165*h_rf + _c270*_c338
-    _c354 = _c263*_c67*b - _c41*_c67*c_phi
-    _c355 = _c185*_c191
-    _c356 = _c196*b
-    _c357 = _c14*_c199
-    _c358 = _c14*_c315
-    _c359 = _c14*_c197*roll_share_f + _c14*_c320*roll_share_f - _c357*roll_share_f - _c358*roll_share_f
-    _c360 = _c100*_c356 + _c182*_c185*h_rf - _c199*_c67 - _c338*_c355 + _c359
-    _c361 = I_x*_c183
-    _c362 = _c334*_c361
-    _c363 = _c157*_c306
-    _c364 = _c1*_c157*_c338 + _c339 + _c363*h_rf
-    _c365 = (20000*_c64 + 20000*_c65)**(-1.0)
-    _c366 = _c183*_c247
-    _c367 = _c193*_c44
-    _c368 = _c367*a
-    _c369 = _c368*roll_share_f
-    _c370 = _c367*b
-    _c371 = _c370*roll_share_f
-    _c372 = -196133*V*_c342*b*h_rf*h_roll + _c276*_c67 + _c322*_c67 + _c338*_c366 + _c369 + _c371
-    _c373 = _c14*_c227
-    _c374 = _c14*_c356
-    _c375 = _c198*_c300
-    _c376 = _c14*_c221
-    _c377 = _c373*roll_share_f + _c374*roll_share_f + _c375*roll_share_f + _c376*roll_share_f
-    _c378 = -196133*CALPHA_f*_c183*b*h_rf*h_roll - 196133*CALPHA_r*_c183*b*h_rf*h_roll + _c221*_c67 + _c356*_c67 + _c377
-    _c379 = _c183*_c244*_c80*h_rr
-    _c380 = _c171*_c325*h_rr + _c336*h_rr + _c337*_c40*h_rr
-    _c381 = (10000*_c77 + 10000*_c78)**(-1.0)
-    _c382 = h_rr*m
-    _c383 = -196133*CALPHA_f*V*_c11*_c342*h_roll*h_rr + _c152*_c183*_c197 + _c216*_c382 + _c237*_c93*h_rr + _c343 - _c344 + _c345 - _c346
-    _c384 = _c196*_c76
-    _c385 = a*h_rr
-    _c386 = _c185*_c385
-    _c387 = -CALPHA_r*_c384 + _c168*_c386 - _c348 - _c349 + _c350
-    _c388 = (1/5000)*_c72
-    _c389 = _c161*h_rr - _c363*_c385
-    _c390 = -_c307*_c76 + _c382*_c40*c_phi
-    _c391 = -20000*CALPHA_f*K_phi*_c11*h_roll*m - 20000*CALPHA_f*K_phi*_c11*h_rr*m - 20000*CALPHA_f*K_phi*a*b*h_roll*m - 196133*CALPHA_r*_c183*a*b*h_roll*h_rr + _c180*_c185*h_rr + _c221*_c76 + _c357 + _c358 + _c359
-    _c392 = _c361*_c385*_c80
-    _c393 = _c157*_c3*_c385 + _c270*h_rr + _c337*_c385
-    _c394 = (20000*_c77 + 20000*_c78)**(-1.0)
-    _c395 = -196133*V*_c342*a*h_roll*h_rr + _c236*_c382 + _c319*_c382 + _c366*_c385 + _c368 - _c369 + _c370 - _c371
-    _c396 = CALPHA_r*_c386 - _c198*_c76 + _c355*h_rr - _c373 - _c374 - _c375 - _c376 + _c377 - _c384
+    _c350 = _c14*_c282
+    _c351 = _c349*roll_share_f + _c350*roll_share_f
+    _c352 = -196133*CALPHA_f*CALPHA_r*_c184*b*h_rf*h_roll + _c282*_c67 + _c351
+    _c353 = (1/5000)*_c60
+    _c354 = -_c166*h_rf + _c271*_c339
+    _c355 = _c264*_c67*b - _c41*_c67*c_phi
+    _c356 = _c186*_c192
+    _c357 = _c197*b
+    _c358 = _c14*_c200
+    _c359 = _c14*_c316
+    _c360 = _c14*_c198*roll_share_f + _c14*_c321*roll_share_f - _c358*roll_share_f - _c359*roll_share_f
+    _c361 = _c101*_c357 + _c183*_c186*h_rf - _c200*_c67 - _c339*_c356 + _c360
+    _c362 = I_x*_c184
+    _c363 = _c335*_c362
+    _c364 = _c158*_c307
+    _c365 = _c1*_c158*_c339 + _c340 + _c364*h_rf
+    _c366 = (20000*_c64 + 20000*_c65)**(-1.0)
+    _c367 = _c184*_c248
+    _c368 = _c194*_c44
+    _c369 = _c368*a
+    _c370 = _c369*roll_share_f
+    _c371 = _c368*b
+    _c372 = _c371*roll_share_f
+    _c373 = -196133*V*_c343*b*h_rf*h_roll + _c277*_c67 + _c323*_c67 + _c339*_c367 + _c370 + _c372
+    _c374 = _c14*_c228
+    _c375 = _c14*_c357
+    _c376 = _c199*_c301
+    _c377 = _c14*_c222
+    _c378 = _c374*roll_share_f + _c375*roll_share_f + _c376*roll_share_f + _c377*roll_share_f
+    _c379 = -196133*CALPHA_f*_c184*b*h_rf*h_roll - 196133*CALPHA_r*_c184*b*h_rf*h_roll + _c222*_c67 + _c357*_c67 + _c378
+    _c380 = _c184*_c245*_c80*h_rr
+    _c381 = _c172*_c326*h_rr + _c337*h_rr + _c338*_c40*h_rr
+    _c382 = (10000*_c77 + 10000*_c78)**(-1.0)
+    _c383 = h_rr*m
+    _c384 = -196133*CALPHA_f*V*_c11*_c343*h_roll*h_rr + _c153*_c184*_c198 + _c217*_c383 + _c238*_c90*h_rr + _c344 - _c345 + _c346 - _c347
+    _c385 = _c197*_c76
+    _c386 = a*h_rr
+    _c387 = _c186*_c386
+    _c388 = -CALPHA_r*_c385 + _c169*_c387 - _c349 - _c350 + _c351
+    _c389 = (1/5000)*_c72
+    _c390 = _c162*h_rr - _c364*_c386
+    _c391 = -_c308*_c76 + _c383*_c40*c_phi
+    _c392 = -20000*CALPHA_f*K_phi*_c11*h_roll*m - 20000*CALPHA_f*K_phi*_c11*h_rr*m - 20000*CALPHA_f*K_phi*a*b*h_roll*m - 196133*CALPHA_r*_c184*a*b*h_roll*h_rr + _c181*_c186*h_rr + _c222*_c76 + _c358 + _c359 + _c360
+    _c393 = _c362*_c386*_c80
+    _c394 = _c158*_c3*_c386 + _c271*h_rr + _c338*_c386
+    _c395 = (20000*_c77 + 20000*_c78)**(-1.0)
+    _c396 = -196133*V*_c343*a*h_roll*h_rr + _c237*_c383 + _c320*_c383 + _c367*_c386 + _c369 - _c370 + _c371 - _c372
+    _c397 = CALPHA_r*_c387 - _c199*_c76 + _c356*h_rr - _c374 - _c375 - _c376 - _c377 + _c378 - _c385
     _num = numpy.zeros((252,) + shape)
-    _num[1] = _c230
-    numpy.multiply(_c187, -_c176*_c23 + _c234, out=_num[2:3])
-    numpy.multiply(_c218, _c192 + _c239, out=_num[3:4])
-    numpy.multiply(_c218, -_c169*_c242 + _c195*_c241 + _c229, out=_num[4:5])
-    _num[8] = _c243
-    numpy.multiply(_c187, _c246, out=_num[9:10])
-    numpy.multiply(_c188, _c253, out=_num[10:11])
-    numpy.multiply(_c218, _c260, out=_num[11:12])
-    numpy.multiply(_c187, -_c176 - _c262, out=_num[16:17])
-    numpy.multiply(_c187, -_c189 - _c264, out=_num[17:18])
-    numpy.multiply(_c188, CALPHA_f*_c242 + CALPHA_f*_c266 - _c241 + _c269, out=_num[18:19])
-    _num[22] = _c270
-    numpy.multiply(_c0, _c273, out=_num[23:24])
-    numpy.multiply(_c278, _c279, out=_num[24:25])
-    numpy.multiply(_c283, -CALPHA_r*_c282 - _c195*_c257 + _c280 + _c281, out=_num[25:26])
-    _num[30] = _c284
-    numpy.multiply(-_c0, _c264, out=_num[31:32])
-    numpy.multiply(_c279, 196133*CALPHA_f*a*h_roll*m + 20000*CALPHA_r*K_phi*b - _c227 - _c285, out=_num[32:33])
-    _num[36] = _c157
-    numpy.multiply(_c0, _c178 + _c286 + _c287, out=_num[37:38])
-    numpy.multiply(_c288, -_c194 + _c210 + _c247*m + _c249, out=_num[38:39])
-    numpy.multiply(_c279, _c196 + _c198 - _c254 - _c257, out=_num[39:40])
-    numpy.multiply(_c193, _c23, out=_num[45:46])
-    numpy.add(4*_c289, _c14*_c271, out=_num[46:47])
+    _num[1] = _c231
+    numpy.multiply(_c188, -_c177*_c23 + _c235, out=_num[2:3])
+    numpy.multiply(_c219, _c193 + _c240, out=_num[3:4])
+    numpy.multiply(_c219, -_c170*_c243 + _c196*_c242 + _c230, out=_num[4:5])
+    _num[8] = _c244
+    numpy.multiply(_c188, _c247, out=_num[9:10])
+    numpy.multiply(_c189, _c254, out=_num[10:11])
+    numpy.multiply(_c219, _c261, out=_num[11:12])
+    numpy.multiply(_c188, -_c177 - _c263, out=_num[16:17])
+    numpy.multiply(_c188, -_c190 - _c265, out=_num[17:18])
+    numpy.multiply(_c189, CALPHA_f*_c243 + CALPHA_f*_c267 - _c242 + _c270, out=_num[18:19])
+    _num[22] = _c271
+    numpy.multiply(_c0, _c274, out=_num[23:24])
+    numpy.multiply(_c279, _c280, out=_num[24:25])
+    numpy.multiply(_c284, -CALPHA_r*_c283 - _c196*_c258 + _c281 + _c282, out=_num[25:26])
+    _num[30] = _c285
+    numpy.multiply(-_c0, _c265, out=_num[31:32])
+    numpy.multiply(_c280, 196133*CALPHA_f*a*h_roll*m + 20000*CALPHA_r*K_phi*b - _c228 - _c286, out=_num[32:33])
+    _num[36] = _c158
+    numpy.multiply(_c0, _c179 + _c287 + _c288, out=_num[37:38])
+    numpy.multiply(_c289, -_c195 + _c211 + _c248*m + _c250, out=_num[38:39])
+    numpy.multiply(_c280, _c197 + _c199 - _c255 - _c258, out=_num[39:40])
+    numpy.multiply(_c194, _c23, out=_num[45:46])
+    numpy.add(4*_c290, _c14*_c272, out=_num[46:47])
     numpy.add(-_c14*_c23, 2*CALPHA_r*b*h_roll*m, out=_num[53:54])
-    _num[59] = _c193
+    _num[59] = _c194
     numpy.add(_c1*_c14, _c14*_c3, out=_num[60:61])
-    _num[63] = _c160
-    numpy.multiply(_c0, _c234, out=_num[64:65])
-    numpy.multiply(_c279, CALPHA_f*_c291 + _c223*_c290 + _c239, out=_num[65:66])
-    numpy.multiply(_c283, CALPHA_r*_c295 + _c195*_c294 + _c292 + _c298, out=_num[66:67])
-    numpy.add(4*_c222 - 196133/5000*_c289 + _c299, -_c300*_c301, out=_num[67:68])
-    _num[70] = _c159
-    numpy.multiply(_c0, _c246, out=_num[71:72])
-    numpy.multiply(_c288, -_c177*_c290 + _c253 + _c291, out=_num[72:73])
-    numpy.multiply(_c279, _c260 - _c295 + _c302*b, out=_num[73:74])
-    numpy.add(2*CALPHA_r*K_phi*b - _c303 - _c305*b, (196133/10000)*CALPHA_f*a*h_roll*m, out=_num[74:75])
-    _num[78] = _c284
-    numpy.multiply(_c0, V*_c286 + V*_c287 - _c263 + _c307, out=_num[79:80])
-    numpy.multiply(_c279, CALPHA_f*_c258 + CALPHA_r*_c255 + _c221 - _c227 + _c282 - _c285 + _c294 + _c302, out=_num[80:81])
-    numpy.add(K_phi*_c1 + K_phi*_c3 - _c305, -CALPHA_f*_c304, out=_num[81:82])
-    numpy.negative(_c158, out=_num[84:85])
-    numpy.multiply(-_c0, _c166, out=_num[85:86])
-    numpy.multiply(_c288, 196133*I_z*V*_c183*h_roll - I_z*_c249 - _c248*m - _c250*m - _c309, out=_num[86:87])
-    numpy.multiply(_c279, 196133*CALPHA_r*I_z*h_roll*m + 196133*CALPHA_r*_c12*_c183*h_roll - CALPHA_r*_c311 - _c195*_c313 - _c200 - _c214, out=_num[87:88])
-    numpy.add(-K_phi*_c306*m, (196133/10000)*CALPHA_r*_c183*b*h_roll, out=_num[88:89])
-    _num[92] = _c243
-    numpy.multiply(_c187, _c245 + _c314*a, out=_num[93:94])
-    numpy.multiply(_c188, _c236*b + _c252, out=_num[94:95])
-    numpy.multiply(_c218, -_c195*_c258 + _c256 - _c285*a + _c315, out=_num[95:96])
-    numpy.multiply(_c157, _c6, out=_num[99:100])
-    numpy.multiply(_c187, -_c176 + _c287*a + _c314 + _c316, out=_num[100:101])
-    numpy.multiply(_c188, -_c190 - _c204 + _c236 + _c247*_c75 - _c274 + _c276, out=_num[101:102])
-    numpy.multiply(_c188, CALPHA_r*_c240 - CALPHA_r*_c242 - CALPHA_r*_c266 + _c269, out=_num[102:103])
-    numpy.multiply(_c0, _c160 - _c270*b, out=_num[106:107])
-    numpy.multiply(_c0, 2*CALPHA_f*I_z*c_phi - V*_c270 - _c263*_c93, out=_num[107:108])
-    numpy.multiply(_c279, 20000*CALPHA_f*I_z*K_phi + 196133*CALPHA_f*_c183*a*b*h_roll - CALPHA_f*_c318 - _c191*_c313 - _c275*b - _c317, out=_num[108:109])
-    numpy.add(-_c303*m, (196133/10000)*CALPHA_f*_c183*a*h_roll, out=_num[109:110])
-    _num[113] = _c243
-    numpy.multiply(_c187, _c163 + _c244 + _c261*b, out=_num[114:115])
-    numpy.multiply(_c188, _c215 + _c248 + _c251 + _c319*b, out=_num[115:116])
-    numpy.multiply(_c218, _c191*_c255 + _c259 - _c282*b + _c320, out=_num[116:117])
-    numpy.multiply(-_c157, _c8, out=_num[120:121])
-    numpy.multiply(_c187, -_c176 - _c261 - _c286*b - _c310, out=_num[121:122])
-    numpy.multiply(_c188, 196133*V*_c183*b*h_roll - _c190 - _c206 - _c247*_c93 - _c319 - _c322, out=_num[122:123])
-    numpy.multiply(_c188, -CALPHA_f*_c268 + 40000*CALPHA_f*_c86*eps_f*h_roll*m + 392266*CALPHA_f*a*h_roll*m + 392266*CALPHA_f*b*h_roll*m - K_phi*_c321 - _c175 + 196133*_c183*_c86*h_roll - _c241, out=_num[123:124])
-    numpy.multiply(_c1, _c158, out=_num[126:127])
-    numpy.multiply(_c0, _c1*_c164 + _c324 + _c326, out=_num[127:128])
-    numpy.multiply(_c279, -CALPHA_f*I_z*_c194 + CALPHA_f*_c309 + CALPHA_r*I_z*_c210 + _c208*m + _c211*m, out=_num[128:129])
-    numpy.multiply(_c283, _c168*_c311 - _c173*_c185 + _c296*m + _c312*_c329 + _c327 - _c328, out=_num[129:130])
-    numpy.add(-196133/5000*_c329, K_phi*_c323*_c93, out=_num[130:131])
-    numpy.negative(_c230, out=_num[134:135])
-    numpy.multiply(-_c187, _c234, out=_num[135:136])
-    numpy.multiply(-_c218, _c239, out=_num[136:137])
-    numpy.multiply(_c330, 20000*CALPHA_f*CALPHA_r*_c86*b*eps_f*h_roll*m - _c298, out=_num[137:138])
-    numpy.multiply(-_c157, _c7, out=_num[141:142])
-    numpy.multiply(_c187, 2*CALPHA_f*I_x*_c86*m - _c273, out=_num[142:143])
-    numpy.multiply(_c218, 20000*CALPHA_f*_c183*_c202*eps_f*h_roll + 20000*CALPHA_f*_c86*c_phi*m - _c278, out=_num[143:144])
-    numpy.multiply(_c218, 20000*CALPHA_f*K_phi*_c86*m - CALPHA_f*_c186 - _c331, out=_num[144:145])
-    numpy.multiply(_c0, 4*CALPHA_f*CALPHA_r*I_x*a*b*m - _c324, out=_num[148:149])
-    numpy.multiply(_c0, -I_z*_c323*c_phi + _c231*c_phi*m + _c271*_c308, out=_num[149:150])
-    numpy.multiply(_c283, _c168*_c312*_c332 + _c168*_c318 - _c170*_c185 + _c281*_c75 - _c327 + _c328, out=_num[150:151])
-    numpy.add(_c299*m, -_c301*_c332, out=_num[151:152])
-    numpy.multiply(-_c159, _c4, out=_num[155:156])
-    numpy.multiply(_c187, -_c163*_c3 - _c171*_c233 - _c232, out=_num[156:157])
-    numpy.multiply(_c218, -_c217 - _c238, out=_num[157:158])
-    numpy.multiply(_c330, 196133*CALPHA_f*CALPHA_r*_c11*h_roll*m + 20000*CALPHA_f*CALPHA_r*_c86*a*eps_f*h_roll*m - CALPHA_r*_c197 - _c292 - _c297, out=_num[158:159])
-    numpy.multiply(_c157, _c9, out=_num[162:163])
-    numpy.multiply(_c187, _c176*_c3 + _c178*_c306 + _c272, out=_num[163:164])
-    numpy.multiply(_c218, CALPHA_r*_c190 + CALPHA_r*_c206 + V*_c198*_c93 - _c194*_c195 + _c277, out=_num[164:165])
-    numpy.multiply(_c218, -CALPHA_r*_c186 + _c174*_c198 + _c331, out=_num[165:166])
-    numpy.negative(_c335, out=_num[169:170])
-    numpy.multiply(-_c340, _c66, out=_num[170:171])
-    numpy.multiply(-_c341, _c347, out=_num[171:172])
-    numpy.multiply(-_c351, _c352, out=_num[172:173])
-    numpy.multiply(_c353, _c66, out=_num[177:178])
-    numpy.multiply(_c354, _c66, out=_num[178:179])
-    numpy.multiply(_c341, _c360, out=_num[179:180])
-    numpy.negative(_c362, out=_num[183:184])
-    numpy.multiply(-_c364, _c66, out=_num[184:185])
-    numpy.multiply(-_c365, _c372, out=_num[185:186])
-    numpy.multiply(-_c341, _c378, out=_num[186:187])
-    _num[190] = _c335
-    numpy.multiply(_c340, _c66, out=_num[191:192])
-    numpy.multiply(_c341, _c347, out=_num[192:193])
-    numpy.multiply(_c351, _c352, out=_num[193:194])
-    numpy.multiply(-_c353, _c66, out=_num[198:199])
-    numpy.multiply(-_c354, _c66, out=_num[199:200])
-    numpy.multiply(-_c341, _c360, out=_num[200:201])
-    _num[204] = _c362
-    numpy.multiply(_c364, _c66, out=_num[205:206])
-    numpy.multiply(_c365, _c372, out=_num[206:207])
-    numpy.multiply(_c341, _c378, out=_num[207:208])
-    numpy.negative(_c379, out=_num[211:212])
-    numpy.multiply(-_c380, _c79, out=_num[212:213])
-    numpy.multiply(-_c381, _c383, out=_num[213:214])
-    numpy.multiply(_c387, _c388, out=_num[214:215])
-    numpy.multiply(_c389, _c79, out=_num[219:220])
-    numpy.multiply(_c390, _c79, out=_num[220:221])
-    numpy.multiply(-_c381, _c391, out=_num[221:222])
-    numpy.negative(_c392, out=_num[225:226])
-    numpy.multiply(-_c393, _c79, out=_num[226:227])
-    numpy.multiply(-_c394, _c395, out=_num[227:228])
-    numpy.multiply(_c381, _c396, out=_num[228:229])
-    _num[232] = _c379
-    numpy.multiply(_c380, _c79, out=_num[233:234])
-    numpy.multiply(_c381, _c383, out=_num[234:235])
-    numpy.multiply(-_c387, _c388, out=_num[235:236])
-    numpy.multiply(-_c389, _c79, out=_num[240:241])
-    numpy.multiply(-_c390, _c79, out=_num[241:242])
-    numpy.multiply(_c381, _c391, out=_num[242:243])
-    _num[246] = _c392
-    numpy.multiply(_c393, _c79, out=_num[247:248])
-    numpy.multiply(_c394, _c395, out=_num[248:249])
-    numpy.multiply(-_c381, _c396, out=_num[249:250])
+    _num[63] = _c161
+    numpy.multiply(_c0, _c235, out=_num[64:65])
+    numpy.multiply(_c280, CALPHA_f*_c292 + _c224*_c291 + _c240, out=_num[65:66])
+    numpy.multiply(_c284, CALPHA_r*_c296 + _c196*_c295 + _c293 + _c299, out=_num[66:67])
+    numpy.add(4*_c223 - 196133/5000*_c290 + _c300, -_c301*_c302, out=_num[67:68])
+    _num[70] = _c160
+    numpy.multiply(_c0, _c247, out=_num[71:72])
+    numpy.multiply(_c289, -_c178*_c291 + _c254 + _c292, out=_num[72:73])
+    numpy.multiply(_c280, _c261 - _c296 + _c303*b, out=_num[73:74])
+    numpy.add(2*CALPHA_r*K_phi*b - _c304 - _c306*b, (196133/10000)*CALPHA_f*a*h_roll*m, out=_num[74:75])
+    _num[78] = _c285
+    numpy.multiply(_c0, V*_c287 + V*_c288 - _c264 + _c308, out=_num[79:80])
+    numpy.multiply(_c280, CALPHA_f*_c259 + CALPHA_r*_c256 + _c222 - _c228 + _c283 - _c286 + _c295 + _c303, out=_num[80:81])
+    numpy.add(K_phi*_c1 + K_phi*_c3 - _c306, -CALPHA_f*_c305, out=_num[81:82])
+    numpy.negative(_c159, out=_num[84:85])
+    numpy.multiply(-_c0, _c167, out=_num[85:86])
+    numpy.multiply(_c289, 196133*I_z*V*_c184*h_roll - I_z*_c250 - _c249*m - _c251*m - _c310, out=_num[86:87])
+    numpy.multiply(_c280, 196133*CALPHA_r*I_z*h_roll*m + 196133*CALPHA_r*_c12*_c184*h_roll - CALPHA_r*_c312 - _c196*_c314 - _c201 - _c215, out=_num[87:88])
+    numpy.add(-K_phi*_c307*m, (196133/10000)*CALPHA_r*_c184*b*h_roll, out=_num[88:89])
+    _num[92] = _c244
+    numpy.multiply(_c188, _c246 + _c315*a, out=_num[93:94])
+    numpy.multiply(_c189, _c237*b + _c253, out=_num[94:95])
+    numpy.multiply(_c219, -_c196*_c259 + _c257 - _c286*a + _c316, out=_num[95:96])
+    numpy.multiply(_c158, _c6, out=_num[99:100])
+    numpy.multiply(_c188, -_c177 + _c288*a + _c315 + _c317, out=_num[100:101])
+    numpy.multiply(_c189, -_c191 - _c205 + _c237 + _c248*_c75 - _c275 + _c277, out=_num[101:102])
+    numpy.multiply(_c189, CALPHA_r*_c241 - CALPHA_r*_c243 - CALPHA_r*_c267 + _c270, out=_num[102:103])
+    numpy.multiply(_c0, _c161 - _c271*b, out=_num[106:107])
+    numpy.multiply(_c0, 2*CALPHA_f*I_z*c_phi - V*_c271 - _c264*_c90, out=_num[107:108])
+    numpy.multiply(_c280, 20000*CALPHA_f*I_z*K_phi + 196133*CALPHA_f*_c184*a*b*h_roll - CALPHA_f*_c319 - _c192*_c314 - _c276*b - _c318, out=_num[108:109])
+    numpy.add(-_c304*m, (196133/10000)*CALPHA_f*_c184*a*h_roll, out=_num[109:110])
+    _num[113] = _c244
+    numpy.multiply(_c188, _c164 + _c245 + _c262*b, out=_num[114:115])
+    numpy.multiply(_c189, _c216 + _c249 + _c252 + _c320*b, out=_num[115:116])
+    numpy.multiply(_c219, _c192*_c256 + _c260 - _c283*b + _c321, out=_num[116:117])
+    numpy.multiply(-_c158, _c8, out=_num[120:121])
+    numpy.multiply(_c188, -_c177 - _c262 - _c287*b - _c311, out=_num[121:122])
+    numpy.multiply(_c189, 196133*V*_c184*b*h_roll - _c191 - _c207 - _c248*_c90 - _c320 - _c323, out=_num[122:123])
+    numpy.multiply(_c189, -CALPHA_f*_c269 + 40000*CALPHA_f*_c92*eps_f*h_roll*m + 392266*CALPHA_f*a*h_roll*m + 392266*CALPHA_f*b*h_roll*m - K_phi*_c322 - _c176 + 196133*_c184*_c92*h_roll - _c242, out=_num[123:124])
+    numpy.multiply(_c1, _c159, out=_num[126:127])
+    numpy.multiply(_c0, _c1*_c165 + _c325 + _c327, out=_num[127:128])
+    numpy.multiply(_c280, -CALPHA_f*I_z*_c195 + CALPHA_f*_c310 + CALPHA_r*I_z*_c211 + _c209*m + _c212*m, out=_num[128:129])
+    numpy.multiply(_c284, _c169*_c312 - _c174*_c186 + _c297*m + _c313*_c330 + _c328 - _c329, out=_num[129:130])
+    numpy.add(-196133/5000*_c330, K_phi*_c324*_c90, out=_num[130:131])
+    numpy.negative(_c231, out=_num[134:135])
+    numpy.multiply(-_c188, _c235, out=_num[135:136])
+    numpy.multiply(-_c219, _c240, out=_num[136:137])
+    numpy.multiply(_c331, 20000*CALPHA_f*CALPHA_r*_c92*b*eps_f*h_roll*m - _c299, out=_num[137:138])
+    numpy.multiply(-_c158, _c7, out=_num[141:142])
+    numpy.multiply(_c188, 2*CALPHA_f*I_x*_c92*m - _c274, out=_num[142:143])
+    numpy.multiply(_c219, 20000*CALPHA_f*_c184*_c203*eps_f*h_roll + 20000*CALPHA_f*_c92*c_phi*m - _c279, out=_num[143:144])
+    numpy.multiply(_c219, 20000*CALPHA_f*K_phi*_c92*m - CALPHA_f*_c187 - _c332, out=_num[144:145])
+    numpy.multiply(_c0, 4*CALPHA_f*CALPHA_r*I_x*a*b*m - _c325, out=_num[148:149])
+    numpy.multiply(_c0, -I_z*_c324*c_phi + _c232*c_phi*m + _c272*_c309, out=_num[149:150])
+    numpy.multiply(_c284, _c169*_c313*_c333 + _c169*_c319 - _c171*_c186 + _c282*_c75 - _c328 + _c329, out=_num[150:151])
+    numpy.add(_c300*m, -_c302*_c333, out=_num[151:152])
+    numpy.multiply(-_c160, _c4, out=_num[155:156])
+    numpy.multiply(_c188, -_c164*_c3 - _c172*_c234 - _c233, out=_num[156:157])
+    numpy.multiply(_c219, -_c218 - _c239, out=_num[157:158])
+    numpy.multiply(_c331, 196133*CALPHA_f*CALPHA_r*_c11*h_roll*m + 20000*CALPHA_f*CALPHA_r*_c92*a*eps_f*h_roll*m - CALPHA_r*_c198 - _c293 - _c298, out=_num[158:159])
+    numpy.multiply(_c158, _c9, out=_num[162:163])
+    numpy.multiply(_c188, _c177*_c3 + _c179*_c307 + _c273, out=_num[163:164])
+    numpy.multiply(_c219, CALPHA_r*_c191 + CALPHA_r*_c207 + V*_c199*_c90 - _c195*_c196 + _c278, out=_num[164:165])
+    numpy.multiply(_c219, -CALPHA_r*_c187 + _c175*_c199 + _c332, out=_num[165:166])
+    numpy.negative(_c336, out=_num[169:170])
+    numpy.multiply(-_c341, _c66, out=_num[170:171])
+    numpy.multiply(-_c342, _c348, out=_num[171:172])
+    numpy.multiply(-_c352, _c353, out=_num[172:173])
+    numpy.multiply(_c354, _c66, out=_num[177:178])
+    numpy.multiply(_c355, _c66, out=_num[178:179])
+    numpy.multiply(_c342, _c361, out=_num[179:180])
+    numpy.negative(_c363, out=_num[183:184])
+    numpy.multiply(-_c365, _c66, out=_num[184:185])
+    numpy.multiply(-_c366, _c373, out=_num[185:186])
+    numpy.multiply(-_c342, _c379, out=_num[186:187])
+    _num[190] = _c336
+    numpy.multiply(_c341, _c66, out=_num[191:192])
+    numpy.multiply(_c342, _c348, out=_num[192:193])
+    numpy.multiply(_c352, _c353, out=_num[193:194])
+    numpy.multiply(-_c354, _c66, out=_num[198:199])
+    numpy.multiply(-_c355, _c66, out=_num[199:200])
+    numpy.multiply(-_c342, _c361, out=_num[200:201])
+    _num[204] = _c363
+    numpy.multiply(_c365, _c66, out=_num[205:206])
+    numpy.multiply(_c366, _c373, out=_num[206:207])
+    numpy.multiply(_c342, _c379, out=_num[207:208])
+    numpy.negative(_c380, out=_num[211:212])
+    numpy.multiply(-_c381, _c79, out=_num[212:213])
+    numpy.multiply(-_c382, _c384, out=_num[213:214])
+    numpy.multiply(_c388, _c389, out=_num[214:215])
+    numpy.multiply(_c390, _c79, out=_num[219:220])
+    numpy.multiply(_c391, _c79, out=_num[220:221])
+    numpy.multiply(-_c382, _c392, out=_num[221:222])
+    numpy.negative(_c393, out=_num[225:226])
+    numpy.multiply(-_c394, _c79, out=_num[226:227])
+    numpy.multiply(-_c395, _c396, out=_num[227:228])
+    numpy.multiply(_c382, _c397, out=_num[228:229])
+    _num[232] = _c380
+    numpy.multiply(_c381, _c79, out=_num[233:234])
+    numpy.multiply(_c382, _c384, out=_num[234:235])
+    numpy.multiply(-_c388, _c389, out=_num[235:236])
+    numpy.multiply(-_c390, _c79, out=_num[240:241])
+    numpy.multiply(-_c391, _c79, out=_num[241:242])
+    numpy.multiply(_c382, _c392, out=_num[242:243])
+    _num[246] = _c393
+    numpy.multiply(_c394, _c79, out=_num[247:248])
+    numpy.multiply(_c395, _c396, out=_num[248:249])
+    numpy.multiply(-_c382, _c397, out=_num[249:250])
     _num = numpy.moveaxis(_num.reshape((12, 3, 7) + shape), (0, 1, 2), (-3, -2, -1))
     return _num
 
 
-def impedance_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def impedance_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Matrices of Z(s) = M s^2 + C s + K of the coordinates and internal states [q; w]: M = diag(M, 0), C = [[C, 0], [-Gv, E]], K = [[K, Kw], [-Gq, -Gw]].
 
     Parameters
@@ -3403,10 +3332,8 @@ def impedance_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -3446,8 +3373,7 @@ def impedance_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -3455,7 +3381,7 @@ def impedance_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c2 = _c0*_c1
@@ -3499,7 +3425,7 @@ def impedance_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, t
     return _M, _C, _K
 
 
-def impedance_input_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def impedance_input_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Input matrices [B0; Hu] and [B1; Hd] of the coordinates and internal states [q; w].
 
     Parameters
@@ -3536,10 +3462,8 @@ def impedance_input_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -3578,8 +3502,7 @@ def impedance_input_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -3587,7 +3510,7 @@ def impedance_input_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c1 = 2*CALPHA_f
     _B0 = numpy.zeros((9,) + shape)
     _B0[0] = _c1
@@ -3600,7 +3523,7 @@ def impedance_input_matrices(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.
     return _B0, _B1
 
 
-def output_maps(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def output_maps(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Output maps of y = Cq x + Cv x' + Ca x'' + Du u + Dd u' over x = [q; w] (used for the transfer functions).
 
     Parameters
@@ -3637,10 +3560,8 @@ def output_maps(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -3682,8 +3603,7 @@ def output_maps(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     eps_f = numpy.asarray(eps_f, dtype=float)
     eps_r = numpy.asarray(eps_r, dtype=float)
     a_x = numpy.asarray(a_x, dtype=float)
-    q_f = numpy.asarray(q_f, dtype=float)
-    q_r = numpy.asarray(q_r, dtype=float)
+    q_aero = numpy.asarray(q_aero, dtype=float)
     CALPHA_f = numpy.asarray(CALPHA_f, dtype=float)
     CALPHA_r = numpy.asarray(CALPHA_r, dtype=float)
     UMAX_f = numpy.asarray(UMAX_f, dtype=float)
@@ -3691,7 +3611,7 @@ def output_maps(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     UMAX_r = numpy.asarray(UMAX_r, dtype=float)
     UMIN_r = numpy.asarray(UMIN_r, dtype=float)
     V = numpy.asarray(V, dtype=float)
-    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_f), numpy.shape(q_r), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
+    shape = numpy.broadcast_shapes(numpy.shape(m), numpy.shape(I_z), numpy.shape(I_x), numpy.shape(a), numpy.shape(b), numpy.shape(track_f), numpy.shape(track_r), numpy.shape(h_rf), numpy.shape(h_rr), numpy.shape(h_roll), numpy.shape(K_phi), numpy.shape(roll_share_f), numpy.shape(c_phi), numpy.shape(eps_f), numpy.shape(eps_r), numpy.shape(a_x), numpy.shape(q_aero), numpy.shape(CALPHA_f), numpy.shape(CALPHA_r), numpy.shape(UMAX_f), numpy.shape(UMIN_f), numpy.shape(UMAX_r), numpy.shape(UMIN_r), numpy.shape(V))
     _c0 = V**(-1.0)
     _c1 = 2*CALPHA_f
     _c2 = _c0*_c1
@@ -3718,8 +3638,8 @@ def output_maps(*, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=
     _c79 = (_c77 + _c78)**(-1.0)
     _c80 = V*_c79
     _c81 = _c76*_c80
-    _c112 = _c61*_c72
-    _c130 = -K_phi*_c72 + _c112
+    _c113 = _c61*_c72
+    _c130 = -K_phi*_c72 + _c113
     _Cq = numpy.zeros((36,) + shape)
     _Cq[1] = -1
     _Cq[8] = 1
@@ -3787,7 +3707,7 @@ def static_jacobian(coordinates, **params):
     raise ValueError("model 'four_wheel' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
 
 
-def tf_pair(output, input, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_f=0.0, q_r=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
+def tf_pair(output, input, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):
     """Numerator and denominator of one output/input pair (names as in OUTPUTS, INPUTS).
 
     Parameters
@@ -3826,10 +3746,8 @@ def tf_pair(output, input, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.07
         rear roll steer, road-wheel steer per roll angle, left positive [1]
     a_x : float or array_like, default 0.0
         steady longitudinal acceleration (braking negative) [m/s**2]
-    q_f : float or array_like, default 0.0
-        front downforce per speed squared [N*s**2/m**2]
-    q_r : float or array_like, default 0.0
-        rear downforce per speed squared [N*s**2/m**2]
+    q_aero : float or array_like, default 0.0
+        downforce per speed squared, acting at the CG [N*s**2/m**2]
     CALPHA_f : float or array_like, default 45836.62361046586
         front Fiala lateral stiffness per tyre (CALPHA), positive [N/rad]
     CALPHA_r : float or array_like, default 45836.62361046586
@@ -3853,5 +3771,5 @@ def tf_pair(output, input, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.07
         Highest power of s first; num zero-padded to the denominator's length.
     """
     _k, _j = OUTPUTS.index(output), INPUTS.index(input)  # names no parameter can take
-    num = tf_num(m=m, I_z=I_z, I_x=I_x, a=a, b=b, track_f=track_f, track_r=track_r, h_rf=h_rf, h_rr=h_rr, h_roll=h_roll, K_phi=K_phi, roll_share_f=roll_share_f, c_phi=c_phi, eps_f=eps_f, eps_r=eps_r, a_x=a_x, q_f=q_f, q_r=q_r, CALPHA_f=CALPHA_f, CALPHA_r=CALPHA_r, UMAX_f=UMAX_f, UMIN_f=UMIN_f, UMAX_r=UMAX_r, UMIN_r=UMIN_r, V=V, equilibrium=equilibrium)[..., _k, _j, :]
-    return num, tf_den(m=m, I_z=I_z, I_x=I_x, a=a, b=b, track_f=track_f, track_r=track_r, h_rf=h_rf, h_rr=h_rr, h_roll=h_roll, K_phi=K_phi, roll_share_f=roll_share_f, c_phi=c_phi, eps_f=eps_f, eps_r=eps_r, a_x=a_x, q_f=q_f, q_r=q_r, CALPHA_f=CALPHA_f, CALPHA_r=CALPHA_r, UMAX_f=UMAX_f, UMIN_f=UMIN_f, UMAX_r=UMAX_r, UMIN_r=UMIN_r, V=V, equilibrium=equilibrium)
+    num = tf_num(m=m, I_z=I_z, I_x=I_x, a=a, b=b, track_f=track_f, track_r=track_r, h_rf=h_rf, h_rr=h_rr, h_roll=h_roll, K_phi=K_phi, roll_share_f=roll_share_f, c_phi=c_phi, eps_f=eps_f, eps_r=eps_r, a_x=a_x, q_aero=q_aero, CALPHA_f=CALPHA_f, CALPHA_r=CALPHA_r, UMAX_f=UMAX_f, UMIN_f=UMIN_f, UMAX_r=UMAX_r, UMIN_r=UMIN_r, V=V, equilibrium=equilibrium)[..., _k, _j, :]
+    return num, tf_den(m=m, I_z=I_z, I_x=I_x, a=a, b=b, track_f=track_f, track_r=track_r, h_rf=h_rf, h_rr=h_rr, h_roll=h_roll, K_phi=K_phi, roll_share_f=roll_share_f, c_phi=c_phi, eps_f=eps_f, eps_r=eps_r, a_x=a_x, q_aero=q_aero, CALPHA_f=CALPHA_f, CALPHA_r=CALPHA_r, UMAX_f=UMAX_f, UMIN_f=UMIN_f, UMAX_r=UMAX_r, UMIN_r=UMIN_r, V=V, equilibrium=equilibrium)

@@ -36,7 +36,7 @@ takes the lateral transfer through the roll centres from the centripetal
 acceleration ``a_y = V r`` and through the springs from the roll angle ``phi``,
 the front share ``roll_share_f`` of the total roll stiffness ``K_phi``, the
 longitudinal transfer of a steady longitudinal acceleration ``a_x`` and the
-downforce ``q_f V^2``, ``q_r V^2``.  At straight running all slips vanish, a
+downforce ``q_aero V^2`` at the CG (shared by the axles like the weight).  At straight running all slips vanish, a
 Fiala tyre's slope there is ``-CALPHA`` at any load, so the linearization is
 that of linear tyres: the bicycle model with ``C_F = -2 CALPHA_f`` and
 ``C_R = -2 CALPHA_r`` in sideslip and yaw (a check below), with the roll mode
@@ -83,8 +83,8 @@ eps_f = spec.param("eps_f", 0.0, "1", "front roll steer, road-wheel steer per ro
 eps_r = spec.param("eps_r", 0.0, "1", "rear roll steer, road-wheel steer per roll angle, left positive",
                    constraint="real")
 a_x = spec.param("a_x", 0.0, "m/s**2", "steady longitudinal acceleration (braking negative)", constraint="real")
-q_f = spec.param("q_f", 0.0, "N*s**2/m**2", "front downforce per speed squared", constraint="nonnegative")
-q_r = spec.param("q_r", 0.0, "N*s**2/m**2", "rear downforce per speed squared", constraint="nonnegative")
+q_aero = spec.param("q_aero", 0.0, "N*s**2/m**2", "downforce per speed squared, acting at the CG",
+                    constraint="nonnegative")
 CALPHA_f = spec.param("CALPHA_f", CALPHA_R10, "N/rad", "front Fiala lateral stiffness per tyre (CALPHA), positive")
 CALPHA_r = spec.param("CALPHA_r", CALPHA_R10, "N/rad", "rear Fiala lateral stiffness per tyre (CALPHA), positive")
 UMAX_f = spec.param("UMAX_f", 1.0, "1", "front friction coefficient at zero slip")
@@ -106,7 +106,7 @@ beta = y.diff(t) / V - psi
 r = psi.diff(t)
 alpha_f = beta + a * r / V - delta - eps_f * phi
 alpha_r = beta - b * r / V - eps_r * phi
-loads = geometry.wheel_loads(V * r, phi, a_x, q_f * V**2, q_r * V**2)
+loads = geometry.wheel_loads(V * r, phi, a_x, q_aero * V**2 * b / (a + b), q_aero * V**2 * a / (a + b))
 front_tyre, rear_tyre = FialaTyre(CALPHA_f, UMAX_f, UMIN_f), FialaTyre(CALPHA_r, UMAX_r, UMIN_r)
 forces = {w: (front_tyre if w[0] == "f" else rear_tyre).lateral_force(alpha_f if w[0] == "f" else alpha_r, loads[w])
           for w in loads}

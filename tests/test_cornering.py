@@ -70,12 +70,12 @@ def test_wheel_loads_sum_to_weight_plus_downforce_and_split_by_the_closed_forms(
     n = 50
     p = {**vehicle, "h_roll": rng.uniform(0.2, 0.6, n), "h_rf": rng.uniform(0, 0.15, n), "h_rr": rng.uniform(0, 0.2, n),
          "roll_share_f": rng.uniform(0.3, 0.8, n), "K_phi": rng.uniform(5e4, 1.5e5, n), "a_x": rng.uniform(-3, 3, n),
-         "q_f": rng.uniform(0, 0.5, n), "q_r": rng.uniform(0, 0.5, n), "track_f": rng.uniform(1.4, 1.7, n)}
+         "q_aero": rng.uniform(0, 0.8, n), "track_f": rng.uniform(1.4, 1.7, n)}
     V, R = rng.uniform(5, 20, n), rng.uniform(40, 200, n)
     res = solve_cornering(p, fiala, fiala, V, R)
     m, a, b, l = p["m"], p["a"], p["b"], p["a"] + p["b"]
     total = sum(res.loads.values())
-    np.testing.assert_allclose(total, m * g + (p["q_f"] + p["q_r"]) * V**2, rtol=1e-12)
+    np.testing.assert_allclose(total, m * g + p["q_aero"] * V**2, rtol=1e-12)
     ay = V**2 / R
     # Roll about the axis through the roll centres: the CG h' above it, gravity's moment m g h' phi against the springs.
     arm = p["h_roll"]
@@ -90,7 +90,7 @@ def test_wheel_loads_sum_to_weight_plus_downforce_and_split_by_the_closed_forms(
     np.testing.assert_allclose(moment, m * ay * h + m * g * arm * phi, rtol=1e-10)
     # Longitudinal transfer: m a_x h / l from the front to the rear axle.
     front = res.loads["fl"] + res.loads["fr"]
-    np.testing.assert_allclose(front, m * g * b / l - m * p["a_x"] * h / l + p["q_f"] * V**2, rtol=1e-12)
+    np.testing.assert_allclose(front, m * g * b / l - m * p["a_x"] * h / l + p["q_aero"] * V**2 * b / l, rtol=1e-12)
     np.testing.assert_allclose(res.roll, phi, rtol=1e-12)
 
 
@@ -170,3 +170,83 @@ def test_the_linearization_has_the_bicycle_derivatives(vehicle):
     np.testing.assert_allclose([K[0, 1], -C[0, 1], B0[0, 0], K[1, 1], -C[1, 1], B0[1, 0]],
                                [C_F + C_R, (a * C_F - b * C_R) / V, -C_F, a * C_F - b * C_R,
                                 (a**2 * C_F + b**2 * C_R) / V, -a * C_F], rtol=1e-12)
+
+
+def test_cornering_command_json_contract(cli, tmp_path):
+    status, out, err = cli("cornering", "four_wheel", "--radius", "50m", "--ay-max", "1.1g", "--points", "30",
+                           "--json", "--plot", str(tmp_path / "steer.png"), "--loads-plot", str(tmp_path / "loads.png"))
+    assert status == 0, err
+    data = json.loads(out)
+    for key in ("K", "understeer_gradient_rad_per_g", "fit_range_g", "ay_limit_g", "limit_axle", "K_bicycle", "radius"):
+        assert key in data
+    assert data["radius"] == 50.0 and data["fit_range_g"] == [0.0, 0.3] and data["limit_axle"] in ("front", "rear")
+    assert data["understeer_gradient_rad_per_g"] == pytest.approx(data["K"] * 2.56 * g, rel=1e-9)
+    points = data["points"]
+    assert len(points) == 30 and set(points[0]["loads_N"]) == {"fl", "fr", "rl", "rr"}
+    assert points[0]["V"] == pytest.approx(math.sqrt(1.1 * g / 30 * 50.0))
+    assert {"V", "ay_g", "steer_deg", "beta_deg", "roll_deg", "slip_deg", "loads_N"} <= set(points[0])
+    beyond = [p for p in points if p["ay_g"] > data["ay_limit_g"]]
+    assert beyond and all(p["status"] == "friction_limit" and p["steer_deg"] is None for p in beyond)
+    assert (tmp_path / "steer.png").stat().st_size > 0 and (tmp_path / "loads.png").stat().st_size > 0
+
+
+def test_cornering_command_vary_and_tir(cli, tmp_path):
+    soft = tmp_path / "soft.tir"
+    soft.write_text(SAMPLE_TIR.read_text().replace("CALPHA                   = 800.0", "CALPHA = 400.0")
+                    + "[EXTRA]\nFOO = 1.0\n")
+    status, out, err = cli("cornering", "four_wheel", "--radius", "50m", "--ay-max", "0.5g", "--points", "10",
+                           "--tir", str(SAMPLE_TIR), "--tir-rear", str(soft), "--vary", "CALPHA_front=0.7,1,1.3",
+                           "--json")
+    assert status == 0, err
+    data = json.loads(out)
+    assert [v["factor"] for v in data["variants"]] == [0.7, 1.0, 1.3]
+    assert data["tir_unknown_keys"]["rear"] == ["EXTRA.FOO"]
+    # A softer rear makes the car oversteer more; a stiffer front as well.
+    K = [v["K_bicycle"] for v in data["variants"]]
+    assert K[0] > K[1] > K[2]
+    p = parameter_values(load_model("four_wheel"), {})
+    assert K[1] == pytest.approx(bicycle_K(p, 800 * 180 / math.pi, 400 * 180 / math.pi), rel=1e-9)
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--radius=-5m", "--ay-max", "0.9g"], "not positive"),
+    (["--radius", "50m", "--ay-max", "0.9g", "--vary", "CALPHA_middle=1,2"], "no such parameter"),
+    (["--radius", "50m", "--ay-max", "0.9g", "--vary", "WIBBLE_front=1,2"], "has no WIBBLE"),
+    (["--radius", "50m", "--ay-max", "0.9g", "--tir-rear", "x.tir"], "needs --tir"),
+    (["--radius", "50m", "--ay-max", "0.9g", "--fit-range", "0.3,0.1"], "LOW < HIGH"),
+])
+def test_cornering_command_bad_input_is_one_line_and_exit_2(cli, args, message):
+    status, out, err = cli("cornering", "four_wheel", *args)
+    assert status == 2 and message in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_slow_steer_ramp_on_the_nonlinear_model_passes_through_the_steady_states(vehicle, fiala):
+    from symveh.handling.manoeuvres import steer_ramp
+
+    V, model = 15.0, load_model("four_wheel")
+
+    def mismatch(rate_deg):
+        """Steer angle of the ramp over the steady steer angle at the same lateral acceleration, at 1 and 2 deg."""
+        t_end = 2.0 / rate_deg
+        run = steer_ramp(model, V, math.radians(rate_deg), t_end, dt=t_end / 200, outputs=["r", "phi_out"])
+        out, delta = np.asarray(run.outputs), np.asarray(run.inputs)[:, 0]
+        errors = []
+        for i in (100, 200):
+            steady = solve_cornering(vehicle, fiala, fiala, V, V / out[i, 0])   # the radius of the yaw rate
+            errors.append([delta[i] / float(steady.steer) - 1, out[i, 1] / float(steady.roll) - 1])
+        return np.array(errors)
+
+    fast, slow = mismatch(0.2), mismatch(0.05)
+    # The ramp leads the steady state by its lag times the rate: a quarter of the rate, a quarter of the mismatch.
+    assert np.all(np.abs(slow) < 0.03)
+    np.testing.assert_allclose(slow[:, 0] / fast[:, 0], 0.25, atol=0.05)
+
+
+def test_a_step_steer_settles_on_the_steady_state(vehicle, fiala):
+    from symveh.handling.manoeuvres import step_steer_nonlinear
+
+    V, delta = 15.0, math.radians(1.5)
+    run = step_steer_nonlinear(load_model("four_wheel"), V, delta, t_end=6.0, outputs=["a_y"])
+    a_y = float(np.asarray(run.outputs)[-1, 0])
+    steady = solve_cornering(vehicle, fiala, fiala, V, V**2 / a_y)
+    assert float(steady.steer) == pytest.approx(delta, rel=1e-3)

@@ -55,7 +55,7 @@ PEAK_ITERATIONS = 40
 
 #: The vehicle parameters the solver reads (the four_wheel model's names).
 VEHICLE = ("m", "I_z", "a", "b", "h_roll", "track_f", "track_r", "h_rf", "h_rr", "K_phi", "roll_share_f", "eps_f",
-           "eps_r", "a_x", "q_f", "q_r")
+           "eps_r", "a_x", "q_aero")
 
 Tyre = FialaTyre | LinearTyre | LoadSensitiveTyre
 
@@ -215,7 +215,8 @@ def _operating(vehicle, front, rear, V, radius):
     divergent = roll_margin <= 0
     with np.errstate(all="ignore"):
         phi = np.where(divergent, 0.0, p["m"] * a_y * arm / np.where(divergent, 1.0, roll_margin))
-        w = geo.wheel_loads(a_y, phi, p["a_x"], p["q_f"] * V**2, p["q_r"] * V**2)
+        down = p["q_aero"] * V**2 / (p["a"] + p["b"])  # at the CG: shared like the weight
+        w = geo.wheel_loads(a_y, phi, p["a_x"], down * p["b"], down * p["a"])
     loads = {k: np.broadcast_to(np.asarray(v, float), shape) + 0.0 for k, v in w.items()}
     l = p["a"] + p["b"]
     need_f, need_r = np.abs(p["m"] * a_y * p["b"] / l), np.abs(p["m"] * a_y * p["a"] / l)
