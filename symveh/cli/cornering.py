@@ -27,6 +27,13 @@ def parse_acceleration(text: str, option: str) -> float:
     return to_si(text, "m/s**2", option)
 
 
+def _gravity() -> float:
+    """Standard gravity (imported with the solver, not when the command line starts)."""
+    from symveh.handling.cornering import G
+
+    return G
+
+
 def _fit_range(text: str) -> tuple[float, float]:
     try:
         low, high = (float(v) for v in text.split(","))
@@ -101,7 +108,7 @@ def _text(test, label: str | None) -> str:
                      f"= {np.degrees(fit.understeer_gradient_rad_per_g):.4g} deg/g")
     lines.append(f"  2-DOF model from the same tyres: K = {test.K_bicycle:.6g} s^2/m^2")
     if np.isfinite(test.ay_limit):
-        lines.append(f"  friction limit at {test.ay_limit / G_():.4g} g: the {test.limit_axle} axle saturates first")
+        lines.append(f"  friction limit at {test.ay_limit / _gravity():.4g} g: the {test.limit_axle} axle saturates first")
     else:
         lines.append("  no friction limit below 3 g")
     lines.append(f"  {'V m/s':>7} {'ay g':>6} {'steer deg':>10} {'beta deg':>9} {'roll deg':>9}  "
@@ -118,13 +125,6 @@ def _text(test, label: str | None) -> str:
         loads = " ".join(f"{pt['loads_N'][w]:7.0f}" for w in ("fl", "fr", "rl", "rr"))
         lines.append(f"  {pt['V']:7.3f} {pt['ay_g']:6.3f} {cols}  {loads}  {status}")
     return "\n".join(lines)
-
-
-def G_() -> float:
-    """Standard gravity (kept out of module import time)."""
-    from symveh.handling.cornering import G
-
-    return G
 
 
 def cmd_cornering(args: argparse.Namespace) -> int:

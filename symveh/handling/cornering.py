@@ -46,12 +46,12 @@ G = float(GRAVITY)
 #: Slip angles searched [rad]: up to 45 deg, where the Fiala friction has fallen to UMIN.
 SLIP_SEARCH = np.pi / 4
 
-#: Bisection iterations: the slip bracket shrinks below 1e-15 rad.
+#: Most iterations of the bracketed Newton solve for a slip angle (bisection alone would reach 1e-15 rad).
 ITERATIONS = 52
 
-#: Golden-section iterations for an axle's peak: the bracket shrinks below 1e-8 rad, the peak force's
-#: error (quadratic in it) below 1e-12 relative.
-PEAK_ITERATIONS = 40
+#: Golden-section iterations for an axle's peak: the bracket (at most 45 deg, a Fiala axle's up to its
+#: critical angle) shrinks below 1e-8 rad, the peak force's error (quadratic in it) below 1e-12 relative.
+PEAK_ITERATIONS = 36
 
 #: The vehicle parameters the solver reads (the four_wheel model's names).
 VEHICLE = ("m", "I_z", "a", "b", "h_roll", "track_f", "track_r", "h_rf", "h_rr", "K_phi", "roll_share_f", "eps_f",
@@ -61,18 +61,23 @@ Tyre = FialaTyre | LinearTyre | LoadSensitiveTyre
 
 
 @cache
-def _compiled(kind: type) -> tuple:
-    """``f(alpha, load, *parameters)`` of a tyre class's lateral force, numpy-vectorized."""
+def _compiled(kind: type, slope: bool = False) -> tuple:
+    """``f(alpha, load, *parameters)`` of a tyre class's lateral force (or its slip slope), numpy-vectorized."""
     names = [f.name for f in fields(kind)]
     params = sp.symbols(names, positive=True)
     alpha, load = sp.symbols("alpha F_z", real=True)
     expr = kind(*params).lateral_force(alpha, load)
+    if slope:
+        expr = sp.diff(expr, alpha)
     return sp.lambdify((alpha, load, *params), expr, "numpy"), tuple(names)
 
 
-def lateral_force(tyre: Tyre, alpha, load) -> np.ndarray:
-    """The tyre's lateral force [N] at slip angles and loads (arrays broadcast with its parameters)."""
-    func, names = _compiled(type(tyre))
+def lateral_force(tyre: Tyre, alpha, load, slope: bool = False) -> np.ndarray:
+    """The tyre's lateral force [N] at slip angles and loads (arrays broadcast with its parameters).
+
+    With ``slope=True`` its derivative with respect to the slip angle [N/rad].
+    """
+    func, names = _compiled(type(tyre), slope)
     values = [np.asarray(getattr(tyre, n), float) for n in names]
     with np.errstate(all="ignore"):
         out = func(np.asarray(alpha, float), np.asarray(load, float), *values)
@@ -93,9 +98,20 @@ def _axle_force(tyre: Tyre, x, loads):
     return -(lateral_force(tyre, x, loads[0]) + lateral_force(tyre, x, loads[1]))
 
 
+def _search_end(tyre: Tyre, loads, shape) -> np.ndarray:
+    """Where the search for an axle's peak may stop: a Fiala axle slides fully beyond its wheels' critical angles."""
+    if isinstance(tyre, FialaTyre):
+        heavier = np.maximum(np.maximum(loads[0], loads[1]), 0.0)
+        with np.errstate(all="ignore"):
+            end = np.arctan(3 * np.asarray(tyre.umax, float) * heavier / np.asarray(tyre.calpha, float)) * 1.001
+        return np.broadcast_to(np.minimum(np.nan_to_num(end, nan=SLIP_SEARCH), SLIP_SEARCH), shape) + 0.0
+    return np.full(shape, SLIP_SEARCH)
+
+
 def _peak(tyre: Tyre, loads, shape):
-    """Slip magnitude and force of the axle's peak on ``[0, SLIP_SEARCH]`` (golden section, unimodal)."""
-    lo, hi = np.zeros(shape), np.full(shape, SLIP_SEARCH)
+    """Slip magnitude and force of the axle's peak up to :func:`_search_end` (golden section, unimodal)."""
+    stop = _search_end(tyre, loads, shape)
+    lo, hi = np.zeros(shape), stop.copy()
     ratio = (np.sqrt(5.0) - 1) / 2
     x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
     g1, g2 = _axle_force(tyre, x1, loads), _axle_force(tyre, x2, loads)
@@ -108,27 +124,39 @@ def _peak(tyre: Tyre, loads, shape):
         x1, x2 = x1n, x2n
     x = (lo + hi) / 2
     # A force still rising at the end of the range (a linear tyre) peaks there.
-    end = _axle_force(tyre, np.full(shape, SLIP_SEARCH), loads)
+    end = _axle_force(tyre, stop, loads)
     g = _axle_force(tyre, x, loads)
-    x, g = np.where(end >= g, SLIP_SEARCH, x), np.maximum(end, g)
+    x, g = np.where(end >= g, stop, x), np.maximum(end, g)
     return x, g
 
 
 def _slip(tyre: Tyre, loads, need, x_peak):
-    """Slip magnitude where the axle force equals ``need`` (``0 <= need <= peak``), by bisection."""
-    lo, hi = np.zeros(np.shape(need)), np.array(x_peak, float)
+    """Slip magnitude where the axle force equals ``need`` (``0 <= need <= peak``).
+
+    Newton's method kept inside a bracket that every step shrinks (a step that
+    would leave it bisects instead), so it converges on the rising branch
+    below the peak; it stops when every step is below 1e-14 of the slip (or 1e-17 rad).
+    """
+    lo, hi = np.zeros(np.shape(need)), np.broadcast_to(np.array(x_peak, float), np.shape(need)) + 0.0
+    x = (lo + hi) / 2
     for _ in range(ITERATIONS):
-        mid = (lo + hi) / 2
-        low = _axle_force(tyre, mid, loads) < need
-        lo, hi = np.where(low, mid, lo), np.where(low, hi, mid)
-    return (lo + hi) / 2
+        g = _axle_force(tyre, x, loads) - need
+        lo, hi = np.where(g < 0, x, lo), np.where(g < 0, hi, x)
+        slope = _slope(tyre, x, loads)
+        with np.errstate(all="ignore"):
+            newton = x - g / slope
+        inside = (slope > 0) & (newton >= lo) & (newton <= hi)
+        new = np.where(inside, newton, (lo + hi) / 2)
+        done = np.all(np.abs(new - x) <= 1e-14 * np.maximum(x, 1e-3))
+        x = new
+        if done:
+            break
+    return x
 
 
-def _tangent(tyre: Tyre, x, loads):
-    """The axle's tangent cornering stiffness ``dg/dx`` at slip magnitude ``x`` [N/rad] (central difference)."""
-    step = 1e-7
-    return (_axle_force(tyre, x + step, loads) - _axle_force(tyre, np.abs(x - step), loads)) / (
-        x + step - np.abs(x - step))
+def _slope(tyre: Tyre, x, loads):
+    """``dg/dx``: the axle's tangent cornering stiffness at slip magnitude ``x`` [N/rad] (positive below the peak)."""
+    return -(lateral_force(tyre, x, loads[0], slope=True) + lateral_force(tyre, x, loads[1], slope=True))
 
 
 @dataclass(frozen=True)
@@ -256,7 +284,7 @@ def solve_cornering(vehicle: Mapping[str, object], front: Tyre, rear: Tyre, V, r
     alpha_f, alpha_r = -sign * xf, -sign * xr
     beta = alpha_r + p["b"] * r / V + p["eps_r"] * phi
     steer = beta + p["a"] * r / V - alpha_f - p["eps_f"] * phi
-    stable = _stable(p, V, _tangent(front, xf, front_loads), _tangent(rear, xr, rear_loads))
+    stable = _stable(p, V, _slope(front, xf, front_loads), _slope(rear, xr, rear_loads))
     nan = np.where(ok, 1.0, np.nan)
     return Cornering(V=V + 0.0, radius=radius + 0.0, a_y=a_y, steer=steer * nan, beta=beta * nan, roll=phi * nan,
                      slip_f=alpha_f * nan, slip_r=alpha_r * nan, loads=loads, status=status, limit_axle=limit,

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from symveh.handling.cornering import G, CorneringTest
+from symveh.handling.cornering import CorneringTest, G
 
 if TYPE_CHECKING:  # matplotlib is imported when a plot is made
     import matplotlib.figure
