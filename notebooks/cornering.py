@@ -136,3 +136,28 @@ for name, p in (("with the front bar", with_bar), ("without the front bar", with
     print(f"{name}: roll {np.degrees(float(res.roll)):.2f} deg, steer {np.degrees(float(res.steer)):.2f} deg, "
           "loads " + ", ".join(f"{w} {v:.0f} N" for w, v in loads.items()), res.point(()).get("lifted_wheels"))
 plot_loads(cornering_tests(with_bar, tyre, tyre, 100.0, 0.9 * G)[0])
+
+# %% [markdown]
+# ## Transients on the nonlinear model: a steer ramp and a step steer
+#
+# The four-wheel model itself (its generated nonlinear right-hand side) at 15 m/s: a slow
+# steer ramp passes through the steady states of the constant-radius solver, and a step
+# steer settles on one.
+
+# %%
+from symveh.handling.manoeuvres import step_steer_nonlinear, steer_ramp
+
+model = load_model("four_wheel")
+ramp = steer_ramp(model, 15.0, np.radians(0.25), 12.0, dt=0.05, outputs=["a_y", "r", "phi_out"])
+step = step_steer_nonlinear(model, 15.0, np.radians(1.5), t_end=4.0, outputs=["a_y", "r", "phi_out"])
+fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
+left.plot(np.degrees(np.asarray(ramp.inputs)[:, 0]), np.asarray(ramp.outputs)[:, 0] / G, label="steer ramp")
+ay = np.linspace(0.05, 0.8, 16) * G
+steady = solve_cornering(car, tyre, tyre, 15.0, 15.0**2 / ay)
+left.plot(np.degrees(steady.steer), ay / G, "o", label="steady states")
+left.set_xlabel("steer angle [deg]")
+left.set_ylabel("a_y [g]")
+left.legend()
+right.plot(step.t, np.asarray(step.outputs)[:, 0] / G)
+right.set_xlabel("time [s]")
+right.set_ylabel("a_y [g] after a 1.5 deg step")
