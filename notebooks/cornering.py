@@ -30,6 +30,7 @@ from symveh import load_model
 from symveh.elements.tyres import FialaTyre, LinearTyre
 from symveh.handling.cornering import G, cornering_tests, lateral_force, scaled, solve_cornering
 from symveh.handling.cornering_plots import plot_curvature, plot_loads, plot_steer
+from symveh.handling.manoeuvres import steer_ramp, step_steer_nonlinear
 from symveh.numeric import parameter_values
 from symveh.tir import SAMPLE_TIR, read_tir
 
@@ -145,8 +146,6 @@ plot_loads(cornering_tests(with_bar, tyre, tyre, 100.0, 0.9 * G)[0])
 # steer settles on one.
 
 # %%
-from symveh.handling.manoeuvres import step_steer_nonlinear, steer_ramp
-
 model = load_model("four_wheel")
 ramp = steer_ramp(model, 15.0, np.radians(0.25), 12.0, dt=0.05, outputs=["a_y", "r", "phi_out"])
 step = step_steer_nonlinear(model, 15.0, np.radians(1.5), t_end=4.0, outputs=["a_y", "r", "phi_out"])
