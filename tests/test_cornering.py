@@ -208,6 +208,14 @@ def test_cornering_command_vary_and_tir(cli, tmp_path):
     assert K[1] == pytest.approx(bicycle_K(p, 800 * 180 / math.pi, 400 * 180 / math.pi), rel=1e-9)
 
 
+def test_cornering_command_plots_the_manoeuvres(cli, tmp_path):
+    ramp, step = tmp_path / "ramp.png", tmp_path / "step.png"
+    status, out, err = cli("cornering", "four_wheel", "--radius", "50m", "--ay-max", "0.5g", "--points", "5",
+                           "--steer-ramp", str(ramp), "--step-steer", str(step), "--speed", "54km/h", "--t-end", "4")
+    assert status == 0, err
+    assert ramp.stat().st_size > 0 and step.stat().st_size > 0 and f"wrote {ramp}" in out
+
+
 @pytest.mark.parametrize(("args", "message"), [
     (["--radius=-5m", "--ay-max", "0.9g"], "not positive"),
     (["--radius", "50m", "--ay-max", "0.9g", "--vary", "CALPHA_middle=1,2"], "no such parameter"),

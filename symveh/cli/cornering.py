@@ -135,7 +135,7 @@ def cmd_cornering(args: argparse.Namespace) -> int:
 
     outs = Outputs()
     plots = {k: outs.file(f"--{k.replace('_', '-')}", getattr(args, k), "plot")
-             for k in ("plot", "curvature_plot", "loads_plot")}
+             for k in ("plot", "curvature_plot", "loads_plot", "steer_ramp", "step_steer")}
     model = load_model_arg(args)
     radius = to_si(args.radius, "m", "--radius")
     ay_max = parse_acceleration(args.ay_max, "--ay-max")
@@ -168,7 +168,9 @@ def cmd_cornering(args: argparse.Namespace) -> int:
 
         figures = {"plot": lambda: cp.plot_steer(tests, labels),
                    "curvature_plot": lambda: cp.plot_curvature(tests, labels),
-                   "loads_plot": lambda: cp.plot_loads(tests[0])}
+                   "loads_plot": lambda: cp.plot_loads(tests[0]),
+                   "steer_ramp": lambda: _manoeuvre(model, args, "ramp"),
+                   "step_steer": lambda: _manoeuvre(model, args, "step")}
         for key, path in plots.items():
             if path:
                 outs.put_figure(path, figures[key](), dpi=120, bbox_inches="tight")
@@ -176,6 +178,24 @@ def cmd_cornering(args: argparse.Namespace) -> int:
     outs.commit()
     emit(data, args.json, text)
     return 0
+
+
+def _manoeuvre(model, args: argparse.Namespace, kind: str):
+    """The steer ramp or step steer on the nonlinear model at ``--speed``, as a figure."""
+    from symveh.handling import manoeuvres
+    from symveh.handling.cornering_plots import plot_manoeuvre
+
+    speed = to_si(args.speed, "m/s", "--speed")
+    overrides = dict(split_assignment(s) for s in args.set)
+    keep = [name for name in ("a_y", "r", "beta", "phi_out") if name in [o.name for o in model.outputs]]
+    if kind == "ramp":
+        rate = to_si(args.steer_rate, "rad/s", "--steer-rate")
+        run = manoeuvres.steer_ramp(model, speed, rate, args.t_end, overrides=overrides, outputs=keep)
+        return plot_manoeuvre(run, f"steer ramp at {speed:g} m/s, {np.degrees(rate):g} deg/s")
+    delta = to_si(args.delta, "rad", "--delta")
+    run = manoeuvres.step_steer_nonlinear(model, speed, delta, min(args.t_end, 5.0), overrides=overrides,
+                                          outputs=keep)
+    return plot_manoeuvre(run, f"step steer of {np.degrees(delta):g} deg at {speed:g} m/s")
 
 
 def register(sub, parents: Parents) -> None:
@@ -198,4 +218,11 @@ def register(sub, parents: Parents) -> None:
     p.add_argument("--curvature-plot", metavar="PNG",
                    help="write the curvature response against speed, data and 2-DOF model")
     p.add_argument("--loads-plot", metavar="PNG", help="write each wheel's load against lateral acceleration")
+    p.add_argument("--steer-ramp", metavar="PNG", help="write a constant-speed steer ramp on the nonlinear model")
+    p.add_argument("--step-steer", metavar="PNG", help="write a step steer on the nonlinear model")
+    p.add_argument("--speed", default="15 m/s", help="speed of --steer-ramp and --step-steer (default 15 m/s)")
+    p.add_argument("--steer-rate", default="0.5 deg/s", help="steer rate of --steer-ramp (default 0.5 deg/s)")
+    p.add_argument("--delta", default="1 deg", help="steer step of --step-steer (default 1 deg)")
+    p.add_argument("--t-end", type=float, default=10.0,
+                   help="duration of --steer-ramp [s] (default 10; --step-steer runs at most 5)")
     p.set_defaults(func=cmd_cornering)

@@ -74,4 +74,21 @@ def plot_loads(test: CorneringTest) -> matplotlib.figure.Figure:
     return fig
 
 
-__all__ = ["plot_curvature", "plot_loads", "plot_steer"]
+def plot_manoeuvre(run, title: str) -> matplotlib.figure.Figure:
+    """A manoeuvre on the nonlinear model (:mod:`symveh.handling.manoeuvres`): steer and each kept output over time."""
+    outputs = np.asarray(run.outputs)
+    names = list(run.output_names)
+    fig, axes = _axes(nrows=len(names) + 1, figsize=(7, 1.8 * (len(names) + 1)), sharex=True)
+    axes[0].plot(run.t, np.degrees(np.asarray(run.inputs)[:, 0]))
+    axes[0].set_ylabel("steer [deg]")
+    axes[0].set_title(title)
+    for ax, name, unit, column in zip(axes[1:], names, run.output_units, outputs.T):
+        ax.plot(run.t, column)
+        ax.set_ylabel(f"{name} [{unit}]")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time [s]")
+    return fig
+
+
+__all__ = ["plot_curvature", "plot_loads", "plot_manoeuvre", "plot_steer"]
