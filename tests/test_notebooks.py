@@ -64,6 +64,7 @@ def test_there_are_notebooks():
 def test_notebook_runs_and_shows_typeset_math_and_figures(path, shell, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # anything a notebook writes goes to a scratch folder
     shell.reset(new_session=True)
+    shell.enable_matplotlib("inline")  # as a fresh kernel would have it, whatever the last notebook chose
     shown = _run(shell, path)
     assert "text/latex" in shown or "text/markdown" in shown, f"{path.name} shows no typeset math"
     assert "image/png" in shown, f"{path.name} shows no figure"

@@ -16,6 +16,7 @@ from symveh.cli import (
     bode,
     check,
     compare,
+    cornering,
     derivatives,
     export,
     generate,
@@ -35,7 +36,7 @@ from symveh.numeric.forms import UncheckedFormsWarning
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
-            sweep, compare, verify)
+            sweep, compare, cornering, verify)
 
 
 class _Parser(argparse.ArgumentParser):
