@@ -274,3 +274,17 @@ def test_roll_stiffness_comes_from_the_springs_and_bars_by_the_one_definition(ve
     soft = solve_cornering(roll_from_suspension(vehicle, k_f, k_r), LinearTyre(60000.0), LinearTyre(60000.0), 20.0, 60.0)
     stiff = solve_cornering(car, LinearTyre(60000.0), LinearTyre(60000.0), 20.0, 60.0)
     assert abs(stiff.loads["fl"] - stiff.loads["fr"]) > abs(soft.loads["fl"] - soft.loads["fr"])
+
+
+def test_compliance_steer_lowers_the_effective_cornering_stiffness(vehicle):
+    # Lateral-force compliance steer D in series with an axle of stiffness C: 1/C_eff = 1/C + D.
+    # The exercise's factor 2.67 between the Fiala CALPHA (800 N/deg) and the 2-DOF 300 N/deg per
+    # tyre is such a compliance: D = (1/300 - 1/800) deg/N per tyre, half of it per axle (two tyres).
+    c = 800.0 * 180 / math.pi  # N/rad per tyre
+    d_axle = (1 / 300.0 - 1 / 800.0) * math.pi / 180 / 2
+    p = {**vehicle, "h_roll": 0.0, "h_rf": 0.0, "h_rr": 0.0, "compliance_steer_f": d_axle, "compliance_steer_r": d_axle}
+    res = constant_radius(p, LinearTyre(c), LinearTyre(c), 50.0, 0.5 * g, 30)
+    l = p["a"] + p["b"]
+    c_eff = 300.0 * 180 / math.pi  # per tyre
+    assert np.polyfit(res.a_y, res.steer, 1)[0] == pytest.approx(l * bicycle_K(p, c_eff, c_eff), rel=1e-6)
+    assert bicycle_stability_factor(p, LinearTyre(c), LinearTyre(c)) == pytest.approx(bicycle_K(p, c_eff, c_eff), rel=1e-9)

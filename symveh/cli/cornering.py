@@ -127,6 +127,22 @@ def _text(test, label: str | None) -> str:
     return "\n".join(lines)
 
 
+def _compliance(text: str | None) -> dict[str, float]:
+    """``--compliance-steer FRONT,REAR`` (each with a unit, e.g. 0.001deg/N) as the solver's vehicle keys."""
+    from symveh.handling.cornering import COMPLIANCE
+
+    if text is None:
+        return {}
+    parts = [t.strip() for t in text.split(",")]
+    if len(parts) != 2:
+        raise SymvehError(f"--compliance-steer {text!r} needs two values, front and rear, e.g. 0.001deg/N,0deg/N.")
+    values = [to_si(t, "rad/N", "--compliance-steer") for t in parts]
+    if any(not np.isfinite(v) or v < 0 or v > 1e-3 for v in values):
+        raise SymvehError(f"--compliance-steer {text!r} is outside 0 to 0.057 deg/N; give a small nonnegative "
+                          "steer per newton of axle force.")
+    return dict(zip(COMPLIANCE, values))
+
+
 def cmd_cornering(args: argparse.Namespace) -> int:
     """The constant-radius test: steer against lateral acceleration, K from the data, limit, wheel loads."""
     from symveh.cli.outputs import Outputs
@@ -143,6 +159,7 @@ def cmd_cornering(args: argparse.Namespace) -> int:
         raise SymvehError(f"--points {args.points} is out of range; give 2 to 100000 operating points.")
     fit_range = _fit_range(args.fit_range)
     values = parameter_values(model, dict(split_assignment(s) for s in args.set))
+    values.update(_compliance(args.compliance_steer))
     front, rear, unknown = _tyres(model, values, args)
     if args.vary:
         name, factors, vehicle, (front, rear) = _vary(args.vary, values, front, rear)
@@ -214,6 +231,9 @@ def register(sub, parents: Parents) -> None:
                    help="repeat with a parameter scaled: CALPHA_front=0.7,1,1.3, UMAX_rear=..., or a model parameter")
     p.add_argument("--fit-range", default="0,0.3", metavar="LOW,HIGH",
                    help="lateral accelerations [g] the stability factor is fitted over (default 0,0.3)")
+    p.add_argument("--compliance-steer", metavar="FRONT,REAR",
+                   help="lateral-force compliance steer of each axle, steering toward the outside of the turn "
+                        "per newton of axle force (steady state), e.g. 0.001deg/N,0deg/N")
     p.add_argument("--plot", metavar="PNG", help="write steer angle against lateral acceleration")
     p.add_argument("--curvature-plot", metavar="PNG",
                    help="write the curvature response against speed, data and 2-DOF model")

@@ -54,6 +54,12 @@ ITERATIONS = 52
 PEAK_ITERATIONS = 36
 
 #: The vehicle parameters the solver reads (the four_wheel model's names).
+#: Optional vehicle keys: lateral-force compliance steer of the front and the rear axle [rad/N],
+#: the wheels steering toward the outside of the turn by D times the axle's lateral force
+#: (front: understeer, rear: oversteer). Used by the steady-state solver only (the dynamic
+#: four_wheel model has none: with it the tyre force would depend on itself).
+COMPLIANCE = ("compliance_steer_f", "compliance_steer_r")
+
 VEHICLE = ("m", "I_z", "a", "b", "h_roll", "track_f", "track_r", "h_rf", "h_rr", "K_phi", "roll_share_f", "eps_f",
            "eps_r", "a_x", "q_aero")
 
@@ -307,9 +313,14 @@ def solve_cornering(vehicle: Mapping[str, object], front: Tyre, rear: Tyre, V, r
     xr = _slip(rear, rear_loads, np.where(ok, needs[1], 0.0), peaks[1][0])
     r, sign = V / radius, np.sign(a_y)
     alpha_f, alpha_r = -sign * xf, -sign * xr
-    beta = alpha_r + p["b"] * r / V + p["eps_r"] * phi
-    steer = beta + p["a"] * r / V - alpha_f - p["eps_f"] * phi
-    stable = _stable(p, V, _slope(front, xf, front_loads), _slope(rear, xr, rear_loads))
+    # Lateral-force compliance steer (steady state only): each axle's wheels steer toward the
+    # outside of the turn by D times the axle's lateral force (signed, left positive).
+    d_f, d_r = (np.broadcast_to(np.asarray(vehicle.get(k, 0.0), float), V.shape) for k in COMPLIANCE)
+    force_f, force_r = sign * needs[0], sign * needs[1]
+    beta = alpha_r + p["b"] * r / V + p["eps_r"] * phi - d_r * force_r
+    steer = beta + p["a"] * r / V - alpha_f - p["eps_f"] * phi + d_f * force_f
+    c_f, c_r = _slope(front, xf, front_loads), _slope(rear, xr, rear_loads)
+    stable = _stable(p, V, c_f / (1 + c_f * d_f), c_r / (1 + c_r * d_r))  # the compliance in series
     nan = np.where(ok, 1.0, np.nan)
     return Cornering(V=V + 0.0, radius=radius + 0.0, a_y=a_y, steer=steer * nan, beta=beta * nan, roll=phi * nan,
                      slip_f=alpha_f * nan, slip_r=alpha_r * nan, loads=loads, status=status, limit_axle=limit,
@@ -372,12 +383,18 @@ def fit_stability_factor(result: Cornering, wheelbase: float, fit_range_g: tuple
 
 
 def bicycle_stability_factor(vehicle: Mapping[str, object], front: Tyre, rear: Tyre) -> float:
-    """K [s^2/m^2] of the 2-DOF model with each axle's cornering stiffness at its static wheel loads."""
+    """K [s^2/m^2] of the 2-DOF model with each axle's cornering stiffness at its static wheel loads.
+
+    An axle's compliance steer (:data:`COMPLIANCE`) is in series with its tyres.
+    """
     p = {n: float(np.asarray(vehicle[n])) for n in ("m", "a", "b")}
     l = p["a"] + p["b"]
     static_f, static_r = p["m"] * G * p["b"] / (2 * l), p["m"] * G * p["a"] / (2 * l)
     c_f = 2 * float(sp.sympify(front.stiffness(sp.Float(static_f))))
     c_r = 2 * float(sp.sympify(rear.stiffness(sp.Float(static_r))))
+    # Compliance steer in series with the tyres: 1/C_eff = 1/C + D (COMPLIANCE).
+    d_f, d_r = (float(np.asarray(vehicle.get(k, 0.0))) for k in COMPLIANCE)
+    c_f, c_r = c_f / (1 + c_f * d_f), c_r / (1 + c_r * d_r)
     # Gillespie: K = (W_f / C_f - W_r / C_r) / (g l), positive axle stiffnesses.
     return (p["m"] * G * p["b"] / l / c_f - p["m"] * G * p["a"] / l / c_r) / (G * l)
 
