@@ -117,6 +117,21 @@ for label, t in zip(labels, tests):
 # makes it more oversteering in both models; lowering it by 30 % makes it understeer
 # (K > 0), and then the front axle saturates first. What
 # the bicycle cannot show is the friction limit and which axle reaches it first.
+#
+# The exercise's 2-DOF model uses 300 N/deg per tyre, CALPHA / 2.67. A tyre does not
+# lose that stiffness by itself; the car's compliances in series with it do. Lateral-force
+# compliance steer D per axle adds 1/C_eff = 1/C + D; D = (1/300 - 1/800)/2 deg/N gives
+# exactly the exercise's stiffness:
+
+# %%
+d_axle = np.radians(1 / 300 - 1 / 800) / 2  # rad/N per axle (two tyres)
+compliant = {**car, "compliance_steer_f": d_axle, "compliance_steer_r": d_axle}
+with_compliance = cornering_tests(compliant, tyre, tyre, 50.0, 0.9 * G)[0]
+two_dof_300 = cornering_tests({**car, "h_roll": 0.0, "h_rf": 0.0, "h_rr": 0.0},
+                              LinearTyre(np.degrees(300.0)), LinearTyre(np.degrees(300.0)), 50.0, 0.3 * G)[0]
+print(f"with compliance steer: K data {with_compliance.fit.K:+.5f}, its 2-DOF {with_compliance.K_bicycle:+.5f}; "
+      f"the exercise's 2-DOF with 300 N/deg: {two_dof_300.K_bicycle:+.5f} s^2/m^2")
+assert abs(with_compliance.K_bicycle / two_dof_300.K_bicycle - 1) < 1e-9
 
 # %% [markdown]
 # ## The RCVD wheel-load example: 75 % of the roll stiffness at the front, 88 ft/s
