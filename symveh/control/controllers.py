@@ -1,0 +1,237 @@
+"""Controllers as data: which terms they have, their gains and what they add to a model.
+
+A controller knows nothing of a plant until :func:`symveh.control.loop.close_loop`
+attaches it by signal names.  It then returns a :class:`Law`: the gains as new
+parameters, the internal states it needs (an integrator, a derivative filter),
+their first-order equations and the control signal as an expression of the
+plant's coordinates, rates, inputs and those states.
+
+Sign convention: every law is negative feedback of what it measures,
+``u = -C(s) y`` for the PID, ``u = -K x`` for state feedback, so positive gains
+push the measured signal back towards zero when ``u`` increases it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+from sympy.physics.mechanics import dynamicsymbols
+
+from symveh.errors import SymvehError
+from symveh.model import FirstOrderEquation, Param, Signal, t
+
+#: PID terms and the name of the gain of each.
+PID_GAINS = {"P": "Kp", "I": "Ki", "D": "Kd"}
+
+
+@dataclass(frozen=True)
+class Law:
+    """What a controller adds to a plant.
+
+    Attributes
+    ----------
+    params : tuple of Param
+        The gains (and the filter time constant), with the given values as defaults.
+    states : tuple of Signal
+        Internal states of the controller.
+    equations : tuple of FirstOrderEquation
+        One first-order equation per state.
+    control : sympy.Expr
+        The control signal in the plant's signals and the controller's states.
+    description : str
+        One line, ``"PID u = -(Kp y + Ki int y + Kd s/(Tf s + 1) y) on Y1"``.
+    """
+
+    params: tuple[Param, ...]
+    states: tuple[Signal, ...]
+    equations: tuple[FirstOrderEquation, ...]
+    control: sp.Expr
+    description: str
+
+
+def _number(name: str, value: Any) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise SymvehError(f"gain {name} = {value!r} is not a number; give its SI value.") from None
+    if not math.isfinite(number):
+        raise SymvehError(f"gain {name} = {value!r} is not a finite number; give a finite SI value.")
+    return number
+
+
+def _gain(name: str, value: float, unit: str, description: str, constraint: str = "real") -> tuple[Param, sp.Symbol]:
+    symbol = sp.Symbol(name, **({"positive": True} if constraint == "positive" else {"real": True}))
+    return Param(symbol, description, unit, value, constraint), symbol
+
+
+@dataclass(frozen=True)
+class PID:
+    """Parallel PID with a filtered derivative, ``C(s) = Kp + Ki/s + Kd s/(Tf s + 1)``, ``u = -C(s) y``.
+
+    Give only the terms the controller has: ``PID(Kp=..., Kd=...)`` is a PD
+    controller (no integrator state).  ``Tf`` is the derivative filter's time
+    constant [s]; ``Tf=None`` (the default without a D term) or ``0`` takes the
+    ideal derivative ``Kd s``, which feeds back the measured signal's rate.
+
+    Parameters
+    ----------
+    Kp, Ki, Kd : float, optional
+        Gains in SI (``Kp`` in units of the control per unit of the measured
+        signal, ``Ki`` per unit and second, ``Kd`` per unit per second).
+    Tf : float, optional
+        Derivative filter time constant [s], positive, or 0 / None for none.
+
+    Examples
+    --------
+    >>> PID(Kp=832100.0, Ki=624075.0, Kd=208025.0, Tf=1e-3).terms
+    ('P', 'I', 'D')
+    """
+
+    Kp: float | None = None
+    Ki: float | None = None
+    Kd: float | None = None
+    Tf: float | None = None
+    kind: str = field(default="pid", init=False)
+
+    def __post_init__(self) -> None:
+        for name in ("Kp", "Ki", "Kd", "Tf"):
+            value = getattr(self, name)
+            if value is not None:
+                object.__setattr__(self, name, _number(name, value))
+        if not self.terms:
+            raise SymvehError("a PID controller needs at least one of Kp, Ki, Kd; give its gains (Kp=..., ...).")
+        if self.Tf is not None and self.Tf < 0:
+            raise SymvehError(f"the derivative filter time constant Tf = {self.Tf:g} s is negative; give Tf > 0 "
+                              "(or 0 for an ideal derivative).")
+        if self.Tf and self.Kd is None:
+            raise SymvehError("a derivative filter time constant Tf was given for a controller without a D term; "
+                              "give Kd too, or drop Tf.")
+
+    @property
+    def terms(self) -> tuple[str, ...]:
+        """The terms present, in the order P, I, D."""
+        return tuple(term for term, name in PID_GAINS.items() if getattr(self, name) is not None)
+
+    @property
+    def gains(self) -> dict[str, float]:
+        """The gains given (and ``Tf`` when the derivative is filtered), SI."""
+        out = {PID_GAINS[term]: getattr(self, PID_GAINS[term]) for term in self.terms}
+        if self.filtered:
+            out["Tf"] = self.Tf
+        return out
+
+    @property
+    def filtered(self) -> bool:
+        """True when the derivative goes through the first-order filter (``Tf > 0``)."""
+        return self.Kd is not None and bool(self.Tf)
+
+    def law(self, measured: str, y: sp.Expr, y_unit: str, u_unit: str) -> Law:
+        """The PID law on the measured signal ``y`` (an expression of the plant's signals)."""
+        params, states, equations, terms = [], [], [], []
+        if self.Kp is not None:
+            p, Kp = _gain("Kp", self.Kp, f"({u_unit})/({y_unit})", "proportional gain")
+            params.append(p)
+            terms.append(Kp * y)
+        if self.Ki is not None:
+            p, Ki = _gain("Ki", self.Ki, f"({u_unit})/(({y_unit})*s)", "integral gain")
+            params.append(p)
+            xi = dynamicsymbols(f"{measured}_int")
+            states.append(Signal(xi, f"time integral of {measured}", f"({y_unit})*s"))
+            equations.append(FirstOrderEquation(xi, xi.diff(t), y, "PID integrator"))
+            terms.append(Ki * xi)
+        if self.Kd is not None:
+            p, Kd = _gain("Kd", self.Kd, f"({u_unit})*s/({y_unit})", "derivative gain")
+            params.append(p)
+            if self.filtered:
+                pf, Tf = _gain("Tf", self.Tf, "s", "derivative filter time constant", "positive")
+                params.append(pf)
+                xf = dynamicsymbols(f"{measured}_filt")
+                states.append(Signal(xf, f"{measured} through the first-order lag 1/(Tf s + 1)", y_unit))
+                equations.append(FirstOrderEquation(xf, Tf * xf.diff(t), y - xf, "PID derivative filter"))
+                terms.append(Kd * (y - xf) / Tf)          # Kd s/(Tf s + 1) y
+            else:
+                terms.append(Kd * y.diff(t))
+        text = " + ".join({"P": "Kp y", "I": "Ki int y", "D": "Kd s/(Tf s + 1) y" if self.filtered else "Kd y'"}[k]
+                          for k in self.terms)
+        return Law(tuple(params), tuple(states), tuple(equations), -sp.Add(*terms),
+                   f"PID u = -({text}) on {measured}")
+
+
+@dataclass(frozen=True)
+class StateFeedback:
+    """State feedback ``u = -K x`` on the plant's state-space states.
+
+    Parameters
+    ----------
+    gains : mapping of str to float
+        One gain per state of the plant's state space (``symveh.derive(plant).state_space.states``),
+        SI; a state left out has gain 0 and no parameter.
+    name : str, default "K"
+        Prefix of the gain parameters (``K_X1``, ``K_p_X2``, ...).
+    """
+
+    gains: dict[str, float]
+    name: str = "K"
+    kind: str = field(default="state_feedback", init=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "gains", {str(k): _number(f"{self.name}[{k}]", v) for k, v in dict(self.gains).items()})
+        if not self.gains:
+            raise SymvehError("state feedback needs at least one gain; give gains={'state': value, ...}.")
+
+    def law(self, states: dict[str, tuple[sp.Expr, str]], u_unit: str) -> Law:
+        """The law ``u = -sum K_i x_i``; ``states`` maps each state name to its expression and unit."""
+        unknown = [k for k in self.gains if k not in states]
+        if unknown:
+            raise SymvehError(f"state feedback names state {unknown[0]!r}, which the plant does not have; "
+                              f"its states: {', '.join(states)}.")
+        params, terms = [], []
+        for name, value in self.gains.items():
+            expr, unit = states[name]
+            p, K = _gain(f"{self.name}_{name}", value, f"({u_unit})/({unit})", f"state feedback gain on {name}")
+            params.append(p)
+            terms.append(K * expr)
+        return Law(tuple(params), (), (), -sp.Add(*terms), f"state feedback u = -K x on {', '.join(self.gains)}")
+
+
+@dataclass(frozen=True)
+class Skyhook:
+    """Ideal skyhook or groundhook: the actuator's force on one coordinate is a damper to the fixed sky.
+
+    The force the actuator puts on ``coordinate`` is ``-c v`` with ``v`` that
+    coordinate's absolute velocity; the control signal follows from how the
+    actuator enters that coordinate's equation (``U`` pushes the body up and the
+    axle down: skyhook on the body is ``U = -c X1'``, groundhook on the axle
+    ``U = +c X2'``).  An actuator between two masses puts the reaction on the
+    other one.
+
+    Parameters
+    ----------
+    coordinate : str
+        The body (skyhook) or the wheel (groundhook) coordinate.
+    c : float
+        The hook's damping rate, SI (N s/m for a heave coordinate).
+    name : str, default "c_sky"
+        Name of the gain parameter (``c_gnd`` for a groundhook).
+    """
+
+    coordinate: str
+    c: float
+    name: str = "c_sky"
+    kind: str = field(default="skyhook", init=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "c", _number(self.name, self.c))
+
+    def law(self, velocity: sp.Expr, authority: sp.Expr, unit: str) -> Law:
+        """The law ``u = -c v / b``, ``b`` the actuator's coefficient in the coordinate's equation."""
+        p, c = _gain(self.name, self.c, unit, f"hook damping rate on {self.coordinate}")
+        return Law((p,), (), (), -c * velocity / authority, f"hook damper {self.name} on {self.coordinate}'")
+
+
+def groundhook(coordinate: str, c: float) -> Skyhook:
+    """A groundhook on the wheel ``coordinate``: a :class:`Skyhook` whose gain is named ``c_gnd``."""
+    return Skyhook(coordinate, c, name="c_gnd")

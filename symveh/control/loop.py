@@ -1,0 +1,320 @@
+"""A controller attached to a plant by signal names: the closed loop as a model of its own.
+
+:func:`close_loop` replaces the actuated input of the plant by the controller's
+law everywhere it appears (the Newton equations, the generalized forces of the
+Lagrange form, the internal states' equations, the outputs) and adds the
+controller's gains as parameters and its states (integrator, derivative
+filter) as internal states with their first-order equations.  The result is a
+:class:`~symveh.model.Model`, so everything symveh does to a model works on the
+closed loop: the Newton/Lagrange agreement, the exact state space, the exact
+transfer functions with the gains as symbols, generated code, modes and
+simulation.  The closed loop's characteristic polynomial is the determinant of
+its impedance matrix (the common denominator of its transfer functions).
+
+For the CTMS bus, ``Y1 = G1 U + G2 W`` and ``U = -C(s) Y1`` give
+``Y1/W = G2 / (1 + C G1)``; the test suite checks the derived transfer function
+against that form and the simulated loop against the same loop built by hand in
+python-control.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import sympy as sp
+
+from symveh.control.controllers import PID, PID_GAINS, Law, Skyhook, StateFeedback
+from symveh.control.routh import hurwitz_stable, routh_conditions
+from symveh.derivation import Derivation, derive
+from symveh.errors import SymvehError
+from symveh.linear import inverse
+from symveh.model import FirstOrderEquation, Model, NewtonEquation, Output, t
+from symveh.roles import Roles
+from symveh.transfer import s
+
+Controller = PID | StateFeedback | Skyhook
+
+
+def _find(names: Sequence[str], name: str, what: str, model: Model) -> None:
+    if name not in names:
+        raise SymvehError(f"unknown {what} {name!r} for model {model.name!r}; known {what}s: {', '.join(names)}.")
+
+
+def _has_rate_beyond(expr: sp.Expr, order: int) -> bool:
+    return any(d.derivative_count > order for d in sp.sympify(expr).atoms(sp.Derivative))
+
+
+def _measured(plant: Model, measured: str, actuated: sp.Expr) -> sp.Expr:
+    _find([y.name for y in plant.outputs], measured, "output", plant)
+    y = next(o.expr for o in plant.outputs if o.name == measured)
+    if _has_rate_beyond(y, 1):
+        raise SymvehError(f"output {measured!r} uses an acceleration, which a feedback law cannot use in the "
+                          "equations of motion; measure a displacement or a velocity.")
+    if y.has(actuated):
+        raise SymvehError(f"output {measured!r} depends on the actuated input directly (an algebraic loop); "
+                          "measure an output free of it.")
+    return y
+
+
+def _state_expressions(plant: Model, derivation: Derivation) -> dict[str, tuple[sp.Expr, str]]:
+    """Each state-space state as an expression of the plant's signals, with its unit."""
+    lin, ss, sym = derivation.linear, derivation.state_space, derivation.symbols
+    back = {v: k for k, v in sym.mapping.items()}
+    N = (inverse(lin.M) * lin.B1).applyfunc(sp.cancel)
+    Nw = (inverse(lin.E) * lin.Hd).applyfunc(sp.cancel) if lin.n_states else sp.zeros(0, len(plant.inputs))
+    inputs = [u.function for u in plant.inputs]
+    exprs = [q.function for q in plant.coordinates]
+    exprs += [q.function.diff(t) - sum((N[i, j] * u for j, u in enumerate(inputs)), sp.S.Zero)
+              for i, q in enumerate(plant.coordinates)]
+    exprs += [w.function - sum((Nw[i, j] * u for j, u in enumerate(inputs)), sp.S.Zero)
+              for i, w in enumerate(plant.states)]
+    units = [q.unit for q in plant.coordinates] + [f"({q.unit})/s" for q in plant.coordinates]
+    units += [w.unit for w in plant.states]
+    return {name: (sp.sympify(e).xreplace(back), unit) for name, e, unit in zip(ss.states, exprs, units)}
+
+
+def _law(plant: Model, controller: Controller, actuated: str, measured: str | None) -> Law:
+    u = next(x for x in plant.inputs if x.name == actuated)
+    if isinstance(controller, PID):
+        if measured is None:
+            raise SymvehError("a PID controller needs the measured output; give measured=NAME (--measure NAME).")
+        y = _measured(plant, measured, u.function)
+        if "D" in controller.terms and not controller.filtered and _has_rate_beyond(y, 0):
+            raise SymvehError(f"output {measured!r} holds a velocity, whose ideal derivative is an acceleration; "
+                              "give the derivative a filter time constant Tf > 0.")
+        unit = next(o.unit for o in plant.outputs if o.name == measured)
+        return controller.law(measured, y, unit, u.unit)
+    if isinstance(controller, StateFeedback):
+        return controller.law(_state_expressions(plant, derive(plant)), u.unit)
+    if isinstance(controller, Skyhook):
+        _find([q.name for q in plant.coordinates], controller.coordinate, "coordinate", plant)
+        eq = next(e for e in plant.newton if e.coordinate.func.__name__ == controller.coordinate)
+        authority = sp.diff(eq.rhs - eq.lhs, u.function)
+        if authority == 0 or authority.has(t):
+            raise SymvehError(f"input {actuated!r} does not act on coordinate {controller.coordinate!r} with a "
+                              "constant coefficient, so a hook law cannot be written on it; choose the coordinate "
+                              "the actuator pushes on.")
+        q = next(x for x in plant.coordinates if x.name == controller.coordinate)
+        return controller.law(q.function.diff(t), authority, f"({u.unit})*s/({q.unit})")
+    raise SymvehError(f"{type(controller).__name__} is not a controller symveh knows; use PID, StateFeedback or Skyhook.")
+
+
+def _check_names(plant: Model, law: Law) -> None:
+    taken = {p.name for p in plant.params} | {x.name for x in (*plant.coordinates, *plant.inputs, *plant.states)}
+    for thing in (*law.params, *law.states):
+        if thing.name in taken:
+            raise SymvehError(f"the controller's {thing.name!r} clashes with a name of model {plant.name!r}; "
+                              "rename the plant's parameter or choose another measured signal.")
+
+
+def _roles_without(roles: Roles, dropped: set[str]) -> Roles:
+    contacts = tuple(c for c in roles.contacts if c.input not in dropped)
+    names = {c.name for c in contacts}
+    tyres = tuple(dataclasses.replace(ty, contact=ty.contact if ty.contact in names else None) for ty in roles.tyres)
+    return dataclasses.replace(roles, contacts=contacts, tyres=tyres)
+
+
+def closed_loop_model(plant: Model, controller: Controller, actuated: str, measured: str | None = None,
+                      disturbances: Sequence[str] | None = None) -> tuple[Model, Law]:
+    """The plant with ``actuated`` replaced by the controller's law: ``(model, law)``.
+
+    See :func:`close_loop`, which also derives it.
+    """
+    inputs = [x.name for x in plant.inputs]
+    _find(inputs, actuated, "input", plant)
+    others = [n for n in inputs if n != actuated]
+    for name in disturbances if disturbances is not None else ():
+        _find(others, name, "disturbance input", plant)
+    keep = list(others if disturbances is None else disturbances)
+    dropped = {n for n in others if n not in keep}
+    u = next(x for x in plant.inputs if x.name == actuated).function
+    parts = [*(e.residual for e in plant.newton), *plant.generalized_forces, *(y.expr for y in plant.outputs),
+             *(e.residual for e in plant.first_order)]
+    if any(p.has(u.diff(t)) for p in parts):
+        raise SymvehError(f"input {actuated!r} acts through its rate (a damper on it), which a feedback law "
+                          "cannot drive; actuate a force input.")
+    law = _law(plant, controller, actuated, measured)
+    _check_names(plant, law)
+    zero = {x.function: sp.S.Zero for x in plant.inputs if x.name in dropped}
+
+    def sub(expr: sp.Expr) -> sp.Expr:
+        out = sp.sympify(expr).subs(u, law.control)
+        return out.subs(zero).doit() if zero else out.doit()
+
+    newton = tuple(NewtonEquation(e.coordinate, sub(e.lhs), sub(e.rhs), e.body) for e in plant.newton)
+    first_order = tuple(FirstOrderEquation(e.state, sub(e.lhs), sub(e.rhs), e.element) for e in plant.first_order)
+    first_order += tuple(dataclasses.replace(e, rhs=sub(e.rhs)) for e in law.equations)
+    outputs = tuple(Output(y.name, sub(y.expr), y.description, y.unit) for y in plant.outputs)
+    control_name = actuated if actuated not in {y.name for y in plant.outputs} else f"{actuated}_control"
+    unit = next(x.unit for x in plant.inputs if x.name == actuated)
+    outputs += (Output(control_name, sub(law.control), f"control signal {actuated} of the {law.description}", unit),)
+    source = f"{plant.source}\n# closed loop: {law.description}; actuated {actuated}; measured {measured}; " \
+             f"inputs {', '.join(keep)}; gains {', '.join(p.name for p in law.params)}\n"
+    model = dataclasses.replace(
+        plant,
+        name=f"{plant.name}_{controller.kind}",
+        title=f"{plant.title}, closed by {law.description}",
+        params=plant.params + law.params,
+        inputs=tuple(x for x in plant.inputs if x.name in keep),
+        outputs=outputs,
+        newton=newton,
+        generalized_forces=tuple(sub(f) for f in plant.generalized_forces),
+        checks=(),
+        roles=_roles_without(plant.roles, dropped),
+        states=plant.states + law.states,
+        first_order=first_order,
+        source=source,
+        path=None,
+    )
+    return model, law
+
+
+@dataclass(frozen=True)
+class ClosedLoop:
+    """A plant closed by a controller; ``model`` is an ordinary symveh model.
+
+    Attributes
+    ----------
+    plant : Model
+    controller : PID, StateFeedback or Skyhook
+    model : Model
+        The closed loop (name ``<plant>_<kind>``); its inputs are the disturbances,
+        its outputs the plant's and the control signal (named like the actuated input).
+    law : Law
+        What the controller added (gains, states, the control expression).
+    actuated, measured : str
+    """
+
+    plant: Model
+    controller: Controller
+    model: Model
+    law: Law
+    actuated: str
+    measured: str | None
+
+    @property
+    def derivation(self) -> Derivation:
+        """The closed loop's (cached) derivation."""
+        return derive(self.model)
+
+    @property
+    def gain_symbols(self) -> tuple[sp.Symbol, ...]:
+        """The controller's parameters (gains, filter time constant) as symbols."""
+        return tuple(p.symbol for p in self.law.params)
+
+    @property
+    def gains(self) -> dict[str, float]:
+        """The gains the loop was closed with (the defaults of its gain parameters), SI."""
+        return {p.name: p.default for p in self.law.params}
+
+    @cached_property
+    def characteristic_polynomial(self) -> sp.Poly:
+        """The closed loop's characteristic polynomial in ``s``, exact in the gains and the plant's parameters.
+
+        The determinant of the impedance of ``[q; w]``; its roots are the closed-loop poles.
+        """
+        return self.derivation.transfer.den
+
+    def transfer(self, input: str, output: str) -> tuple[sp.Poly, sp.Poly]:
+        """The exact closed-loop transfer function ``output/input`` as ``(num, den)`` Polys in ``s``."""
+        return self.derivation.transfer.get(input, output)
+
+    def values(self, params: Mapping[str, object] | None = None) -> dict[str, float]:
+        """The loop's parameter values (SI) with ``params`` (numbers or text with units) over the defaults.
+
+        Raises
+        ------
+        SymvehError
+            For a gain of a term the controller lacks (``Ki`` of a PD loop), an unknown
+            parameter, a value that is not a finite number or breaks its constraint.
+        """
+        from symveh.numeric.parameters import ParameterSet
+
+        params = dict(params or {})
+        for name in params:
+            if name in PID_GAINS.values() and isinstance(self.controller, PID) and name not in self.gains:
+                raise SymvehError(f"gain {name} is for a term the controller does not have (it has "
+                                  f"{', '.join(self.gains)}); drop it or add the term to the controller.")
+            self.model.param(name)
+        return ParameterSet.of(self.model, params).single("a stability verdict")
+
+    def routh_hurwitz(self, params: Mapping[str, float] | None = None, keep: Sequence[str] | None = None) -> list[sp.Expr]:
+        """Routh-Hurwitz conditions: the loop is stable iff every expression returned is positive.
+
+        Parameters
+        ----------
+        params : mapping, optional
+            Values (SI) for parameters not kept symbolic; default the model's defaults.
+        keep : sequence of str, optional
+            Parameters left as symbols; default the controller's gains.  ``keep=()``
+            with no values substitutes everything; name every parameter to keep
+            the conditions fully symbolic (large for the larger loops).
+        """
+        keep = [p.name for p in self.law.params] if keep is None else list(keep)
+        for name in keep:
+            self.model.param(name)
+        values = self.values(params)
+        point = {p.symbol: sp.Rational(float(values[p.name])) for p in self.model.params if p.name not in keep}
+        poly = sp.Poly(self.characteristic_polynomial.as_expr().xreplace(point), s)
+        return routh_conditions(poly)
+
+    def stability(self, params: Mapping[str, float] | None = None) -> dict:
+        """Poles and the Routh-Hurwitz verdict at one parameter set (the gains among them).
+
+        Returns
+        -------
+        dict
+            ``stable`` (bool, from the poles), ``routh_stable`` (bool, from the Routh
+            conditions evaluated at the point, exactly), ``closed_loop_poles`` (pairs
+            ``[re, im]``, ascending real part).
+        """
+        values = self.values(params)
+        point = {p.symbol: sp.Rational(float(values[p.name])) for p in self.model.params}
+        poly = sp.Poly(self.characteristic_polynomial.as_expr().xreplace(point), s)
+        coeffs = np.array([float(c) for c in poly.all_coeffs()])
+        poles = np.roots(coeffs / coeffs[0]) if coeffs.size > 1 else np.zeros(0)
+        poles = poles[np.lexsort((poles.imag, poles.real))]
+        return {"stable": bool(poles.size == 0 or np.all(poles.real < 0)), "routh_stable": hurwitz_stable(poly),
+                "closed_loop_poles": [[float(p.real), float(p.imag)] for p in poles]}
+
+
+def close_loop(plant: Model, controller: Controller, actuated: str, measured: str | None = None,
+               disturbances: Sequence[str] | None = None) -> ClosedLoop:
+    """Attach ``controller`` to ``plant`` by signal names and return the closed loop.
+
+    Parameters
+    ----------
+    plant : Model
+        The model to control (``load_model("quarter_bus")``).
+    controller : PID, StateFeedback or Skyhook
+    actuated : str
+        The input the controller drives (a force: it must not act through a damper).
+    measured : str, optional
+        The output the controller measures (needed by a PID).
+    disturbances : sequence of str, optional
+        The inputs that stay inputs of the closed loop; default every other input.
+        Inputs not listed are held at zero.
+
+    Returns
+    -------
+    ClosedLoop
+
+    Raises
+    ------
+    SymvehError
+        An unknown signal, an acceleration or the actuated input in the measured
+        output, an actuated input acting through a damper, a name clash.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> loop = close_loop(load_model("quarter_bus"), PID(Kp=8e5, Ki=6e5, Kd=2e5, Tf=1e-3), "U", "Y1")
+    >>> loop.model.name, [x.name for x in loop.model.inputs]
+    ('quarter_bus_pid', ['W'])
+    """
+    model, law = closed_loop_model(plant, controller, actuated, measured, disturbances)
+    return ClosedLoop(plant, controller, model, law, actuated, measured)
