@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from symveh.cli import (
     bode,
     check,
+    control,
     derivatives,
     export,
     generate,
@@ -32,7 +33,7 @@ from symveh.errors import SymvehError
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
-            sweep, verify)
+            sweep, verify, control)
 
 
 class _Parser(argparse.ArgumentParser):

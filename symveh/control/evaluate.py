@@ -1,0 +1,292 @@
+"""Requirements evaluated on a closed loop for a whole batch of gain sets at once.
+
+Every gain set's poles come from the eigenvalues of its closed-loop ``A``
+(from the loop's generated code, batched over the parameter arrays); an
+unstable set is reported unstable and never simulated.  For a road step into a
+single road input the stable sets' responses are exact sums of modes,
+``y(t) = y_ss + sum_i r_i exp(lambda_i t)`` with ``r = (C V) (Lambda^-1 V^-1 B h)``,
+advanced sample by sample as ``z <- z exp(lambda dt)`` for every set together
+(nothing of size sets x samples is held).  Sets whose eigenvectors are close to
+defective, and every other input (a bump, a random road, several delayed
+contacts), go through :func:`symveh.analysis.simulate.simulate_linear` in chunks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from symveh.analysis.roads import Step, apply_excitation
+from symveh.analysis.simulate import simulate_linear
+from symveh.control.requirements import Requirement
+from symveh.errors import SymvehError
+from symveh.model import Model
+from symveh.numeric.loader import load_generated
+from symveh.numeric.parameters import ParameterSet
+
+#: Eigenvector matrices worse conditioned than this are simulated instead of summed mode by mode.
+_COND = 1e8
+#: Designs per simulate_linear call on the fallback route.
+_CHUNK = 256
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """Requirements evaluated for a batch of designs.
+
+    Attributes
+    ----------
+    stable : numpy.ndarray of bool, shape (N,)
+    poles : numpy.ndarray of complex, shape (N, n)
+        Closed-loop poles, ascending real part.
+    values : numpy.ndarray, shape (N, R)
+        Each requirement's measured value (NaN when unstable or not measurable:
+        a response that never settles in the simulated time).
+    met : numpy.ndarray of bool, shape (N, R)
+    margin : numpy.ndarray, shape (N,)
+        ``min_r (bound_r - value_r) / bound_r``: positive when every requirement
+        is met, ``-inf`` for an unstable set or one that never settles.
+    peak, peak_time : numpy.ndarray, shape (N,)
+        Largest ``|y|`` of the first requirement's output and when (NaN when unstable).
+    settling_time : numpy.ndarray, shape (N,)
+        Settling time of that output into the first requirement's band; NaN when it
+        has no band, never settles in the simulated time or the set is unstable.
+    t_end, dt : float
+    """
+
+    stable: np.ndarray
+    poles: np.ndarray
+    values: np.ndarray
+    met: np.ndarray
+    margin: np.ndarray
+    peak: np.ndarray
+    peak_time: np.ndarray
+    settling_time: np.ndarray
+    t_end: float
+    dt: float
+
+
+def default_t_end(requirements: Sequence[Requirement]) -> float:
+    """Twice the latest time any requirement names, at least 10 s after the latest start."""
+    times = [r.bound for r in requirements if r.kind == "settle"] + [r.after for r in requirements if r.after]
+    start = max(r.road.start for r in requirements)
+    return float(start + max([10.0, *(2 * x for x in times)]))
+
+
+@dataclass
+class _Stats:
+    """Running statistics of one output for a batch (what the requirements need)."""
+
+    peak: np.ndarray
+    peak_time: np.ndarray
+    sumsq: np.ndarray
+    count: int
+    last_out: dict          # band -> last sample time outside the band (NaN: never)
+    after_max: dict         # (band, after) -> largest |y - final| from start + after on
+    band_max: np.ndarray    # largest |y - final| from the start on
+    final: np.ndarray
+    last_time: float
+
+
+def _stats_modal(lam, V, B, C, D, u_index: int, y_index: int, height: float, start: float, t_end: float, dt: float,
+                 bands: list, afters: list) -> _Stats:
+    """Step-response statistics by the modal sum, for designs with well-conditioned eigenvectors."""
+    N = lam.shape[0]
+    b = B[:, :, u_index] * height                                  # (N, n)
+    w = np.linalg.solve(V, b[..., None])[..., 0] / lam             # Lambda^-1 V^-1 B h
+    r = np.einsum("ki,kij->kj", C[:, y_index, :].astype(complex), V) * w           # residues of the modes
+    final = np.real(D[:, y_index, u_index] * height - r.sum(axis=1))
+    # Conjugate pairs: keep the upper mode of each, doubled (y is real); the lower one's residue goes to zero.
+    upper = lam.imag > 0
+    lower = lam.imag < 0
+    r = np.where(upper, 2 * r, np.where(lower, 0, r))
+    keep = np.argsort(lower, axis=1, kind="stable")[:, : int(np.max(np.sum(~lower, axis=1)))]
+    lam, r = np.take_along_axis(lam, keep, axis=1), np.take_along_axis(r, keep, axis=1)
+    steps = int(np.floor((t_end - start) / dt + 1e-9))
+    total = int(np.floor(t_end / dt + 1e-9)) + 1
+    block = int(np.clip(4e6 // max(1, N * lam.shape[1]), 8, 2048))
+    powers = np.exp(lam[:, :, None] * (dt * np.arange(block)))          # mu^j within a block
+    jump = np.exp(lam * (dt * block))
+    z = r.copy()
+    peak = np.zeros(N)
+    peak_time = np.full(N, start)
+    sumsq = np.zeros(N)
+    band_max = np.zeros(N)
+    last_out = {band: np.full(N, np.nan) for band in bands}
+    after_max = {key: np.zeros(N) for key in afters}
+    rows = np.arange(N)
+    for k0 in range(0, steps + 1, block):
+        L = min(block, steps + 1 - k0)
+        times = start + dt * np.arange(k0, k0 + L)
+        y = final[:, None] + np.real(np.einsum("ki,kij->kj", z, powers[:, :, :L]))
+        ay = np.abs(y)
+        i = np.argmax(ay, axis=1)
+        better = ay[rows, i] > peak
+        peak = np.where(better, ay[rows, i], peak)
+        peak_time = np.where(better, times[i], peak_time)
+        sumsq += np.sum(y * y, axis=1)
+        dev = np.abs(y - final[:, None])
+        np.maximum(band_max, dev.max(axis=1), out=band_max)
+        for band, last in last_out.items():
+            outside = dev > band
+            hit = outside.any(axis=1)
+            last[hit] = times[L - 1 - np.argmax(outside[hit, ::-1], axis=1)]
+        for (_, after), worst in after_max.items():
+            late = times >= start + after - 1e-12
+            if late.any():
+                np.maximum(worst, dev[:, late].max(axis=1), out=worst)
+        z = z * jump
+    return _Stats(peak, peak_time, sumsq, total, last_out, after_max, band_max, final, start + steps * dt)
+
+
+def _stats_traces(t: np.ndarray, y: np.ndarray, final: np.ndarray, start: float, bands: list, afters: list) -> _Stats:
+    """The same statistics from simulated traces ``y`` of shape (N, n_t)."""
+    ay = np.abs(y)
+    i = np.argmax(ay, axis=1)
+    on = t >= start - 1e-12
+    dev = np.abs(y - final[:, None])
+    last_out = {}
+    for band in bands:
+        outside = (dev > band) & on
+        idx = np.where(outside.any(axis=1), t.size - 1 - np.argmax(outside[:, ::-1], axis=1), -1)
+        last_out[band] = np.where(idx >= 0, t[np.maximum(idx, 0)], np.nan)
+    after_max = {(band, after): np.max(np.where(t >= start + after - 1e-12, dev, 0.0), axis=1) for band, after in afters}
+    return _Stats(ay[np.arange(len(i)), i], t[i], np.sum(y * y, axis=1), t.size, last_out, after_max,
+                  np.max(np.where(on, dev, 0.0), axis=1), final, float(t[-1]))
+
+
+def _settle(last: np.ndarray, stats: _Stats, start: float, dt: float) -> np.ndarray:
+    """Settling time from the last sample outside the band; NaN when the last sample is outside."""
+    settle = np.where(np.isnan(last), 0.0, last + dt - start)
+    return np.where(last >= stats.last_time - 1e-12, np.nan, settle)
+
+
+def _value(req: Requirement, stats: _Stats, dt: float) -> np.ndarray:
+    if req.kind == "peak":
+        return stats.peak
+    if req.kind == "rms":
+        return np.sqrt(stats.sumsq / stats.count)
+    if req.kind == "band":
+        return stats.band_max
+    if req.kind == "after":
+        return stats.after_max[(req.band, req.after)]
+    return _settle(stats.last_out[req.band], stats, req.road.start, dt)
+
+
+def _road_input(model: Model, req: Requirement, values: ParameterSet) -> int | None:
+    """The input index a step drives undelayed, or None when the modal route does not apply."""
+    if not isinstance(req.road, Step):
+        return None
+    signals = apply_excitation(model, req.road, values.single("the road's delays") if not values.is_batch else
+                               {k: float(np.ravel(v)[0]) for k, v in values.items()})
+    if len(signals.delays) != 1:
+        return None
+    return model.input_index(next(iter(signals.delays)))
+
+
+def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[str, object] | ParameterSet | None = None,
+             t_end: float | None = None, dt: float = 1e-3) -> Evaluation:
+    """Evaluate ``requirements`` on ``model`` (a closed loop) for every design of the parameter batch.
+
+    Parameters
+    ----------
+    model : Model
+        Usually ``close_loop(...).model``; the gains are its parameters.
+    requirements : sequence of Requirement
+        Parsed with :func:`symveh.control.requirements.parse_requirement`.
+    params : mapping or ParameterSet, optional
+        Parameter values, arrays for a batch (``{"Kp": kp, "Ki": ki, "Kd": kd}``, 10,000 sets in one call).
+    t_end : float, optional
+        Simulated time [s]; default :func:`default_t_end`.
+    dt : float, default 1e-3
+        Sample step [s].
+
+    Returns
+    -------
+    Evaluation
+    """
+    if not requirements:
+        raise SymvehError("no requirement to evaluate; give at least one (e.g. 'step:0.1m Y1 band:5mm settle:5s').")
+    names = [y.name for y in model.outputs]
+    for req in requirements:
+        if req.output not in names:
+            raise SymvehError(f"requirement {req.text!r} names unknown output {req.output!r}; known: {', '.join(names)}.")
+    t_end = default_t_end(requirements) if t_end is None else float(t_end)
+    if not (np.isfinite(dt) and dt > 0 and np.isfinite(t_end) and t_end > dt):
+        raise SymvehError(f"t_end {t_end!r} and dt {dt!r} must be positive times with t_end > dt.")
+    values = ParameterSet.of(model, params)
+    shape = values.shape
+    flat = {k: np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() if shape else np.atleast_1d(float(v))
+            for k, v in values.si.items()}
+    N = len(next(iter(flat.values())))
+    A, B, C, D = (np.broadcast_to(m, (N, *np.shape(m)[-2:])).copy()
+                  for m in load_generated(model).state_space(**flat))
+    lam = np.linalg.eigvals(A)
+    poles = np.take_along_axis(lam, np.lexsort((lam.imag, lam.real), axis=-1), axis=1)
+    finite = np.all(np.isfinite(A.reshape(N, -1)), axis=1)
+    stable = finite & np.all(lam.real < 0, axis=1)
+    R = len(requirements)
+    vals = np.full((N, R), np.nan)
+    first = requirements[0]
+    peak, peak_time, settling = np.full(N, np.nan), np.full(N, np.nan), np.full(N, np.nan)
+    groups: dict[tuple, list[int]] = {}
+    for j, req in enumerate(requirements):
+        groups.setdefault((req.road.describe(), req.road.start, req.output), []).append(j)
+    ok = np.flatnonzero(stable)
+    for (_, start, output), members in groups.items():
+        reqs = [requirements[j] for j in members]
+        bands = sorted({r.band for r in reqs if r.band is not None})
+        afters = sorted({(r.band, r.after) for r in reqs if r.kind == "after"})
+        y_index = names.index(output)
+        u_index = _road_input(model, reqs[0], values)
+        stats_by_design: list[tuple[np.ndarray, _Stats]] = []
+        modal = np.zeros(N, dtype=bool)
+        if u_index is not None and ok.size:
+            lam_ok, V = np.linalg.eig(A[ok])
+            cond = np.linalg.cond(V)
+            good = ok[cond < _COND]
+            if good.size:
+                sel = cond < _COND
+                st = _stats_modal(lam_ok[sel], V[sel], B[good], C[good], D[good], u_index, y_index,
+                                  reqs[0].road.height, start, t_end, dt, bands, afters)
+                stats_by_design.append((good, st))
+                modal[good] = True
+        rest = ok[~modal[ok]]
+        for lo in range(0, rest.size, _CHUNK):
+            idx = rest[lo:lo + _CHUNK]
+            batch = {k: v[idx] for k, v in flat.items()}
+            run = simulate_linear(model, reqs[0].road, t_end, dt, params=batch, outputs=[output])
+            y = run.output(output).reshape(idx.size, -1)
+            final = _final_values(A[idx], B[idx], C[idx], D[idx], model, reqs[0], batch, y_index)
+            stats_by_design.append((idx, _stats_traces(run.t, y, final, start, bands, afters)))
+        for idx, st in stats_by_design:
+            for j, req in zip(members, reqs):
+                vals[idx, j] = _value(req, st, dt)
+            if first in reqs:
+                peak[idx], peak_time[idx] = st.peak, st.peak_time
+                if first.band is not None:
+                    settling[idx] = _settle(st.last_out[first.band], st, start, dt)
+    met = np.zeros((N, R), dtype=bool)
+    margin = np.full(N, -np.inf)
+    for j, req in enumerate(requirements):
+        met[:, j] = np.isfinite(vals[:, j]) & (vals[:, j] <= req.bound)
+    with np.errstate(invalid="ignore"):
+        rel = (np.array([r.bound for r in requirements]) - vals) / np.array([r.bound for r in requirements])
+    rel = np.where(np.isfinite(rel), rel, -np.inf)
+    margin[stable] = rel[stable].min(axis=1)
+    return Evaluation(stable, poles, vals, met, margin, peak, peak_time, settling, t_end, dt)
+
+
+def _final_values(A, B, C, D, model: Model, req: Requirement, batch: dict, y_index: int) -> np.ndarray:
+    """Steady output under the input's final value (0 when it has none), for the simulated route."""
+    final_value = req.road.final_value or 0.0
+    if final_value == 0:
+        return np.zeros(A.shape[0])
+    signals = apply_excitation(model, req.road, {k: float(v[0]) for k, v in batch.items()})
+    u = np.zeros(B.shape[-1])
+    for name in signals.delays:
+        u[model.input_index(name)] = final_value
+    x = -np.linalg.solve(A, (B @ u)[..., None])[..., 0]
+    return np.einsum("kj,kj->k", C[:, y_index, :], x) + D[:, y_index, :] @ u
