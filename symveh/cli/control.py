@@ -83,7 +83,7 @@ def _default_measured(model) -> str | None:
     return model.roles.suspensions[0].travel if model.roles.suspensions else None
 
 
-def controller_from_args(args: argparse.Namespace, plant, actuated: str, measured: str | None):
+def controller_from_args(args: argparse.Namespace, plant, actuated: str, measured: str | None) -> object:
     """The controller the arguments name (gains in SI, units accepted)."""
     from symveh.control import PID, Skyhook, StateFeedback, groundhook, lqr
     from symveh.numeric import parse_settings
