@@ -52,6 +52,12 @@ def _signals(d: Derivation) -> list[tuple[str, list[tuple[str, str, str]]]]:
     ]
 
 
+def _tex_matrix(name: str) -> str:
+    """A matrix name in LaTeX: ``Kw`` as ``K_{w}`` (a block of the internal states), ``C_out`` as ``C``."""
+    name = name.replace("_out", "")
+    return f"{name[0]}_{{{name[1]}}}" if len(name) == 2 and name[1].isalpha() else name
+
+
 def _lagrange_parts(d: Derivation) -> list[tuple[str, sp.Expr]]:
     m = d.model
     parts = [("T", m.kinetic), ("V", m.potential), ("D", m.dissipation)]
@@ -115,7 +121,7 @@ def show_latex(d: Derivation) -> str:
     out += [rf"{row} \\" for name, expr in _lagrange_parts(d) for row in broken(_tex_part(name), expr)]
     out += [rf"{row} \\" for r in d.lagrange.residuals for row in broken("0", r)]
     out += [r"\end{align*}", f"Agreement: {escape_tex(d.agreement.describe())}", r"\begin{align*}"]
-    out += [rf"{name.replace('_out', '')} &= {tex(matrix)} \\" for name, _, matrix in _matrices(d)]
+    out += [rf"{_tex_matrix(name)} &= {tex(matrix)} \\" for name, _, matrix in _matrices(d)]
     out.append(r"\end{align*}")
     return "\n".join(out) + "\n"
 
@@ -136,7 +142,7 @@ def show_markdown(d: Derivation) -> str:
     out += [f"$${_tex_part(name)} = {tex(expr)}$$" for name, expr in _lagrange_parts(d)]
     out += [f"$${tex(r)} = 0$$" for r in d.lagrange.residuals]
     out += ["", f"**Agreement**: {d.agreement.describe()}", "", "## Matrices", ""]
-    out += [f"$${name.replace('_out', '')} = {tex(matrix)}$$" for name, _, matrix in _matrices(d)]
+    out += [f"$${_tex_matrix(name)} = {tex(matrix)}$$" for name, _, matrix in _matrices(d)]
     return "\n".join(out) + "\n"
 
 
