@@ -69,7 +69,7 @@ def lqr(plant: Model, actuated: str, states: Mapping[str, float] | None = None,
     R = np.array([[r]]) + Do.T @ W @ Do
     try:
         K, _, _ = control.lqr(A, B[:, [j]], Q, R, N)
-    except Exception as exc:  # python-control raises ControlArgument / ValueError / LinAlgError on bad weights
+    except (ValueError, np.linalg.LinAlgError, control.ControlArgument) as exc:  # weights that admit no solution
         raise SymvehError(f"LQR has no solution for these weights ({exc}); weight the states and outputs so that "
                           "every unstable mode is seen, and keep the weights non-negative.") from None
     return StateFeedback({name: float(k) for name, k in zip(names, np.asarray(K).ravel())})
