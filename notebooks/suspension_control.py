@@ -17,7 +17,6 @@
 
 # %%
 import matplotlib.pyplot as plt
-import numpy as np
 import sympy as sp
 
 from symveh import load_model, s

@@ -18,7 +18,7 @@ import sympy as sp
 from symveh import SymvehError, load_model, numeric, s
 from symveh.analysis.roads import Step
 from symveh.analysis.simulate import simulate_linear
-from symveh.control import PID, Skyhook, StateFeedback, close_loop, groundhook, lqr
+from symveh.control import PID, SemiActiveSkyhook, Skyhook, StateFeedback, close_loop, groundhook, lqr
 from symveh.control.routh import hurwitz_stable, routh_conditions
 from tests.conftest import ROOT
 
@@ -203,6 +203,26 @@ def test_skyhook_and_groundhook_put_a_sky_damper_on_one_mass_and_its_reaction_on
     assert _same(ground, hand.det())
 
 
+def test_semi_active_skyhook_never_injects_energy_and_is_the_min_damper_at_rest(bus):
+    from symveh.analysis.roads import Bump
+    from symveh.analysis.simulate import simulate_nonlinear
+
+    loop = close_loop(bus, SemiActiveSkyhook("X1", 2e4, 500.0, 3e4), "U")
+    assert loop.derivation.agreement.agree
+    c_min = sp.Symbol("c_min", nonnegative=True)
+    assert _same(loop.derivation.linear.C[0, 0], B1 + c_min)                 # linearized: the passive c_min
+    run = simulate_nonlinear(loop.model, Bump(height=0.05, length=0.5, speed=10.0), 2.0, 1e-3, outputs=["U"])
+    stroke_rate = run.states[:, 2] - run.states[:, 3]                         # X1' - X2', the damper's stroke
+    force = run.output("U")
+    power = force * stroke_rate                                               # > 0 would be energy put in
+    assert np.max(power) <= 0 and np.min(power) < -100
+    # Where it saturates it is the c_max damper; where the skyhook force is infeasible, the c_min one.
+    sky = -2e4 * run.states[:, 2]
+    feasible = (sky * stroke_rate < -500.0 * stroke_rate**2) & (sky * stroke_rate > -3e4 * stroke_rate**2)
+    assert np.allclose(force[feasible], sky[feasible]) and feasible.any() and (~feasible).any()
+    assert np.all(np.abs(force) <= 3e4 * np.abs(stroke_rate) + 1e-9)
+
+
 # --------------------------------------------------------------------------- bad input
 
 
@@ -215,6 +235,7 @@ def test_skyhook_and_groundhook_put_a_sky_damper_on_one_mass_and_its_reaction_on
     (lambda bus: close_loop(bus, PID(Kp=1.0), "U", "Y1", disturbances=["Q"]), "unknown disturbance input"),
     (lambda bus: close_loop(bus, StateFeedback({"X9": 1.0}), "U"), "state 'X9'"),
     (lambda bus: close_loop(bus, Skyhook("X7", 1.0), "U"), "unknown coordinate"),
+    (lambda bus: SemiActiveSkyhook("X1", 1.0, 5.0, 2.0), "c_min < c_max"),
     (lambda bus: PID(Kp=1.0, Tf=-0.01), "negative"),
     (lambda bus: PID(Kp=1.0, Tf=0.01), "without a D term"),
     (lambda bus: PID(), "at least one"),

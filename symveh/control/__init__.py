@@ -1,15 +1,15 @@
 """Suspension control: controllers attached to a plant by signal names, the closed loop as a model.
 
 - :mod:`symveh.control.controllers`: :class:`PID` (filtered derivative),
-  :class:`StateFeedback`, :class:`Skyhook` / :func:`groundhook`;
+  :class:`StateFeedback`, :class:`Skyhook` / :func:`groundhook`, :class:`SemiActiveSkyhook`;
 - :mod:`symveh.control.loop`: :func:`close_loop`, the closed loop as a
   :class:`~symveh.model.Model` with exact transfer functions in the gains;
 - :mod:`symveh.control.routh`: Routh-Hurwitz conditions;
 - :mod:`symveh.control.lqr`: LQR gains through python-control.
 """
 
-from symveh.control.controllers import PID, Skyhook, StateFeedback, groundhook
+from symveh.control.controllers import PID, SemiActiveSkyhook, Skyhook, StateFeedback, groundhook
 from symveh.control.loop import ClosedLoop, close_loop
 from symveh.control.lqr import lqr
 
-__all__ = ["PID", "ClosedLoop", "Skyhook", "StateFeedback", "close_loop", "groundhook", "lqr"]
+__all__ = ["PID", "ClosedLoop", "SemiActiveSkyhook", "Skyhook", "StateFeedback", "close_loop", "groundhook", "lqr"]

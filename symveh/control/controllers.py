@@ -63,7 +63,8 @@ def _number(name: str, value: Any) -> float:
 
 
 def _gain(name: str, value: float, unit: str, description: str, constraint: str = "real") -> tuple[Param, sp.Symbol]:
-    symbol = sp.Symbol(name, **({"positive": True} if constraint == "positive" else {"real": True}))
+    assumptions = {"positive": {"positive": True}, "nonnegative": {"nonnegative": True}}.get(constraint, {"real": True})
+    symbol = sp.Symbol(name, **assumptions)
     return Param(symbol, description, unit, value, constraint), symbol
 
 
@@ -230,6 +231,54 @@ class Skyhook:
         """The law ``u = -c v / b``, ``b`` the actuator's coefficient in the coordinate's equation."""
         p, c = _gain(self.name, self.c, unit, f"hook damping rate on {self.coordinate}")
         return Law((p,), (), (), -c * velocity / authority, f"hook damper {self.name} on {self.coordinate}'")
+
+
+@dataclass(frozen=True)
+class SemiActiveSkyhook:
+    """Skyhook through a semi-active damper: the skyhook force where the damper can give it, clipped.
+
+    The actuator is taken as a damper of variable rate ``c_min <= c <= c_max`` on its own
+    stroke (``x' = sum_i b_i q_i'``, ``b_i`` the actuated input's coefficient in each
+    coordinate's equation, so that it does the work ``u x'``).  It can only dissipate:
+    ``u x' <= 0``.  The desired force is the ideal skyhook's, ``u_d = -c_sky v / b``
+    (see :class:`Skyhook`); the law is ``u = u_d`` where ``-c_max x'^2 < u_d x' < -c_min x'^2``,
+    ``u = -c_min x'`` where the desired force is not dissipative or too small, and
+    ``u = -c_max x'`` where it needs more than ``c_max`` (continuous clipping).  At rest it
+    is the passive damper ``c_min``.
+
+    Parameters
+    ----------
+    coordinate : str
+        The body coordinate.
+    c_sky : float
+        The skyhook rate [N s/m].
+    c_min, c_max : float
+        The damper's least and greatest rates [N s/m], ``0 <= c_min < c_max``.
+    """
+
+    coordinate: str
+    c_sky: float
+    c_min: float
+    c_max: float
+    kind: str = field(default="semi_active", init=False)
+
+    def __post_init__(self) -> None:
+        for name in ("c_sky", "c_min", "c_max"):
+            object.__setattr__(self, name, _number(name, getattr(self, name)))
+        if not 0 <= self.c_min < self.c_max:
+            raise SymvehError(f"a semi-active damper needs 0 <= c_min < c_max; got c_min = {self.c_min:g}, "
+                              f"c_max = {self.c_max:g}.")
+
+    def law(self, velocity: sp.Expr, authority: sp.Expr, stroke_rate: sp.Expr, unit: str) -> Law:
+        """The clipped law on the body's ``velocity`` and the actuator's ``stroke_rate``."""
+        p_sky, c_sky = _gain("c_sky", self.c_sky, unit, f"skyhook rate on {self.coordinate}")
+        p_min, c_min = _gain("c_min", self.c_min, unit, "least damper rate", "nonnegative")
+        p_max, c_max = _gain("c_max", self.c_max, unit, "greatest damper rate", "nonnegative")
+        desired = -c_sky * velocity / authority
+        v = stroke_rate
+        u = sp.Piecewise((-c_min * v, desired * v >= -c_min * v**2), (-c_max * v, desired * v <= -c_max * v**2),
+                         (desired, True))
+        return Law((p_sky, p_min, p_max), (), (), u, f"semi-active skyhook on {self.coordinate}' (clipped)")
 
 
 def groundhook(coordinate: str, c: float) -> Skyhook:

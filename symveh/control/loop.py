@@ -27,7 +27,7 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
-from symveh.control.controllers import PID, PID_GAINS, Law, Skyhook, StateFeedback
+from symveh.control.controllers import PID, PID_GAINS, Law, SemiActiveSkyhook, Skyhook, StateFeedback
 from symveh.control.routh import hurwitz_stable, routh_conditions
 from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
@@ -36,7 +36,7 @@ from symveh.model import FirstOrderEquation, Model, NewtonEquation, Output, t
 from symveh.roles import Roles
 from symveh.transfer import s
 
-Controller = PID | StateFeedback | Skyhook
+Controller = PID | StateFeedback | Skyhook | SemiActiveSkyhook
 
 
 def _find(names: Sequence[str], name: str, what: str, model: Model) -> None:
@@ -90,7 +90,7 @@ def _law(plant: Model, controller: Controller, actuated: str, measured: str | No
         return controller.law(measured, y, unit, u.unit)
     if isinstance(controller, StateFeedback):
         return controller.law(_state_expressions(plant, derive(plant)), u.unit)
-    if isinstance(controller, Skyhook):
+    if isinstance(controller, (Skyhook, SemiActiveSkyhook)):
         _find([q.name for q in plant.coordinates], controller.coordinate, "coordinate", plant)
         eq = next(e for e in plant.newton if e.coordinate.func.__name__ == controller.coordinate)
         authority = sp.diff(eq.rhs - eq.lhs, u.function)
@@ -99,8 +99,17 @@ def _law(plant: Model, controller: Controller, actuated: str, measured: str | No
                               "constant coefficient, so a hook law cannot be written on it; choose the coordinate "
                               "the actuator pushes on.")
         q = next(x for x in plant.coordinates if x.name == controller.coordinate)
-        return controller.law(q.function.diff(t), authority, f"({u.unit})*s/({q.unit})")
-    raise SymvehError(f"{type(controller).__name__} is not a controller symveh knows; use PID, StateFeedback or Skyhook.")
+        unit = f"({u.unit})*s/({q.unit})"
+        if isinstance(controller, Skyhook):
+            return controller.law(q.function.diff(t), authority, unit)
+        # The actuator's stroke: the input does the work u * sum_i b_i dq_i.
+        stroke = sum((sp.diff(e.rhs - e.lhs, u.function) * e.coordinate.diff(t) for e in plant.newton), sp.S.Zero)
+        if stroke.has(u.function) or any(sp.diff(stroke, x.function.diff(t)).has(t) for x in plant.coordinates):
+            raise SymvehError(f"input {actuated!r} does not enter the equations linearly with constant coefficients, "
+                              "so its stroke is not defined; a semi-active law needs a force between two bodies.")
+        return controller.law(q.function.diff(t), authority, stroke, unit)
+    raise SymvehError(f"{type(controller).__name__} is not a controller symveh knows; use PID, StateFeedback, Skyhook "
+                      "or SemiActiveSkyhook.")
 
 
 def _check_names(plant: Model, law: Law) -> None:
