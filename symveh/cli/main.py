@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from symveh.cli import (
     bode,
     check,
+    compare,
     control,
     derivatives,
     export,
@@ -33,7 +34,7 @@ from symveh.errors import SymvehError
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
-            sweep, verify, control)
+            sweep, verify, control, compare)
 
 
 class _Parser(argparse.ArgumentParser):
