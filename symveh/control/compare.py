@@ -19,6 +19,7 @@ import csv
 import io
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -28,6 +29,9 @@ from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
+
+if TYPE_CHECKING:  # matplotlib is imported only to draw
+    from matplotlib.figure import Figure
 
 #: Columns of the comparison table, in order (SI units in the names).
 COLUMNS = ("variant", "kind", "body_acc_rms_m_s2", "body_acc_wk_rms_m_s2", "body_acc_peak_m_s2", "travel_rms_m",
@@ -122,7 +126,7 @@ def table_csv(rows: list[dict]) -> str:
     return out.getvalue()
 
 
-def figure(rows: list[dict]):
+def figure(rows: list[dict]) -> Figure:
     """One figure: the body acceleration (Wk), travel and tyre load of each variant, relative to the first."""
     import matplotlib.pyplot as plt
 
