@@ -91,6 +91,21 @@ def test_batch_evaluation_matches_python_control_set_by_set(bus, loop, units):
         assert ev.met[i].tolist() == [v <= r.bound for v, r in zip(ev.values[i], reqs)]
 
 
+def test_a_bump_requirement_goes_through_the_simulation_and_matches_python_control(bus, loop, units):
+    from symveh.analysis.roads import Bump
+
+    req = parse_requirement("bump:height=5cm,length=0.5,speed=10 Y1 peak:10mm", units)
+    ev = evaluate(loop.model, [req], t_end=3.0, dt=1e-3)
+    G1 = numeric.transfer_function(bus, "U", "Y1")
+    G2 = numeric.transfer_function(bus, "W", "Y1")
+    sv = control.tf("s")
+    C = CTMS["Kp"] + CTMS["Ki"] / sv + CTMS["Kd"] * sv / (CTMS["Tf"] * sv + 1)
+    t = np.arange(0, 3.0 + 5e-4, 1e-3)
+    y = control.forced_response(control.feedback(control.tf(1, 1), C * G1) * G2, T=t,
+                                U=Bump(height=0.05, length=0.5, speed=10.0).value(t)).outputs
+    assert ev.values[0, 0] == pytest.approx(np.max(np.abs(y)), rel=2e-3) and ev.met[0, 0]
+
+
 def test_a_response_that_never_settles_in_the_simulated_time_has_no_value(loop, units):
     req = parse_requirement("step:0.1m Y1 band:0.001mm settle:1s", units)
     ev = evaluate(loop.model, [req], dict(Kp=3e4, Ki=1e3, Kd=1e3, Tf=0.01), t_end=2.0, dt=DT)
