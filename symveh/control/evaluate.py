@@ -213,6 +213,9 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
     for req in requirements:
         if req.output not in names:
             raise SymvehError(f"requirement {req.text!r} names unknown output {req.output!r}; known: {', '.join(names)}.")
+    if not model.roles.contacts:
+        raise SymvehError(f"model {model.name!r} declares no road contact, so a requirement's road has nothing to "
+                          "drive; declare one with spec.road_contact(...) in the plant.")
     t_end = default_t_end(requirements) if t_end is None else float(t_end)
     if not (np.isfinite(dt) and dt > 0 and np.isfinite(t_end) and t_end > dt):
         raise SymvehError(f"t_end {t_end!r} and dt {dt!r} must be positive times with t_end > dt.")
