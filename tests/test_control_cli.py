@@ -106,6 +106,14 @@ def test_a_bump_requirement_goes_through_the_simulation_and_matches_python_contr
     assert ev.values[0, 0] == pytest.approx(np.max(np.abs(y)), rel=2e-3) and ev.met[0, 0]
 
 
+def test_a_nonlinear_loop_is_not_evaluated_on_its_linearization(bus, units):
+    from symveh.control import SemiActiveSkyhook
+
+    semi = close_loop(bus, SemiActiveSkyhook("X1", 2e4, 500.0, 3e4), "U")
+    with pytest.raises(SymvehError, match="nonlinear"):
+        evaluate(semi.model, [parse_requirement("step:0.1m Y1 peak:5mm", units)])
+
+
 def test_a_response_that_never_settles_in_the_simulated_time_has_no_value(loop, units):
     req = parse_requirement("step:0.1m Y1 band:0.001mm settle:1s", units)
     ev = evaluate(loop.model, [req], dict(Kp=3e4, Ki=1e3, Kd=1e3, Tf=0.01), t_end=2.0, dt=DT)

@@ -21,6 +21,7 @@ import numpy as np
 from symveh.analysis.roads import Step, apply_excitation
 from symveh.analysis.simulate import simulate_linear
 from symveh.control.requirements import Requirement
+from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.numeric.loader import load_generated
@@ -213,6 +214,10 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
     for req in requirements:
         if req.output not in names:
             raise SymvehError(f"requirement {req.text!r} names unknown output {req.output!r}; known: {', '.join(names)}.")
+    if not derive(model).linear.exact:
+        raise SymvehError(f"model {model.name!r} is nonlinear (its linear model is only an approximation), so its "
+                          "requirements cannot be evaluated from the linear state space; simulate it with "
+                          "simulate_nonlinear instead.")
     if not model.roles.contacts:
         raise SymvehError(f"model {model.name!r} declares no road contact, so a requirement's road has nothing to "
                           "drive; declare one with spec.road_contact(...) in the plant.")
