@@ -54,12 +54,12 @@ def test_table_is_csv_with_every_column(rows):
 def test_compare_command_gives_the_table_as_json_and_csv(cli, tmp_path):
     import json
 
-    status, out, _ = cli("compare", "quarter_bus", "--t-end", "2", "--dt", "2ms", "--json", "--csv",
+    status, out, _ = cli("suspension-types", "quarter_bus", "--t-end", "2", "--dt", "2ms", "--json", "--csv",
                          str(tmp_path / "table.csv"))
     data = json.loads(out)
     assert status == 0 and data["columns"] == list(COLUMNS)
     assert [r["kind"] for r in data["rows"]] == ["passive", "semi-active", "active"]
     assert data["rows"][0]["actuator_force_rms_N"] is None and data["rows"][1]["actuator_mean_power_W"] > 0
     assert (tmp_path / "table.csv").read_text().splitlines()[0] == ",".join(COLUMNS)
-    status, _, err = cli("compare", "quarter_bus", "--road", "hop:1")
+    status, _, err = cli("suspension-types", "quarter_bus", "--road", "hop:1")
     assert status == 2 and err.count("\n") == 1

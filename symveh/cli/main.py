@@ -14,7 +14,6 @@ from collections.abc import Sequence
 from symveh.cli import (
     bode,
     check,
-    compare,
     control,
     derivatives,
     export,
@@ -25,6 +24,7 @@ from symveh.cli import (
     show,
     simulate,
     steady,
+    suspension_types,
     sweep,
     tf,
     verify,
@@ -34,7 +34,7 @@ from symveh.errors import SymvehError
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
-            sweep, verify, control, compare)
+            sweep, verify, control, suspension_types)
 
 
 class _Parser(argparse.ArgumentParser):

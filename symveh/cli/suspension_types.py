@@ -1,4 +1,4 @@
-"""``symveh compare VEHICLE``: passive, semi-active and active variants of one vehicle on the same road."""
+"""``symveh suspension-types VEHICLE``: passive, semi-active and active variants of one vehicle on the same road."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ def register(sub, parents: Parents) -> None:
     """Add ``compare`` to the command line."""
     from symveh.analysis.roads import ROAD_SYNTAX
 
-    p = sub.add_parser("compare", parents=[parents.common, parents.as_json],
+    p = sub.add_parser("suspension-types", parents=[parents.common, parents.numeric, parents.as_json],
                        help="passive vs semi-active vs active suspension on the same road",
                        description="Simulate the passive, semi-active and active variants of a vehicle on one road "
                                    "and tabulate body acceleration (RMS, ISO 2631 Wk), travel, dynamic tyre load "
