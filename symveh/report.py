@@ -325,8 +325,9 @@ def build(d: Derivation, *, checks: bool = True, modes: bool = True, transfer: b
         out.append(Block("heading", "First-order equations"))
         out.append(Block("text", "Each internal state follows its own first-order equation, common to the Newton and "
                                  "the Lagrange form (where its force enters as a generalized force):"))
-        out += [Block("math", aligned(broken(rf"\text{{{escape_tex(eq.element)}}}: \quad {tex(eq.lhs)}", eq.rhs)))
-                for eq in m.first_order]
+        for eq in m.first_order:
+            out.append(Block("text", f"{eq.element}:" if eq.element else "Internal state:"))
+            out.append(Block("math", aligned(equation_rows(eq.lhs, eq.rhs))))
 
     out.append(Block("heading", "Lagrange equations"))
     parts = [("T", m.kinetic), ("V", m.potential), ("D", m.dissipation)]

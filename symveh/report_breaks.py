@@ -18,7 +18,7 @@ from symveh.typeset import tex
 
 #: Visible characters of a formula on one line of the LaTeX report (10 pt article on A4 with 2 cm
 #: margins, 483 pt), with room for the spacing around operators that :func:`width` does not count.
-LINE_WIDTH = 72
+LINE_WIDTH = 70
 
 
 #: Commands that print nothing of their own (sizing, fonts, fraction and accent wrappers).
@@ -94,7 +94,7 @@ def _pieces(term: sp.Expr, room: int) -> list[str]:
     widest = max(adds, key=lambda a: width(tex(a)))  # opened up; any other factor stays whole
     rest = core / widest
     head = f"{sign} " + ("" if rest == 1 else tex(rest) + " ") + r"\bigl("
-    inner = _chunks(list(widest.as_ordered_terms()), room - 4)
+    inner = _chunks(list(widest.as_ordered_terms()), max(room - 4 - width(head), room // 2))
     return [head + inner[0], *inner[1:-1], inner[-1] + r"\bigr)"] if len(inner) > 1 else \
         [head + inner[0] + r"\bigr)"]
 
@@ -149,6 +149,26 @@ def rows(lhs: str, expr: sp.Expr, room: int = LINE_WIDTH) -> list[str]:
     replacements: list = []
     if any(width(r) > room for r in _term_rows(lhs, reduced, room)):
         replacements, (reduced,) = sp.cse(reduced, symbols=sp.numbered_symbols("xi_"), order="none")
+    # A function too wide to write on a line (a tyre law of long arguments): its arguments named.
+    calls = [f for f in sorted(reduced.atoms(sp.Function), key=sp.default_sort_key)
+             if not isinstance(f, _ELEMENTARY) and width(tex(f)) > room // 2]
+    arguments = sp.numbered_symbols(r"\mathrm{arg}_")
+    for call in calls:
+        named = {arg: next(arguments) for arg in call.args if width(tex(arg)) > 8}
+        reduced = reduced.xreplace({call: call.xreplace(named)})
+        replacements += [(symbol, arg) for arg, symbol in named.items()]
+    # Still too wide (one long fraction): name its widest sums, eta_0, eta_1, ..., a few at most.
+    parts = sp.numbered_symbols("eta_")
+    for _ in range(6):
+        if all(width(r) <= room for r in _term_rows(lhs, reduced, room)):
+            break
+        sums = [a for a in sp.preorder_traversal(reduced) if isinstance(a, sp.Add) and a != reduced]
+        if not sums:
+            break
+        widest = max(sums, key=lambda a: width(tex(a)))
+        symbol = next(parts)
+        reduced = reduced.xreplace({widest: symbol})
+        replacements.append((symbol, widest))
     out = _term_rows(lhs, reduced, room)
     if cases or replacements:
         out.append(r"&\quad \text{with}")
@@ -160,6 +180,11 @@ def rows(lhs: str, expr: sp.Expr, room: int = LINE_WIDTH) -> list[str]:
     for symbol, value in replacements:
         out += _term_rows(tex(symbol), value, room)
     return out
+
+
+#: Functions printed in their own compact form, never opened up by argument.
+_ELEMENTARY = (sp.functions.elementary.trigonometric.TrigonometricFunction, sp.exp, sp.log, sp.Abs, sp.sign,
+               sp.Piecewise, sp.core.function.AppliedUndef)
 
 
 def _plain_signals(expr: sp.Expr) -> sp.Expr:
@@ -198,6 +223,8 @@ def poly_rows(lhs: str, coefficients: list[tuple[int, sp.Expr]], room: int = LIN
     -------
     list of str
     """
+    full = room
+    room -= min(width(lhs) + 2, room // 3)  # every row sits right of the left side
     out = []
     for k, c in coefficients:
         power = "" if k == 0 else ("s" if k == 1 else f"s^{{{k}}}")
@@ -220,7 +247,7 @@ def poly_rows(lhs: str, coefficients: list[tuple[int, sp.Expr]], room: int = LIN
         out += pieces[:1] + [rf"\qquad {p}" for p in pieces[1:]]
     first = out[0][2:] if out[0].startswith("+ ") else out[0]
     line = " ".join([first, *(r.removeprefix(r"\qquad ") for r in out[1:])])
-    if width(lhs) + width(line) <= room:  # short: one line, still in descending powers
+    if width(lhs) + width(line) <= full:  # short: one line, still in descending powers
         return [rf"{lhs} &= {line}"]
     return [rf"{lhs} &= {first}"] + [rf"&\quad {r}" for r in out[1:]]
 

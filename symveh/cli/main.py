@@ -16,6 +16,7 @@ from symveh.cli import (
     bode,
     check,
     compare,
+    control,
     cornering,
     derivatives,
     export,
@@ -26,6 +27,7 @@ from symveh.cli import (
     show,
     simulate,
     steady,
+    suspension_types,
     sweep,
     tf,
     verify,
@@ -36,7 +38,7 @@ from symveh.numeric.forms import UncheckedFormsWarning
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
-            sweep, compare, cornering, verify)
+            sweep, compare, cornering, control, suspension_types, verify)
 
 
 class _Parser(argparse.ArgumentParser):

@@ -218,7 +218,10 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
         f"FORMS_DETAIL = {d.agreement.describe()!r}",
     ]
     if expanded:
-        degree = tuple(tuple(d.transfer.num[(y.name, u.name)].degree() for u in model.inputs) for y in model.outputs)
+        # An identically zero numerator (an input with no effect on an output) has degree -1, not sympy's -oo.
+        nums = d.transfer.num
+        degree = tuple(tuple(-1 if nums[(y.name, u.name)].is_zero else nums[(y.name, u.name)].degree()
+                             for u in model.inputs) for y in model.outputs)
     else:
         consts, num_mask = numeric_tf.constants(d.linear, [p.symbol for p in model.params], len(model.outputs),
                                                 len(model.inputs), 2 * d.linear.dof + d.linear.n_states + 1)

@@ -50,7 +50,7 @@ def coefficients(
     mod = load_generated(model)
     num, den = mod.tf_pair(output, input, **pset.si)
     num, den = np.asarray(num, dtype=float), np.asarray(den, dtype=float)
-    degree = mod.NUM_DEGREE[k][j]
+    degree = max(mod.NUM_DEGREE[k][j], 0)  # an identically zero numerator is [0.0]
     return num[..., num.shape[-1] - degree - 1:], den
 
 

@@ -46,7 +46,8 @@ class GeneratedModule(Protocol):
     INTERNAL_STATES : tuple of str
         Internal states ``w`` with first-order equations (empty for most models).
     NUM_DEGREE : tuple of tuple of int
-        ``NUM_DEGREE[k][j]``: degree in s of the numerator of output k over input j.
+        ``NUM_DEGREE[k][j]``: degree in s of the numerator of output k over input j
+        (-1 where it is identically zero).
     OPERATING_POINT : str
         ``"closed form"`` or ``"static equilibrium, solved numerically"``.
     FORMS : str
