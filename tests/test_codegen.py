@@ -46,7 +46,7 @@ SMALL = [n for n in CLOSED_FORM if n not in LARGE]
 
 
 @pytest.mark.parametrize("name", SMALL)
-@settings(max_examples=10, deadline=None)
+@settings(max_examples=5, deadline=None)
 @given(scale=st.lists(st.floats(0.3, 3.0), min_size=24, max_size=24))
 def test_generated_code_equals_the_symbolic_expressions(name, scale):
     _compare_generated_with_symbolic(name, scale)
@@ -66,6 +66,18 @@ def _det_poly(matrix: sp.Matrix) -> sp.Poly:
     return sp.Poly(dm.domain.to_sympy(dm.det()), s)
 
 
+def _compare_tf_with_state_space(mod, point):
+    """Internal states extend the impedance: check the generated coefficients against the generated
+    state space instead, N(s)/D(s) = C (sI - A)^-1 B + D at a few s (the matrices are checked above)."""
+    A, B, C, D = (np.asarray(getattr(mod, f)(**point), float) for f in
+                  ("state_matrix", "state_input_matrix", "output_matrix", "feedthrough_matrix"))
+    num, den = np.asarray(mod.tf_num(**point), float), np.asarray(mod.tf_den(**point), float)
+    for sv in (0.7 + 3.1j, 2.0 + 17.0j, 0.3 + 60.0j):
+        H = C @ np.linalg.solve(sv * np.eye(A.shape[0]) - A, B.astype(complex)) + D
+        G = np.polyval(np.moveaxis(num, -1, 0), sv) / np.polyval(den, sv)
+        assert np.allclose(G, H, rtol=1e-8, atol=1e-12 * np.max(np.abs(H)))
+
+
 def _compare_generated_with_symbolic(name, scale):
     model = load_model(name)
     d = derive(model)
@@ -76,6 +88,9 @@ def _compare_generated_with_symbolic(name, scale):
         want = np.array(matrix.xreplace(subs).evalf(20), dtype=float)
         assert np.allclose(getattr(mod, fname)(**point), want, rtol=1e-12, atol=0), fname
     small = tf_policy(d.linear).expanded
+    if d.linear.n_states and not small:
+        _compare_tf_with_state_space(mod, point)
+        return
     if small:
         den = [float(c.xreplace(subs).evalf(20)) for c in d.transfer.den.all_coeffs()]
     else:

@@ -10,7 +10,7 @@ from symveh import load_model
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.nested import nested_form
-from symveh.transfer import s
+from symveh.transfer import bordered, impedance, s
 
 
 def _random_points(model, count, seed=3):
@@ -45,18 +45,24 @@ def test_full_car_characteristic_polynomial_is_exact_and_short(full_car):
     assert sp.count_ops(nested) * 20 < sp.count_ops(expanded)
 
 
-def test_full_car_road_to_heave_is_exact_and_short(full_car):
-    model, d, nf = full_car
-    nested = nf.transfer("r_fl", "z")
-    num, den = d.transfer.get("r_fl", "z")
+@pytest.mark.parametrize(("name", "input", "output", "shorter"),
+                         [("full_car", "r_fl", "z", 20), ("half_car_4dof", "y_f", "theta", 5)])
+def test_nested_transfer_functions_equal_cramers_rule_at_exact_points(name, input, output, shorter):
+    """Schur complement against Cramer's rule (a bordered determinant), both at exact rational points."""
+    model = load_model(name)
+    d = derive(model)
+    nf = nested_form(d.linear, model)
+    nested = nf.transfer(input, output)
+    k, j = model.output_index(output), model.input_index(input)
     for point in _random_points(model, 4):
-        assert nested.xreplace(point) == (num.as_expr() / den.as_expr()).xreplace(point)
-    assert sp.count_ops(nested) * 20 < sp.count_ops(num.as_expr()) + sp.count_ops(den.as_expr())
+        cramer = bordered(d.linear, k, j).xreplace(point).det() / impedance(d.linear).xreplace(point).det()
+        assert nested.xreplace(point) == cramer
+    # Short: far fewer operations than the (shared) expanded denominator alone.
+    assert sp.count_ops(nested) * shorter < sp.count_ops(d.transfer.den.as_expr())
 
 
 @pytest.mark.parametrize(("name", "input", "output"), [
     ("quarter_car", "z_r", "body_acceleration"),
-    ("half_car_4dof", "y_f", "theta"),
     ("quarter_bus", "U", "Y1"),
 ])
 def test_nested_expands_to_the_cramer_polynomials(name, input, output):

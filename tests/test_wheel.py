@@ -72,7 +72,13 @@ def test_installed_wheel_derives_and_computes_from_its_shipped_code(installed):
 
 def test_installed_wheel_generated_copy_is_in_sync_and_python_m_works(installed):
     bindir, elsewhere = installed
-    proc = _run([str(bindir / "python"), "-m", "symveh", "generate", "--check"], cwd=elsewhere)
+    # The installed copy is the checkout's, byte for byte (the checkout's sync is tested in-process) ...
+    proc = _run([str(bindir / "python"), "-c", "import symveh.generated as g; print(g.__path__[0])"], cwd=elsewhere)
+    shipped = Path(proc.stdout.strip())
+    assert {p.name: p.read_bytes() for p in shipped.glob("*.py") if p.name != "__init__.py"} == \
+        {p.name: p.read_bytes() for p in (ROOT / "generated").glob("*.py") if p.name != "__init__.py"}
+    # ... and the installed package re-derives it to the same bytes.
+    proc = _run([str(bindir / "python"), "-m", "symveh", "generate", "--check", "quarter_car"], cwd=elsewhere)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert Path(proc.stdout.split()[1]).parts[-3:-1] == ("symveh", "generated")
 
