@@ -52,9 +52,8 @@ assert np.sum(modes.undamped_wn_hz < 5) == 3 and np.sum(modes.undamped_wn_hz > 8
 # %%
 den = d.transfer.den
 print("degree", den.degree(), "with", len(sp.Add.make_args(sp.expand(den.as_expr()))), "terms when expanded")
-num, _ = d.transfer.get("r_fl", "z")
-print("z / r_fl numerator: degree", num.degree())
 n, dd = numeric.tf_coefficients(car, "r_fl", "z")
+print("z / r_fl numerator: degree", len(n) - 1)
 p = numeric.parameter_values(car)
 # Static gain: a front-left rise is half a front-axle rise (lever rule b/l) plus pure roll.
 assert np.isclose(n[-1] / dd[-1], p["b"] / (2 * (p["a"] + p["b"])), rtol=1e-9)
