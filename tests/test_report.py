@@ -43,6 +43,12 @@ def model_blocks(name: str) -> tuple:
     return tuple(build(derive(load_model(name, ROOT)), checks=False, modes=False))
 
 
+@functools.cache
+def model_page(name: str) -> str:
+    """The HTML page of :func:`model_blocks` (shared with the browser test)."""
+    return render_html(list(model_blocks(name)), name)
+
+
 def _strip_escapes(tex: str) -> str:
     return re.sub(r"\\[{}$%&#_]", "", tex)
 
@@ -207,7 +213,7 @@ def test_every_model_renders_sound_latex_with_names_and_units_typeset(name):
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
 def test_every_model_renders_html_with_mathml_and_no_tex_left(name):
-    page = render_html(list(model_blocks(name)), name)
+    page = model_page(name)
     checker = _Nesting()
     checker.feed(page)
     checker.close()

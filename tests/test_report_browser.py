@@ -13,7 +13,8 @@ import subprocess
 from html.parser import HTMLParser
 
 import pytest
-from conftest import ROOT
+from conftest import MODEL_NAMES, ROOT
+from test_report import model_page
 
 from symveh import load_model
 from symveh.report import report
@@ -100,3 +101,38 @@ def test_the_screenshot_shows_the_page(page):
         colours = dict((c, n) for n, c in png.convert("RGB").getcolors(maxcolors=1 << 24))
     assert len(colours) > 16, f"the {name} screenshot is blank"
     assert 1 - colours.get((255, 255, 255), 0) / (1200 * 2400) > 0.02  # more than 2 % of it is ink
+
+
+#: Per section (one model's report): its fractions, and how many the browser stacked.
+SECTION_PROBE = """<script>
+for (const sec of document.querySelectorAll("section[data-model]")) {
+  const fr = sec.querySelectorAll("mfrac");
+  let stacked = 0;
+  for (const f of fr) {
+    const [num, den] = f.children;
+    if (num && den && num.getBoundingClientRect().bottom <= den.getBoundingClientRect().top + 1) stacked++;
+  }
+  sec.setAttribute("data-counts", fr.length + "/" + stacked + "/" + sec.querySelectorAll("math").length);
+}
+</script>"""
+
+
+def test_every_other_model_is_laid_out_offline_too(tmp_path):
+    # One page holding every other model's report (no figures: those are tested above), so one
+    # browser start checks them all.
+    others = [n for n in MODEL_NAMES if n not in ("quarter_car", "full_car")]
+    pages = {n: model_page(n) for n in others}
+    head = pages[others[0]].split("<body>")[0]
+    bodies = "".join(f'<section data-model="{n}">' + page.split("<body>", 1)[1].rsplit("</body>", 1)[0] + "</section>"
+                     for n, page in pages.items())
+    (tmp_path / "all.html").write_text(head + "<body>" + bodies + SECTION_PROBE + "</body></html>")
+    dom = _chromium((tmp_path / "all.html").as_uri(), "--dump-dom", tmp=tmp_path).stdout
+    parsed = _Text()
+    parsed.feed(dom)
+    text = "".join(parsed.text)
+    for raw in (r"\(", r"\[", "$$", r"\frac", r"\begin", r"\mathrm"):
+        assert raw not in text, f"raw TeX {raw!r} in the visible text"
+    for name in others:
+        fractions, stacked, maths = map(int, dom.split(f'data-model="{name}"')[1].split('data-counts="')[1]
+                                        .split('"')[0].split("/"))
+        assert maths >= 20 and stacked == fractions, (name, fractions, stacked, maths)
