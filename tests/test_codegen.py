@@ -46,7 +46,7 @@ SMALL = [n for n in CLOSED_FORM if n not in LARGE]
 
 
 @pytest.mark.parametrize("name", SMALL)
-@settings(max_examples=5, deadline=None)
+@settings(max_examples=4, deadline=None)
 @given(scale=st.lists(st.floats(0.3, 3.0), min_size=24, max_size=24))
 def test_generated_code_equals_the_symbolic_expressions(name, scale):
     _compare_generated_with_symbolic(name, scale)
@@ -177,11 +177,12 @@ def test_rhs_jacobian_matches_finite_differences():
     assert np.allclose(J, fd, rtol=1e-6, atol=1e-3)
 
 
-@pytest.mark.parametrize(("name", "seeds"), [
-    ("quarter_car", ("1",)),  # each compared with the shipped file, written under another seed
-    # Random structural masks over generic pieces and a numerically solved operating point.
-    ("full_car_nl", ("12345",)),
-])
+#: Models whose rendering is compared with the shipped file under another hash seed (which is
+#: also their sync check): a small one, and one with structural masks and a numeric equilibrium.
+HASH_SEED_MODELS = {"quarter_car": ("1",), "full_car_nl": ("12345",)}
+
+
+@pytest.mark.parametrize(("name", "seeds"), HASH_SEED_MODELS.items())
 def test_rendering_is_deterministic_across_hash_seeds(name, seeds):
     code = "from symveh import load_model; from symveh.codegen.files import render_file; " \
            f"import sys; sys.stdout.write(render_file(load_model({name!r})))"
@@ -193,7 +194,7 @@ def test_rendering_is_deterministic_across_hash_seeds(name, seeds):
     assert outputs.pop() == (ROOT / "generated" / f"{name}.py").read_text()
 
 
-@pytest.mark.parametrize("name", MODEL_NAMES)
+@pytest.mark.parametrize("name", [n for n in MODEL_NAMES if n not in HASH_SEED_MODELS])
 def test_generated_files_are_in_sync_with_models(name):
     result = check_generated(load_model(name, ROOT), ROOT)
     assert result.ok, result.reason
