@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 from pathlib import Path
 
 import numpy as np
@@ -49,17 +48,11 @@ def write_csv(path: str | Path, columns: dict[str, np.ndarray], units: dict[str,
     -------
     Path
     """
-    from symveh.codegen.files import write_temp
+    from symveh.codegen.files import atomic_write
 
     path = Path(path)
-    text = render_csv(columns, units)
     try:
-        tmp = write_temp(path, text)
-        try:
-            os.replace(tmp, path)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
+        atomic_write(path, render_csv(columns, units), make_parents=False)
     except OSError as exc:
         raise SymvehError(f"cannot write {path} ({exc.strerror}); give a writable path.") from None
     return path

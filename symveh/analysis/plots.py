@@ -42,9 +42,8 @@ def save(fig: Figure, path: str | Path, dpi: int = 120, bbox_inches: str | None 
         For a name without a known format suffix, or a path that cannot be written.
     """
     import io
-    import os
 
-    from symveh.codegen.files import write_temp
+    from symveh.codegen.files import atomic_write
 
     path = Path(path)
     fmt = path.suffix.lower().lstrip(".")
@@ -55,12 +54,7 @@ def save(fig: Figure, path: str | Path, dpi: int = 120, bbox_inches: str | None 
     buffer = io.BytesIO()
     fig.savefig(buffer, format=fmt, dpi=dpi, bbox_inches=bbox_inches)
     try:
-        tmp = write_temp(path, buffer.getvalue())
-        try:
-            os.replace(tmp, path)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
+        atomic_write(path, buffer.getvalue(), make_parents=False)
     except OSError as exc:
         raise SymvehError(f"cannot write {path} ({exc.strerror}); give a writable path.") from None
     return path

@@ -121,12 +121,14 @@ _TEMP = re.compile(r"^\.(?P<name>.+)\.(?P<pid>\d+)\.[^.]+\.tmp$")
 _OLD_TEMP = re.compile(r"^\.(?P<name>.+\.py)\.[^.]+\.tmp$")
 
 
-def atomic_write(path: Path, text: str | bytes) -> None:
+def atomic_write(path: Path, text: str | bytes, make_parents: bool = True) -> None:
     """Write ``text`` (or bytes) to ``path`` through a temporary file and a rename.
 
     The temporary file ``.<name>.<pid>.<random>.tmp`` lies beside ``path`` and
     names the writing process, so a leftover of a killed run can be told from
     a concurrent run's file in progress (:func:`leftover_temp_files`).
+    ``make_parents=False`` leaves a missing folder an error (a user's output
+    path, where a new folder from a typo is not wanted).
 
     Raises
     ------
@@ -134,7 +136,8 @@ def atomic_write(path: Path, text: str | bytes) -> None:
         When the folder cannot be written; nothing is left behind.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    if make_parents:
+        path.parent.mkdir(parents=True, exist_ok=True)
     tmp = write_temp(path, text)
     try:
         os.replace(tmp, path)
