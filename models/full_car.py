@@ -91,6 +91,7 @@ for c, (x, y, k) in CORNERS.items():
     heave, pitch_moment, roll_moment = heave + F, pitch_moment + x * F, roll_moment + y * F
     spec.newton(wheel[c], m_u * D(D(wheel[c])), -F + k_t * (road[c] - wheel[c]) + c_t * (D(road[c]) - D(wheel[c])),
                 body=f"wheel {c}")
+    spec.output(f"body_{c}", corner, "m", f"body height above corner {c} (where its suspension acts)")
     spec.output(f"travel_{c}", corner - wheel[c], "m", f"suspension travel at corner {c}, extension positive")
     spec.output(f"tyre_{c}", wheel[c] - road[c], "m", f"tyre deflection at corner {c}, extension positive")
     spec.road_contact(c, road[c], x, y, track="left" if c.endswith("l") else "right")

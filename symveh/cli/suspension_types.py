@@ -8,7 +8,11 @@ from symveh.cli.support import Parents, emit
 from symveh.errors import SymvehError
 
 #: The vehicles with a built-in set of variants.
-VEHICLES = ("quarter_car", "quarter_bus")
+VEHICLES = ("quarter_car", "quarter_bus", "full_car")
+
+#: The full car's controlled dampers: skyhook rate, least and greatest rate [N s/m] at each corner,
+#: in parallel with the passive damper c_s.
+FULL_CAR_DAMPER = {"c_sky": 4000.0, "c_min": 300.0, "c_max": 3000.0}
 
 
 def register(sub, parents: Parents) -> None:
@@ -22,7 +26,7 @@ def register(sub, parents: Parents) -> None:
                                    "and actuator force and power.")
     p.add_argument("vehicle", choices=VEHICLES)
     p.add_argument("--road", default="bump:height=5cm,length=0.5,speed=10", metavar="KIND:...", help=ROAD_SYNTAX)
-    p.add_argument("--t-end", help="simulated time (default 1 s for quarter_car, 5 s for quarter_bus)")
+    p.add_argument("--t-end", help="simulated time (default 1 s for quarter_car, 5 s for quarter_bus, 2 s for full_car)")
     p.add_argument("--dt", default="1ms", help="sample step (default 1ms)")
     p.add_argument("--csv", metavar="FILE", help="write the table as CSV")
     p.add_argument("--plot", metavar="FILE", help="write the comparison figure (.png, .pdf, .svg, ...)")
@@ -31,7 +35,7 @@ def register(sub, parents: Parents) -> None:
 
 def variants(vehicle: str, root) -> dict:
     """The variants of a built-in vehicle: name -> :class:`symveh.control.compare.Variant`."""
-    from symveh.control import SemiActiveSkyhook, close_loop, lqr
+    from symveh.control import SemiActiveSkyhook, Skyhook, close_loop, close_loops, lqr
     from symveh.control.compare import Variant
     from symveh.loader import load_model
 
@@ -51,6 +55,17 @@ def variants(vehicle: str, root) -> dict:
         return {"passive (U = 0)": Variant(bus, "passive"),
                 "clipped skyhook damper": Variant(semi.model, "semi-active", "U"),
                 "LQR": Variant(active.model, "active", "U")}
+    if vehicle == "full_car":
+        car = load_model("full_car", root)
+        corners = ("fl", "fr", "rl", "rr")
+        forces, travels = tuple(f"u_{c}" for c in corners), tuple(f"travel_{c}" for c in corners)
+        d = FULL_CAR_DAMPER
+        semi = close_loops(car, {f"u_{c}": SemiActiveSkyhook(f"body_{c}", d["c_sky"], d["c_min"], d["c_max"])
+                                 for c in corners})
+        active = close_loops(car, {f"u_{c}": Skyhook(f"body_{c}", d["c_sky"]) for c in corners})
+        return {"passive (u = 0)": Variant(car, "passive"),
+                "clipped skyhook dampers": Variant(semi.model, "semi-active", forces, strokes=travels, loop=semi),
+                "ideal skyhook actuators": Variant(active.model, "active", forces, strokes=travels, loop=active)}
     raise SymvehError(f"no built-in variants for {vehicle!r}; choose one of {', '.join(VEHICLES)}.")
 
 
@@ -65,7 +80,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     outs = Outputs()
     csv, plot = outs.file("--csv", args.csv), outs.file("--plot", args.plot, "plot")
     road = parse_road(args.road, "m")
-    t_end = parse_time(args.t_end, "--t-end") if args.t_end else {"quarter_car": 1.0, "quarter_bus": 5.0}[args.vehicle]
+    t_end = parse_time(args.t_end, "--t-end") if args.t_end else {"quarter_car": 1.0, "quarter_bus": 5.0, "full_car": 2.0}[args.vehicle]
     dt = parse_time(args.dt, "--dt")
     rows = compare(variants(args.vehicle, find_root(args.root)), road, t_end, dt)
     data = {"vehicle": args.vehicle, "road": road.describe(), "t_end": t_end, "dt": dt, "columns": list(COLUMNS),

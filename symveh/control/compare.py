@@ -10,7 +10,16 @@ the actuator force and the mean power it takes, ``mean(F x')`` with ``x'`` the
 travel rate (positive: it dissipates, negative: it must be supplied).  A model
 whose linearization is not exact (the MR damper) is integrated with
 :func:`~symveh.analysis.simulate.simulate_nonlinear`, the others are simulated
-exactly with :func:`~symveh.analysis.simulate.simulate_linear`.
+exactly with :func:`~symveh.analysis.simulate.simulate_linear`.  A variant that
+carries its closed loop (``Variant.loop``: the semi-active and active full car)
+runs its controller as a digital one, sampled every ``dt`` and held, on the exact
+linear plant (:func:`symveh.control.sampled.simulate_sampled`); for a linear law
+that is within O(dt) of the continuous loop (0.3 % of the peak at 1 ms on the full
+car with a skyhook at each corner).
+A variant with several actuators (one per corner) reports the RMS force over all
+of them, the largest peak and the sum of their mean powers; the body
+acceleration, travel and tyre load are those of the model's first declared
+measurement point, suspension and tyre (the front-left corner of the full car).
 """
 
 from __future__ import annotations
@@ -26,6 +35,8 @@ import numpy as np
 from symveh.analysis.iso2631 import weight_signal
 from symveh.analysis.roads import Excitation
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
+from symveh.control.loop import ClosedLoop
+from symveh.control.sampled import simulate_sampled
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
@@ -53,12 +64,32 @@ class Variant:
         active force, resisting extension for a damper (``damper_force``); None for none.
     actuator_resists : bool
         True when ``actuator`` is a damper force (resisting extension), False for an active force.
+    strokes : tuple of str, optional
+        The travel output of each actuator, in the order of ``actuator`` (default: the
+        first suspension's travel, for a single actuator).
+    loop : ClosedLoop, optional
+        The closed loop the model comes from; when given, its controller runs
+        sampled at the comparison's ``dt`` (see the module's docstring).
     """
 
     model: Model
     kind: str
-    actuator: str | None = None
+    actuator: str | tuple[str, ...] | None = None
     actuator_resists: bool = False
+    strokes: tuple[str, ...] | None = None
+    loop: ClosedLoop | None = None
+
+    @property
+    def actuators(self) -> tuple[tuple[str, str | None], ...]:
+        """Pairs (actuator force output, its travel output); None travel: the first suspension's."""
+        if self.actuator is None:
+            return ()
+        forces = (self.actuator,) if isinstance(self.actuator, str) else tuple(self.actuator)
+        strokes = self.strokes if self.strokes is not None else (None,) * len(forces)
+        if len(strokes) != len(forces):
+            raise SymvehError(f"variant {self.model.name!r} pairs {len(forces)} actuators with {len(strokes)} "
+                              "travels; give one travel output per actuator.")
+        return tuple(zip(forces, strokes))
 
 
 def _roles(model: Model) -> tuple[str, str, str, float, float]:
@@ -92,8 +123,11 @@ def compare(variants: Mapping[str, Variant], road: Excitation, t_end: float, dt:
     rows = []
     for name, v in variants.items():
         acc, travel, deflection, k_t, c_t = _roles(v.model)
-        outputs = [acc, travel, deflection] + ([v.actuator] if v.actuator else [])
-        if derive(v.model).linear.exact:
+        pairs = [(force, stroke or travel) for force, stroke in v.actuators]
+        outputs = list(dict.fromkeys([acc, travel, deflection] + [name for pair in pairs for name in pair]))
+        if v.loop is not None:
+            run = simulate_sampled(v.loop, road, t_end, dt, outputs=outputs)
+        elif derive(v.model).linear.exact:
             run = simulate_linear(v.model, road, t_end, dt, outputs=outputs)
         else:
             run = simulate_nonlinear(v.model, road, t_end, dt, outputs=outputs)
@@ -106,11 +140,13 @@ def compare(variants: Mapping[str, Variant], road: Excitation, t_end: float, dt:
                "travel_rms_m": float(np.sqrt(np.mean(x**2))), "travel_peak_m": float(np.max(np.abs(x))),
                "tyre_load_rms_N": float(np.sqrt(np.mean(load**2))), "tyre_load_peak_N": float(np.max(np.abs(load))),
                "actuator_force_rms_N": None, "actuator_force_peak_N": None, "actuator_mean_power_W": None}
-        if v.actuator:
-            f = run.output(v.actuator)
-            # Power the device takes from the motion: F x' for a damper force, -U x' for an active force.
-            power = (f if v.actuator_resists else -f) * np.gradient(x, run.t)
-            row.update(actuator_force_rms_N=float(np.sqrt(np.mean(f**2))), actuator_force_peak_N=float(np.max(np.abs(f))),
+        if pairs:
+            forces = np.array([run.output(force) for force, _ in pairs])
+            rates = np.array([np.gradient(run.output(stroke), run.t) for _, stroke in pairs])
+            # Power the devices take from the motion: F x' for a damper force, -U x' for an active force.
+            power = np.sum((forces if v.actuator_resists else -forces) * rates, axis=0)
+            row.update(actuator_force_rms_N=float(np.sqrt(np.mean(forces**2))),
+                       actuator_force_peak_N=float(np.max(np.abs(forces))),
                        actuator_mean_power_W=float(np.mean(power)))
         rows.append(row)
     return rows
@@ -136,7 +172,7 @@ def figure(rows: list[dict]) -> Figure:
     width = 0.8 / max(1, len(rows))
     for i, row in enumerate(rows):
         values = [row[k] / rows[0][k] if rows[0][k] else np.nan for k, _ in keys]
-        ax.bar(np.arange(len(keys)) + i * width, values, width, label=f"{row['variant']} ({row['kind']})")
+        ax.bar(np.arange(len(keys)) + i * width, values, width, label=row["variant"] if row["kind"] in row["variant"] else f"{row['variant']} ({row['kind']})")
     ax.set_xticks(np.arange(len(keys)) + width * (len(rows) - 1) / 2, [label for _, label in keys])
     ax.set_ylabel(f"relative to {rows[0]['variant']}")
     ax.axhline(1.0, color="k", lw=0.5)

@@ -77,6 +77,48 @@ def _state_expressions(plant: Model, derivation: Derivation) -> dict[str, tuple[
     return {name: (sp.sympify(e).xreplace(back), unit) for name, e, unit in zip(ss.states, exprs, units)}
 
 
+def _stroke_rate(plant: Model, u, actuated: str) -> sp.Expr:
+    """The actuator's stroke rate ``x' = sum_i b_i q_i'``: the input does the work ``u x'``."""
+    stroke = sum((sp.diff(e.rhs - e.lhs, u.function) * e.coordinate.diff(t) for e in plant.newton), sp.S.Zero)
+    if stroke.has(u.function) or any(sp.diff(stroke, x.function.diff(t)).has(t) for x in plant.coordinates):
+        raise SymvehError(f"input {actuated!r} does not enter the equations linearly with constant coefficients, "
+                          "so its stroke is not defined; a semi-active law needs a force between two bodies.")
+    return stroke
+
+
+def _hook_target(plant: Model, controller: Skyhook | SemiActiveSkyhook, u) -> tuple[sp.Expr, sp.Expr, str]:
+    """The hooked velocity, the actuator's authority on it and the hook rate's unit.
+
+    A hook names a coordinate (the actuator's coefficient in its equation is the
+    authority) or a displacement output, a point of a body such as the body above
+    a corner: the actuator must push on that point, so its stroke's part on the
+    point's coordinates is the point's velocity (authority +1) or its negative (-1).
+    """
+    name = controller.coordinate
+    coordinates = {q.name: q for q in plant.coordinates}
+    if name in coordinates:
+        eq = next(e for e in plant.newton if e.coordinate.func.__name__ == name)
+        authority = sp.diff(eq.rhs - eq.lhs, u.function)
+        if authority == 0 or authority.has(t):
+            raise SymvehError(f"input {u.name!r} does not act on coordinate {name!r} with a constant coefficient, "
+                              "so a hook law cannot be written on it; choose the coordinate the actuator pushes on.")
+        q = coordinates[name]
+        return q.function.diff(t), authority, f"({u.unit})*s/({q.unit})"
+    output = next((o for o in plant.outputs if o.name == name), None)
+    if output is None:
+        raise SymvehError(f"unknown coordinate or output {name!r} for a hook law on model {plant.name!r}; known "
+                          f"coordinates: {', '.join(coordinates)}; or give a displacement output such as a body point.")
+    y = sp.sympify(output.expr)
+    used = [q for q in plant.coordinates if y.has(q.function)]
+    linear = y.atoms(sp.Derivative) == set() and all(not sp.diff(y, q.function).has(t) for q in used)
+    stroke = _stroke_rate(plant, u, u.name)
+    ratios = {sp.simplify(sp.diff(stroke, q.function.diff(t)) / sp.diff(y, q.function)) for q in used} if linear else set()
+    if not used or len(ratios) != 1 or next(iter(ratios)) not in (1, -1):
+        raise SymvehError(f"input {u.name!r} does not push on the point {name!r} (its stroke there is not the "
+                          "point's motion); hook the output of the body point above the actuator.")
+    return y.diff(t), next(iter(ratios)), f"({u.unit})*s/({output.unit})"
+
+
 def _law(plant: Model, controller: Controller, actuated: str, measured: str | None) -> Law:
     u = next(x for x in plant.inputs if x.name == actuated)
     if isinstance(controller, PID):
@@ -91,23 +133,10 @@ def _law(plant: Model, controller: Controller, actuated: str, measured: str | No
     if isinstance(controller, StateFeedback):
         return controller.law(_state_expressions(plant, derive(plant)), u.unit)
     if isinstance(controller, (Skyhook, SemiActiveSkyhook)):
-        _find([q.name for q in plant.coordinates], controller.coordinate, "coordinate", plant)
-        eq = next(e for e in plant.newton if e.coordinate.func.__name__ == controller.coordinate)
-        authority = sp.diff(eq.rhs - eq.lhs, u.function)
-        if authority == 0 or authority.has(t):
-            raise SymvehError(f"input {actuated!r} does not act on coordinate {controller.coordinate!r} with a "
-                              "constant coefficient, so a hook law cannot be written on it; choose the coordinate "
-                              "the actuator pushes on.")
-        q = next(x for x in plant.coordinates if x.name == controller.coordinate)
-        unit = f"({u.unit})*s/({q.unit})"
+        velocity, authority, unit = _hook_target(plant, controller, u)
         if isinstance(controller, Skyhook):
-            return controller.law(q.function.diff(t), authority, unit)
-        # The actuator's stroke: the input does the work u * sum_i b_i dq_i.
-        stroke = sum((sp.diff(e.rhs - e.lhs, u.function) * e.coordinate.diff(t) for e in plant.newton), sp.S.Zero)
-        if stroke.has(u.function) or any(sp.diff(stroke, x.function.diff(t)).has(t) for x in plant.coordinates):
-            raise SymvehError(f"input {actuated!r} does not enter the equations linearly with constant coefficients, "
-                              "so its stroke is not defined; a semi-active law needs a force between two bodies.")
-        return controller.law(q.function.diff(t), authority, stroke, unit)
+            return controller.law(velocity, authority, unit)
+        return controller.law(velocity, authority, _stroke_rate(plant, u, actuated), unit)
     raise SymvehError(f"{type(controller).__name__} is not a controller symveh knows; use PID, StateFeedback, Skyhook "
                       "or SemiActiveSkyhook.")
 
@@ -133,39 +162,86 @@ def closed_loop_model(plant: Model, controller: Controller, actuated: str, measu
 
     See :func:`close_loop`, which also derives it.
     """
+    return _closed_model(plant, [(actuated, controller, measured)], disturbances)
+
+
+def _merge(plant: Model, laws: Sequence[tuple[str, Law]]) -> Law:
+    """One law of several: gains of the same name, unit and value are shared (one damper type at every corner)."""
+    params: dict[str, object] = {}
+    states: dict[str, object] = {}
+    for actuated, law in laws:
+        for p in law.params:
+            same = params.get(p.name)
+            if same is not None and (same.default, same.unit) != (p.default, p.unit):
+                raise SymvehError(f"the controllers on {laws[0][0]!r} and {actuated!r} both have a gain {p.name!r} "
+                                  f"but with different values ({same.default:g} and {p.default:g}); give them the "
+                                  "same value or different names.")
+            params.setdefault(p.name, p)
+        for w in law.states:
+            if w.name in states:
+                raise SymvehError(f"two controllers add the state {w.name!r}; measure different outputs.")
+            states[w.name] = w
+    if len(laws) == 1:
+        return laws[0][1]
+    equations = tuple(e for _, law in laws for e in law.equations)
+    text = "; ".join(f"{a}: {law.description}" for a, law in laws)
+    return Law(tuple(params.values()), tuple(states.values()), equations,
+               sp.Tuple(*(law.control for _, law in laws)), text)
+
+
+def _closed_model(plant: Model, items: Sequence[tuple[str, Controller, str | None]],
+                  disturbances: Sequence[str] | None) -> tuple[Model, Law]:
+    """The plant with each actuated input of ``items`` replaced by its controller's law."""
     inputs = [x.name for x in plant.inputs]
-    _find(inputs, actuated, "input", plant)
-    others = [n for n in inputs if n != actuated]
+    actuated = [a for a, _, _ in items]
+    for name in actuated:
+        _find(inputs, name, "input", plant)
+    if len(set(actuated)) != len(actuated):
+        raise SymvehError("an input is actuated by two controllers; give each actuated input one controller.")
+    others = [n for n in inputs if n not in actuated]
     for name in disturbances if disturbances is not None else ():
         _find(others, name, "disturbance input", plant)
     keep = list(others if disturbances is None else disturbances)
     dropped = {n for n in others if n not in keep}
-    u = next(x for x in plant.inputs if x.name == actuated).function
     parts = [*(e.residual for e in plant.newton), *plant.generalized_forces, *(y.expr for y in plant.outputs),
              *(e.residual for e in plant.first_order)]
-    if any(p.has(u.diff(t)) for p in parts):
-        raise SymvehError(f"input {actuated!r} acts through its rate (a damper on it), which a feedback law "
-                          "cannot drive; actuate a force input.")
-    law = _law(plant, controller, actuated, measured)
+    functions = {a: next(x for x in plant.inputs if x.name == a).function for a in actuated}
+    for name, u in functions.items():
+        if any(p.has(u.diff(t)) for p in parts):
+            raise SymvehError(f"input {name!r} acts through its rate (a damper on it), which a feedback law "
+                              "cannot drive; actuate a force input.")
+    laws = [(a, _law(plant, controller, a, measured)) for a, controller, measured in items]
+    for a, law in laws:
+        if any(law.control.has(u) for u in functions.values()):
+            raise SymvehError(f"the law on {a!r} depends on an actuated input (an algebraic loop); "
+                              "measure outputs free of the actuated inputs.")
+    law = _merge(plant, laws)
     _check_names(plant, law)
+    controls = {functions[a]: one.control for a, one in laws}
     zero = {x.function: sp.S.Zero for x in plant.inputs if x.name in dropped}
 
     def sub(expr: sp.Expr) -> sp.Expr:
-        out = sp.sympify(expr).subs(u, law.control)
-        return out.subs(zero).doit() if zero else out.doit()
+        # No law holds an actuated input (checked above), so one structural replacement is exact.
+        expr = sp.sympify(expr)
+        out = expr.xreplace({**controls, **zero})
+        return out.doit() if out != expr else out
 
     newton = tuple(NewtonEquation(e.coordinate, sub(e.lhs), sub(e.rhs), e.body) for e in plant.newton)
     first_order = tuple(FirstOrderEquation(e.state, sub(e.lhs), sub(e.rhs), e.element) for e in plant.first_order)
     first_order += tuple(dataclasses.replace(e, rhs=sub(e.rhs)) for e in law.equations)
     outputs = tuple(Output(y.name, sub(y.expr), y.description, y.unit) for y in plant.outputs)
-    control_name = actuated if actuated not in {y.name for y in plant.outputs} else f"{actuated}_control"
-    unit = next(x.unit for x in plant.inputs if x.name == actuated)
-    outputs += (Output(control_name, sub(law.control), f"control signal {actuated} of the {law.description}", unit),)
-    source = f"{plant.source}\n# closed loop: {law.description}; actuated {actuated}; measured {measured}; " \
-             f"inputs {', '.join(keep)}; gains {', '.join(p.name for p in law.params)}\n"
+    names = {y.name for y in plant.outputs}
+    for a, one in laws:
+        unit = next(x.unit for x in plant.inputs if x.name == a)
+        outputs += (Output(a if a not in names else f"{a}_control", sub(one.control),
+                           f"control signal {a} of the {one.description}", unit),)
+    measured = ", ".join(str(m) for _, _, m in items)
+    source = f"{plant.source}\n# closed loop: {law.description}; actuated {', '.join(actuated)}; measured " \
+             f"{measured}; inputs {', '.join(keep)}; gains {', '.join(p.name for p in law.params)}\n"
+    kinds = sorted({controller.kind for _, controller, _ in items})
     model = dataclasses.replace(
         plant,
-        name=f"{plant.name}_{controller.kind}",
+        name=f"{plant.name}_{'_'.join(kinds)}",
         title=f"{plant.title}, closed by {law.description}",
         params=plant.params + law.params,
         inputs=tuple(x for x in plant.inputs if x.name in keep),
@@ -327,3 +403,50 @@ def close_loop(plant: Model, controller: Controller, actuated: str, measured: st
     """
     model, law = closed_loop_model(plant, controller, actuated, measured, disturbances)
     return ClosedLoop(plant, controller, model, law, actuated, measured)
+
+
+def close_loops(plant: Model, controllers: Mapping[str, Controller], measured: Mapping[str, str] | None = None,
+                disturbances: Sequence[str] | None = None) -> ClosedLoop:
+    """Attach one controller to each of several inputs at once (a damper or actuator at every corner).
+
+    Parameters
+    ----------
+    plant : Model
+    controllers : mapping of str to controller
+        Actuated input -> its controller, e.g. one :class:`SemiActiveSkyhook` per
+        corner of the full car, each hooked to the body point above its corner.
+        Gains of the same name, unit and value are one shared parameter (the same
+        damper at every corner); the same name with different values is refused.
+    measured : mapping of str to str, optional
+        Actuated input -> the output its PID measures.
+    disturbances : sequence of str, optional
+        As in :func:`close_loop`.
+
+    Returns
+    -------
+    ClosedLoop
+        ``controller`` is the first controller, ``actuated`` the actuated inputs
+        joined by commas, and ``law.control`` a tuple of the control signals in the
+        order of ``controllers``; the closed loop has one control output per input.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> from symveh.control import SemiActiveSkyhook
+    >>> car = load_model("full_car")
+    >>> loop = close_loops(car, {f"u_{c}": SemiActiveSkyhook(f"body_{c}", 2500, 300, 4000)
+    ...                          for c in ("fl", "fr", "rl", "rr")})
+    >>> loop.model.name, [p.name for p in loop.law.params]
+    ('full_car_semi_active', ['c_sky', 'c_min', 'c_max'])
+    """
+    if not controllers:
+        raise SymvehError("close_loops needs at least one controller; give {input: controller}.")
+    measured = dict(measured or {})
+    unknown = [a for a in measured if a not in controllers]
+    if unknown:
+        raise SymvehError(f"a measured output is given for {unknown[0]!r}, which no controller actuates; "
+                          f"the actuated inputs: {', '.join(controllers)}.")
+    items = [(a, c, measured.get(a)) for a, c in controllers.items()]
+    model, law = _closed_model(plant, items, disturbances)
+    first = items[0]
+    return ClosedLoop(plant, first[1], model, law, ", ".join(controllers), first[2])
