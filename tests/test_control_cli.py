@@ -182,8 +182,32 @@ def test_lqr_and_skyhook_from_the_command_line(cli):
     assert json.loads(out)["stable"] and "c_sky" in json.loads(out)["characteristic_polynomial"]
 
 
+def test_semi_active_from_the_command_line_is_simulated_sampled_with_the_passive_bounds_as_poles(cli, bus):
+    status, out, _ = cli("control", "quarter_bus", "--semi-active", "X1=4e4,c_min=1e3,c_max=6e4", "--requirement",
+                         "step:0.1m Y1 peak:20cm", "--dt", "2ms", "--t-end", "3", "--json")
+    data = json.loads(out)
+    assert status == 0 and data["stable"] is True and data["routh_stable"] is None
+    assert data["gains"] == {"c_sky": 4e4, "c_min": 1e3, "c_max": 6e4}
+    # Each bound is the bus with a plain damper of that rate added to B1, U = 0.
+    for name, rate in (("c_min", 1e3), ("c_max", 6e4)):
+        A = numeric.state_space(bus, {"B1": 350.0 + rate}).A
+        want = np.sort_complex(np.linalg.eigvals(A))
+        got = np.sort_complex(np.array([complex(*p) for p in data["bound_poles"][name]]))
+        assert np.allclose(got, want, rtol=1e-9)
+    # The damper sits between its bounds, so the peak lies between the two passive loops' peaks.
+    t = np.arange(0, 3 + 1e-9, 2e-3)
+    peaks = []
+    for rate in (1e3, 6e4):
+        G = numeric.transfer_function(bus, "W", "Y1", {"B1": 350.0 + rate})
+        peaks.append(np.max(np.abs(0.1 * np.squeeze(control.step_response(G, T=t).outputs))))
+    assert min(peaks) * 0.5 < data["peak"] < max(peaks) * 1.5
+    assert data["requirements"][0]["value"] == pytest.approx(data["peak"])
+
+
 @pytest.mark.parametrize("args, message", [
     (["--pid", "Kx=1"], "unknown PID gain 'Kx'"),
+    (["--semi-active", "X1=4e4,c_min=1e3"], "COORDINATE=C_SKY,c_min=C,c_max=C"),
+    (["--semi-active", "X1=4e4,c_min=1e3,c_max=6e4", "--tune"], "nonlinear"),
     (["--pid", "Kp=1,Tf=0.01"], "without a D term"),
     (["--pid", "Kp=1,Kd=1,Tf=-1ms"], "negative"),
     (["--pid", "Kp=1", "--measure", "Y9"], "unknown output 'Y9'"),

@@ -9,7 +9,7 @@ import numpy as np
 from symveh.cli.support import Parents, emit, load_model_arg
 from symveh.errors import SymvehError
 
-CONTROLLERS = ("pid", "state_feedback", "lqr", "skyhook", "groundhook")
+CONTROLLERS = ("pid", "state_feedback", "lqr", "skyhook", "groundhook", "semi_active")
 
 
 def register(sub, parents: Parents) -> None:
@@ -30,6 +30,9 @@ def register(sub, parents: Parents) -> None:
                        help="LQR: weights on outputs (or states) and r on the input (python-control's lqr)")
     group.add_argument("--skyhook", metavar="COORDINATE=C", help="ideal skyhook: force -C v on that coordinate")
     group.add_argument("--groundhook", metavar="COORDINATE=C", help="ideal groundhook on a wheel coordinate")
+    group.add_argument("--semi-active", metavar="COORDINATE=C_SKY,c_min=C,c_max=C",
+                       help="skyhook through a semi-active damper of rate c_min..c_max (it only dissipates), run as "
+                            "a digital controller sampled every --dt")
     p.add_argument("--actuate", metavar="INPUT", help="the input the controller drives (default: the model's only "
                                                       "input that is not a road contact)")
     p.add_argument("--measure", metavar="OUTPUT", help="the output a PID measures (default: the first suspension's "
@@ -85,7 +88,7 @@ def _default_measured(model) -> str | None:
 
 def controller_from_args(args: argparse.Namespace, plant, actuated: str, measured: str | None) -> object:
     """The controller the arguments name (gains in SI, units accepted)."""
-    from symveh.control import PID, Skyhook, StateFeedback, groundhook, lqr
+    from symveh.control import PID, SemiActiveSkyhook, Skyhook, StateFeedback, groundhook, lqr
     from symveh.numeric import parse_settings
     from symveh.units import to_si
 
@@ -111,6 +114,14 @@ def controller_from_args(args: argparse.Namespace, plant, actuated: str, measure
         outputs = {k: _number(v, k, "--lqr") for k, v in given.items() if k in {y.name for y in plant.outputs}}
         states = {k: _number(v, k, "--lqr") for k, v in given.items() if k not in outputs}
         return lqr(plant, actuated, states=states, outputs=outputs, r=r, params=parse_settings(plant, args.set))
+    if args.semi_active is not None:
+        given = _pairs(args.semi_active, "--semi-active")
+        rates = {k: to_si(given.pop(k), "N*s/m", k) for k in ("c_min", "c_max") if k in given}
+        if len(given) != 1 or len(rates) != 2:
+            raise SymvehError("--semi-active takes COORDINATE=C_SKY,c_min=C,c_max=C; give e.g. "
+                              "--semi-active X1=4e4,c_min=1e3,c_max=6e4.")
+        (coordinate, value), = given.items()
+        return SemiActiveSkyhook(coordinate, to_si(value, "N*s/m", "--semi-active"), rates["c_min"], rates["c_max"])
     text, make = (args.skyhook, Skyhook) if args.skyhook is not None else (args.groundhook, groundhook)
     option = "--skyhook" if args.skyhook is not None else "--groundhook"
     given = _pairs(text, option)
@@ -143,6 +154,7 @@ def run(args: argparse.Namespace) -> tuple[dict, int]:
     from symveh.analysis.simulate import parse_time
     from symveh.control import close_loop
     from symveh.control.evaluate import evaluate
+    from symveh.control.evaluate_sampled import bound_poles, evaluate_sampled
     from symveh.control.requirements import parse_requirement
     from symveh.control.tuner import tune
     from symveh.numeric import parse_settings
@@ -171,23 +183,41 @@ def run(args: argparse.Namespace) -> tuple[dict, int]:
     elif args.bounds:
         raise SymvehError("--bounds is for --tune; add --tune or drop --bounds.")
     point = {**values, **gains}
-    ev = evaluate(loop.model, requirements, point, t_end=t_end, dt=dt)
+    semi_active = args.semi_active is not None
+    if semi_active:
+        if args.tune:
+            raise SymvehError("--tune searches linear loops; a semi-active loop is nonlinear: give its rates with "
+                              "--semi-active and compare settings by hand.")
+        ev = evaluate_sampled(loop, requirements, point, t_end=t_end, dt=dt)
+    else:
+        ev = evaluate(loop.model, requirements, point, t_end=t_end, dt=dt)
     stable = bool(ev.stable[0])
     data = {
         "model": plant.name, "closed_loop": loop.model.name, "controller": loop.law.description,
         "actuated": actuated, "measured": loop.measured, "disturbances": [u.name for u in loop.model.inputs],
-        "gains": gains, "stable": stable, "routh_stable": loop.stability(point)["routh_stable"],
+        "gains": gains, "stable": stable,
+        "routh_stable": None if semi_active else loop.stability(point)["routh_stable"],
         "closed_loop_poles": [[float(p.real), float(p.imag)] for p in ev.poles[0]],
-        "characteristic_polynomial": str(loop.characteristic_polynomial.as_expr()),
+        "characteristic_polynomial": None if semi_active else str(loop.characteristic_polynomial.as_expr()),
         "requirements": [req.to_json(None if not np.isfinite(v) else float(v)) for req, v in zip(requirements,
                                                                                                 ev.values[0])],
         "output": requirements[0].output,
         "peak": None, "peak_time": None, "settling_time": None,
         "t_end": ev.t_end, "dt": ev.dt, "parameters": values,
     }
+    if semi_active:
+        bounds = bound_poles(loop, loop.values(point))
+        data["bound_poles"] = {k: [[float(p.real), float(p.imag)] for p in v] for k, v in bounds.items()}
+        data["semi_active"] = ("nonlinear loop: the requirements come from its simulation with the controller "
+                               f"sampled every {dt:g} s; stable when the damper's passive bounds c_min and c_max "
+                               "both are (the poles given are those at c_min)")
     if stable:
         data["peak"], data["peak_time"] = float(ev.peak[0]), float(ev.peak_time[0])
-        data["settling_time"] = _settling(loop.model, requirements[0], point, ev)
+        settle = float(ev.settling_time[0])
+        data["settling_time"] = (settle if np.isfinite(settle) else None) if semi_active else \
+            _settling(loop.model, requirements[0], point, ev)
+    elif semi_active:
+        data["note"] = "a passive bound of the semi-active damper is unstable; the loop was not simulated"
     else:
         data["note"] = "the closed loop is unstable (a pole in the right half-plane); it was not simulated"
     if tuning is not None:
@@ -220,8 +250,9 @@ def _text(data: dict) -> str:
     if not data["stable"]:
         lines.append("UNSTABLE: " + data["note"])
     else:
-        lines.append("stable (Routh-Hurwitz: " + ("every condition holds" if data["routh_stable"] else
-                                                   "a condition fails at this precision") + ")")
+        lines.append("stable (" + ("semi-active: both passive bounds are stable" if data["routh_stable"] is None
+                                   else "Routh-Hurwitz: every condition holds" if data["routh_stable"] else
+                                   "Routh-Hurwitz: a condition fails at this precision") + ")")
     lines.append(f"{'requirement':<40} {'value':>12} {'bound':>10} {'unit':<5} met")
     for r in data["requirements"]:
         value = "n/a" if r["value"] is None else f"{r['value']:.5g}"
