@@ -25,8 +25,8 @@ import numpy as np
 from IPython.display import display
 
 from symveh import derive, load_model
-from symveh.elements.tyres import FialaTyre, LinearTyre
 from symveh.analysis.interconnection_design import bar_rates_for_front_share
+from symveh.elements.tyres import FialaTyre, LinearTyre
 from symveh.handling.cornering import G, cornering_tests, lateral_force, roll_from_suspension, scaled, solve_cornering
 from symveh.handling.cornering_plots import plot_curvature, plot_loads, plot_steer
 from symveh.handling.manoeuvres import steer_ramp, step_steer_nonlinear

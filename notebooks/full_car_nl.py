@@ -18,7 +18,6 @@
 # %%
 import matplotlib.pyplot as plt
 import numpy as np
-import sympy as sp
 from IPython.display import Math, display
 
 from symveh import derive, equilibrium, load_model, numeric

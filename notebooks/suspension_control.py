@@ -23,7 +23,7 @@ from IPython.display import Math, display
 from symveh import derive, load_model, s
 from symveh.analysis.roads import Bump, Step
 from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
-from symveh.control import PID, close_loop, lqr
+from symveh.control import PID, SemiActiveSkyhook, Skyhook, close_loop, close_loops, lqr
 from symveh.control.compare import Variant, compare, figure, table_csv
 from symveh.control.evaluate import evaluate
 from symveh.control.requirements import parse_requirement
@@ -99,9 +99,7 @@ ax[1].set_ylabel("command [V]")
 fig.tight_layout()
 
 # %% [markdown]
-# ## Passive, semi-active, active on the same bump
-#
-# (The quarter car; the full car with a semi-active damper at each corner is not built yet.)
+# ## Passive, semi-active, active on the same bump: the quarter car
 
 # %%
 rows = compare({"passive": Variant(load_model("quarter_car"), "passive"),
@@ -112,3 +110,40 @@ figure(rows)
 order = sorted(rows, key=lambda r: r["body_acc_wk_rms_m_s2"])
 print("ranking by weighted body acceleration:", " > ".join(r["kind"] for r in order))
 assert [r["kind"] for r in order] == ["active", "semi-active", "passive"]
+
+# %% [markdown]
+# ## The full car: a damper or an actuator at every corner
+#
+# `close_loops` puts one controller on each corner's force `u_fl ... u_rr`, each hooked to
+# the body point above its corner (`body_fl = z + a theta + track/2 phi`); the same
+# `c_sky`, `c_min`, `c_max` at every corner are one set of parameters.  The controllers run
+# as a digital controller does, sampled every millisecond on the exact linear plant.
+
+# %%
+car = load_model("full_car")
+corners = ("fl", "fr", "rl", "rr")
+semi_car = close_loops(car, {f"u_{c}": SemiActiveSkyhook(f"body_{c}", 4000.0, 300.0, 3000.0) for c in corners})
+active_car = close_loops(car, {f"u_{c}": Skyhook(f"body_{c}", 4000.0) for c in corners})
+display(Math("u_{fl} = " + tex(next(o.expr for o in semi_car.model.outputs if o.name == "u_fl"))))  # the clipped law
+
+# %%
+forces, travels = tuple(f"u_{c}" for c in corners), tuple(f"travel_{c}" for c in corners)
+car_rows = compare({"passive": Variant(car, "passive"),
+                    "clipped skyhook dampers": Variant(semi_car.model, "semi-active", forces, strokes=travels,
+                                                       loop=semi_car),
+                    "ideal skyhook actuators": Variant(active_car.model, "active", forces, strokes=travels,
+                                                       loop=active_car)}, bump, 2.0)
+print(table_csv(car_rows))
+figure(car_rows)
+
+# %% [markdown]
+# On this bump the semi-active dampers take power out of the motion (positive mean power),
+# cut the suspension travel and the dynamic tyre load, and leave the weighted body
+# acceleration close to passive; the ideal skyhook, which needs an actuator, lowers the body
+# acceleration too.  The conclusion "active > semi-active > passive" holds for the raw body
+# acceleration on a random road, but not for the Wk-weighted one: see the README.
+
+# %%
+passive_row, semi_row, active_row = car_rows
+assert semi_row["actuator_mean_power_W"] > 0 and semi_row["travel_rms_m"] < passive_row["travel_rms_m"]
+assert active_row["body_acc_wk_rms_m_s2"] < passive_row["body_acc_wk_rms_m_s2"]
