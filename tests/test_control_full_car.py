@@ -80,8 +80,11 @@ def test_semi_active_dampers_never_deliver_power_act_alike_left_and_right_and_cl
 
 def test_full_car_comparison_rows(full_car_variants):
     rows = compare(full_car_variants, BUMP, 1.0)
-    passive, semi, active = rows
-    assert [r["kind"] for r in rows] == ["passive", "semi-active", "active"]
+    passive, semi, active, optimal = rows
+    assert [r["kind"] for r in rows] == ["passive", "semi-active", "active", "active"]
+    # The LQR weights comfort: it more than halves the weighted body acceleration and needs power for it.
+    assert optimal["body_acc_wk_rms_m_s2"] < 0.7 * passive["body_acc_wk_rms_m_s2"]
+    assert optimal["actuator_mean_power_W"] < 0
     assert passive["actuator_force_rms_N"] is None
     # The dampers absorb power; on this bump both controlled variants cut the suspension travel.
     assert semi["actuator_mean_power_W"] > 0

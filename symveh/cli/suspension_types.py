@@ -63,9 +63,13 @@ def variants(vehicle: str, root) -> dict:
         semi = close_loops(car, {f"u_{c}": SemiActiveSkyhook(f"body_{c}", d["c_sky"], d["c_min"], d["c_max"])
                                  for c in corners})
         active = close_loops(car, {f"u_{c}": Skyhook(f"body_{c}", d["c_sky"]) for c in corners})
+        weights = {"body_acceleration": 1.0, "seat_acceleration": 1.0, **{t: 1e2 for t in travels},
+                   **{f"tyre_{c}": 1e3 for c in corners}}
+        optimal = close_loops(car, lqr(car, forces, outputs=weights, r=1e-7))
         return {"passive (u = 0)": Variant(car, "passive"),
                 "clipped skyhook dampers": Variant(semi.model, "semi-active", forces, strokes=travels, loop=semi),
-                "ideal skyhook actuators": Variant(active.model, "active", forces, strokes=travels, loop=active)}
+                "ideal skyhook actuators": Variant(active.model, "active", forces, strokes=travels, loop=active),
+                "LQR actuators": Variant(optimal.model, "active", forces, strokes=travels, loop=optimal)}
     raise SymvehError(f"no built-in variants for {vehicle!r}; choose one of {', '.join(VEHICLES)}.")
 
 

@@ -62,7 +62,11 @@ def _measured(plant: Model, measured: str, actuated: sp.Expr) -> sp.Expr:
 
 def _state_expressions(plant: Model, derivation: Derivation) -> dict[str, tuple[sp.Expr, str]]:
     """Each state-space state as an expression of the plant's signals, with its unit."""
-    lin, ss, sym = derivation.linear, derivation.state_space, derivation.symbols
+    from symveh.numeric.loader import load_generated
+
+    # The state names from the generated module: the symbolic state space is not needed for them.
+    lin, sym = derivation.linear, derivation.symbols
+    states = load_generated(plant).STATES
     back = {v: k for k, v in sym.mapping.items()}
     N = (inverse(lin.M) * lin.B1).applyfunc(sp.cancel)
     Nw = (inverse(lin.E) * lin.Hd).applyfunc(sp.cancel) if lin.n_states else sp.zeros(0, len(plant.inputs))
@@ -74,7 +78,7 @@ def _state_expressions(plant: Model, derivation: Derivation) -> dict[str, tuple[
               for i, w in enumerate(plant.states)]
     units = [q.unit for q in plant.coordinates] + [f"({q.unit})/s" for q in plant.coordinates]
     units += [w.unit for w in plant.states]
-    return {name: (sp.sympify(e).xreplace(back), unit) for name, e, unit in zip(ss.states, exprs, units)}
+    return {name: (sp.sympify(e).xreplace(back), unit) for name, e, unit in zip(states, exprs, units)}
 
 
 def _stroke_rate(plant: Model, u, actuated: str) -> sp.Expr:
@@ -218,13 +222,14 @@ def _closed_model(plant: Model, items: Sequence[tuple[str, Controller, str | Non
     law = _merge(plant, laws)
     _check_names(plant, law)
     controls = {functions[a]: one.control for a, one in laws}
-    zero = {x.function: sp.S.Zero for x in plant.inputs if x.name in dropped}
+    # A dropped input goes to zero with its rates (replaced whole, before the input inside them).
+    for x in plant.inputs:
+        if x.name in dropped:
+            controls.update({x.function.diff(t, 2): sp.S.Zero, x.function.diff(t): sp.S.Zero, x.function: sp.S.Zero})
 
     def sub(expr: sp.Expr) -> sp.Expr:
         # No law holds an actuated input (checked above), so one structural replacement is exact.
-        expr = sp.sympify(expr)
-        out = expr.xreplace({**controls, **zero})
-        return out.doit() if out != expr else out
+        return sp.sympify(expr).xreplace(controls)
 
     newton = tuple(NewtonEquation(e.coordinate, sub(e.lhs), sub(e.rhs), e.body) for e in plant.newton)
     first_order = tuple(FirstOrderEquation(e.state, sub(e.lhs), sub(e.rhs), e.element) for e in plant.first_order)
