@@ -82,7 +82,7 @@ def test_full_car_comparison_rows(full_car_variants):
     rows = compare(full_car_variants, BUMP, 1.0)
     passive, semi, active, optimal = rows
     assert [r["kind"] for r in rows] == ["passive", "semi-active", "active", "active"]
-    # The LQR weights comfort: it more than halves the weighted body acceleration and needs power for it.
+    # The LQR weights comfort: it cuts the weighted body acceleration by a third and needs power for it.
     assert optimal["body_acc_wk_rms_m_s2"] < 0.7 * passive["body_acc_wk_rms_m_s2"]
     assert optimal["actuator_mean_power_W"] < 0
     assert passive["actuator_force_rms_N"] is None
@@ -104,3 +104,14 @@ def test_close_loops_refuses_clashing_gains_and_a_hook_the_actuator_does_not_pus
         from symveh.control import PID
 
         simulate_sampled(close_loop(load_model("quarter_bus", ROOT), PID(Kp=1e5, Ki=1e4), "U", "Y1"), BUMP, 0.1)
+
+
+def test_four_input_lqr_is_left_right_symmetric(full_car_variants):
+    gains = full_car_variants["LQR actuators"].loop.gains
+    # Mirror images: the same gain on heave and pitch, the opposite on roll and the other side's wheel swapped.
+    for front, (left, right) in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))):
+        for state in ("z", "theta", "z_dot", "theta_dot"):
+            assert gains[f"K_u_{left}_{state}"] == pytest.approx(gains[f"K_u_{right}_{state}"], rel=1e-6), (front, state)
+        for state in ("phi", "phi_dot"):
+            assert gains[f"K_u_{left}_{state}"] == pytest.approx(-gains[f"K_u_{right}_{state}"], rel=1e-6), state
+        assert gains[f"K_u_{left}_z_{left}"] == pytest.approx(gains[f"K_u_{right}_z_{right}"], rel=1e-6)

@@ -63,7 +63,7 @@ def variants(vehicle: str, root) -> dict:
         semi = close_loops(car, {f"u_{c}": SemiActiveSkyhook(f"body_{c}", d["c_sky"], d["c_min"], d["c_max"])
                                  for c in corners})
         active = close_loops(car, {f"u_{c}": Skyhook(f"body_{c}", d["c_sky"]) for c in corners})
-        weights = {"body_acceleration": 1.0, "seat_acceleration": 1.0, **{t: 1e2 for t in travels},
+        weights = {"body_acceleration": 1.0, **{t: 1e2 for t in travels},
                    **{f"tyre_{c}": 1e3 for c in corners}}
         optimal = close_loops(car, lqr(car, forces, outputs=weights, r=1e-7))
         return {"passive (u = 0)": Variant(car, "passive"),
