@@ -184,9 +184,13 @@ def test_full_car_generated_code_without_bars_matches_the_code_before_them(full_
     old = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(old)
     new = load_generated(full_car)
+    # Outputs added since (the body points above the corners) are left out: the old ones by name.
+    rows = [new.OUTPUTS.index(name) for name in old.OUTPUTS]
     for params in ({}, *_random_sets(2, {"k_sf": (2e4, 5e4), "track": (1.2, 1.8), "c_s": (500, 3000)})):
+        A, B, C, D = new.state_space(**params)
         parts = zip((*old.state_space(**params), old.tf_num(**params), old.tf_den(**params)),
-                    (*new.state_space(**params), new.tf_num(**params), new.tf_den(**params)))
+                    (A, B, np.asarray(C)[..., rows, :], np.asarray(D)[..., rows, :],
+                     np.asarray(new.tf_num(**params))[rows], new.tf_den(**params)))
         for old_part, new_part in parts:
             old_part, new_part = np.asarray(old_part), np.asarray(new_part)
             assert old_part.shape == new_part.shape
