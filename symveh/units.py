@@ -165,3 +165,132 @@ def split_assignment(text: str) -> tuple[str, str]:
     if not sep or not name.strip():
         raise SymvehError(f"--set {text!r} is malformed; write NAME=VALUE, e.g. m_s=500lb.")
     return name.strip(), value
+
+
+# --------------------------------------------------------------------------- values of any kind, for the API
+
+
+def is_quantity(value: object) -> bool:
+    """Whether ``value`` is a pint Quantity (of any registry); pint is imported only when it may be one."""
+    if not type(value).__module__.startswith("pint"):
+        return False
+    import pint
+
+    return isinstance(value, pint.Quantity)
+
+
+def value_to_si(value: object, unit: str, name: str):
+    """A value given in any of the API's kinds, as SI in ``unit``: the one conversion every entry point uses.
+
+    Parameters
+    ----------
+    value : float, int, str, pint.Quantity, array-like
+        A number (taken as already in ``unit``), a text with a unit as the
+        command line takes it (``"60 mph"``, ``"462 lbf/inch"``), a pint
+        Quantity of any registry (``Q_(500, "lb")``), or a sequence or array
+        of any of these (a batch, a list of speeds).
+    unit : str
+        The SI unit wanted, in pint syntax (``"m/s"``, ``"N/m"``, ``"rad"``).
+    name : str
+        What the value is, for the message (``"speed"``, ``"k_s"``).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        A float for one value, a float array (same shape) for several.
+
+    Raises
+    ------
+    SymvehError
+        A value that is not a number, a malformed text, or a unit of another
+        dimension than ``unit`` (one sentence naming ``name`` and the unit).
+
+    Examples
+    --------
+    >>> round(value_to_si("60 mph", "m/s", "speed"), 4)
+    26.8224
+    >>> value_to_si(2.5, "m", "a")
+    2.5
+    """
+    import numpy as np
+
+    if isinstance(value, bool):
+        raise SymvehError(f"{name} is {value!r}, not a number; give a number in {unit} or a value with a unit.")
+    if isinstance(value, int | float | np.number):  # the common case, first
+        return float(value)
+    if isinstance(value, str):
+        return to_si(value, unit, name)
+    if is_quantity(value):
+        import pint
+
+        try:
+            magnitude = value.to(unit).magnitude
+        except pint.errors.DimensionalityError:
+            raise SymvehError(f"the quantity {value} for {name} has dimension {value.dimensionality}, but {name} is "
+                              f"in {unit}; give a value in a unit of that dimension.") from None
+        except pint.errors.UndefinedUnitError:  # a unit the quantity's own registry does not know
+            raise SymvehError(f"the quantity {value} for {name} cannot be converted to {unit} in its registry; "
+                              f"give a number in {unit} or a text with a unit.") from None
+        return value_to_si(np.asarray(magnitude, dtype=float) if np.ndim(magnitude) else float(magnitude), unit, name)
+    if isinstance(value, list | tuple) and any(isinstance(v, str) or is_quantity(v) for v in value):
+        return np.array([value_to_si(v, unit, name) for v in value], dtype=float)
+    try:
+        array = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise SymvehError(f"{name} {value!r} is not a number, an array of numbers, a text with a unit or a pint "
+                          f"quantity; give e.g. 1.5 (in {unit}) or '1.5 {unit}'.") from None
+    return float(array) if array.ndim == 0 else array
+
+
+def as_quantity(value, unit: str):
+    """``value`` (SI numbers in ``unit``) as a pint Quantity of symveh's registry (:func:`registry`).
+
+    The results' ``as_quantity=True`` option goes through here; ``unit`` is
+    the SI unit the number is in (a blank unit gives a dimensionless quantity).
+    """
+    return registry().Quantity(value, unit or "")
+
+
+def header_unit(unit: str) -> str:
+    """A pint-syntax unit as a CSV header writes it: ``m/s**2`` -> ``m/s^2`` (pint reads both back)."""
+    return unit.replace("**", "^")
+
+
+def split_header(text: str) -> tuple[str, str]:
+    """``"z_s [m]"`` -> ``("z_s", "m")``; a header without brackets has an empty unit."""
+    m = re.fullmatch(r"\s*([^\[\]]*?)\s*(?:\[([^\[\]]*)\])?\s*", text)
+    if m is None:
+        raise SymvehError(f"column header {text!r} is not NAME or NAME [UNIT]; write e.g. z [m].")
+    return m.group(1), (m.group(2) or "").strip()
+
+
+def unit_factor(unit_text: str, unit: str, name: str) -> float:
+    """The factor taking a value in ``unit_text`` to SI ``unit`` (``"mm"`` -> ``"m"``: 0.001), dimension checked."""
+    return to_si(f"1 {unit_text}", unit, name) if unit_text else 1.0
+
+
+def value_to_base_si(value: object, name: str):
+    """A number, a text with a unit or a pint Quantity in SI base units, whatever its dimension.
+
+    For values whose unit is the driven signal's (a road's height in m, a
+    force's amplitude in N, a steer angle in rad): ``"5 cm"`` -> 0.05,
+    ``"2 deg"`` -> 0.0349, ``"1 kN"`` -> 1000.0.  A number is returned as it is.
+    The text follows the grammar of :func:`to_si` (a number literal and a unit, never arithmetic).
+    """
+    if isinstance(value, str):
+        m = _VALUE.match(value.strip())
+        if m is not None and m.group(2).strip():
+            _check_unit(m.group(2).strip(), value, name, "SI units")
+            try:
+                value = registry().Quantity(float(m.group(1)), registry().parse_units(m.group(2).strip()))
+            except Exception:
+                raise _malformed(value, name, "SI units") from None
+    if is_quantity(value):
+        base = value.to_base_units()
+        return value_to_si(base.magnitude, "", name) if base.dimensionless else value_to_si(base, str(base.units), name)
+    return value_to_si(value, "", name)
+
+
+def as_quantity_if(value, unit: str, wanted: bool):
+    """``value`` as it is (SI numbers), or as a pint Quantity in ``unit`` when ``wanted``: the results' option."""
+    return as_quantity(value, unit) if wanted else value

@@ -25,7 +25,7 @@ from symveh.analysis.contacts import lateral_spread, right_track_inputs, road_de
 from symveh.analysis.road_psd import class_gd0, iso8608_psd
 from symveh.errors import SymvehError
 from symveh.model import Model
-from symveh.units import to_si
+from symveh.units import to_si, value_to_base_si, value_to_si
 
 #: ISO 8608's usual band of spatial frequencies for a profile [cycles/m].
 N_MIN, N_MAX = 0.011, 2.83
@@ -46,6 +46,25 @@ class Excitation:
 
     start: float = 0.0
     speed: float | None = None
+
+    def __post_init__(self):
+        self._to_si()
+
+    def _to_si(self) -> None:
+        """Settings given as text with a unit (``"36 km/h"``) or pint quantities, as SI floats.
+
+        Times, speeds, lengths and spatial frequencies convert to s, m/s, m
+        and 1/m; an amplitude (a height, a sine's amplitude, a ramp's rate) is
+        in the driven input's unit, so it converts to SI base units
+        (``"5 cm"`` -> 0.05, ``"2 deg"`` -> 0.0349).
+        """
+        for f in dataclasses.fields(self):
+            raw = getattr(self, f.name)
+            if not f.init or raw is None or isinstance(raw, float | int) or f.name in _NOT_QUANTITIES:
+                continue
+            unit = _FIELD_UNITS.get(f.name)
+            value = value_to_base_si(raw, f.name) if unit is None else value_to_si(raw, unit, f.name)
+            object.__setattr__(self, f.name, value)
 
     def value(self, t: np.ndarray) -> np.ndarray:
         """Signal at times ``t`` [s]."""
@@ -80,6 +99,14 @@ class Excitation:
     def describe(self) -> str:
         """One line saying what the excitation is."""
         return type(self).__name__
+
+
+#: SI units of the excitations' settings that have a fixed unit (the rest are amplitudes in the input's unit).
+_FIELD_UNITS = {"start": "s", "speed": "m/s", "length": "m", "wavelength": "m", "profile_length": "m",
+                "n_min": "1/m", "n_max": "1/m"}
+
+#: Settings that are not physical quantities.
+_NOT_QUANTITIES = frozenset({"road_class", "seed", "right_seed"})
 
 
 def _t(t) -> np.ndarray:
@@ -159,6 +186,7 @@ class Bump(Excitation):
     length: float = 0.5
 
     def __post_init__(self):
+        self._to_si()
         if self.speed is None or self.speed <= 0 or self.length <= 0:
             raise SymvehError("a bump needs a positive length and speed; write e.g. bump:height=0.05,length=0.5,speed=10.")
 
@@ -205,6 +233,7 @@ class Sine(Excitation):
     wavelength: float = 5.0
 
     def __post_init__(self):
+        self._to_si()
         if self.speed is None or self.speed <= 0 or self.wavelength <= 0:
             raise SymvehError("a sine road needs a positive wavelength and speed; write e.g. "
                               "sine:amplitude=0.01,wavelength=5,speed=20.")
@@ -265,6 +294,7 @@ class RandomRoad(Excitation):
     _components: tuple = field(default=(), init=False, repr=False, compare=False)
 
     def __post_init__(self):
+        self._to_si()
         class_gd0(self.road_class)  # validates the class
         if self.speed is None or self.speed <= 0:
             raise SymvehError("a random road needs a positive speed; write e.g. iso:C,speed=20,seed=1.")
@@ -301,15 +331,61 @@ class RandomRoad(Excitation):
 
     def _sum(self, t, derivative: bool) -> np.ndarray:
         t = _t(t)
+        x = self.speed * (t.ravel() - self.start)
+        out = self._on_grid(x, derivative) if x.size >= _FFT_MIN_SAMPLES else None
+        if out is None:
+            out = self._direct(x, derivative)
+        return np.where(t.ravel() >= self.start, out, 0.0).reshape(t.shape)
+
+    def _direct(self, x: np.ndarray, derivative: bool) -> np.ndarray:
+        """The cosine sum at each position, every component at every sample (any positions)."""
         n, amp, phase = self._components
         k = 2 * np.pi * n
-        x = self.speed * (t.ravel() - self.start)
         out = np.empty(x.size)
         chunk = max(1, 2_000_000 // max(n.size, 1))
         for i in range(0, x.size, chunk):
             arg = np.multiply.outer(x[i:i + chunk], k) + phase
             out[i:i + chunk] = (-(np.sin(arg) @ (amp * k * self.speed)) if derivative else np.cos(arg) @ amp)
-        return np.where(t.ravel() >= self.start, out, 0.0).reshape(t.shape)
+        return out
+
+    def _on_grid(self, x: np.ndarray, derivative: bool) -> np.ndarray | None:
+        """The same sum on evenly spaced positions through FFTs (Bluestein), or None off such a grid.
+
+        On ``x_j = x_0 + j h`` and ``n_i = n_0 + i dn`` the sum is
+        ``Re e^(2 pi i n_0 h j) sum_i c_i w^(i j)`` with
+        ``c_i = A_i e^(i (phi_i + 2 pi n_i x_0))`` and ``w = e^(2 pi i dn h)``:
+        a chirp z-transform on the unit circle, three FFTs of about
+        ``N + M`` points instead of the direct sum's ``N M`` cosines.  Written
+        here rather than calling ``scipy.signal.czt``, whose chirp
+        ``w^(k^2 / 2)`` loses about 1e-8 of the phase at 20,000 samples; the
+        chirp's phase is reduced modulo one cycle before ``exp``, which keeps
+        the profile equal to the direct sum to rounding.  Measured in
+        ``benchmarks/bench_iso_road.py``.
+        """
+        import scipy.fft
+
+        h = (x[-1] - x[0]) / (x.size - 1)
+        if not h > 0 or np.max(np.abs(x - (x[0] + h * np.arange(x.size)))) > 1e-9 * h:
+            return None
+        n, amp, phase = self._components
+        dn = n[1] - n[0] if n.size > 1 else 0.0
+        c = amp * np.exp(1j * (phase + 2 * np.pi * np.mod(n * x[0], 1.0)))
+        if derivative:
+            c = c * (1j * 2 * np.pi * n * self.speed)
+        count, samples = n.size, x.size
+        theta = dn * h  # cycles per unit of i j
+
+        def chirp(k: np.ndarray) -> np.ndarray:
+            return np.exp(1j * np.pi * _cycles(theta, k.astype(float) ** 2, 2.0))  # w^(k^2 / 2)
+
+        size = scipy.fft.next_fast_len(count + samples - 1)
+        kernel = np.zeros(size, dtype=complex)
+        kernel[:samples] = np.conj(chirp(np.arange(samples)))
+        kernel[size - count + 1:] = np.conj(chirp(np.arange(count - 1, 0, -1)))
+        spectrum = scipy.fft.fft(c * chirp(np.arange(count)), size) * scipy.fft.fft(kernel)
+        j = np.arange(samples)
+        total = scipy.fft.ifft(spectrum)[:samples] * chirp(j)
+        return np.real(total * np.exp(2j * np.pi * _cycles(n[0] * h, j.astype(float), 1.0)))
 
     def value(self, t) -> np.ndarray:  # noqa: D102
         return self._sum(t, False)
@@ -325,6 +401,16 @@ class RandomRoad(Excitation):
         right = "" if self.right_seed is None else f", right track seed {self.right_seed}"
         return (f"ISO 8608 class {self.road_class.upper()} random road at {self.speed:g} m/s, seed {self.seed}"
                 f"{right} ({self.n_min:g} to {self.n_max:g} cycles/m)")
+
+
+def _cycles(rate: float, k: np.ndarray, period: float) -> np.ndarray:
+    """``rate * k`` modulo ``period``, exact for whole ``k`` below 2**29: a phase kept to rounding at any ``k``.
+
+    ``rate`` is split into a 24-bit head, whose products with such ``k`` are
+    exact in float64, and a small tail; the head's product is reduced first.
+    """
+    head = float(np.float32(rate))
+    return np.mod(np.mod(head * k, period) + (rate - head) * k, period)
 
 
 # --------------------------------------------------------------------------- applying to a model
@@ -479,6 +565,9 @@ _KINDS = {
     "iso": ("class", {"class": "", "speed": "m/s", "seed": "", "start": "s", "n_min": "1/m", "n_max": "1/m",
                       "profile_length": "m", "right_seed": ""}),
 }
+
+#: Samples from which an evenly spaced evaluation of a random road goes through FFTs (below, the direct sum is as quick).
+_FFT_MIN_SAMPLES = 64
 
 #: Sine components a random road may have (each sample sums all of them).
 MAX_COMPONENTS = 100_000

@@ -34,7 +34,7 @@ from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.numeric.loader import load_generated
 from symveh.numeric.parameters import ParameterSet
-from symveh.units import to_si
+from symveh.units import as_quantity_if, to_si, value_to_si
 
 
 @dataclass(frozen=True)
@@ -93,17 +93,20 @@ class TimeResponse(TimeResultMixin):
                            self.input_names, self.input_units, self.states, self.state_names, self.state_units,
                            title, self.model)
 
-    def output(self, name: str) -> np.ndarray:
-        """One output's samples, shape ``(..., n_t)``."""
+    def output(self, name: str, as_quantity: bool = False):
+        """One output's samples, shape ``(..., n_t)``: SI floats, or a pint Quantity with ``as_quantity=True``."""
         if name not in self.output_names:
             raise SymvehError(f"output {name!r} was not simulated; known: {', '.join(self.output_names)}.")
-        return self.outputs[..., self.output_names.index(name)]
+        k = self.output_names.index(name)
+        return as_quantity_if(self.outputs[..., k], self.output_units[k], as_quantity)
 
-    def input(self, name: str) -> np.ndarray:
-        """One input's samples, shape ``(n_t,)``."""
+    def input(self, name: str, as_quantity: bool = False):
+        """One input's samples, shape ``(n_t,)``: SI floats, or a pint Quantity with ``as_quantity=True``."""
         if name not in self.input_names:
             raise SymvehError(f"unknown input {name!r}; known: {', '.join(self.input_names)}.")
-        return self.inputs[:, self.input_names.index(name)]
+        k = self.input_names.index(name)
+        unit = self.input_units[k] if len(self.input_units) == len(self.input_names) else ""
+        return as_quantity_if(self.inputs[:, k], unit, as_quantity)
 
 
 def _input_units(model: Model, signals: InputSignals) -> tuple[str, ...]:
@@ -329,10 +332,11 @@ def simulate_linear(
     road : Excitation or InputSignals
         The excitation (applied with :func:`symveh.analysis.roads.apply_excitation`)
         or already-applied input signals.
-    t_end, dt : float
-        End time and sample step [s].
+    t_end, dt : float, str or pint.Quantity
+        End time and sample step: numbers in s, or with a unit (``"500 ms"``).
     params : mapping, optional
-        Parameter overrides; an array value makes a batch (1,000 designs in one call).
+        Parameter overrides: SI numbers, texts with a unit (``"462 lbf/inch"``)
+        or pint quantities; an array value makes a batch (1,000 designs in one call).
     input : str, optional
         Drive this one input instead of the road input(s).
     outputs : sequence of str, optional
@@ -349,6 +353,8 @@ def simulate_linear(
     -------
     TimeResponse
         ``hold`` says which; the states start at static equilibrium (zero).
+        Its arrays are SI floats; ``output(name, as_quantity=True)`` gives a
+        pint Quantity.
 
     Examples
     --------
@@ -360,6 +366,7 @@ def simulate_linear(
     """
     if hold not in HOLDS:
         raise SymvehError(f"unknown hold {hold!r}; give hold='foh' or hold='zoh'.")
+    t_end, dt = value_to_si(t_end, "s", "t_end"), value_to_si(dt, "s", "dt")
     values, shape = batch_parameters(model, params)
     signals = _signals(model, road, values, input)
     idx = _select(model, outputs)
@@ -460,6 +467,8 @@ def simulate_nonlinear(
         their values at rest, like the linear responses.
     """
     budget.solve_ivp_method(method)
+    t_end, dt = value_to_si(t_end, "s", "t_end"), value_to_si(dt, "s", "dt")
+    max_step = None if max_step is None else value_to_si(max_step, "s", "max_step")
     values = ParameterSet.of(model, params).single("a nonlinear simulation")
     signals = _signals(model, road, values, input)
     nx = 2 * len(model.coordinates) + len(model.states)

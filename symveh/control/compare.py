@@ -29,6 +29,7 @@ from symveh.analysis.simulate import simulate_linear, simulate_nonlinear
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
+from symveh.units import value_to_si
 
 if TYPE_CHECKING:  # matplotlib is imported only to draw
     from matplotlib.figure import Figure
@@ -81,14 +82,15 @@ def compare(variants: Mapping[str, Variant], road: Excitation, t_end: float, dt:
         Name -> variant, in the order of the table.
     road : Excitation
         The road every variant drives over (its road contacts).
-    t_end, dt : float
-        Simulated time and sample step [s].
+    t_end, dt : float, str or pint.Quantity
+        Simulated time and sample step: s, or with a unit (``"2 s"``, ``"1 ms"``).
 
     Returns
     -------
     list of dict
         The rows; the actuator columns are None for a variant without an actuator.
     """
+    t_end, dt = value_to_si(t_end, "s", "t_end"), value_to_si(dt, "s", "dt")
     rows = []
     for name, v in variants.items():
         acc, travel, deflection, k_t, c_t = _roles(v.model)

@@ -26,6 +26,7 @@ from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.numeric.loader import load_generated
 from symveh.numeric.parameters import ParameterSet
+from symveh.units import value_to_si
 
 #: Eigenvector matrices worse conditioned than this are simulated instead of summed mode by mode.
 _COND = 1e8
@@ -199,10 +200,10 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
         Parsed with :func:`symveh.control.requirements.parse_requirement`.
     params : mapping or ParameterSet, optional
         Parameter values, arrays for a batch (``{"Kp": kp, "Ki": ki, "Kd": kd}``, 10,000 sets in one call).
-    t_end : float, optional
-        Simulated time [s]; default :func:`default_t_end`.
-    dt : float, default 1e-3
-        Sample step [s].
+    t_end : float, str or pint.Quantity, optional
+        Simulated time, s or with a unit; default :func:`default_t_end`.
+    dt : float, str or pint.Quantity, default 1e-3
+        Sample step, s or with a unit (``"1 ms"``).
 
     Returns
     -------
@@ -221,7 +222,8 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
     if not model.roles.contacts:
         raise SymvehError(f"model {model.name!r} declares no road contact, so a requirement's road has nothing to "
                           "drive; declare one with spec.road_contact(...) in the plant.")
-    t_end = default_t_end(requirements) if t_end is None else float(t_end)
+    t_end = default_t_end(requirements) if t_end is None else value_to_si(t_end, "s", "t_end")
+    dt = value_to_si(dt, "s", "dt")
     if not (np.isfinite(dt) and dt > 0 and np.isfinite(t_end) and t_end > dt):
         raise SymvehError(f"t_end {t_end!r} and dt {dt!r} must be positive times with t_end > dt.")
     values = ParameterSet.of(model, params)

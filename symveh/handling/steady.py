@@ -29,6 +29,7 @@ from symveh.errors import SymvehError
 from symveh.handling.conventions import CONVENTIONS, check_convention, handling_parameters
 from symveh.handling.derivatives import DERIVATIVES, HandlingModel, handling_model
 from symveh.model import Model
+from symveh.units import value_to_si
 
 #: Standard gravity [m/s^2], for the understeer gradient in rad/g.
 G = 9.80665
@@ -185,8 +186,9 @@ def steady_state(
     ----------
     model : Model
         The bicycle model (``load_model("bicycle")``).
-    speeds : float or sequence of float
-        Forward speeds in m/s (0 allowed: the kinematic limit).
+    speeds : float, str, pint.Quantity or a sequence of them
+        Forward speeds in m/s, or with a unit (``"60 mph"``, ``Q_([0, 50, 100], "km/h")``);
+        0 is allowed: the kinematic limit.
     overrides : mapping, optional
         Parameter values (strings may carry units).
     convention : {"derivative", "positive"}
@@ -207,7 +209,7 @@ def steady_state(
     nsp = _evaluate(forms.neutral_steer_point, model, base)
     ug = K * l * G
     results = []
-    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    speeds = np.atleast_1d(value_to_si(speeds, "m/s", "speed"))
     # Each speed builds a result object of a few kB: bound their count before the loop.
     budget.check_memory(f"{speeds.size:,} speeds", 512.0 * speeds.size, "give fewer speeds (a larger step), or "
                         "split the range into several runs")

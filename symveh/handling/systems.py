@@ -16,7 +16,7 @@ from symveh.errors import SymvehError
 from symveh.handling.derivatives import handling_model
 from symveh.handling.transient import two_state_matrices
 from symveh.model import Model
-from symveh.units import to_si
+from symveh.units import value_to_si
 
 if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
     import control
@@ -35,8 +35,8 @@ def handling_state_space(
     model : Model
         A handling model (coordinates ``y`` and ``psi``, speed parameter ``V``,
         steer input ``delta``; see ``models/bicycle.py``).
-    speed : float or str
-        Forward speed, m/s or text with a unit (``"88 ft/s"``); must be positive.
+    speed : float, str or pint.Quantity
+        Forward speed, m/s or with a unit (``"88 ft/s"``, ``Q_(60, "mph")``); must be positive.
     params : mapping, optional
         Parameter overrides (text may carry units, ``"-630 lbf/deg"``); the
         speed is given as ``speed``, not here.
@@ -63,7 +63,7 @@ def handling_state_space(
     speed_name = model.roles.speed.name if model.roles.speed is not None else None
     if params and speed_name in params:
         raise SymvehError(f"the speed is the argument speed; remove {speed_name} from params.")
-    V = to_si(speed, "m/s", "speed") if isinstance(speed, str) else float(speed)
+    V = value_to_si(speed, "m/s", "speed")
     h = handling_model(model)
     A, B, C, D = two_state_matrices(model, V, params, convention)
     return control.ss(A, B, C, D, states=["beta", "r"], inputs=[u.name for u in model.inputs],

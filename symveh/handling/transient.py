@@ -21,6 +21,7 @@ from symveh.errors import SymvehError
 from symveh.handling.conventions import handling_parameters
 from symveh.handling.derivatives import handling_model
 from symveh.model import Model
+from symveh.units import value_to_si
 
 
 def _numeric(matrix: sp.Matrix, model: Model, values: Mapping[str, float]) -> np.ndarray:
@@ -31,7 +32,8 @@ def _numeric(matrix: sp.Matrix, model: Model, values: Mapping[str, float]) -> np
 def two_state_matrices(
     model: Model, speed: float, overrides: Mapping[str, float | str] | None = None, convention: str = "derivative"
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """``(A, B, C, D)`` of the (beta, r) model at one speed, SI."""
+    """``(A, B, C, D)`` of the (beta, r) model at one speed (m/s, or with a unit: ``"60 mph"``), SI."""
+    speed = value_to_si(speed, "m/s", "speed")
     if speed <= 0:
         raise SymvehError(f"speed {speed:g} m/s must be positive for the handling dynamics (they have 1/V terms).")
     h = handling_model(model)
@@ -106,8 +108,13 @@ def step_steer(
 
     Returns one :class:`StepSteer` per speed with every model output over time
     (sideslip, yaw rate, lateral acceleration, front and rear tyre forces).
-    The hold is exact for a step (zero-order hold).
+    The hold is exact for a step (zero-order hold).  ``speeds`` (m/s),
+    ``delta`` (rad), ``t_end`` and ``dt`` (s) may also be texts with a unit
+    or pint quantities (``["30 km/h", "60 mph"]``, ``"1 deg"``); the results are SI.
     """
+    speeds = np.atleast_1d(value_to_si(speeds, "m/s", "speed"))
+    delta = value_to_si(delta, "rad", "delta")
+    t_end, dt = value_to_si(t_end, "s", "t_end"), value_to_si(dt, "s", "dt")
     h = handling_model(model)
     j = model.input_index(model.roles.steer)
     if not (np.isfinite(t_end) and t_end > 0 and np.isfinite(dt) and 0 < dt <= t_end):
@@ -136,5 +143,6 @@ def eigenvalues_against_speed(
     model: Model, speeds: Sequence[float], overrides: Mapping[str, float | str] | None = None,
     convention: str = "derivative",
 ) -> np.ndarray:
-    """Eigenvalues of the (beta, r) model at each speed, shape (len(speeds), 2), complex."""
+    """Eigenvalues of the (beta, r) model at each speed (m/s, or with units), shape (len(speeds), 2), complex."""
+    speeds = np.atleast_1d(value_to_si(speeds, "m/s", "speed"))
     return np.array([np.linalg.eigvals(two_state_matrices(model, V, overrides, convention)[0]) for V in speeds])

@@ -17,44 +17,17 @@ import numpy as np
 
 from symveh.errors import SymvehError
 from symveh.model import Model, Param
-from symveh.units import split_assignment, to_si
+from symveh.units import split_assignment, value_to_si
 
 #: What a parameter value may be: SI numbers (arrays make a batch), text with a unit, a pint Quantity.
 Overrides = Mapping[str, object]
 
 
-def _is_quantity(value: object) -> bool:
-    # pint is imported only when a value might be one of its quantities (it takes tenths of a second).
-    if not type(value).__module__.startswith("pint"):
-        return False
-    import pint
-
-    return isinstance(value, pint.Quantity)
-
-
 def _to_si(param: Param, raw: object) -> float | np.ndarray:
-    """One override as SI: a float, or a read-only float array for a batch."""
-    name = param.name
-    if isinstance(raw, float | int | np.number):  # the common case, first
-        return float(raw)
-    if isinstance(raw, str):
-        return to_si(raw, param.unit, name)
-    if _is_quantity(raw):
-        import pint
-
-        try:
-            raw = raw.to(param.unit).magnitude
-        except pint.errors.DimensionalityError:
-            raise SymvehError(f"the quantity {raw} for {name} has dimension {raw.dimensionality}, but {name} is in "
-                              f"{param.unit}; give a value in a unit of that dimension.") from None
-    try:
-        value = np.array(raw, dtype=float)
-    except (TypeError, ValueError):
-        raise SymvehError(f"value {raw!r} for {name} is not a number, an array of numbers or a text with a unit; "
-                          f"give e.g. {name}=1.5 or '1.5 {param.unit}'.") from None
-    if value.ndim == 0:
-        return float(value)
-    value.setflags(write=False)
+    """One override as SI: a float, or a read-only float array for a batch (:func:`symveh.units.value_to_si`)."""
+    value = value_to_si(raw, param.unit, param.name)
+    if isinstance(value, np.ndarray):
+        value.setflags(write=False)
     return value
 
 
