@@ -33,7 +33,7 @@ def test_simulate_writes_csv_and_png(cli, tmp_path):
                          "--t-end", "1", "--csv", str(csv_path), "--plot", str(png), "--nonlinear")
     assert status == 0, out
     rows = list(csv.reader(csv_path.open()))
-    assert rows[0][:3] == ["t [s]", "y_f", "y_r"] and len(rows) == 1002
+    assert rows[0][:3] == ["t [s]", "y_f [m]", "y_r [m]"] and len(rows) == 1002
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "solve_ivp:Radau" in out
 

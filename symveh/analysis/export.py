@@ -9,10 +9,11 @@ from pathlib import Path
 import numpy as np
 
 from symveh.errors import SymvehError
+from symveh.units import header_unit
 
 
 def render_csv(columns: dict[str, np.ndarray], units: dict[str, str] | None = None) -> str:
-    """The CSV text of equal-length 1-D columns with a header ``name [unit]``.
+    """The CSV text of equal-length 1-D columns with a header ``name [unit]`` (``m/s^2``: pint reads it back).
 
     Parameters
     ----------
@@ -30,7 +31,7 @@ def render_csv(columns: dict[str, np.ndarray], units: dict[str, str] | None = No
     if len(lengths) != 1 or len(next(iter(lengths))) != 1:
         raise SymvehError("CSV columns must be 1-D and of equal length; export one design at a time.")
     units = units or {}
-    header = [f"{k} [{units[k]}]" if units.get(k) else k for k in arrays]
+    header = [f"{k} [{header_unit(units[k])}]" if units.get(k) else k for k in arrays]
     buffer = io.StringIO(newline="")
     writer = csv.writer(buffer)
     writer.writerow(header)
@@ -64,8 +65,10 @@ def time_response_columns(response) -> tuple[dict[str, np.ndarray], dict[str, st
         raise SymvehError("this time response holds a batch of designs; export one design at a time.")
     cols = {"t": response.t}
     units = {"t": "s"}
+    known = len(response.input_units) == len(response.input_names)
     for i, name in enumerate(response.input_names):
         cols[name] = response.inputs[:, i]
+        units[name] = response.input_units[i] if known else ""
     for i, name in enumerate(response.output_names):
         cols[name] = response.outputs[:, i]
         units[name] = response.output_units[i]

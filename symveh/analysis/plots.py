@@ -18,6 +18,8 @@ from symveh.errors import SymvehError
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
+    from symveh.model import Model
+
 
 def _figure(rows: int, cols: int = 1, height: float = 2.2, width: float = 7.0):
     try:
@@ -60,8 +62,9 @@ def save(fig: Figure, path: str | Path, dpi: int = 120, bbox_inches: str | None 
     return path
 
 
-def time_history(response, outputs: Sequence[str] | None = None, design: int | None = None) -> Figure:
-    """One panel per output against time, with the driven input(s) in the first panel.
+def time_history(response, outputs: Sequence[str] | None = None, design: int | None = None,
+                 model: Model | None = None) -> Figure:
+    """The driven input(s) in the first panel, then the outputs against time, grouped by kind.
 
     Parameters
     ----------
@@ -70,23 +73,35 @@ def time_history(response, outputs: Sequence[str] | None = None, design: int | N
         Default: every simulated output.
     design : int, optional
         Which design of a batch to show (default the first).
+    model : Model, optional
+        The model simulated: its roles group the outputs into panels (body
+        motions, suspension travels, tyre deflections, accelerations:
+        :func:`symveh.analysis.plot_panels.panels`) instead of one axis each.
     """
+    from symveh.analysis.plot_panels import panels
+
     names = list(outputs or response.output_names)
     y = response.outputs
     if y.ndim > 2:
         y = y.reshape(-1, *y.shape[-2:])[design or 0]
-    fig, axes = _figure(len(names) + 1)
+    groups = panels(names, [response.output_units[response.output_names.index(n)] for n in names], model)
+    fig, axes = _figure(len(groups) + 1)
     driven = [i for i in range(response.inputs.shape[1]) if np.any(response.inputs[:, i])]
-    for i in driven or range(response.inputs.shape[1]):
+    shown = driven or list(range(response.inputs.shape[1]))
+    for i in shown:
         axes[0].plot(response.t, response.inputs[:, i], label=response.input_names[i])
-    axes[0].set_ylabel("input")
-    axes[0].legend(loc="upper right", fontsize="small")
+    known = len(response.input_units) == len(response.input_names)
+    in_units = sorted({response.input_units[i] for i in shown}) if known else []
+    axes[0].set_ylabel(f"input\n[{', '.join(_pretty(u) for u in in_units) or '?'}]", fontsize="small")
+    axes[0].legend(loc="upper right", fontsize="small", ncol=min(4, len(shown)))
     title = f"{response.model}: {response.description} [{response.hold}]"
     axes[0].set_title(textwrap.fill(title, 90), fontsize="small")
-    for ax, name in zip(axes[1:], names):
-        k = response.output_names.index(name)
-        ax.plot(response.t, y[:, k])
-        ax.set_ylabel(f"{name}\n[{response.output_units[k]}]", fontsize="small")
+    for ax, panel in zip(axes[1:], groups):
+        for name in panel.names:
+            ax.plot(response.t, y[:, response.output_names.index(name)], label=name)
+        ax.set_ylabel(f"{panel.label}\n[{_pretty(panel.unit)}]", fontsize="small")
+        if len(panel.names) > 1 or panel.label != panel.names[0]:
+            ax.legend(loc="upper right", fontsize="x-small", ncol=min(4, len(panel.names)))
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("t [s]")
     return fig
@@ -98,7 +113,7 @@ def bode(response, hz: bool = True, db: bool = True) -> Figure:
     x = response.f_hz if hz else response.w
     mag = response.magnitude_db if db else response.magnitude
     ax_mag.semilogx(x, mag) if db else ax_mag.loglog(x, mag)
-    ax_mag.set_ylabel(f"|{response.output}/{response.input}|" + (" [dB]" if db else f" [{response.unit}]"))
+    ax_mag.set_ylabel(f"|{response.output}/{response.input}|" + (" [dB]" if db else f" [{_pretty(response.unit) or '-'}]"))
     for peak in response.resonances():
         xp = peak.f_hz if hz else peak.w
         ax_mag.axvline(xp, color="0.6", lw=0.8, ls="--")
@@ -119,8 +134,9 @@ def mode_shapes(modes) -> Figure:
     for ax, hz, shape in zip(axes, modes.undamped_wn_hz, modes.mode_shapes):
         ax.bar(x, shape)
         ax.axhline(0, color="k", lw=0.5)
-        ax.set_ylabel(f"{hz:.3g} Hz")
+        ax.set_ylabel(f"shape at {hz:.3g} Hz [-]", fontsize="small")
     axes[-1].set_xticks(x, modes.coordinates)
+    axes[-1].set_xlabel("coordinate (each in its own unit, the shape normalised)")
     return fig
 
 
@@ -148,12 +164,55 @@ def sweep(values: np.ndarray, metrics: dict[str, np.ndarray], param: str, unit: 
         for name in names:
             ax.plot(values, metrics[name], marker=".", label=name.partition(":")[2] or name)
         label = {"wk": "Wk-weighted RMS", "wd": "Wd-weighted RMS", "tyre_load": "RMS dynamic tyre load"}.get(kind, "RMS")
-        ax.set_ylabel(f"{label} [{_pretty(u)}]" if u else label, fontsize="small")
+        ax.set_ylabel(_axis(label, u), fontsize="small")
         if len(names) > 1 or ":" in names[0]:
             ax.legend(fontsize="x-small", ncol=2)
         ax.grid(True, alpha=0.3)
-    axes[-1].set_xlabel(f"{param} [{_pretty(unit)}]" if unit else param)
+    axes[-1].set_xlabel(_axis(param, unit))
     return fig
+
+
+def sweep_map(x: np.ndarray, y: np.ndarray, metrics: dict[str, np.ndarray], params: Sequence[str],
+              param_units: Sequence[str], units: dict[str, str] | None = None) -> Figure:
+    """Metrics over two swept parameters: one colour map (``pcolormesh``) per metric, each with its colour bar.
+
+    Parameters
+    ----------
+    x, y : numpy.ndarray
+        The first and second parameter's values (the grid is every combination,
+        the second varying fastest, as ``symveh sweep`` lays it out).
+    metrics : dict
+        Metric name -> values at the ``len(x) * len(y)`` points.
+    params, param_units : sequence of str
+        The two parameters' names and units (the axes).
+    units : dict, optional
+        Metric name -> unit (the colour bar's label).
+    """
+    units = units or {}
+    names = list(metrics)
+    fig, axes = _figure(len(names), height=3.2, width=6.0)
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    for ax, name in zip(axes, names):
+        values = np.asarray(metrics[name], dtype=float).reshape(x.size, y.size)
+        mesh = ax.pcolormesh(x, y, values.T, shading="nearest")
+        bar = fig.colorbar(mesh, ax=ax)
+        bar.set_label(_metric_label(name, units.get(name, "")), fontsize="small")
+        ax.set_ylabel(_axis(params[1], param_units[1]))
+    axes[-1].set_xlabel(_axis(params[0], param_units[0]))
+    return fig
+
+
+def _metric_label(name: str, unit: str) -> str:
+    """``"Wk-weighted RMS of body_acceleration [m/s²]"`` for ``wk:body_acceleration``."""
+    kind, _, output = name.partition(":")
+    what = {"wk": "Wk-weighted RMS", "wd": "Wd-weighted RMS", "tyre_load": "RMS dynamic tyre load",
+            "rms": "RMS"}.get(kind, kind)
+    return _axis(f"{what} of {output}" if output else name, unit)
+
+
+def _axis(name: str, unit: str) -> str:
+    """``name [unit]`` with the unit as an axis prints it (a dimensionless one as ``[-]``)."""
+    return f"{name} [{_pretty(unit) if unit else '-'}]"
 
 
 def _pretty(unit: str) -> str:

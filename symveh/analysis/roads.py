@@ -100,6 +100,18 @@ class Excitation:
         """One line saying what the excitation is."""
         return type(self).__name__
 
+    def right_track(self) -> Excitation | None:
+        """The excitation of the right track when it has one of its own (else None: one profile for both)."""
+        return None
+
+    def track_label(self) -> str:
+        """How :meth:`InputSignals.describe` names this excitation where it drives some inputs only."""
+        return "right track"
+
+    def inputs_of(self, model: Model, targets: list[str], right: list[str]) -> dict[str, Excitation] | None:
+        """Input -> its own excitation when each driven input gets one (a table of tracks), else None."""
+        return None
+
 
 #: SI units of the excitations' settings that have a fixed unit (the rest are amplitudes in the input's unit).
 _FIELD_UNITS = {"start": "s", "speed": "m/s", "length": "m", "wavelength": "m", "profile_length": "m",
@@ -482,7 +494,8 @@ class InputSignals:
     def describe(self) -> str:
         """One line: the excitation and where it goes."""
         where = ", ".join(f"{n}" + (f" (delay {d * 1e3:.4g} ms)" if d else "")
-                          + (" (right track)" if n in self.sources else "") for n, d in self.delays.items())
+                          + (f" ({self.sources[n].track_label()})" if n in self.sources else "")
+                          for n, d in self.delays.items())
         return f"{self.excitation.describe()} on {where}"
 
 
@@ -538,9 +551,15 @@ def apply_excitation(
     """
     names = tuple(u.name for u in model.inputs)
     targets = target_inputs(model, input)
-    right = excitation.right_track() if isinstance(excitation, RandomRoad) else None
     on_roads = input is None and bool(model.roles.contacts)
     right_inputs = right_track_inputs(model, targets) if on_roads else []
+    own = excitation.inputs_of(model, targets, right_inputs)
+    if own is not None:
+        if angle:
+            raise SymvehError(f"an oblique crossing (angle {angle:g} rad) delays one profile between the tracks; "
+                              "a road that gives every input its own profile has no such delay; give angle 0.")
+        return InputSignals(names, excitation, {target: 0.0 for target in targets}, own)
+    right = excitation.right_track()
     if right is not None and not right_inputs:
         raise SymvehError(f"a right track of its own (right_seed) needs road contacts on the right track, like the "
                           f"four road inputs of a full car; model {model.name!r} is driven on {len(targets)} input(s) "
@@ -577,7 +596,31 @@ _POSITIVE = frozenset({"length", "wavelength", "speed", "profile_length", "n_min
 
 ROAD_SYNTAX = ("step:HEIGHT[,start=S][,speed=V] | ramp:RATE[,height=H][,start=S][,speed=V] | "
                "bump:height=H,length=L,speed=V[,start=S] | sine:amplitude=A,wavelength=L,speed=V[,start=S] | "
-               "iso:CLASS,speed=V[,seed=N][,right_seed=N][,start=S][,n_min=N][,n_max=N]")
+               "iso:CLASS,speed=V[,seed=N][,right_seed=N][,start=S][,n_min=N][,n_max=N] | "
+               "file:PROFILE.csv[,speed=V][,start=S] (header x [m] or t [s], then one column per track)")
+
+
+def _file_road(text: str, rest: str, unit: str) -> Excitation:
+    """``file:PATH[,speed=V][,start=S]``: a measured profile (:func:`symveh.analysis.road_table.read_road_csv`)."""
+    from symveh.analysis.road_table import read_road_csv
+
+    path, *options = rest.split(",")
+    if not path.strip():
+        raise SymvehError(f"road {text!r} names no file; write file:profile.csv[,speed=V].")
+    settings: dict[str, str] = {}
+    for item in options:
+        name, sep, value = item.partition("=")
+        name = name.strip()
+        if not sep or name not in ("speed", "start"):
+            raise SymvehError(f"road {text!r}: {item!r} is not speed=V or start=S; write file:profile.csv,speed=20.")
+        if name in settings:
+            raise SymvehError(f"road {text!r} gives {name} twice; give each setting once.")
+        settings[name] = value.strip()
+    speed = to_si(settings["speed"], "m/s", "speed") if "speed" in settings else None
+    start = to_si(settings.get("start", "0"), "s", "start")
+    if start < 0:
+        raise SymvehError(f"road {text!r}: start {settings['start']!r} is negative; give start >= 0.")
+    return read_road_csv(path.strip(), speed=speed, unit=unit, start=start)
 
 
 def parse_road(text: str, unit: str = "m") -> Excitation:
@@ -603,6 +646,8 @@ def parse_road(text: str, unit: str = "m") -> Excitation:
     """
     kind, _, rest = text.strip().partition(":")
     kind = kind.strip().lower()
+    if kind == "file":
+        return _file_road(text, rest, unit)
     if kind not in _KINDS:
         raise SymvehError(f"road {text!r} has an unknown kind {kind!r}; write one of {ROAD_SYNTAX}.")
     first, units = _KINDS[kind]

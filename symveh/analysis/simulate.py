@@ -19,7 +19,7 @@ never step over a bump.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -431,6 +431,7 @@ def simulate_nonlinear(
     max_step: float | None = None,
     rtol: float = 1e-6,
     atol: float = 1e-9,
+    progress: Callable[[float], None] | None = None,
 ) -> TimeResponse:
     """Integrate the generated nonlinear right-hand side with ``scipy.integrate.solve_ivp``.
 
@@ -456,6 +457,9 @@ def simulate_nonlinear(
         Override the step bound [s].
     rtol, atol : float
         Tolerances of ``solve_ivp``.
+    progress : callable, optional
+        Called with the fraction of ``t_end`` integrated, about every 2 % and
+        at the end (the command line draws a progress line with it).
 
     Returns
     -------
@@ -489,7 +493,12 @@ def simulate_nonlinear(
     EinvHd = (np.linalg.solve(mod.state_rate_matrix(**values), mod.state_equation_input_rate_matrix(**values))
               if nw else np.zeros((0, len(model.inputs))))
 
+    reached = [0.0]
+
     def fun(time, x):
+        if progress is not None and time >= reached[0] + 0.02 * t[-1]:
+            reached[0] = time
+            progress(min(0.99, time / t[-1]))  # 1.0 is said once, at the end
         return mod.rhs(x, signals.value(time), signals.rate(time), **values)
 
     def jac(time, x):
@@ -521,6 +530,8 @@ def simulate_nonlinear(
                               "try method=Radau or a smaller max_step.")
         states[mask] = (sol.y[:, :-1] if extra else sol.y).T
         x = sol.y[:, -1]
+    if progress is not None:
+        progress(1.0)
     u = signals.value(t)
     idx = _select(model, outputs)
     # Outputs from the nonlinear output functions, as deviations from their values at rest

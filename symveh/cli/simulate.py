@@ -50,10 +50,35 @@ def run(args: argparse.Namespace) -> tuple:
     t_end, dt = simulate.parse_time(args.t_end, "--t-end"), simulate.parse_time(args.dt, "--dt")
     outputs = args.output or None
     if args.nonlinear:
-        response = simulate.simulate_nonlinear(model, signals, t_end, dt, values, outputs=outputs, method=args.method)
+        response = simulate.simulate_nonlinear(model, signals, t_end, dt, values, outputs=outputs, method=args.method,
+                                               progress=_progress_line(signals, t_end))
     else:
         response = simulate.simulate_linear(model, signals, t_end, dt, values, outputs=outputs)
     return model, values, signals, response
+
+
+#: Bounded integration steps from which a nonlinear run draws a progress line on stderr.
+PROGRESS_FROM_STEPS = 20_000
+
+
+def _progress_line(signals, t_end: float):
+    """A progress line on stderr for a long nonlinear run (many steps bounded by the input), else None."""
+    import sys
+
+    from symveh.analysis.simulate import default_max_step
+
+    if t_end / default_max_step(signals, t_end) < PROGRESS_FROM_STEPS:
+        return None
+    width = 30
+
+    def show(fraction: float) -> None:
+        filled = int(width * fraction)
+        sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {100 * fraction:3.0f}% of the nonlinear run")
+        if fraction >= 1.0:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    return show
 
 
 def summary(model, values: dict, signals, response) -> dict:
@@ -104,7 +129,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if plot:
         from symveh.analysis import plots
 
-        outs.put_figure(plot, plots.time_history(response), dpi=120)
+        outs.put_figure(plot, plots.time_history(response, model=model), dpi=120)
         data["plot"] = str(plot)
     outs.commit()
     lines = [f"{model.name}: {data['road']}",

@@ -25,7 +25,7 @@ def register(sub, parents) -> None:
     p.add_argument("--time", action="store_true", help="simulate (first-order hold) instead of integrating the road PSD")
     p.add_argument("--t-end", default="30", help="simulated time with --time (default 30 s)")
     p.add_argument("--csv", metavar="FILE", help="write the grid and the metrics as CSV")
-    p.add_argument("--plot", metavar="FILE", help="write metrics against the first swept parameter (.png, .pdf, .svg, ...)")
+    p.add_argument("--plot", metavar="FILE", help="write metrics against the swept parameter, or as colour maps over two (.png, .pdf, .svg, ...)")
     p.set_defaults(func=cmd_sweep)
 
 
@@ -65,8 +65,9 @@ def cmd_sweep(args) -> int:
     names = [n for n, _ in grid]
     if len(set(names)) != len(names):
         raise SymvehError("a parameter is swept twice; give each --param once.")
-    if plot and len(names) > 1:
-        raise SymvehError("--plot draws metrics against one swept parameter; sweep one --param to plot.")
+    if plot and len(names) > 2:
+        raise SymvehError("--plot draws metrics against one swept parameter, or as a map over two; "
+                          "sweep one or two --param to plot.")
     combos = np.array(list(itertools.product(*(v for _, v in grid))), dtype=float)
     road = roads.parse_road(args.road)
     if not isinstance(road, roads.RandomRoad):
@@ -100,17 +101,20 @@ def cmd_sweep(args) -> int:
     lines = [f"{model.name}: {data['domain']} over {data['road']}", header]
     for i, row in enumerate(combos):
         lines.append("".join(f"{v:>14.6g}" for v in row) + "".join(f"{results[m.name][i]:>28.6g}" for m in chosen))
+    units = {n: model.param(n).unit for n in names} | {m.name: metrics.metric_unit(model, m) for m in chosen}
     if csv:
         cols = {n: combos[:, k] for k, n in enumerate(names)} | results
-        outs.put(csv, export.render_csv(cols))
+        outs.put(csv, export.render_csv(cols, units))
         data["csv"] = str(csv)
         lines.append(f"wrote {csv}")
     if plot:
         from symveh.analysis import plots
 
-        unit = model.param(names[0]).unit
-        units = {m.name: metrics.metric_unit(model, m) for m in chosen}
-        outs.put_figure(plot, plots.sweep(combos[:, 0], results, names[0], unit, units), dpi=120)
+        if len(names) == 2:
+            figure = plots.sweep_map(grid[0][1], grid[1][1], results, names, [units[n] for n in names], units)
+        else:
+            figure = plots.sweep(combos[:, 0], results, names[0], units[names[0]], units)
+        outs.put_figure(plot, figure, dpi=120)
         data["plot"] = str(plot)
         lines.append(f"wrote {plot}")
     outs.commit()

@@ -140,7 +140,7 @@ def figure(rows: list[dict]) -> Figure:
         values = [row[k] / rows[0][k] if rows[0][k] else np.nan for k, _ in keys]
         ax.bar(np.arange(len(keys)) + i * width, values, width, label=f"{row['variant']} ({row['kind']})")
     ax.set_xticks(np.arange(len(keys)) + width * (len(rows) - 1) / 2, [label for _, label in keys])
-    ax.set_ylabel(f"relative to {rows[0]['variant']}")
+    ax.set_ylabel(f"RMS relative to {rows[0]['variant']} [-]")
     ax.axhline(1.0, color="k", lw=0.5)
     ax.legend(fontsize=8)
     fig.tight_layout()

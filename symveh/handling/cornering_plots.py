@@ -66,7 +66,7 @@ def plot_loads(test: CorneringTest) -> matplotlib.figure.Figure:
     res = test.result
     for wheel, load in res.loads.items():
         ax.plot(res.a_y / G, load, label=wheel)
-    ax.set_xlabel("lateral acceleration a_y [g] (left turn)")
+    ax.set_xlabel("lateral acceleration a_y, left turn [g]")
     ax.set_ylabel("wheel load [N]")
     ax.set_title("wheel loads in the constant-radius test")
     ax.grid(True, alpha=0.3)
@@ -84,7 +84,7 @@ def plot_manoeuvre(run, title: str) -> matplotlib.figure.Figure:
     axes[0].set_title(title)
     for ax, name, unit, column in zip(axes[1:], names, run.output_units, outputs.T):
         ax.plot(run.t, column)
-        ax.set_ylabel(f"{name} [{unit}]")
+        ax.set_ylabel(f"{name} [{unit or '-'}]")
     for ax in axes:
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("time [s]")

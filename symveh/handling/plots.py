@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from symveh.handling.steady import SteadySweep
 
 if TYPE_CHECKING:  # matplotlib is imported when a plot is made
@@ -67,6 +69,8 @@ def plot_curvature_response(
 def plot_step_steer(runs: Sequence, path: str | None = None) -> matplotlib.figure.Figure:
     """Corner entry: beta, r, a_y and the front and rear tyre forces over time, one line per speed.
 
+    The title names the steer input and the step (its value in deg and rad).
+
     ``runs`` are :class:`symveh.handling.transient.StepSteer` results.
     """
     import matplotlib
@@ -83,7 +87,9 @@ def plot_step_steer(runs: Sequence, path: str | None = None) -> matplotlib.figur
             ax.plot(run.t, run.outputs[name], label=f"V = {run.V:g} m/s")
             ax.set_ylabel(label, fontsize=8)
     axes[0].legend(fontsize=8)
-    axes[0].set_title(f"Step steer ({runs[0].convention} convention inputs)")
+    first = runs[0]
+    axes[0].set_title(f"Step steer of {first.steer} = {np.degrees(first.delta):.3g} deg ({first.delta:.4g} rad) "
+                      f"at t = 0 ({first.convention} convention inputs)")
     axes[-1].set_xlabel("t [s]")
     if path is not None:
         from symveh.analysis.plots import save
