@@ -20,8 +20,13 @@ from __future__ import annotations
 import math
 import re
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 from symveh.errors import SymvehError
+
+if TYPE_CHECKING:  # both are imported when a value needs them
+    import numpy as np
+    import pint
 
 #: Longest value accepted, in characters.
 MAX_VALUE_LENGTH = 100
@@ -179,7 +184,7 @@ def is_quantity(value: object) -> bool:
     return isinstance(value, pint.Quantity)
 
 
-def value_to_si(value: object, unit: str, name: str):
+def value_to_si(value: object, unit: str, name: str) -> float | np.ndarray:
     """A value given in any of the API's kinds, as SI in ``unit``: the one conversion every entry point uses.
 
     Parameters
@@ -214,8 +219,6 @@ def value_to_si(value: object, unit: str, name: str):
     """
     import numpy as np
 
-    if isinstance(value, bool):
-        raise SymvehError(f"{name} is {value!r}, not a number; give a number in {unit} or a value with a unit.")
     if isinstance(value, int | float | np.number):  # the common case, first
         return float(value)
     if isinstance(value, str):
@@ -242,7 +245,7 @@ def value_to_si(value: object, unit: str, name: str):
     return float(array) if array.ndim == 0 else array
 
 
-def as_quantity(value, unit: str):
+def as_quantity(value: object, unit: str) -> pint.Quantity:
     """``value`` (SI numbers in ``unit``) as a pint Quantity of symveh's registry (:func:`registry`).
 
     The results' ``as_quantity=True`` option goes through here; ``unit`` is
@@ -269,7 +272,7 @@ def unit_factor(unit_text: str, unit: str, name: str) -> float:
     return to_si(f"1 {unit_text}", unit, name) if unit_text else 1.0
 
 
-def value_to_base_si(value: object, name: str):
+def value_to_base_si(value: object, name: str) -> float | np.ndarray:
     """A number, a text with a unit or a pint Quantity in SI base units, whatever its dimension.
 
     For values whose unit is the driven signal's (a road's height in m, a
@@ -291,6 +294,6 @@ def value_to_base_si(value: object, name: str):
     return value_to_si(value, "", name)
 
 
-def as_quantity_if(value, unit: str, wanted: bool):
+def as_quantity_if(value: object, unit: str, wanted: bool) -> object:
     """``value`` as it is (SI numbers), or as a pint Quantity in ``unit`` when ``wanted``: the results' option."""
     return as_quantity(value, unit) if wanted else value

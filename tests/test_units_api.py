@@ -54,6 +54,8 @@ def test_handling_takes_speeds_and_steer_with_units():
     assert [r.V for r in sweep.results] == pytest.approx([30 / 3.6, 60 * MPH], rel=1e-15)
     (run,) = step_steer(model, Q_(60, "mph"), delta="1 deg", t_end="0.5 s")
     assert run.V == pytest.approx(60 * MPH) and run.delta == pytest.approx(np.pi / 180)
+    yaw = run.output("r", as_quantity=True)
+    assert np.allclose(yaw.to("deg/s").magnitude, np.degrees(run.outputs["r"]))
     with pytest.raises(SymvehError, match="speed"):
         steady_state(model, Q_(3, "s"))
 

@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from symveh.analysis.roads import Excitation
+from symveh.analysis.excitation import Excitation
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.units import split_header, to_si, unit_factor, value_to_base_si, value_to_si
@@ -66,6 +66,9 @@ class TabulatedRoad(Excitation):
     track_names: tuple[str, ...] = ("z",)
     source: str = "arrays"
 
+    __eq__ = object.__eq__  # identity, as the dataclass says: the samples are arrays
+    __hash__ = object.__hash__
+
     def __post_init__(self):
         object.__setattr__(self, "start", value_to_si(self.start, "s", "start"))
         if self.speed is not None:
@@ -91,6 +94,8 @@ class TabulatedRoad(Excitation):
             When the wheel reaches the profile [s] (a distance profile's first sample).
         names : sequence of str, optional
             Column names (default ``z`` for one track, ``z1, z2, ...`` for several).
+        source : str
+            Where the samples come from, for messages and :meth:`describe`.
 
         Raises
         ------

@@ -10,7 +10,10 @@ input's unit.
 wheelbase delay ``l / V`` (``l = a + b``) from the front to the rear road input
 of a half or full car, the left/right delay of an oblique crossing, and for a
 random road with ``right_seed`` a right track on a profile of its own.
-:func:`parse_road` reads the command line's ``--road`` text.
+:func:`parse_road` reads the command line's ``--road`` text.  Measured
+profiles (``file:`` roads, or arrays) are in :mod:`symveh.analysis.road_table`;
+a random road sampled on an even grid is summed through FFTs
+(:meth:`RandomRoad._on_grid`).
 """
 
 from __future__ import annotations
@@ -22,107 +25,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symveh.analysis.contacts import lateral_spread, right_track_inputs, road_delays
+from symveh.analysis.excitation import Excitation, as_time_array
 from symveh.analysis.road_psd import class_gd0, iso8608_psd
+from symveh.analysis.road_table import read_road_csv
 from symveh.errors import SymvehError
 from symveh.model import Model
-from symveh.units import to_si, value_to_base_si, value_to_si
+from symveh.units import to_si
 
 #: ISO 8608's usual band of spatial frequencies for a profile [cycles/m].
 N_MIN, N_MAX = 0.011, 2.83
-
-
-@dataclass(frozen=True)
-class Excitation:
-    """Base class: a scalar signal of time, zero before ``start``.
-
-    Attributes
-    ----------
-    start : float
-        Time the excitation begins [s].
-    speed : float or None
-        Vehicle speed [m/s] where the shape is defined on the road (bump, sine,
-        random road, or a step/ramp given a speed); needed for wheelbase delays.
-    """
-
-    start: float = 0.0
-    speed: float | None = None
-
-    def __post_init__(self):
-        self._to_si()
-
-    def _to_si(self) -> None:
-        """Settings given as text with a unit (``"36 km/h"``) or pint quantities, as SI floats.
-
-        Times, speeds, lengths and spatial frequencies convert to s, m/s, m
-        and 1/m; an amplitude (a height, a sine's amplitude, a ramp's rate) is
-        in the driven input's unit, so it converts to SI base units
-        (``"5 cm"`` -> 0.05, ``"2 deg"`` -> 0.0349).
-        """
-        for f in dataclasses.fields(self):
-            raw = getattr(self, f.name)
-            if not f.init or raw is None or isinstance(raw, float | int) or f.name in _NOT_QUANTITIES:
-                continue
-            unit = _FIELD_UNITS.get(f.name)
-            value = value_to_base_si(raw, f.name) if unit is None else value_to_si(raw, unit, f.name)
-            object.__setattr__(self, f.name, value)
-
-    def value(self, t: np.ndarray) -> np.ndarray:
-        """Signal at times ``t`` [s]."""
-        raise NotImplementedError
-
-    def rate(self, t: np.ndarray) -> np.ndarray:
-        """Time derivative at ``t`` (one-sided at kinks; a step's impulse is in :meth:`jumps`)."""
-        raise NotImplementedError
-
-    def breakpoints(self) -> list[float]:
-        """Times where the signal or its rate is discontinuous."""
-        return [self.start]
-
-    def jumps(self) -> list[tuple[float, float]]:
-        """``(time, jump in value)`` of every discontinuity of the signal itself."""
-        return []
-
-    def active(self) -> tuple[float, float]:
-        """The interval where the signal varies (its rate may be nonzero)."""
-        return self.start, np.inf
-
-    @property
-    def time_scale(self) -> float:
-        """Duration of the shortest feature [s] (``inf`` for a step)."""
-        return np.inf
-
-    @property
-    def final_value(self) -> float | None:
-        """The value the signal settles at, or None when it does not settle."""
-        return None
-
-    def describe(self) -> str:
-        """One line saying what the excitation is."""
-        return type(self).__name__
-
-    def right_track(self) -> Excitation | None:
-        """The excitation of the right track when it has one of its own (else None: one profile for both)."""
-        return None
-
-    def track_label(self) -> str:
-        """How :meth:`InputSignals.describe` names this excitation where it drives some inputs only."""
-        return "right track"
-
-    def inputs_of(self, model: Model, targets: list[str], right: list[str]) -> dict[str, Excitation] | None:
-        """Input -> its own excitation when each driven input gets one (a table of tracks), else None."""
-        return None
-
-
-#: SI units of the excitations' settings that have a fixed unit (the rest are amplitudes in the input's unit).
-_FIELD_UNITS = {"start": "s", "speed": "m/s", "length": "m", "wavelength": "m", "profile_length": "m",
-                "n_min": "1/m", "n_max": "1/m"}
-
-#: Settings that are not physical quantities.
-_NOT_QUANTITIES = frozenset({"road_class", "seed", "right_seed"})
-
-
-def _t(t) -> np.ndarray:
-    return np.asarray(t, dtype=float)
 
 
 @dataclass(frozen=True)
@@ -132,10 +43,10 @@ class Step(Excitation):
     height: float = 0.1
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        return np.where(_t(t) >= self.start, self.height, 0.0)
+        return np.where(as_time_array(t) >= self.start, self.height, 0.0)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        return np.zeros_like(_t(t))
+        return np.zeros_like(as_time_array(t))
 
     def jumps(self):  # noqa: D102
         return [(self.start, self.height)]
@@ -163,12 +74,12 @@ class Ramp(Excitation):
         return np.inf if self.height is None else self.start + self.height / self.slope
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        t = _t(t)
+        t = as_time_array(t)
         v = self.slope * np.clip(t - self.start, 0.0, None)
         return v if self.height is None else np.minimum(v, self.height) if self.slope > 0 else np.maximum(v, self.height)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        t = _t(t)
+        t = as_time_array(t)
         return np.where((t >= self.start) & (t < self._end), self.slope, 0.0)
 
     def breakpoints(self):  # noqa: D102
@@ -208,12 +119,12 @@ class Bump(Excitation):
         return self.length / self.speed
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         on = (tau >= 0) & (tau <= self.duration)
         return np.where(on, self.height * np.sin(np.pi * np.clip(tau, 0, self.duration) / self.duration), 0.0)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         on = (tau >= 0) & (tau < self.duration)
         w = np.pi / self.duration
         return np.where(on, self.height * w * np.cos(w * np.clip(tau, 0, self.duration)), 0.0)
@@ -256,11 +167,11 @@ class Sine(Excitation):
         return self.speed / self.wavelength
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         return np.where(tau >= 0, self.amplitude * np.sin(2 * np.pi * self.frequency_hz * tau), 0.0)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         w = 2 * np.pi * self.frequency_hz
         return np.where(tau >= 0, self.amplitude * w * np.cos(w * tau), 0.0)
 
@@ -342,7 +253,7 @@ class RandomRoad(Excitation):
         return float(np.sum(self._components[1] ** 2) / 2)
 
     def _sum(self, t, derivative: bool) -> np.ndarray:
-        t = _t(t)
+        t = as_time_array(t)
         x = self.speed * (t.ravel() - self.start)
         out = self._on_grid(x, derivative) if x.size >= _FFT_MIN_SAMPLES else None
         if out is None:
@@ -454,7 +365,7 @@ class InputSignals:
         return self.sources.get(name, self.excitation)
 
     def _each(self, t, method: str) -> np.ndarray:
-        t = _t(t)
+        t = as_time_array(t)
         u = np.zeros(t.shape + (len(self.input_names),))
         for name, delay in self.delays.items():
             u[..., self.input_names.index(name)] = getattr(self.source(name), method)(t - delay)
@@ -602,8 +513,6 @@ ROAD_SYNTAX = ("step:HEIGHT[,start=S][,speed=V] | ramp:RATE[,height=H][,start=S]
 
 def _file_road(text: str, rest: str, unit: str) -> Excitation:
     """``file:PATH[,speed=V][,start=S]``: a measured profile (:func:`symveh.analysis.road_table.read_road_csv`)."""
-    from symveh.analysis.road_table import read_road_csv
-
     path, *options = rest.split(",")
     if not path.strip():
         raise SymvehError(f"road {text!r} names no file; write file:profile.csv[,speed=V].")

@@ -93,8 +93,8 @@ def summary(model, values: dict, signals, response) -> dict:
         A, B, C, D = state_space_matrices(model, values)
         idx = [model.output_index(n) for n in response.output_names]
         u_final = np.zeros(B.shape[1])
-        for name in signals.delays:
-            u_final[model.input_index(name)] = exc.final_value
+        for name in signals.delays:  # a road with a profile per input settles at each one's last value
+            u_final[model.input_index(name)] = signals.source(name).final_value
         finals = settled_outputs(A, B, C[idx], D[idx], u_final)
     rows = {}
     for k, name in enumerate(response.output_names):

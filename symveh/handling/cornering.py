@@ -39,6 +39,7 @@ import sympy as sp
 from symveh.elements.load_transfer import GRAVITY, FourWheelGeometry
 from symveh.elements.tyres import FialaTyre, LinearTyre, LoadSensitiveTyre
 from symveh.errors import SymvehError
+from symveh.units import value_to_si
 
 #: Standard gravity [m/s^2] as a float.
 G = float(GRAVITY)
@@ -341,7 +342,9 @@ def constant_radius(vehicle: Mapping[str, object], front: Tyre, rear: Tyre, radi
     """The constant-radius test: ``points`` lateral accelerations from ``ay_max/points`` to ``ay_max`` [m/s^2].
 
     Shapes: a vehicle (or tyre) parameter array of shape ``(n,)`` gives results ``(n, points)``.
+    ``radius`` and ``ay_max`` may carry units (``"50 m"``, ``"0.9 g0"``, pint quantities).
     """
+    radius, ay_max = value_to_si(radius, "m", "radius"), value_to_si(ay_max, "m/s**2", "ay_max")
     if not (np.isfinite(radius) and radius > 0):
         raise SymvehError(f"radius {radius:g} m is not positive; give a positive radius, e.g. --radius 50m.")
     if not (np.isfinite(ay_max) and ay_max > 0):
@@ -463,8 +466,9 @@ def cornering_tests(vehicle: Mapping[str, object], front: Tyre, rear: Tyre, radi
     ----------
     vehicle, front, rear :
         As :func:`solve_cornering`; arrays of shape ``(variants,)`` make a batch.
-    radius, ay_max : float
-        Radius [m] and the highest lateral acceleration [m/s^2].
+    radius, ay_max : float, str or pint.Quantity
+        Radius [m] and the highest lateral acceleration [m/s^2], or with units
+        (``"50 m"``, ``"0.9 g0"``, ``Q_(0.9, "g0")``).
     points : int
         Operating points, evenly spaced in lateral acceleration.
     fit_range_g : (float, float)
@@ -476,6 +480,7 @@ def cornering_tests(vehicle: Mapping[str, object], front: Tyre, rear: Tyre, radi
     -------
     list of CorneringTest
     """
+    radius = value_to_si(radius, "m", "radius")
     res = constant_radius(vehicle, front, rear, radius, ay_max, points)
     limit, axle = friction_limit(vehicle, front, rear, radius)
     tests = []

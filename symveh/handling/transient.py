@@ -21,7 +21,7 @@ from symveh.errors import SymvehError
 from symveh.handling.conventions import handling_parameters
 from symveh.handling.derivatives import handling_model
 from symveh.model import Model
-from symveh.units import value_to_si
+from symveh.units import as_quantity_if, value_to_si
 
 
 def _numeric(matrix: sp.Matrix, model: Model, values: Mapping[str, float]) -> np.ndarray:
@@ -80,6 +80,12 @@ class StepSteer(TimeResultMixin):
     states: np.ndarray | None = None
     model: str = ""
     steer: str = "delta"
+
+    def output(self, name: str, as_quantity: bool = False):
+        """One output over time: SI floats, or a pint Quantity with ``as_quantity=True``."""
+        if name not in self.outputs:
+            raise SymvehError(f"step steer has no output {name!r}; known: {', '.join(self.outputs)}.")
+        return as_quantity_if(np.asarray(self.outputs[name]), self.units.get(name, ""), as_quantity)
 
     def signals(self) -> TimeSignals:
         """Every signal with its name and unit (the source of the conversions)."""
