@@ -10,7 +10,10 @@ input's unit.
 wheelbase delay ``l / V`` (``l = a + b``) from the front to the rear road input
 of a half or full car, the left/right delay of an oblique crossing, and for a
 random road with ``right_seed`` a right track on a profile of its own.
-:func:`parse_road` reads the command line's ``--road`` text.
+:func:`parse_road` reads the command line's ``--road`` text.  Measured
+profiles (``file:`` roads, or arrays) are in :mod:`symveh.analysis.road_table`;
+a random road sampled on an even grid is summed through FFTs
+(:meth:`RandomRoad._on_grid`).
 """
 
 from __future__ import annotations
@@ -22,7 +25,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symveh.analysis.contacts import lateral_spread, right_track_inputs, road_delays
+from symveh.analysis.excitation import Excitation, as_time_array
 from symveh.analysis.road_psd import class_gd0, iso8608_psd
+from symveh.analysis.road_table import read_road_csv
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.units import to_si
@@ -32,71 +37,16 @@ N_MIN, N_MAX = 0.011, 2.83
 
 
 @dataclass(frozen=True)
-class Excitation:
-    """Base class: a scalar signal of time, zero before ``start``.
-
-    Attributes
-    ----------
-    start : float
-        Time the excitation begins [s].
-    speed : float or None
-        Vehicle speed [m/s] where the shape is defined on the road (bump, sine,
-        random road, or a step/ramp given a speed); needed for wheelbase delays.
-    """
-
-    start: float = 0.0
-    speed: float | None = None
-
-    def value(self, t: np.ndarray) -> np.ndarray:
-        """Signal at times ``t`` [s]."""
-        raise NotImplementedError
-
-    def rate(self, t: np.ndarray) -> np.ndarray:
-        """Time derivative at ``t`` (one-sided at kinks; a step's impulse is in :meth:`jumps`)."""
-        raise NotImplementedError
-
-    def breakpoints(self) -> list[float]:
-        """Times where the signal or its rate is discontinuous."""
-        return [self.start]
-
-    def jumps(self) -> list[tuple[float, float]]:
-        """``(time, jump in value)`` of every discontinuity of the signal itself."""
-        return []
-
-    def active(self) -> tuple[float, float]:
-        """The interval where the signal varies (its rate may be nonzero)."""
-        return self.start, np.inf
-
-    @property
-    def time_scale(self) -> float:
-        """Duration of the shortest feature [s] (``inf`` for a step)."""
-        return np.inf
-
-    @property
-    def final_value(self) -> float | None:
-        """The value the signal settles at, or None when it does not settle."""
-        return None
-
-    def describe(self) -> str:
-        """One line saying what the excitation is."""
-        return type(self).__name__
-
-
-def _t(t) -> np.ndarray:
-    return np.asarray(t, dtype=float)
-
-
-@dataclass(frozen=True)
 class Step(Excitation):
     """A step of ``height`` at ``start``."""
 
     height: float = 0.1
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        return np.where(_t(t) >= self.start, self.height, 0.0)
+        return np.where(as_time_array(t) >= self.start, self.height, 0.0)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        return np.zeros_like(_t(t))
+        return np.zeros_like(as_time_array(t))
 
     def jumps(self):  # noqa: D102
         return [(self.start, self.height)]
@@ -124,12 +74,12 @@ class Ramp(Excitation):
         return np.inf if self.height is None else self.start + self.height / self.slope
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        t = _t(t)
+        t = as_time_array(t)
         v = self.slope * np.clip(t - self.start, 0.0, None)
         return v if self.height is None else np.minimum(v, self.height) if self.slope > 0 else np.maximum(v, self.height)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        t = _t(t)
+        t = as_time_array(t)
         return np.where((t >= self.start) & (t < self._end), self.slope, 0.0)
 
     def breakpoints(self):  # noqa: D102
@@ -159,6 +109,7 @@ class Bump(Excitation):
     length: float = 0.5
 
     def __post_init__(self):
+        self._to_si()
         if self.speed is None or self.speed <= 0 or self.length <= 0:
             raise SymvehError("a bump needs a positive length and speed; write e.g. bump:height=0.05,length=0.5,speed=10.")
 
@@ -168,12 +119,12 @@ class Bump(Excitation):
         return self.length / self.speed
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         on = (tau >= 0) & (tau <= self.duration)
         return np.where(on, self.height * np.sin(np.pi * np.clip(tau, 0, self.duration) / self.duration), 0.0)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         on = (tau >= 0) & (tau < self.duration)
         w = np.pi / self.duration
         return np.where(on, self.height * w * np.cos(w * np.clip(tau, 0, self.duration)), 0.0)
@@ -205,6 +156,7 @@ class Sine(Excitation):
     wavelength: float = 5.0
 
     def __post_init__(self):
+        self._to_si()
         if self.speed is None or self.speed <= 0 or self.wavelength <= 0:
             raise SymvehError("a sine road needs a positive wavelength and speed; write e.g. "
                               "sine:amplitude=0.01,wavelength=5,speed=20.")
@@ -215,11 +167,11 @@ class Sine(Excitation):
         return self.speed / self.wavelength
 
     def value(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         return np.where(tau >= 0, self.amplitude * np.sin(2 * np.pi * self.frequency_hz * tau), 0.0)
 
     def rate(self, t) -> np.ndarray:  # noqa: D102
-        tau = _t(t) - self.start
+        tau = as_time_array(t) - self.start
         w = 2 * np.pi * self.frequency_hz
         return np.where(tau >= 0, self.amplitude * w * np.cos(w * tau), 0.0)
 
@@ -265,6 +217,7 @@ class RandomRoad(Excitation):
     _components: tuple = field(default=(), init=False, repr=False, compare=False)
 
     def __post_init__(self):
+        self._to_si()
         class_gd0(self.road_class)  # validates the class
         if self.speed is None or self.speed <= 0:
             raise SymvehError("a random road needs a positive speed; write e.g. iso:C,speed=20,seed=1.")
@@ -300,16 +253,62 @@ class RandomRoad(Excitation):
         return float(np.sum(self._components[1] ** 2) / 2)
 
     def _sum(self, t, derivative: bool) -> np.ndarray:
-        t = _t(t)
+        t = as_time_array(t)
+        x = self.speed * (t.ravel() - self.start)
+        out = self._on_grid(x, derivative) if x.size >= _FFT_MIN_SAMPLES else None
+        if out is None:
+            out = self._direct(x, derivative)
+        return np.where(t.ravel() >= self.start, out, 0.0).reshape(t.shape)
+
+    def _direct(self, x: np.ndarray, derivative: bool) -> np.ndarray:
+        """The cosine sum at each position, every component at every sample (any positions)."""
         n, amp, phase = self._components
         k = 2 * np.pi * n
-        x = self.speed * (t.ravel() - self.start)
         out = np.empty(x.size)
         chunk = max(1, 2_000_000 // max(n.size, 1))
         for i in range(0, x.size, chunk):
             arg = np.multiply.outer(x[i:i + chunk], k) + phase
             out[i:i + chunk] = (-(np.sin(arg) @ (amp * k * self.speed)) if derivative else np.cos(arg) @ amp)
-        return np.where(t.ravel() >= self.start, out, 0.0).reshape(t.shape)
+        return out
+
+    def _on_grid(self, x: np.ndarray, derivative: bool) -> np.ndarray | None:
+        """The same sum on evenly spaced positions through FFTs (Bluestein), or None off such a grid.
+
+        On ``x_j = x_0 + j h`` and ``n_i = n_0 + i dn`` the sum is
+        ``Re e^(2 pi i n_0 h j) sum_i c_i w^(i j)`` with
+        ``c_i = A_i e^(i (phi_i + 2 pi n_i x_0))`` and ``w = e^(2 pi i dn h)``:
+        a chirp z-transform on the unit circle, three FFTs of about
+        ``N + M`` points instead of the direct sum's ``N M`` cosines.  Written
+        here rather than calling ``scipy.signal.czt``, whose chirp
+        ``w^(k^2 / 2)`` loses about 1e-8 of the phase at 20,000 samples; the
+        chirp's phase is reduced modulo one cycle before ``exp``, which keeps
+        the profile equal to the direct sum to rounding.  Measured in
+        ``benchmarks/bench_iso_road.py``.
+        """
+        import scipy.fft
+
+        h = (x[-1] - x[0]) / (x.size - 1)
+        if not h > 0 or np.max(np.abs(x - (x[0] + h * np.arange(x.size)))) > 1e-9 * h:
+            return None
+        n, amp, phase = self._components
+        dn = n[1] - n[0] if n.size > 1 else 0.0
+        c = amp * np.exp(1j * (phase + 2 * np.pi * np.mod(n * x[0], 1.0)))
+        if derivative:
+            c = c * (1j * 2 * np.pi * n * self.speed)
+        count, samples = n.size, x.size
+        theta = dn * h  # cycles per unit of i j
+
+        def chirp(k: np.ndarray) -> np.ndarray:
+            return np.exp(1j * np.pi * _cycles(theta, k.astype(float) ** 2, 2.0))  # w^(k^2 / 2)
+
+        size = scipy.fft.next_fast_len(count + samples - 1)
+        kernel = np.zeros(size, dtype=complex)
+        kernel[:samples] = np.conj(chirp(np.arange(samples)))
+        kernel[size - count + 1:] = np.conj(chirp(np.arange(count - 1, 0, -1)))
+        spectrum = scipy.fft.fft(c * chirp(np.arange(count)), size) * scipy.fft.fft(kernel)
+        j = np.arange(samples)
+        total = scipy.fft.ifft(spectrum)[:samples] * chirp(j)
+        return np.real(total * np.exp(2j * np.pi * _cycles(n[0] * h, j.astype(float), 1.0)))
 
     def value(self, t) -> np.ndarray:  # noqa: D102
         return self._sum(t, False)
@@ -325,6 +324,16 @@ class RandomRoad(Excitation):
         right = "" if self.right_seed is None else f", right track seed {self.right_seed}"
         return (f"ISO 8608 class {self.road_class.upper()} random road at {self.speed:g} m/s, seed {self.seed}"
                 f"{right} ({self.n_min:g} to {self.n_max:g} cycles/m)")
+
+
+def _cycles(rate: float, k: np.ndarray, period: float) -> np.ndarray:
+    """``rate * k`` modulo ``period``, exact for whole ``k`` below 2**29: a phase kept to rounding at any ``k``.
+
+    ``rate`` is split into a 24-bit head, whose products with such ``k`` are
+    exact in float64, and a small tail; the head's product is reduced first.
+    """
+    head = float(np.float32(rate))
+    return np.mod(np.mod(head * k, period) + (rate - head) * k, period)
 
 
 # --------------------------------------------------------------------------- applying to a model
@@ -356,7 +365,7 @@ class InputSignals:
         return self.sources.get(name, self.excitation)
 
     def _each(self, t, method: str) -> np.ndarray:
-        t = _t(t)
+        t = as_time_array(t)
         u = np.zeros(t.shape + (len(self.input_names),))
         for name, delay in self.delays.items():
             u[..., self.input_names.index(name)] = getattr(self.source(name), method)(t - delay)
@@ -396,7 +405,8 @@ class InputSignals:
     def describe(self) -> str:
         """One line: the excitation and where it goes."""
         where = ", ".join(f"{n}" + (f" (delay {d * 1e3:.4g} ms)" if d else "")
-                          + (" (right track)" if n in self.sources else "") for n, d in self.delays.items())
+                          + (f" ({self.sources[n].track_label()})" if n in self.sources else "")
+                          for n, d in self.delays.items())
         return f"{self.excitation.describe()} on {where}"
 
 
@@ -452,9 +462,15 @@ def apply_excitation(
     """
     names = tuple(u.name for u in model.inputs)
     targets = target_inputs(model, input)
-    right = excitation.right_track() if isinstance(excitation, RandomRoad) else None
     on_roads = input is None and bool(model.roles.contacts)
     right_inputs = right_track_inputs(model, targets) if on_roads else []
+    own = excitation.inputs_of(model, targets, right_inputs)
+    if own is not None:
+        if angle:
+            raise SymvehError(f"an oblique crossing (angle {angle:g} rad) delays one profile between the tracks; "
+                              "a road that gives every input its own profile has no such delay; give angle 0.")
+        return InputSignals(names, excitation, {target: 0.0 for target in targets}, own)
+    right = excitation.right_track()
     if right is not None and not right_inputs:
         raise SymvehError(f"a right track of its own (right_seed) needs road contacts on the right track, like the "
                           f"four road inputs of a full car; model {model.name!r} is driven on {len(targets)} input(s) "
@@ -480,6 +496,9 @@ _KINDS = {
                       "profile_length": "m", "right_seed": ""}),
 }
 
+#: Samples from which an evenly spaced evaluation of a random road goes through FFTs (below, the direct sum is as quick).
+_FFT_MIN_SAMPLES = 64
+
 #: Sine components a random road may have (each sample sums all of them).
 MAX_COMPONENTS = 100_000
 
@@ -488,7 +507,29 @@ _POSITIVE = frozenset({"length", "wavelength", "speed", "profile_length", "n_min
 
 ROAD_SYNTAX = ("step:HEIGHT[,start=S][,speed=V] | ramp:RATE[,height=H][,start=S][,speed=V] | "
                "bump:height=H,length=L,speed=V[,start=S] | sine:amplitude=A,wavelength=L,speed=V[,start=S] | "
-               "iso:CLASS,speed=V[,seed=N][,right_seed=N][,start=S][,n_min=N][,n_max=N]")
+               "iso:CLASS,speed=V[,seed=N][,right_seed=N][,start=S][,n_min=N][,n_max=N] | "
+               "file:PROFILE.csv[,speed=V][,start=S] (header x [m] or t [s], then one column per track)")
+
+
+def _file_road(text: str, rest: str, unit: str) -> Excitation:
+    """``file:PATH[,speed=V][,start=S]``: a measured profile (:func:`symveh.analysis.road_table.read_road_csv`)."""
+    path, *options = rest.split(",")
+    if not path.strip():
+        raise SymvehError(f"road {text!r} names no file; write file:profile.csv[,speed=V].")
+    settings: dict[str, str] = {}
+    for item in options:
+        name, sep, value = item.partition("=")
+        name = name.strip()
+        if not sep or name not in ("speed", "start"):
+            raise SymvehError(f"road {text!r}: {item!r} is not speed=V or start=S; write file:profile.csv,speed=20.")
+        if name in settings:
+            raise SymvehError(f"road {text!r} gives {name} twice; give each setting once.")
+        settings[name] = value.strip()
+    speed = to_si(settings["speed"], "m/s", "speed") if "speed" in settings else None
+    start = to_si(settings.get("start", "0"), "s", "start")
+    if start < 0:
+        raise SymvehError(f"road {text!r}: start {settings['start']!r} is negative; give start >= 0.")
+    return read_road_csv(path.strip(), speed=speed, unit=unit, start=start)
 
 
 def parse_road(text: str, unit: str = "m") -> Excitation:
@@ -514,6 +555,8 @@ def parse_road(text: str, unit: str = "m") -> Excitation:
     """
     kind, _, rest = text.strip().partition(":")
     kind = kind.strip().lower()
+    if kind == "file":
+        return _file_road(text, rest, unit)
     if kind not in _KINDS:
         raise SymvehError(f"road {text!r} has an unknown kind {kind!r}; write one of {ROAD_SYNTAX}.")
     first, units = _KINDS[kind]

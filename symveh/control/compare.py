@@ -40,6 +40,7 @@ from symveh.control.sampled import simulate_sampled
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
+from symveh.units import value_to_si
 
 if TYPE_CHECKING:  # matplotlib is imported only to draw
     from matplotlib.figure import Figure
@@ -112,14 +113,15 @@ def compare(variants: Mapping[str, Variant], road: Excitation, t_end: float, dt:
         Name -> variant, in the order of the table.
     road : Excitation
         The road every variant drives over (its road contacts).
-    t_end, dt : float
-        Simulated time and sample step [s].
+    t_end, dt : float, str or pint.Quantity
+        Simulated time and sample step: s, or with a unit (``"2 s"``, ``"1 ms"``).
 
     Returns
     -------
     list of dict
         The rows; the actuator columns are None for a variant without an actuator.
     """
+    t_end, dt = value_to_si(t_end, "s", "t_end"), value_to_si(dt, "s", "dt")
     rows = []
     for name, v in variants.items():
         acc, travel, deflection, k_t, c_t = _roles(v.model)
@@ -174,7 +176,7 @@ def figure(rows: list[dict]) -> Figure:
         values = [row[k] / rows[0][k] if rows[0][k] else np.nan for k, _ in keys]
         ax.bar(np.arange(len(keys)) + i * width, values, width, label=row["variant"] if row["kind"] in row["variant"] else f"{row['variant']} ({row['kind']})")
     ax.set_xticks(np.arange(len(keys)) + width * (len(rows) - 1) / 2, [label for _, label in keys])
-    ax.set_ylabel(f"relative to {rows[0]['variant']}")
+    ax.set_ylabel(f"RMS relative to {rows[0]['variant']} [-]")
     ax.axhline(1.0, color="k", lw=0.5)
     ax.legend(fontsize=8)
     fig.tight_layout()
