@@ -15,14 +15,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
+from typing import TYPE_CHECKING
 
 import sympy as sp
-from sympy.physics.mechanics import LagrangesMethod, Point, ReferenceFrame
 
 from symveh.errors import SymvehError
 from symveh.model import Model, t
 from symveh.symbols import PlainSymbols
 from symveh.transfer_policy import tf_policy
+
+if TYPE_CHECKING:
+    from sympy.physics.mechanics import LagrangesMethod
 
 
 @dataclass(frozen=True)
@@ -107,6 +110,9 @@ def lagranges_method(model: Model, replace: dict | None = None) -> LagrangesMeth
     ``replace`` is applied to each force first (e.g. input rates written as
     dynamic symbols of their own, which sympy's linearizer needs).
     """
+    # Imported here, the one place derivation needs it: numeric work never pays its import (about a second).
+    from sympy.physics.mechanics import LagrangesMethod, Point, ReferenceFrame
+
     frame = ReferenceFrame("N")
     coords = [q.function for q in model.coordinates]
     forces = []
@@ -231,6 +237,23 @@ class Derivation:
     def first_order(self) -> FirstOrderEquations:
         """The internal states' first-order equations (common to both forms)."""
         return first_order_equations(self.model)
+
+    @cached_property
+    def plain_newton(self) -> sp.Matrix:
+        """The Newton residuals in plain symbols (:meth:`PlainSymbols.to_plain`), shared by linearization's steps."""
+        return self.newton.residuals.applyfunc(self.symbols.to_plain)
+
+    @cached_property
+    def plain_first_order(self) -> sp.Matrix:
+        """The internal states' residuals in plain symbols."""
+        return self.first_order.residuals.applyfunc(self.symbols.to_plain)
+
+    @cached_property
+    def plain_at_rest(self) -> sp.Matrix:
+        """The plain residuals with every rate, acceleration and input zero (:func:`symveh.linear.at_rest`)."""
+        sym = self.symbols
+        residual = self.plain_newton.col_join(self.plain_first_order) if sym.w else self.plain_newton
+        return residual.xreplace({s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.udd, *sym.wd)})
 
     @cached_property
     def lagrange(self) -> EquationsOfMotion:

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from symveh.errors import SymvehError
+from symveh.jacobian import JacobiansAt
 from symveh.model import Model
 
 
@@ -144,10 +145,6 @@ class ExtendedModel:
     Dd: sp.Matrix
 
 
-def _at(matrix: sp.Matrix, point: dict) -> sp.Matrix:
-    return matrix.xreplace(point).applyfunc(sp.expand) if point else matrix.applyfunc(sp.expand)
-
-
 def equilibrium_symbol(q: sp.Symbol) -> sp.Symbol:
     """The symbol for coordinate ``q`` at a numerically solved operating point (``z__eq``)."""
     return sp.Symbol(f"{q.name}__eq", real=True)
@@ -159,12 +156,7 @@ def at_rest(derivation) -> sp.Matrix:
     With internal states, their first-order equations at rest follow the
     coordinates' (unknowns ``q`` and ``w``, see :func:`rest_unknowns`).
     """
-    sym = derivation.symbols
-    residual = derivation.newton.residuals.applyfunc(sym.to_plain)
-    if sym.w:
-        residual = residual.col_join(derivation.first_order.residuals.applyfunc(sym.to_plain))
-    rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.udd, *sym.wd)}
-    return residual.xreplace(rest)
+    return derivation.plain_at_rest
 
 
 def rest_unknowns(derivation) -> tuple[sp.Symbol, ...]:
@@ -198,11 +190,15 @@ def static_equilibrium(derivation) -> dict:
     return solutions[0]
 
 
+def _column(entries) -> sp.Matrix:
+    return sp.Matrix(len(entries), 1, list(entries))
+
+
 def _is_numeric_point(point: dict) -> bool:
     return bool(point) and all(v == equilibrium_symbol(q) for q, v in point.items())
 
 
-def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
+def linearize(derivation, operating_point: dict | None = None, use_symengine: bool | None = None) -> LinearModel:
     """Linearize the Newton form about an operating point.
 
     Parameters
@@ -211,6 +207,9 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
         The derived model.
     operating_point : dict, optional
         Plain coordinate symbol -> value; default: the static equilibrium.
+    use_symengine : bool, optional
+        Take the Jacobians with symengine (default :data:`symveh.jacobian.USE_SYMENGINE`);
+        False for the sympy route.  Both give the same matrices.
 
     Returns
     -------
@@ -219,8 +218,8 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
     """
     model: Model = derivation.model
     sym = derivation.symbols
-    residual = derivation.newton.residuals.applyfunc(sym.to_plain)
-    if any(residual.has(x) for x in sym.udd):
+    residual = derivation.plain_newton
+    if residual.free_symbols & set(sym.udd):
         raise SymvehError(
             f"model {model.name!r} uses the second derivative of an input; "
             "only inputs and their first derivatives can be realized."
@@ -233,37 +232,28 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
     numeric_point = _is_numeric_point(point)
 
     # A Jacobian in some variables at the operating point needs only those variables
-    # free: every other variable is independent of them, so its value can go in first.
-    # That keeps the expressions being differentiated small (the nonlinear full car's
-    # dampers and contact laws collapse to one branch at rest).
-    def jacobian(expr: sp.Matrix, variables) -> sp.Matrix:
-        early = {v: 0 for v in rest if v not in set(variables)}
-        return _at(expr.xreplace(early).jacobian(list(variables)), op)
+    # free: every other variable is independent of them, so its value can go in first
+    # (symveh.jacobian; symengine differentiates where it is installed).
+    jacobian = JacobiansAt(residual, op, early=rest, use_symengine=use_symengine)
+    M = jacobian(sym.qdd)
+    C = jacobian(sym.qd)
+    K = jacobian(sym.q)
+    B0 = -jacobian(sym.u)
+    B1 = -jacobian(sym.ud)
 
-    still = residual.xreplace(rest)
-    M = jacobian(residual, sym.qdd)
-    C = jacobian(residual, sym.qd)
-    K = _at(still.jacobian(sym.q), point)
-    B0 = -jacobian(residual, sym.u) if sym.u else sp.zeros(len(sym.q), 0)
-    B1 = -jacobian(residual, sym.ud) if sym.u else sp.zeros(len(sym.q), 0)
-
-    dq = sp.Matrix([q - point.get(q, 0) for q in sym.q])
-    linear = M * sp.Matrix(sym.qdd) + C * sp.Matrix(sym.qd) + K * dq
-    if sym.u:
-        linear -= B0 * sp.Matrix(sym.u) + B1 * sp.Matrix(sym.ud)
-    blocks = _first_order_blocks(derivation, jacobian, point, rest)
+    dq = _column([q - point.get(q, 0) for q in sym.q])
+    dw = _column([w - point.get(w, 0) for w in sym.w])
+    blocks = _first_order_blocks(derivation, fo_jacobian := JacobiansAt(
+        derivation.plain_first_order, op, early=rest, use_symengine=use_symengine), jacobian)
+    # Exact when each equation is its linearization: the equations less their value at the point and
+    # the linear terms expand to zero (never at a numerically solved point).
+    exact = not numeric_point and jacobian.is_affine(
+        M * _column(sym.qdd) + C * _column(sym.qd) + K * dq + blocks["Kw"] * dw
+        - B0 * _column(sym.u) - B1 * _column(sym.ud))
     if sym.w:
-        dw = sp.Matrix([w - point.get(w, 0) for w in sym.w])
-        linear += blocks["Kw"] * dw
-    base = residual.xreplace(op)
-    exact = not numeric_point and all(sp.expand(e) == 0 for e in residual - linear - base)
-    if sym.w:
-        fo = derivation.first_order.residuals.applyfunc(sym.to_plain)
-        fo_linear = blocks["E"] * sp.Matrix(sym.wd) - blocks["Gq"] * dq - blocks["Gv"] * sp.Matrix(sym.qd)
-        fo_linear -= blocks["Gw"] * dw
-        if sym.u:
-            fo_linear -= blocks["Hu"] * sp.Matrix(sym.u) + blocks["Hd"] * sp.Matrix(sym.ud)
-        exact = exact and all(sp.expand(e) == 0 for e in fo - fo_linear - fo.xreplace(op))
+        exact = exact and fo_jacobian.is_affine(
+            blocks["E"] * _column(sym.wd) - blocks["Gq"] * dq - blocks["Gv"] * _column(sym.qd)
+            - blocks["Gw"] * dw - blocks["Hu"] * _column(sym.u) - blocks["Hd"] * _column(sym.ud))
         if blocks["E"].det() == 0:
             raise SymvehError(
                 f"the first-order equations of model {model.name!r} do not determine the states' rates "
@@ -271,45 +261,37 @@ def linearize(derivation, operating_point: dict | None = None) -> LinearModel:
             )
 
     outputs = sp.Matrix([sym.to_plain(y.expr) for y in model.outputs]) if model.outputs else sp.zeros(0, 1)
-    if outputs.shape[0] and any(outputs.has(x) for x in sym.udd):
+    if outputs.free_symbols & set(sym.udd):
         raise SymvehError(f"an output of model {model.name!r} uses the second derivative of an input; remove it.")
-    n_out, n_in = outputs.shape[0], len(sym.u)
-
-    def jac(vars_, cols):
-        return jacobian(outputs, vars_) if n_out and vars_ else sp.zeros(n_out, cols)
-
+    jac = JacobiansAt(outputs, op, early=rest, use_symengine=use_symengine)
     return LinearModel(
         M=M, C=C, K=K, B0=B0, B1=B1,
-        Cq=jac(sym.q, len(sym.q)), Cv=jac(sym.qd, len(sym.q)), Ca=jac(sym.qdd, len(sym.q)),
-        Du=jac(sym.u, n_in), Dd=jac(sym.ud, n_in),
-        Cw=jac(sym.w, len(sym.w)), Cwd=jac(sym.wd, len(sym.w)), **blocks,
+        Cq=jac(sym.q), Cv=jac(sym.qd), Ca=jac(sym.qdd), Du=jac(sym.u), Dd=jac(sym.ud),
+        Cw=jac(sym.w), Cwd=jac(sym.wd), **blocks,
         operating_point=point, exact=exact,
-        equilibrium_residual=at_rest(derivation).xreplace(point) if numeric_point and sym.w else
-        still.xreplace(point) if numeric_point else None,
+        equilibrium_residual=at_rest(derivation).xreplace(point) if numeric_point else None,
     )
 
 
-def _first_order_blocks(derivation, jacobian, point: dict, rest: dict) -> dict[str, sp.Matrix]:
+def _first_order_blocks(derivation, fo_jacobian: JacobiansAt, jacobian: JacobiansAt) -> dict[str, sp.Matrix]:
     """``Kw`` of the coordinates' equations and ``E, Gq, Gv, Gw, Hu, Hd`` of the states' (empty without states)."""
     sym = derivation.symbols
     n, m, nu = len(sym.q), len(sym.w), len(sym.u)
     if not m:
         return {"Kw": sp.zeros(n, 0), "E": sp.zeros(0, 0), "Gq": sp.zeros(0, n), "Gv": sp.zeros(0, n),
                 "Gw": sp.zeros(0, 0), "Hu": sp.zeros(0, nu), "Hd": sp.zeros(0, nu)}
-    residual = derivation.newton.residuals.applyfunc(sym.to_plain)
-    fo = derivation.first_order.residuals.applyfunc(sym.to_plain)
-    if any(fo.has(x) for x in sym.udd):
+    fo = derivation.plain_first_order
+    if fo.free_symbols & set(sym.udd):
         raise SymvehError(f"a first-order equation of model {derivation.model.name!r} uses the second derivative "
                           "of an input; only inputs and their first derivatives can be realized.")
-    still = fo.xreplace(rest)
     return {
-        "Kw": _at(residual.xreplace(rest).jacobian(sym.w), point),
-        "E": jacobian(fo, sym.wd),
-        "Gq": -_at(still.jacobian(sym.q), point),
-        "Gv": -jacobian(fo, sym.qd),
-        "Gw": -_at(still.jacobian(sym.w), point),
-        "Hu": -jacobian(fo, sym.u) if nu else sp.zeros(m, 0),
-        "Hd": -jacobian(fo, sym.ud) if nu else sp.zeros(m, 0),
+        "Kw": jacobian(sym.w),
+        "E": fo_jacobian(sym.wd),
+        "Gq": -fo_jacobian(sym.q),
+        "Gv": -fo_jacobian(sym.qd),
+        "Gw": -fo_jacobian(sym.w),
+        "Hu": -fo_jacobian(sym.u),
+        "Hd": -fo_jacobian(sym.ud),
     }
 
 
