@@ -111,6 +111,10 @@ class JacobiansAt:
         return all(sp.expand(e - y - b) == 0 for e, y, b in zip(self.exprs, linear, base))
 
 
+#: Marks, in a conversion's memo, that the result may not be in sympy's expanded form yet.
+_UNEXPANDED = object()
+
+
 class _Converted:
     """The expressions in symengine, with the point and the placeholders of the nodes that stay sympy.
 
@@ -132,6 +136,8 @@ class _Converted:
         self.inside: dict[object, tuple] = {}         # symengine expression -> the placeholders in it
         self.gradients: dict[tuple[object, se.Symbol], object] = {}
         self.rates: dict[tuple, object] = {}
+        self._conditions: dict[sp.Expr, list] = {}     # a Piecewise node -> its conditions at the point
+        self._at_nodes: dict[sp.Expr, sp.Expr] = {}    # a node -> the node at the point
         self.rows = [self.convert(e) for e in exprs]
         self.at.update({self.convert(s): self.convert(sp.sympify(v)) for s, v in point.items()})
 
@@ -166,10 +172,11 @@ class _Converted:
         self.held[out] = (node, free)
         if free & self.variables:
             self.values[out] = node
-            self.at[out] = self.convert(sp.expand(node.xreplace(self.point)))
+            # Its own nodes are expanded when they get their placeholders; symengine expands the rest.
+            self.at[out] = self.convert(self._node_at_point(node))
         else:
-            self.values[out] = sp.expand(node)
-            if isinstance(node, (sp.Function, sp.NumberSymbol)):  # an atom to sympy's expand: a stand-in will do
+            value = self.values[out] = sp.expand(node)
+            if isinstance(value, (sp.Function, sp.NumberSymbol)):  # an atom to sympy's expand: a stand-in will do
                 self.dummies[out] = sp.Dummy()
         return out
 
@@ -217,19 +224,31 @@ class _Converted:
         if key in self.rates:
             return self.rates[key]
         if isinstance(node, sp.Piecewise):
-            rate = sp.Piecewise(*[(self._at_point(self.derivative(self.convert(e), v, early)),
-                                   c.xreplace(self.point)) for e, c in node.args])
+            conditions = self._conditions.get(node)
+            if conditions is None:
+                conditions = self._conditions[node] = [c.xreplace(self.point) for _, c in node.args]
+            rate = sp.Piecewise(*[(self._at_point(self.derivative(self.convert(e), v, early)), c)
+                                  for (e, _), c in zip(node.args, conditions)])
         elif isinstance(node, sp.Function) and type(node)._eval_derivative is sp.Function._eval_derivative:
+            at = self._node_at_point(node)
             terms = []
             for i, arg in enumerate(node.args, 1):
                 da = self._at_point(self.derivative(self.convert(arg), v, early))
                 if da != 0:
-                    terms.append(node.fdiff(i).xreplace(self.point) * da)
+                    # fdiff at the point: of the node there when it is still the same function (cheaper)
+                    slope = at.fdiff(i) if type(at) is type(node) else node.fdiff(i).xreplace(self.point)
+                    terms.append(slope * da)
             rate = sp.Add(*terms)
         else:
             rate = node.xreplace(early).diff(v).xreplace(self.point)
-        out = self.rates[key] = None if rate == 0 else self.convert(sp.expand(rate))
+        out = self.rates[key] = None if rate == 0 else self.convert(rate)
         return out
+
+    def _node_at_point(self, node: sp.Expr) -> sp.Expr:
+        at = self._at_nodes.get(node)
+        if at is None:
+            at = self._at_nodes[node] = node.xreplace(self.point)
+        return at
 
     def row_is_affine(self, row: int, plain: sp.Expr, linear: sp.Expr) -> bool:
         """Whether ``plain`` (row ``row`` in sympy) less its value at the point and ``linear`` expands to zero.
@@ -255,13 +274,19 @@ class _Converted:
         """A symengine result at the point, in sympy and expanded as sympy's ``expand`` would.
 
         symengine expands first (fast); sympy's expand then finishes (the
-        power_exp hint, for one) on stand-ins for the nodes, which are
-        atoms to it and already expanded inside.
+        power_exp hint, function arguments) on stand-ins for the nodes, which
+        are atoms to it and already expanded inside, and only when the result
+        holds something it would change: a sum of products of symbols,
+        stand-ins, positive integer powers and functions of symbols is
+        already expanded.
         """
         expr = se.expand(expr.subs(self.at))
         if expr == 0:
             return sp.S.Zero
-        plain = sp.expand(self._to_sympy(expr, {}, stand_ins=True))
+        memo = {}
+        plain = self._to_sympy(expr, memo, stand_ins=True)
+        if memo.pop(_UNEXPANDED, False):
+            plain = sp.expand(plain)
         back = {d: self.values[o] for o, d in self.dummies.items()}
         return plain.xreplace(back) if plain.free_symbols & set(back) else plain
 
@@ -282,10 +307,15 @@ class _Converted:
             out = sp.Mul(*(self._to_sympy(a, memo, stand_ins) for a in expr.args))
         elif expr.is_Pow:
             base, exp = expr.args
+            if not (exp.is_Integer and (int(exp) > 0 or base.is_Symbol)):
+                memo[_UNEXPANDED] = True  # sympy's expand has work here (power_exp, a denominator's expansion)
             out = sp.Pow(self._to_sympy(base, memo, stand_ins), self._to_sympy(exp, memo, stand_ins))
         elif not expr.free_symbols:  # a constant symengine made (E from exp(1), say): its own conversion
             out = sp.sympify(expr)
         else:  # one of NATIVE: nothing else is ever sent to symengine
-            out = self.back_native[type(expr).__name__](self._to_sympy(expr.args[0], memo, stand_ins))
+            arg = expr.args[0]
+            if not arg.is_Symbol:
+                memo[_UNEXPANDED] = True  # sympy's deep expand goes into the argument (and log's)
+            out = self.back_native[type(expr).__name__](self._to_sympy(arg, memo, stand_ins))
         memo[expr] = out
         return out
