@@ -17,7 +17,6 @@ from pathlib import Path
 from typing import Any
 
 import sympy as sp
-from sympy.physics.mechanics import dynamicsymbols
 
 from symveh.errors import SymvehError
 from symveh.roles import (
@@ -31,8 +30,18 @@ from symveh.roles import (
     Tyre,
 )
 
-#: The time symbol shared by every model (sympy.physics.mechanics' own).
-t = dynamicsymbols._t
+#: The time symbol shared by every model (equal to sympy.physics.mechanics' ``dynamicsymbols._t``).
+t = sp.Symbol("t")
+
+
+def dynamicsymbols(name: str) -> sp.Expr:
+    """``name(t)``, equal to ``sympy.physics.mechanics.dynamicsymbols(name)``.
+
+    Written here so that loading a model (and every numeric command) does not
+    import ``sympy.physics.mechanics``, which costs about a second; derivation
+    imports it where it needs it.
+    """
+    return sp.Function(name)(t)
 
 #: Names the generated code and the Laplace/time variables use for themselves: a parameter,
 #: coordinate, input or state named like one would clash with the generated functions' own

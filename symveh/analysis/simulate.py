@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 from scipy.integrate import solve_ivp
+from threadpoolctl import threadpool_limits
 
 from symveh.analysis import budget
 from symveh.analysis.contacts import position_parameters
@@ -370,9 +371,22 @@ def simulate_linear(
     u = signals.value(t)
     A, B, C, D = load_generated(model).state_space(**values)
     C, D = C[..., idx, :], D[..., idx, :]
+    # Thousands of small expm and matrix products: extra BLAS threads only contend for them, and
+    # on a busy machine they made a 1,000-design batch 10x slower (benchmarks/bench_blas_threads.py).
+    with threadpool_limits(limits=1, user_api="blas"):
+        y = _discretize_and_run(signals, t, u, A, B, C, D, dt, hold)
+    _check_finite(y, t, model)
+    return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
+                        tuple(model.outputs[i].unit for i in idx), hold, signals.describe(),
+                        input_units=_input_units(model, signals))
+
+
+def _discretize_and_run(signals: InputSignals, t: np.ndarray, u: np.ndarray, A: np.ndarray, B: np.ndarray,
+                        C: np.ndarray, D: np.ndarray, dt: float, hold: str) -> np.ndarray:
+    """The outputs of :func:`simulate_linear` for the hold ``hold``, every design at once."""
     if hold == "zoh":
         Ad, Bd = zoh_discretize(A, B, dt)
-        with np.errstate(over="ignore", invalid="ignore"):  # an unstable run is refused below
+        with np.errstate(over="ignore", invalid="ignore"):  # an unstable run is refused by the caller
             y = zoh_recurrence(Ad, Bd, C, D, u)
     else:
         # Steps by ZOH (exact for them), the continuous rest by FOH: one recurrence on
@@ -385,10 +399,7 @@ def simulate_linear(
         Dd = np.concatenate([D, np.zeros_like(D), D], axis=-1)
         with np.errstate(over="ignore", invalid="ignore"):
             y = zoh_recurrence(Ad, Bd, C, Dd, np.hstack([rest, ahead, steps]))
-    _check_finite(y, t, model)
-    return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
-                        tuple(model.outputs[i].unit for i in idx), hold, signals.describe(),
-                        input_units=_input_units(model, signals))
+    return y
 
 
 def _check_finite(y: np.ndarray, t: np.ndarray, model: Model) -> None:

@@ -18,10 +18,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import sympy as sp
-from sympy.physics.mechanics import dynamicsymbols
 
 from symveh.errors import SymvehError
-from symveh.model import FirstOrderEquation, Param, Signal, t
+from symveh.model import FirstOrderEquation, Param, Signal, dynamicsymbols, t
 
 #: PID terms and the name of the gain of each.
 PID_GAINS = {"P": "Kp", "I": "Ki", "D": "Kd"}
