@@ -28,9 +28,9 @@ from __future__ import annotations
 import argparse
 import contextlib
 import multiprocessing
-import time
 
 import numpy as np
+from bench_pipeline import best_of
 from threadpoolctl import threadpool_info, threadpool_limits
 
 from symveh import load_model
@@ -48,15 +48,6 @@ def run(model, designs: int, t_end: float, hold: str) -> np.ndarray:
     c_s = np.linspace(500.0, 5000.0, designs)
     return simulate.simulate_linear(model, Bump(height=0.05, length=0.5, speed=10.0), t_end=t_end, dt=1e-3,
                                     params={"c_s": c_s}, outputs=["z"], hold=hold).outputs
-
-
-def timed(fn, repeat: int) -> float:
-    best = float("inf")
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return best
 
 
 def main() -> None:
@@ -90,8 +81,8 @@ def main() -> None:
     for p in load:
         p.start()
     try:
-        pinned_s = timed(pinned, args.repeat)
-        unpinned_s = timed(unpinned, args.repeat)
+        pinned_s = best_of(pinned, args.repeat)
+        unpinned_s = best_of(unpinned, args.repeat)
     finally:
         stop.set()
         for p in load:
