@@ -177,7 +177,7 @@ def static_equilibrium(derivation) -> dict:
     at_rest_eqs = at_rest(derivation)
     unknowns = rest_unknowns(derivation)
     origin = {q: 0 for q in unknowns}
-    if all(sp.simplify(e.xreplace(origin)) == 0 for e in at_rest_eqs):
+    if all(_vanishes(e.xreplace(origin)) for e in at_rest_eqs):
         return origin
     if not all(e.is_polynomial(*unknowns) and sp.Poly(e, *unknowns).total_degree() <= 1 for e in at_rest_eqs):
         return {q: equilibrium_symbol(q) for q in unknowns}
@@ -188,6 +188,25 @@ def static_equilibrium(derivation) -> dict:
             "measure its coordinates from equilibrium or give an operating point."
         )
     return solutions[0]
+
+
+def _vanishes(expr: sp.Expr) -> bool:
+    """True when ``expr`` is identically zero: ``simplify`` decides, unless one value already shows it is not.
+
+    The value is taken at distinct positive rationals (valid for real, positive
+    and nonnegative symbols) to 50 digits; a nonzero there proves the
+    expression nonzero and saves simplify (0.1 s on the nonlinear full car).
+    """
+    if expr == 0:
+        return True
+    free = sorted(expr.free_symbols, key=str)
+    generic = all(s.is_negative is not True and s.is_nonpositive is not True and s.is_integer is None
+                  and s.is_zero is not True for s in free)
+    if generic:
+        value = expr.xreplace({s: sp.Rational(7 + 3 * k, 5 + k) for k, s in enumerate(free)}).evalf(50)
+        if value.is_Number and value.is_finite and abs(value) > 1e-20:
+            return False
+    return sp.simplify(expr) == 0
 
 
 def _column(entries) -> sp.Matrix:
