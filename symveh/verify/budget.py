@@ -110,6 +110,8 @@ def _child(fn: Callable[[], Any], write_fd: int, seconds: float, memory: int, pa
             message = ("error", str(exc))
         except (MemoryError, RecursionError):
             message = ("memory", None)
+        except SystemError as exc:  # C code that ran out of memory and could not even raise MemoryError
+            message = ("memory", None) if "without setting an exception" in str(exc) else ("raise", exc)
         except BaseException as exc:  # sent back and raised in the caller
             message = ("raise", exc)
         try:
