@@ -30,7 +30,8 @@ Usage
     python benchmarks/bench_linearize.py [--repeat 3] [--all]
 
 Ratios are ``anchor / symveh`` (above 1: symveh faster than the anchor) and
-``sympy route / symveh``.  No test asserts on them.
+``sympy route / symveh``, of wall time and of CPU (process) time: on a shared
+machine the CPU figures are the steadier.  No test asserts on them.
 """
 
 from __future__ import annotations
@@ -57,23 +58,38 @@ def fresh(model: Model) -> Derivation:
     return d
 
 
-def time_linearize(model: Model, use_symengine: bool) -> tuple[float, LinearModel]:
+Times = tuple[float, float]  # wall and CPU (process) seconds
+
+
+def clocks() -> Times:
+    return time.perf_counter(), time.process_time()
+
+
+def since(start: Times) -> Times:
+    return tuple(now - then for now, then in zip(clocks(), start))
+
+
+def best(runs: list[Times]) -> Times:
+    return min(r[0] for r in runs), min(r[1] for r in runs)
+
+
+def time_linearize(model: Model, use_symengine: bool) -> tuple[Times, LinearModel]:
     d = fresh(model)
-    start = time.perf_counter()
+    start = clocks()
     lin = linearize(d, use_symengine=use_symengine)
-    return time.perf_counter() - start, lin
+    return since(start), lin
 
 
-def time_anchor(model: Model) -> float:
+def time_anchor(model: Model) -> Times:
     d = fresh(model)
     residual = d.plain_newton
     sym = d.symbols
     variables = [*sym.q, *sym.qd, *sym.qdd, *sym.u, *sym.ud]
     rest = {se.sympify(s): 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud)}
-    start = time.perf_counter()
+    start = clocks()
     J = se.Matrix(list(residual)).jacobian(se.Matrix([se.sympify(v) for v in variables]))
     J.subs(rest)
-    return time.perf_counter() - start
+    return since(start)
 
 
 def same(a: LinearModel, b: LinearModel) -> bool:
@@ -96,26 +112,27 @@ def main() -> None:
     _, fast = time_linearize(model, True)
     _, slow = time_linearize(model, False)
     assert same(fast, slow), "the symengine and sympy routes differ"
-    symveh_s = min(time_linearize(model, True)[0] for _ in range(args.repeat))
-    anchor_s = min(time_anchor(model) for _ in range(args.repeat))
-    sympy_s = min(time_linearize(model, False)[0] for _ in range(args.repeat))
-    print("full_car_nl linearization at its static equilibrium, best of", args.repeat)
-    print(f"  symveh (symengine Jacobians)      {symveh_s:8.3f} s")
-    print(f"  anchor: symengine Jacobian         {anchor_s:8.3f} s   ratio anchor/symveh {anchor_s / symveh_s:6.2f}")
-    print(f"  old sympy route                    {sympy_s:8.3f} s   ratio sympy/symveh  {sympy_s / symveh_s:6.2f}")
+    symveh_s = best([time_linearize(model, True)[0] for _ in range(args.repeat)])
+    anchor_s = best([time_anchor(model) for _ in range(args.repeat)])
+    sympy_s = best([time_linearize(model, False)[0] for _ in range(args.repeat)])
+    print(f"full_car_nl linearization at its static equilibrium, best of {args.repeat} (wall s, CPU s)")
+    print(f"  symveh (symengine Jacobians)   {symveh_s[0]:7.3f} {symveh_s[1]:7.3f}")
+    for label, t in (("anchor: symengine Jacobian", anchor_s), ("old sympy route", sympy_s)):
+        print(f"  {label:30s} {t[0]:7.3f} {t[1]:7.3f}   ratio {label.split()[0].rstrip(':')}/symveh "
+              f"wall {t[0] / symveh_s[0]:5.2f}, CPU {t[1] / symveh_s[1]:5.2f}")
 
     if args.all:
-        print("\nNewton form + linearization of every built-in model (fresh caches each time)")
+        print("\nNewton form + linearization of every built-in model (fresh caches each time; CPU s)")
         totals = [0.0, 0.0]
         for name in builtin_names():
             m = load_model(name)
             row = []
             for use in (True, False):
                 sp.core.cache.clear_cache()
-                start = time.perf_counter()
+                start = time.process_time()
                 d = Derivation(m)
                 linearize(d, use_symengine=use)
-                row.append(time.perf_counter() - start)
+                row.append(time.process_time() - start)
             totals = [t + r for t, r in zip(totals, row)]
             print(f"  {name:26s} symengine {row[0]:7.3f} s   sympy {row[1]:7.3f} s")
         print(f"  {'total':26s} symengine {totals[0]:7.3f} s   sympy {totals[1]:7.3f} s   "
