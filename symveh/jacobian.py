@@ -13,7 +13,10 @@ the sympy route's result exactly:
 * everything else (``Piecewise``, model laws such as
   :class:`symveh.laws.OneSidedPower`, ``Abs``, floats, ``pi``) stays sympy: it
   enters symengine as a placeholder symbol ``o``, and the chain rule adds
-  ``dE/do * do/dv`` where sympy itself differentiates the (small) node ``o``;
+  ``dE/do * do/dv`` with ``do/dv`` by sympy's own rule for that node
+  (``Piecewise`` branch by branch, a function by ``fdiff`` and the chain rule,
+  their branches and arguments again in symengine; any other node by sympy's
+  ``diff``);
 * the point is substituted, placeholders are given back their sympy values,
   and every entry is expanded in sympy, as the sympy route does.
 
@@ -48,6 +51,7 @@ def symengine_available() -> bool:
             return False
         se = symengine
     return True
+
 
 #: sympy functions sent to symengine, whose derivatives of them equal sympy's after ``expand``.
 NATIVE = ("sin", "cos", "tan", "exp", "log", "sinh", "cosh", "tanh", "asin", "acos", "atan")
