@@ -1,8 +1,11 @@
 """Writing and checking generated modules (loading them is :mod:`symveh.numeric.loader`).
 
 A generated file starts with a header recording the model file's SHA-256, the
-sympy and symveh versions, and the SHA-256 of the body below the header; the
-body hash is what tells a hand edit from a stale file.  Files are written to a
+sympy and symveh versions that wrote it, and the SHA-256 of the body below the
+header; the body hash is what tells a hand edit from a stale file.  A file is
+in sync by its content: its model hash matches the model file and its body is
+what the installed sympy and symveh write now, whichever versions its header
+names (sympy 1.12 to 1.14 write the same bodies).  Files are written to a
 temporary file in the same folder and renamed over the target, so a failure
 never leaves a half-written module.  Nothing is ever written into an installed
 package (its generated/ is what the wheel shipped).
@@ -10,6 +13,7 @@ package (its generated/ is what the wheel shipped).
 
 from __future__ import annotations
 
+import difflib
 import errno
 import hashlib
 import os
@@ -30,6 +34,8 @@ from symveh.version import __version__
 PACKAGE_DIR = Path(__file__).resolve().parent.parent
 
 HEADER_PREFIX = "# symveh-generated"
+#: Lines of the header; the body follows.
+_HEADER_LINES = 5
 
 
 def _sha(text: str) -> str:
@@ -55,7 +61,7 @@ def read_header(text: str) -> dict[str, str]:
     lines = text.splitlines()
     if not lines or not lines[0].startswith(HEADER_PREFIX):
         return fields
-    for line in lines[1:5]:
+    for line in lines[1:_HEADER_LINES]:
         if line.startswith("# ") and ": " in line:
             key, value = line[2:].split(": ", 1)
             fields[key] = value
@@ -63,7 +69,7 @@ def read_header(text: str) -> dict[str, str]:
 
 
 def _body(text: str) -> str:
-    return "".join(text.splitlines(keepends=True)[5:])
+    return "".join(text.splitlines(keepends=True)[_HEADER_LINES:])
 
 
 def _hand_edited(text: str) -> bool:
@@ -74,18 +80,38 @@ def _hand_edited(text: str) -> bool:
 def header_problem(model: Model, text: str) -> str | None:
     """Why a generated file's header says it is not ``model``'s current code, or None when it is.
 
-    Only the header is read (no rendering): a hand edit, a changed model
-    file or another sympy version.  A change of the code generator itself
-    shows only by rendering (:func:`check_generated`).
+    Only the header is read (no rendering): a hand edit or a changed model
+    file.  Other sympy or symveh versions are no problem by themselves (see
+    :func:`version_difference`); whether they write other code shows only by
+    rendering (:func:`check_generated`).
     """
     if _hand_edited(text):
         return "it was edited by hand"
-    header = read_header(text)
-    if header.get("model-sha256") != model.source_hash:
+    if read_header(text).get("model-sha256") != model.source_hash:
         return f"{model.name}.py changed since it was generated"
-    if header.get("sympy-version") != sympy.__version__:
-        return f"it was generated with sympy {header.get('sympy-version')}, this is {sympy.__version__}"
     return None
+
+
+def installed_versions() -> str:
+    """``"sympy X, symveh Y"``: the versions that would write generated code here."""
+    return f"sympy {sympy.__version__}, symveh {__version__}"
+
+
+def version_difference(text: str) -> str | None:
+    """``"sympy X, symveh Y"`` of a generated file's header when they are not the installed ones, else None."""
+    header = read_header(text)
+    written = f"sympy {header.get('sympy-version')}, symveh {header.get('symveh-version')}"
+    return None if written == installed_versions() else written
+
+
+def _first_difference(old: str, new: str) -> str:
+    """Where two bodies differ: the first differing line (counted in the file) and how many lines change."""
+    old_lines, new_lines = old.splitlines(), new.splitlines()
+    changed = [op for op in difflib.SequenceMatcher(None, old_lines, new_lines, autojunk=False).get_opcodes()
+               if op[0] != "equal"]
+    first = changed[0][1] + 1 + _HEADER_LINES
+    count = sum(max(i2 - i1, j2 - j1) for _, i1, i2, j1, j2 in changed)
+    return f"{count} line{'s' * (count != 1)} differ, the first at line {first}"
 
 
 def installed(path: Path) -> bool:
@@ -195,13 +221,21 @@ def generate(model: Model, root: Path | None = None, out_dir: Path | None = None
     remove_leftovers(path.parent, path.name)
     if path.is_dir():
         raise SymvehError(f"cannot write {path}: it is a folder; remove it and run symveh generate again.")
-    if _current_text(path) != text:  # an unreadable (non-UTF-8) file is simply replaced
+    current = _current_text(path)  # an unreadable (non-UTF-8) file is simply replaced
+    # A file in sync keeps its header (the versions that wrote it): another sympy that writes
+    # the same code is no reason to rewrite it.
+    if current is None or not _same_code(model, current, text):
         try:
             atomic_write(path, text)
         except OSError as exc:
             raise SymvehError(f"cannot write {path} ({exc.strerror}); make {path.parent} writable "
                               "or give --root a project you can write to.") from None
     return path
+
+
+def _same_code(model: Model, text: str, rendered: str) -> bool:
+    """True when generated ``text`` is ``rendered`` up to the versions in its header (see the module docstring)."""
+    return header_problem(model, text) is None and _body(text) == _body(rendered)
 
 
 def _current_text(path: Path) -> str | None:
@@ -299,9 +333,17 @@ def check_generated(model: Model, root: Path | None = None) -> CheckResult:
     actual = read_generated(path)
     if _hand_edited(actual):
         return CheckResult(model.name, path, "hand-edited", f"{path} was edited by hand; run symveh generate {model.name}.")
-    if actual == render_file(model):
-        return CheckResult(model.name, path, "ok", f"{path} is up to date.")
-    why = header_problem(model, actual) or "the code generator changed since it was generated"
+    why = header_problem(model, actual)
+    if why is not None:  # the model file changed: stale without rendering
+        return CheckResult(model.name, path, "stale", f"{path} is stale ({why}); run symveh generate {model.name}.")
+    rendered = render_file(model)
+    written = version_difference(actual)
+    if _same_code(model, actual, rendered):
+        same = f" (written with {written}; {installed_versions()} writes the same code)" if written else ""
+        return CheckResult(model.name, path, "ok", f"{path} is up to date{same}.")
+    by = f"{installed_versions()} write" if written else "the code generator now writes"
+    origin = f" than {written} wrote" if written else ""
+    why = f"{by} other code{origin}: {_first_difference(_body(actual), _body(rendered))}"
     return CheckResult(model.name, path, "stale", f"{path} is stale ({why}); run symveh generate {model.name}.")
 
 

@@ -216,9 +216,12 @@ def smooth_max(x: sp.Expr, y: sp.Expr) -> sp.Expr:
 
 def fiala_force_explicit(alpha: sp.Expr, load: sp.Expr, calpha: sp.Expr, umax: sp.Expr, umin: sp.Expr) -> sp.Expr:
     """The Fiala lateral force ``-U F_z G(z)`` written out (see the module docstring)."""
+    return _fiala_on_floored_load(alpha, smooth_max(load, LOAD_FLOOR), calpha, umax, umin)
+
+
+def _fiala_on_floored_load(alpha: sp.Expr, fz: sp.Expr, calpha: sp.Expr, umax: sp.Expr, umin: sp.Expr) -> sp.Expr:
     s = sp.tan(alpha)
     u = umax - (umax - umin) * smooth_min(sp.Abs(s), 1)
-    fz = smooth_max(load, LOAD_FLOOR)
     return -u * fz * FialaShape(calpha * s / (3 * u * fz))
 
 
@@ -292,8 +295,17 @@ class FialaForceDerivative(_Explicit):
         """The derivative written out."""
         k, *args = self.args
         dummies = sp.symbols("x1:6", real=True)
-        form = sp.diff(fiala_force_explicit(*dummies), dummies[int(k) - 1])
-        return form.xreplace(dict(zip(dummies, args)))
+        floored = sp.Symbol("F_floor", positive=True)
+        # Differentiated on the floored load as a plain symbol, so F * F**-2 cancels before the
+        # floor is put in: sympy before 1.13 rewrites (x/2 + y/2 + c)**-2 as 4/(x + y + 2c)**2 and
+        # would print another (equal) expression, so generated code would depend on sympy's version.
+        on_floored = _fiala_on_floored_load(dummies[0], floored, *dummies[2:])
+        floor = smooth_max(dummies[1], LOAD_FLOOR)
+        if int(k) == 2:
+            form = sp.diff(on_floored, floored) * sp.diff(floor, dummies[1])
+        else:
+            form = sp.diff(on_floored, dummies[int(k) - 1])
+        return form.xreplace({floored: floor}).xreplace(dict(zip(dummies, args)))
 
     def fdiff(self, argindex: int = 1):  # noqa: D102 - sympy's derivative hook
         if argindex == 1:

@@ -1,8 +1,10 @@
 """The one way numbers reach callers: a model's generated module, from its file or built in memory.
 
-A file in sync with the model (its header matches the model file, this sympy
-version and its own body, and it has every member of
-:class:`~symveh.numeric.protocol.GeneratedModule`) is imported.  Otherwise the
+A file whose header matches the model file and its own body, and that has
+every member of :class:`~symveh.numeric.protocol.GeneratedModule`, is imported,
+whichever sympy and symveh versions wrote it (rendering to compare would cost
+what the file saves; ``symveh generate --check`` compares); stderr says once
+per process when those versions are not the installed ones.  Otherwise the
 module is built in memory from the model as it is now, and stderr says once
 per process which file is out of date and the command that regenerates it.
 Nothing here writes a file: that is ``symveh generate``.
@@ -15,13 +17,22 @@ import sys
 import types
 from pathlib import Path
 
-from symveh.codegen.files import generated_path, header_problem, installed, read_generated, render_file
+from symveh.codegen.files import (
+    generated_path,
+    header_problem,
+    installed,
+    installed_versions,
+    read_generated,
+    render_file,
+    version_difference,
+)
 from symveh.model import Model
 from symveh.numeric.forms import warn_if_unchecked
 from symveh.numeric.protocol import GeneratedModule, members
 
 _CACHE: dict[tuple[str, str, Path | None], GeneratedModule] = {}
 _NOTED: set[Path] = set()
+_VERSIONS_NOTED: list[str] = []
 
 
 def _import_file(model: Model, path: Path) -> types.ModuleType:
@@ -63,6 +74,15 @@ def _note(model: Model, path: Path, why: str) -> None:
     print(f"symveh: note: {path} is out of date ({why}); using code built in memory ({fix}).", file=sys.stderr)
 
 
+def _note_versions(path: Path, written: str) -> None:
+    if _VERSIONS_NOTED:
+        return
+    _VERSIONS_NOTED.append(written)
+    # Once per process, not per file: every shipped module of a wheel names the same versions.
+    print(f"symveh: note: using {path}, written with {written} (this is {installed_versions()}), as its model "
+          "hash matches; `symveh generate --check` says whether this version writes other code.", file=sys.stderr)
+
+
 def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
     """The generated module of ``model``: from its file when in sync, else built in memory.
 
@@ -80,10 +100,11 @@ def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
 
     Notes
     -----
-    A stale file (the model file changed, another sympy version, a hand
-    edit, or a file lacking members an older generator did not write) is not
-    used: a note on stderr, once per file and process, names the command that
-    fixes it.  A missing file is built in memory silently (a model file
+    A stale file (the model file changed, a hand edit, or a file lacking
+    members an older generator did not write) is not used: a note on stderr,
+    once per file and process, names the command that fixes it.  A file
+    written by other sympy or symveh versions is used when its model hash
+    matches (one note per process names the versions).  A missing file is built in memory silently (a model file
     loaded from anywhere works without ``symveh generate``).  A model whose
     Newton and Lagrange forms were not shown to agree gives an
     :class:`~symveh.numeric.forms.UncheckedFormsWarning` (which Python's
@@ -97,7 +118,8 @@ def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
     path = generated_path(model, root)
     module = None
     if path.exists():
-        why = header_problem(model, read_generated(path))
+        text = read_generated(path)
+        why = header_problem(model, text)
         if why is None:
             module = _import_file(model, path)
             if not isinstance(module, GeneratedModule):
@@ -105,6 +127,8 @@ def load_generated(model: Model, root: Path | None = None) -> GeneratedModule:
                 why, module = f"it lacks {', '.join(lacking)}, written by an older code generator", None
         if why is not None:
             _note(model, path, why)
+        elif (written := version_difference(text)) is not None:
+            _note_versions(path, written)
     if module is None:
         module = _build(model)
     warn_if_unchecked(module)
