@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 from conftest import ROOT
 
-from symveh import load_model
+from symveh import load_model, numeric
 from symveh.codegen.export_c import plan, render_c
 from symveh.codegen.export_julia import module_name, render_julia
+from symveh.codegen.export_matlab import render_matlab
 from symveh.codegen.export_octave import render_octave_files
 from symveh.derivation import derive
 from symveh.numeric.loader import load_generated
@@ -212,3 +213,70 @@ def test_cli_prints_and_writes(cli, tmp_path):
     assert status == 0 and (tmp_path / "smd_tf_coefficients.m").is_file()
     status, _, err = cli("export", "smd", "--lang", "fortran")
     assert status == 2 and "invalid choice" in err
+
+
+# ----------------------------------------------------------------------------- MATLAB script and .mat file
+
+
+def _cells(column) -> list[str]:
+    """A cell array of char as loadmat gives it (an object column of 1-element arrays) as strings."""
+    return [str(c[0]) for c in column.reshape(-1)]
+
+
+def test_mat_export_round_trips_through_loadmat(cli, tmp_path):
+    import scipy.io
+
+    model = load_model("quarter_car", ROOT)
+    status, _, err = cli("export", "quarter_car", "--lang", "mat", "--output", str(tmp_path))
+    assert status == 0, err
+    data = scipy.io.loadmat(tmp_path / "quarter_car.mat")
+    sys = numeric.state_space(model)  # python-control's StateSpace at the defaults
+    assert_agree({k: data[k] for k in "ABCD"}, {"A": sys.A, "B": sys.B, "C": sys.C, "D": sys.D})
+    want = expected("quarter_car")[1]
+    assert_agree({"den": data["den"].reshape(-1), "num": data["num"]}, {"den": want["den"], "num": want["num"]})
+    assert [_cells(data[k]) for k in ("StateName", "InputName", "OutputName")] == \
+        [sys.state_labels, sys.input_labels, sys.output_labels]
+    assert _cells(data["OutputUnit"]) == [y.unit for y in model.outputs]
+    assert _cells(data["StateUnit"]) == ["m", "m", "m/s", "m/s"]
+    assert {k: float(data["parameters"][k][0, 0][0, 0]) for k in model.defaults} == model.defaults
+    assert str(data["parameter_units"]["k_s"][0, 0][0]) == "N/m"
+
+
+def test_mat_export_needs_a_folder(cli):
+    status, out, err = cli("export", "smd", "--lang", "mat")
+    assert status == 2 and out == "" and err.count("\n") == 1 and "--output DIR" in err
+
+
+def _octave_has_control() -> bool:
+    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", "pkg load control"],
+                          capture_output=True, text=True, timeout=120)
+    return proc.returncode == 0
+
+
+@pytest.mark.skipif(OCTAVE is None, reason="Octave (octave-cli) is not installed: apt-get install octave octave-control")
+def test_matlab_script_builds_named_ss_and_tf_under_octave(tmp_path):
+    if not _octave_has_control():
+        pytest.skip("Octave's control package is not installed: apt-get install octave-control")
+    name = "half_car_4dof"  # two inputs: the MIMO tf
+    model, want = expected(name)
+    files = render_matlab(model)
+    for file, text in files.items():
+        (tmp_path / file).write_text(text)
+    w = 7.0
+    script = (f"{name}_model; printf('%s\\n', strjoin(sys.stname', ',')); printf('%s\\n', strjoin(sys.inname', ',')); "
+              "printf('%s\\n', strjoin(sys.outname', ',')); "
+              "printf('%.17g ', A.'); printf('\\n'); "
+              f"H = squeeze(freqresp(G, {w})); printf('%.17g ', real(H.')); printf('\\n'); printf('%.17g ', imag(H.'));")
+    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", script], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    states, inputs, outputs, a, re_h, im_h = proc.stdout.strip().splitlines()
+    sys = numeric.state_space(model)
+    assert (states.split(","), inputs.split(","), outputs.split(",")) == \
+        (sys.state_labels, sys.input_labels, sys.output_labels)
+    assert np.allclose(np.array(a.split(), dtype=float).reshape(want["A"].shape), want["A"], rtol=RTOL, atol=0)
+    # G, from the exact Cramer coefficients, against C (sI - A)^-1 B + D at one frequency.
+    A, B, C, D = (want[k] for k in "ABCD")
+    ref = C @ np.linalg.solve(1j * w * np.eye(len(A)) - A, B) + D
+    got = (np.array(re_h.split(), dtype=float) + 1j * np.array(im_h.split(), dtype=float)).reshape(ref.shape)
+    assert np.allclose(got, ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())

@@ -1,4 +1,4 @@
-"""``symveh export MODEL --lang octave|c|julia``: state space and transfer functions for other tools."""
+"""``symveh export MODEL --lang octave|c|julia|matlab|mat``: state space and transfer functions for other tools."""
 
 from __future__ import annotations
 
@@ -8,26 +8,34 @@ from pathlib import Path
 
 from symveh.cli.support import Parents, load_model_arg
 
-LANGUAGES = ("octave", "c", "julia")
+LANGUAGES = ("octave", "c", "julia", "matlab", "mat")
+#: Languages whose export is a binary file, written only with --output.
+BINARY = ("mat",)
 
 
-def render(model, lang: str) -> dict[str, str]:
+def render(model, lang: str) -> dict[str, str | bytes]:
     """File name -> text of the export of ``model`` in ``lang``.
 
     Raises
     ------
     SymvehError
-        For a model linearized at a numerically solved equilibrium: its
-        matrices are functions of that point, which the exported code would
-        have to solve for (only the generated numpy module does).
+        For a model linearized at a numerically solved equilibrium, in every
+        language but ``mat``: its matrices are functions of that point, which
+        the exported code would have to solve for (only the generated numpy
+        module does; the .mat file holds its numbers at the defaults).
     """
     from symveh.derivation import derive
     from symveh.errors import SymvehError
 
+    if lang == "mat":
+        from symveh.codegen.export_matlab import render_mat
+
+        return render_mat(model)
     if derive(model).linear.numeric_equilibrium:
         raise SymvehError(
             f"model {model.name!r} is linearized at a numerically solved equilibrium, which exports do not "
-            f"solve; use its generated numpy module (static_equilibrium, state_space) instead."
+            f"solve; export --lang mat (its numbers at the defaults) or use its generated numpy module "
+            "(static_equilibrium, state_space) instead."
         )
     if lang == "c":
         from symveh.codegen.export_c import render_c
@@ -37,6 +45,10 @@ def render(model, lang: str) -> dict[str, str]:
         from symveh.codegen.export_julia import render_julia
 
         return {f"{model.name}.jl": render_julia(model)}
+    if lang == "matlab":
+        from symveh.codegen.export_matlab import render_matlab
+
+        return render_matlab(model)
     from symveh.codegen.export_octave import render_octave_files
 
     return render_octave_files(model)
@@ -53,6 +65,8 @@ def cmd_export(args: argparse.Namespace) -> int:
             raise SymvehError("--output is empty; give a folder to write the export into.")
         if folder.exists() and not folder.is_dir():
             raise SymvehError(f"--output {args.output} is a file, not a folder; give a folder to write into.")
+    elif args.lang in BINARY:
+        raise SymvehError(f"--lang {args.lang} writes a binary file; give --output DIR, the folder to write it into.")
     files = render(load_model_arg(args), args.lang)
     if not args.output:
         for name, text in files.items():
@@ -72,7 +86,8 @@ def cmd_export(args: argparse.Namespace) -> int:
 def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     """Add the ``export`` subcommand."""
     p = sub.add_parser("export", parents=[parents.common, parents.numeric],
-                       help="state-space and transfer-function functions in Octave/MATLAB, C or Julia")
+                       help="state space and transfer functions for Octave/MATLAB, C or Julia; a MATLAB script "
+                            "with named ss/tf objects; a .mat file")
     p.add_argument("model", help="built-in model name or path to a model file")
     p.add_argument("--lang", choices=LANGUAGES, required=True)
     p.add_argument("--output", "-o", metavar="DIR", help="folder to write the file(s) into (default: print)")

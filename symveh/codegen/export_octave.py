@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from sympy.printing.octave import OctaveCodePrinter
 
-from symveh.codegen.export_c import ExportPlan, one_based_index, plan
+from symveh.codegen.export_c import ExportArray, ExportPlan, one_based_index, plan
 from symveh.derivation import derive
 from symveh.model import Model
 
@@ -23,6 +23,16 @@ from symveh.model import Model
 def _zeros(shape: tuple[int, ...]) -> str:
     dims = list(shape) if len(shape) > 1 else [1, shape[0]]
     return f"zeros({', '.join(str(n) for n in dims)})"
+
+
+def array_lines(array: ExportArray, printer: OctaveCodePrinter) -> list[str]:
+    """Octave/MATLAB statements filling ``array``: ``zeros`` and its nonzero entries, 1-based."""
+    lines = [f"{array.name} = {_zeros(array.shape)};"]
+    for k, e in enumerate(array.entries):
+        if e != 0:
+            sub = one_based_index(k, array.shape) if len(array.shape) > 1 else f"1, {k + 1}"
+            lines.append(f"{array.name}({sub}) = {printer.doprint(e)};")
+    return lines
 
 
 def render_octave_files(model: Model) -> dict[str, str]:
@@ -44,11 +54,7 @@ def render_octave_files(model: Model) -> dict[str, str]:
         lines += [f"  % {fn.summary}."] + [f"  % {line}".rstrip() for line in p.header_lines()]
         lines += [f"  {lhs} = {printer.doprint(rhs)};" for lhs, rhs in fn.temporaries]
         for o in fn.outputs:
-            lines.append(f"  {o.name} = {_zeros(o.shape)};")
-            for k, e in enumerate(o.entries):
-                if e != 0:
-                    sub = one_based_index(k, o.shape) if len(o.shape) > 1 else f"1, {k + 1}"
-                    lines.append(f"  {o.name}({sub}) = {printer.doprint(e)};")
+            lines += [f"  {line}" for line in array_lines(o, printer)]
         lines.append("end")
         files[f"{name}.m"] = "\n".join(lines) + "\n"
     return files
