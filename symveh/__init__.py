@@ -16,13 +16,40 @@ The main entry points:
 - :func:`symveh.codegen.generate` for plain-numpy modules.
 """
 
-from symveh.derivation import Derivation, derive
-from symveh.errors import SymvehError
-from symveh.loader import load_model
-from symveh.model import FirstOrderEquation, Model, ModelSpec, Output, Param, Signal, t
-from symveh.roles import Roles
-from symveh.transfer import s
+from typing import TYPE_CHECKING
+
 from symveh.version import __version__
+
+#: Public name -> the module that defines it.  Imported on first use (PEP 562), so
+#: ``import symveh`` (and ``symveh --version`` / ``--help``) does not import sympy.
+_LAZY = {
+    "Derivation": "symveh.derivation", "derive": "symveh.derivation", "SymvehError": "symveh.errors",
+    "load_model": "symveh.loader", "FirstOrderEquation": "symveh.model", "Model": "symveh.model",
+    "ModelSpec": "symveh.model", "Output": "symveh.model", "Param": "symveh.model", "Signal": "symveh.model",
+    "t": "symveh.model", "Roles": "symveh.roles", "s": "symveh.transfer",
+}
+
+if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
+    from symveh.derivation import Derivation, derive
+    from symveh.errors import SymvehError
+    from symveh.loader import load_model
+    from symveh.model import FirstOrderEquation, Model, ModelSpec, Output, Param, Signal, t
+    from symveh.roles import Roles
+    from symveh.transfer import s
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value  # later lookups skip this hook
+        return value
+    raise AttributeError(f"module 'symveh' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
 
 __all__ = [
     "Derivation",

@@ -6,7 +6,7 @@ import argparse
 
 import numpy as np
 
-from symveh.cli.support import Parents, emit, load_model_arg
+from symveh.cli.support import LazyHelp, Parents, emit, load_model_arg
 from symveh.errors import SymvehError
 
 CONTROLLERS = ("pid", "state_feedback", "lqr", "skyhook", "groundhook", "semi_active")
@@ -14,7 +14,7 @@ CONTROLLERS = ("pid", "state_feedback", "lqr", "skyhook", "groundhook", "semi_ac
 
 def register(sub, parents: Parents) -> None:
     """Add ``control`` to the command line."""
-    from symveh.control.requirements import SYNTAX
+    SYNTAX = LazyHelp("symveh.control.requirements", "SYNTAX")  # imported only when the help is shown
 
     p = sub.add_parser("control", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="close a loop (PID, state feedback, LQR, skyhook), check stability and requirements, tune",

@@ -34,7 +34,6 @@ from symveh.cli import (
 )
 from symveh.cli.support import make_parents
 from symveh.errors import SymvehError
-from symveh.numeric.forms import UncheckedFormsWarning
 
 #: Command modules in the order ``symveh --help`` lists them; each adds its subcommand(s) with ``register``.
 COMMANDS = (list_models, show, tf, modes, check, generate, bode, export, report, simulate, steady, derivatives,
@@ -109,6 +108,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         args.expression, extra = extra[0], []
     if extra:
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    # Imported after parsing: --help and --version answer without sympy (symveh.numeric imports it).
+    from symveh.numeric.forms import UncheckedFormsWarning
+
     real = sys.stdout, sys.stderr
     # Only real file descriptors can be redirected (not pytest's capture or a StringIO).
     sys.stdout, sys.stderr = (_PipeSafe(s) if _has_fd(s) else s for s in real)

@@ -6,12 +6,12 @@ import argparse
 
 import numpy as np
 
-from symveh.cli.support import emit, load_model_arg
+from symveh.cli.support import LazyHelp, emit, load_model_arg
 
 
 def register(sub, parents) -> None:
     """Add ``simulate`` to the command line."""
-    from symveh.analysis.roads import ROAD_SYNTAX
+    ROAD_SYNTAX = LazyHelp("symveh.analysis.roads", "ROAD_SYNTAX")  # imported only when the help is shown
 
     p = sub.add_parser("simulate", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
                        help="time response to a step, ramp, bump, sine or ISO 8608 road",

@@ -6,10 +6,12 @@ import argparse
 import json
 import sys
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from symveh.finite import finite_json, non_finite_note
-from symveh.model import Model
+
+if TYPE_CHECKING:  # the model layer imports sympy: not needed to build the parser (--help, --version)
+    from symveh.model import Model
 
 
 @dataclass(frozen=True)
@@ -33,6 +35,30 @@ class Parents:
     settable: argparse.ArgumentParser
     as_json: argparse.ArgumentParser
     numeric: argparse.ArgumentParser
+
+
+class LazyHelp:
+    """An option's help text read from a module when argparse shows it, not when the parser is built.
+
+    ``symveh --help`` and ``--version`` build every subcommand's parser; a help
+    text that lives in a module importing sympy (the road syntax, the
+    requirement syntax) would make them pay for sympy.  argparse formats a
+    help text with ``%``, which is where this one is looked up.
+    """
+
+    def __init__(self, module: str, name: str) -> None:
+        self.module, self.name = module, name
+
+    def __str__(self) -> str:
+        import importlib
+
+        return getattr(importlib.import_module(self.module), self.name)
+
+    def __mod__(self, params: dict) -> str:
+        return str(self) % params
+
+    def __contains__(self, text: str) -> bool:
+        return text in str(self)
 
 
 def make_parents() -> Parents:

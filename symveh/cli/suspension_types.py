@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from symveh.cli.support import Parents, emit
+from symveh.cli.support import LazyHelp, Parents, emit
 from symveh.errors import SymvehError
 
 #: The vehicles with a built-in set of variants.
@@ -17,7 +17,7 @@ FULL_CAR_DAMPER = {"c_sky": 4000.0, "c_min": 300.0, "c_max": 3000.0}
 
 def register(sub, parents: Parents) -> None:
     """Add ``compare`` to the command line."""
-    from symveh.analysis.roads import ROAD_SYNTAX
+    ROAD_SYNTAX = LazyHelp("symveh.analysis.roads", "ROAD_SYNTAX")  # imported only when the help is shown
 
     p = sub.add_parser("suspension-types", parents=[parents.common, parents.numeric, parents.as_json],
                        help="passive vs semi-active vs active suspension on the same road",
