@@ -1,12 +1,15 @@
-"""Frequency responses from the exact transfer-function coefficients.
+"""Frequency responses by two routes: the exact transfer-function coefficients, or the state space.
 
-``H(jw) = num(jw) / den(jw)`` is evaluated by Horner's rule on the generated
-coefficients (:func:`symveh.numeric.coefficients`), vectorized over
-frequencies and over a batch of designs.  Written here for speed (measured in
-``benchmarks/bench_analysis.py`` against ``control.frequency_response`` on the
-state space).  Resonance peaks are the exact stationary points of
-``|H(jw)|^2``, a ratio of polynomials in ``w^2``: the positive real roots of
-``P' Q - P Q'``.
+The coefficient route evaluates ``H(jw) = num(jw) / den(jw)`` by Horner's
+rule on the generated coefficients (:func:`symveh.numeric.coefficients`),
+vectorized over frequencies and over a batch of designs (written here for
+speed, measured in ``benchmarks/bench_analysis.py`` against
+``control.frequency_response``).  The state-space route
+(:mod:`symveh.analysis.state_space_frequency`) takes one eigendecomposition
+of A per design and gives every pair at once (measured in
+``benchmarks/bench_bode.py``).  :func:`choose_method` holds the rule that picks
+one.  Resonance peaks are the exact stationary points of ``|H(jw)|^2``, a
+ratio of polynomials in ``w^2``: the positive real roots of ``P' Q - P Q'``.
 """
 
 from __future__ import annotations
@@ -19,14 +22,67 @@ import numpy as np
 
 from symveh.analysis import budget
 from symveh.analysis.results import frd
+from symveh.analysis.state_space_frequency import state_space_response
 from symveh.errors import SymvehError
 from symveh.finite import finite_json
 from symveh.model import Model
 from symveh.numeric.coefficients import coefficients
+from symveh.numeric.loader import load_generated
 from symveh.numeric.parameters import ParameterSet
+from symveh.transfer_policy import EXPANDED_MAX_DOF
 
 if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
     import control
+
+#: The routes a frequency response can take (``method=``; ``symveh bode --method``).
+METHODS = ("auto", "coefficients", "state-space")
+
+
+def choose_method(model: Model, pairs: int = 1, method: str = "auto") -> str:
+    """The route that evaluates ``pairs`` input/output pairs of ``model``: the one place the rule lives.
+
+    ``"auto"`` takes the state space (one eigendecomposition of A per design,
+    every pair in one matrix product) when
+
+    - more than one pair is asked for at once (all pairs cost about what one
+      pair costs), or
+    - the model's transfer-function coefficients are evaluated numerically
+      (more than :data:`symveh.transfer_policy.EXPANDED_MAX_DOF` coordinates
+      and internal states: its generated ``tf_pair`` runs a minor expansion of
+      the impedance matrix on every call, which costs more than the whole
+      state-space evaluation);
+
+    and otherwise the exact coefficients (small models' expanded polynomials,
+    evaluated by Horner's rule: faster for one pair, and exact to the last
+    coefficient, which is what the resonances are computed from).
+
+    Parameters
+    ----------
+    model : Model
+    pairs : int
+        Number of input/output pairs evaluated together.
+    method : str
+        ``"auto"``, ``"coefficients"`` or ``"state-space"``; the last two are
+        returned as given.
+
+    Returns
+    -------
+    str
+        ``"coefficients"`` or ``"state-space"``.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> choose_method(load_model("quarter_car")), choose_method(load_model("full_car"))
+    ('coefficients', 'state-space')
+    """
+    if method not in METHODS:
+        raise SymvehError(f"unknown frequency-response method {method!r}; give one of {', '.join(METHODS)}.")
+    if method != "auto":
+        return method
+    mod = load_generated(model)
+    large = len(mod.COORDINATES) + len(mod.INTERNAL_STATES) > EXPANDED_MAX_DOF
+    return "state-space" if pairs > 1 or large else "coefficients"
 
 
 @dataclass(frozen=True)
@@ -55,8 +111,11 @@ class FrequencyResponse:
     w : numpy.ndarray
         Frequencies [rad/s].
     H : numpy.ndarray of complex, shape (..., len(w))
-    num, den : numpy.ndarray
-        Coefficients (highest power of s first), shape (..., degree + 1).
+    num, den : numpy.ndarray or None
+        Coefficients (highest power of s first), shape (..., degree + 1);
+        None when ``H`` came from the state space without them.
+    method : str
+        The route that evaluated ``H``: ``"coefficients"`` or ``"state-space"``.
     """
 
     model: str
@@ -65,8 +124,9 @@ class FrequencyResponse:
     unit: str
     w: np.ndarray
     H: np.ndarray
-    num: np.ndarray
-    den: np.ndarray
+    num: np.ndarray | None
+    den: np.ndarray | None
+    method: str = "coefficients"
 
     @property
     def f_hz(self) -> np.ndarray:
@@ -104,6 +164,9 @@ class FrequencyResponse:
 
     def resonances(self) -> list[Resonance]:
         """Exact resonance peaks (one design): local maxima of ``|H|`` at ``w > 0``."""
+        if self.num is None:
+            raise SymvehError("resonances are the exact stationary points of the coefficients, and this response was "
+                              "evaluated from the state space without them; ask for method='coefficients'.")
         if self.num.ndim != 1:
             raise SymvehError("resonances are for one design; pick one from the batch first.")
         return resonances(self.num, self.den)
@@ -144,7 +207,7 @@ class FrequencyResponse:
             "w_rad_s": np.ravel(self.w).tolist(), "f_hz": np.ravel(self.f_hz).tolist(),
             "magnitude": np.ravel(self.magnitude).tolist(), "magnitude_db": np.ravel(self.magnitude_db).tolist(),
             "phase_deg": np.ravel(self.phase_deg).tolist(),
-            "num": self.num.tolist(), "den": self.den.tolist(),
+            "num": self.num.tolist(), "den": self.den.tolist(), "method": self.method,
             "resonances": [{k: float(v) for k, v in r.__dict__.items()} for r in self.resonances()],
         }
         bad = int(np.sum(~np.isfinite(self.magnitude_db)))
@@ -162,7 +225,8 @@ def polyval_jw(coeffs: np.ndarray, w: np.ndarray) -> np.ndarray:
     s = 1j * np.asarray(w, dtype=float)
     out = np.zeros(coeffs.shape[:-1] + s.shape, dtype=complex)
     for k in range(coeffs.shape[-1]):
-        out = out * s + coeffs[..., k, None]
+        out *= s  # in place: no temporaries of the batch's size
+        out += coeffs[..., k, None]
     return out
 
 
@@ -171,21 +235,28 @@ def evaluate(num: np.ndarray, den: np.ndarray, w: np.ndarray) -> np.ndarray:
 
     Above 1 rad/s both polynomials are evaluated in ``1/(jw)`` (coefficients
     reversed) and the ratio multiplied by ``(jw)^(deg num - deg den)``, so the
-    powers of a high frequency never overflow.
+    powers of a high frequency never overflow.  Each polynomial is evaluated
+    once per frequency (on the part of the grid each form is for).
     """
     num, den = np.asarray(num, dtype=float), np.asarray(den, dtype=float)
     w = np.asarray(w, dtype=float)
+    if w.ndim == 0:
+        return evaluate(num, den, w[None])[..., 0]
+    lead = np.broadcast_shapes(num.shape[:-1], den.shape[:-1])
+    out = np.empty(lead + w.shape, dtype=complex)
     high = np.abs(w) > 1.0
+    excess = num.shape[-1] - den.shape[-1]
     with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
-        low = polyval_jw(num, np.where(high, 0.0, w)) / polyval_jw(den, np.where(high, 0.0, w))
-        z = np.where(high, 1.0 / np.where(high, w, 1.0), 1.0)       # 1/w; (jw)^-1 = -j/w
-        rev = lambda c: polyval_jw(c[..., ::-1], -z)             # noqa: E731 - c(1/s) s^-N with s = jw
-        excess = num.shape[-1] - den.shape[-1]
-        ratio = rev(num) / rev(den) * (1j ** excess * np.where(high, w, 1.0) ** float(excess))
-        out = np.where(high, ratio, low)
-        # Exactly on an undamped pole the gain is unbounded: say so (inf), not 0/0 (nan).
-        pole = np.where(high, rev(den), polyval_jw(den, np.where(high, 0.0, w))) == 0
-    return np.where(pole, np.inf + 0j, out)
+        if not high.all():
+            d = polyval_jw(den, w[~high])
+            # Exactly on an undamped pole the gain is unbounded: say so (inf), not 0/0 (nan).
+            out[..., ~high] = np.where(d == 0, np.inf + 0j, polyval_jw(num, w[~high]) / d)
+        if high.any():
+            wh = w[high]
+            d = polyval_jw(den[..., ::-1], -1.0 / wh)      # den(1/s) s^-N with s = jw: (jw)^-1 = -j/w
+            ratio = polyval_jw(num[..., ::-1], -1.0 / wh) / d * (1j ** excess * wh ** float(excess))
+            out[..., high] = np.where(d == 0, np.inf + 0j, ratio)
+    return out
 
 
 def frequency_grid(w_min: float, w_max: float, points: int) -> np.ndarray:
@@ -249,8 +320,9 @@ def frequency_response(
     w: np.ndarray | None = None,
     params: Mapping[str, object] | ParameterSet | None = None,
     hz: bool = False,
+    method: str = "auto",
 ) -> FrequencyResponse:
-    """``output/input`` of ``model`` at frequencies ``w`` from the exact TF coefficients.
+    """``output/input`` of ``model`` at frequencies ``w``, from the exact TF coefficients or the state space.
 
     Parameters
     ----------
@@ -263,6 +335,9 @@ def frequency_response(
         Overrides; an array value makes a batch (H gets leading axes).
     hz : bool
         Whether ``w`` is given in Hz.
+    method : str
+        ``"auto"`` (the rule of :func:`choose_method`), ``"coefficients"`` or
+        ``"state-space"`` (then ``num`` and ``den`` are None).
 
     Returns
     -------
@@ -276,15 +351,36 @@ def frequency_response(
     0.0025
     """
     j, k = model.input_index(input), model.output_index(output)
-    num, den = coefficients(model, input, output, params)
+    route = choose_method(model, 1, method)
+    w = _frequencies(w, hz)
+    unit = f"({model.outputs[k].unit})/({model.inputs[j].unit})"
+    if route == "coefficients":
+        num, den = coefficients(model, input, output, params)
+        budget.frequency_points(w.size, int(np.prod(np.shape(den)[:-1], dtype=float)))
+        return FrequencyResponse(model.name, input, output, unit, w, evaluate(num, den, w), num, den)
+    H = _state_space_pairs(model, [j], [k], w, params)[..., 0, 0, :]
+    return FrequencyResponse(model.name, input, output, unit, w, H, None, None, "state-space")
+
+
+def _frequencies(w: np.ndarray | None, hz: bool) -> np.ndarray:
+    """The frequency grid in rad/s (the default grid, or ``w`` converted and checked)."""
     w = np.logspace(-1, 3, 1000) if w is None else np.asarray(w, dtype=float)
-    budget.frequency_points(w.size, int(np.prod(np.shape(den)[:-1], dtype=float)))
     if hz:
         w = 2 * np.pi * w
     if not np.all(np.isfinite(w)) or np.any(w < 0):
         raise SymvehError("frequencies must be finite and not negative; give 0 <= w < inf.")
-    unit = f"({model.outputs[k].unit})/({model.inputs[j].unit})"
-    return FrequencyResponse(model.name, input, output, unit, w, evaluate(num, den, w), num, den)
+    return w
+
+
+def _state_space_pairs(model: Model, inputs: Sequence[int], outputs: Sequence[int], w: np.ndarray,
+                       params: Mapping[str, object] | ParameterSet | None) -> np.ndarray:
+    """``H`` of the chosen input and output indices from the generated state space, (..., p, m, len(w))."""
+    pset = ParameterSet.of(model, params)
+    designs = int(np.prod(pset.shape, dtype=float))
+    budget.frequency_points(w.size, designs * len(inputs) * len(outputs))
+    A, B, C, D = load_generated(model).state_space(**pset.si)
+    ins, outs = np.asarray(inputs), np.asarray(outputs)
+    return state_space_response(A, B[..., :, ins], C[..., outs, :], D[..., outs[:, None], ins], np.ravel(w))
 
 
 def transmissibility(model: Model, input: str, output: str, w: np.ndarray | None = None,
@@ -305,12 +401,14 @@ def frequency_response_data(
     w: np.ndarray | None = None,
     params: Mapping[str, object] | None = None,
     hz: bool = False,
+    method: str = "auto",
 ) -> control.FrequencyResponseData:
-    """A MIMO :class:`control.FrequencyResponseData` from the model's exact transfer functions.
+    """A MIMO :class:`control.FrequencyResponseData` of many input/output pairs at once.
 
-    Every pair ``output/input`` is evaluated by
-    :func:`symveh.analysis.frequency.frequency_response` (the exact
-    impedance-matrix coefficients, no state-space inversion).
+    More than one pair is evaluated from the state space by default (one
+    eigendecomposition for all of them, :func:`choose_method`); with
+    ``method="coefficients"`` every pair comes from its exact
+    impedance-matrix coefficients by :func:`frequency_response`.
 
     Parameters
     ----------
@@ -324,6 +422,8 @@ def frequency_response_data(
         Parameter overrides (one design: scalars only).
     hz : bool
         Whether ``w`` is given in Hz.
+    method : str
+        ``"auto"``, ``"coefficients"`` or ``"state-space"``.
 
     Returns
     -------
@@ -342,12 +442,17 @@ def frequency_response_data(
     outs = list(outputs) if outputs is not None else [y.name for y in model.outputs]
     if not ins or not outs:
         raise SymvehError("no input/output pairs were asked for; give at least one input and one output.")
+    if ParameterSet.of(model, params).shape:
+        raise SymvehError("frequency_response_data is for one design; give scalar parameter values.")
+    if choose_method(model, len(ins) * len(outs), method) == "state-space":
+        omega = _frequencies(w, hz)
+        H = _state_space_pairs(model, [model.input_index(u) for u in ins], [model.output_index(y) for y in outs],
+                               omega, params)
+        return frd(H, omega, ins, outs, model.name)
     H, omega = None, None
     for k, out in enumerate(outs):
         for j, inp in enumerate(ins):
-            r = frequency_response(model, inp, out, w, params, hz)
-            if r.H.ndim != 1:
-                raise SymvehError("frequency_response_data is for one design; give scalar parameter values.")
+            r = frequency_response(model, inp, out, w, params, hz, method="coefficients")
             if H is None:
                 omega = r.w
                 H = np.empty((len(outs), len(ins), omega.size), dtype=complex)

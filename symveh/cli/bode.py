@@ -1,13 +1,16 @@
-"""``symveh bode``: gain and phase of one input/output pair from the exact transfer function."""
+"""``symveh bode``: gain and phase of one input/output pair (exact transfer function or state space)."""
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 
 import numpy as np
 
 from symveh.cli.support import emit, load_model_arg
 from symveh.errors import SymvehError
+
+_ROUTES = {"coefficients": "exact transfer function", "state-space": "state space, eigendecomposition of A"}
 
 
 def register(sub, parents) -> None:
@@ -23,6 +26,9 @@ def register(sub, parents) -> None:
     p.add_argument("--rad", action="store_true", help="plot and print against rad/s instead of Hz")
     p.add_argument("--plot", metavar="FILE", help="write the Bode plot (.png, .pdf, .svg, ...: the suffix names the format)")
     p.add_argument("--csv", metavar="FILE", help="write f, w, gain, gain in dB and phase as CSV")
+    p.add_argument("--method", choices=("auto", "coefficients", "state-space"), default="auto",
+                   help="evaluate the gains from the exact TF coefficients or from the state space (default auto: "
+                        "the state space for models with more than 4 coordinates); resonances are always exact")
     p.set_defaults(func=cmd_bode)
 
 
@@ -80,12 +86,16 @@ def _bode(args) -> int:
         raise SymvehError(f"frequency range {args.f_min} to {args.f_max} is empty; give 0 < --f-min < --f-max.")
     if args.points < 2:
         raise SymvehError("--points must be at least 2; give e.g. --points 500.")
-    response = frequency.frequency_response(model, args.input, args.output, frequency.frequency_grid(lo, hi, args.points), values)
+    grid = frequency.frequency_grid(lo, hi, args.points)
+    response = frequency.frequency_response(model, args.input, args.output, grid, values, method=args.method)
+    if response.num is None:  # the JSON's coefficients and the resonances come from the exact polynomials
+        num, den = numeric.coefficients(model, args.input, args.output, values)
+        response = dataclasses.replace(response, num=num, den=den)
     _refuse_overflow(response)
     data = response.to_json()
     data["parameters"] = values
     lines = [f"{args.output}/{args.input} of {model.name} [{response.unit}], {args.points} points "
-             f"from {lo / (2 * np.pi):.4g} to {hi / (2 * np.pi):.4g} Hz (exact transfer function)",
+             f"from {lo / (2 * np.pi):.4g} to {hi / (2 * np.pi):.4g} Hz ({_ROUTES[response.method]})",
              f"  gain at {response.f_hz[0]:.4g} Hz: {response.magnitude[0]:.6g} ({response.magnitude_db[0]:.4g} dB)"]
     peaks = response.resonances()
     lines += [f"  resonance {r.f_hz:.5g} Hz ({r.w:.5g} rad/s): gain {r.gain:.6g} ({r.gain_db:.4g} dB)" for r in peaks]
