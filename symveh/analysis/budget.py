@@ -140,7 +140,8 @@ def sweep_grid(counts: Iterable[float], channels: int = 16) -> int:
     for c in counts:
         total *= float(finite_count(c, "a sweep's number of values"))
     check_memory(f"a sweep grid of {_count(total)} designs", total * channels,
-                 "sweep fewer values, or run several sweeps over parts of the range")
+                 "sweep fewer values, run several sweeps over parts of the range, or give --scheduler local (or "
+                 "the address of a dask scheduler) to evaluate it in chunks on a cluster")
     return int(total)
 
 

@@ -174,12 +174,15 @@ def frequency_domain(model: Model, road: RandomRoad, metrics: Sequence[Metric],
     for name in signals.delays:
         groups.setdefault(id(signals.source(name)), []).append(name)
     out = {}
+    responses: dict[tuple[str, str], np.ndarray] = {}  # metrics of one output (rms and wk) share its H
     for metric in metrics:
         power = 0.0
         for names in groups.values():
             H = 0
             for name in names:
-                H = H + frequency_response(model, name, metric.output, w, values).H * np.exp(-1j * w * signals.delays[name])
+                if (name, metric.output) not in responses:
+                    responses[name, metric.output] = frequency_response(model, name, metric.output, w, values).H
+                H = H + responses[name, metric.output] * np.exp(-1j * w * signals.delays[name])
             if metric.stiffness:
                 factor = np.asarray(values[metric.stiffness])[..., None] + 0j
                 if metric.damping:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 import sys
 
 import numpy as np
@@ -26,6 +25,9 @@ def register(sub, parents) -> None:
     p.add_argument("--t-end", default="30", help="simulated time with --time (default 30 s)")
     p.add_argument("--csv", metavar="FILE", help="write the grid and the metrics as CSV")
     p.add_argument("--plot", metavar="FILE", help="write metrics against the first swept parameter (.png, .pdf, .svg, ...)")
+    p.add_argument("--scheduler", metavar="local|ADDRESS",
+                   help="evaluate chunks of designs on dask: 'local' starts a cluster on this machine, ADDRESS "
+                        "(tcp://host:8786) uses a running one; default: this process, no dask needed")
     p.set_defaults(func=cmd_sweep)
 
 
@@ -53,45 +55,36 @@ def _progress(done: int, total: int) -> None:
 def cmd_sweep(args) -> int:
     """Evaluate the metrics on the grid; print a table, or the JSON contract."""
     from symveh import numeric
-    from symveh.analysis import export, metrics, roads, simulate
+    from symveh.analysis import export, metrics, roads, simulate, sweep
     from symveh.cli.outputs import Outputs
 
     outs = Outputs()
     csv, plot = outs.file("--csv", args.csv), outs.file("--plot", args.plot, "plot")
     model = load_model_arg(args)
     base = numeric.parse_settings(model, args.set)
-    metrics.sweep_size(args.param)  # every grid size checked before any is allocated
-    grid = [parse_range(model, p) for p in args.param]
-    names = [n for n, _ in grid]
-    if len(set(names)) != len(names):
-        raise SymvehError("a parameter is swept twice; give each --param once.")
+    if args.scheduler is None:
+        metrics.sweep_size(args.param)  # every grid size checked before any is allocated
+    else:  # the grid is split into chunks on the cluster; each swept range is still allocated here
+        for text in args.param:
+            metrics.sweep_size([text])
+    grid = sweep.grid_from_ranges(*zip(*(parse_range(model, p) for p in args.param)))
+    names = list(grid.names)
     if plot and len(names) > 1:
         raise SymvehError("--plot draws metrics against one swept parameter; sweep one --param to plot.")
-    combos = np.array(list(itertools.product(*(v for _, v in grid))), dtype=float)
     road = roads.parse_road(args.road)
     if not isinstance(road, roads.RandomRoad):
         raise SymvehError("sweep metrics are RMS values over a random road; give --road iso:CLASS,speed=V.")
     chosen = [metrics.parse_metric(model, m) for m in args.metric] or metrics.standard_metrics(model)
     if not chosen:
         raise SymvehError(f"model {model.name!r} has no standard ride outputs; give --metric KIND:OUTPUT.")
-    results = {m.name: np.empty(len(combos)) for m in chosen}
-    chunk = 200 if args.time else 10_000
-    show = args.time and len(combos) > chunk or len(combos) > 10 * chunk
     t_end = simulate.parse_time(args.t_end, "--t-end")
-    for lo in range(0, len(combos), chunk):
-        params = dict(base)
-        for k, name in enumerate(names):
-            params[name] = combos[lo:lo + chunk, k]
-        if args.time:
-            part = metrics.time_domain(model, road, chosen, t_end, params=params, input=args.input)
-        else:
-            part = metrics.frequency_domain(model, road, chosen, params=params, input=args.input)
-        for key, val in part.items():
-            results[key][lo:lo + chunk] = np.broadcast_to(val, combos[lo:lo + chunk, 0].shape)
-        if show:
-            _progress(min(lo + chunk, len(combos)), len(combos))
+    task = sweep.SweepTask(model, grid, base, road, tuple(chosen), time=args.time, t_end=t_end, input=args.input)
+    show = grid.size > (sweep.MAX_TIME_CHUNK_DESIGNS if args.time else 10 * sweep.MAX_CHUNK_DESIGNS)
+    results = sweep.run_sweep(task, args.scheduler, _progress if show else None)
+    columns = grid.columns()
+    combos = np.column_stack([columns[n] for n in names])
     data = {"model": model.name, "road": road.describe(), "domain": "time (foh)" if args.time else "frequency (PSD)",
-            "parameters": base, "swept": {n: v.tolist() for n, v in grid},
+            "parameters": base, "swept": {n: v.tolist() for n, v in zip(grid.names, grid.values)},
             "grid": {n: combos[:, k].tolist() for k, n in enumerate(names)},
             "metrics": {k: v.tolist() for k, v in results.items()},
             "units": {m.name: ("N" if m.stiffness else model.outputs[model.output_index(m.output)].unit)
