@@ -452,17 +452,18 @@ def frequency_response_data(
     outs = list(outputs) if outputs is not None else [y.name for y in model.outputs]
     if not ins or not outs:
         raise SymvehError("no input/output pairs were asked for; give at least one input and one output.")
-    if ParameterSet.of(model, params).shape:
+    pset = ParameterSet.of(model, params)
+    if pset.shape:
         raise SymvehError("frequency_response_data is for one design; give scalar parameter values.")
     if choose_method(model, len(ins) * len(outs), method) == "state-space":
         omega = _frequencies(w, hz)
         H = _state_space_pairs(model, [model.input_index(u) for u in ins], [model.output_index(y) for y in outs],
-                               omega, params)
+                               omega, pset)
         return frd(H, omega, ins, outs, model.name)
     H, omega = None, None
     for k, out in enumerate(outs):
         for j, inp in enumerate(ins):
-            r = frequency_response(model, inp, out, w, params, hz, method="coefficients")
+            r = frequency_response(model, inp, out, w, pset, hz, method="coefficients")
             if H is None:
                 omega = r.w
                 H = np.empty((len(outs), len(ins), omega.size), dtype=complex)

@@ -99,7 +99,8 @@ def bode(response, hz: bool = True, db: bool = True) -> Figure:
     mag = response.magnitude_db if db else response.magnitude
     ax_mag.semilogx(x, mag) if db else ax_mag.loglog(x, mag)
     ax_mag.set_ylabel(f"|{response.output}/{response.input}|" + (" [dB]" if db else f" [{response.unit}]"))
-    for peak in response.resonances():
+    # A state-space response carries no coefficients, so no exact resonances to mark.
+    for peak in response.resonances() if response.num is not None else []:
         xp = peak.f_hz if hz else peak.w
         ax_mag.axvline(xp, color="0.6", lw=0.8, ls="--")
     ax_ph.semilogx(x, response.phase_deg)
