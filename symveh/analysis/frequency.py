@@ -27,8 +27,8 @@ from symveh.errors import SymvehError
 from symveh.finite import finite_json
 from symveh.model import Model
 from symveh.numeric.coefficients import coefficients
-from symveh.numeric.loader import load_generated
 from symveh.numeric.parameters import ParameterSet
+from symveh.numeric.systems import state_space_matrices
 from symveh.transfer_policy import EXPANDED_MAX_DOF
 
 if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
@@ -48,7 +48,7 @@ def choose_method(model: Model, pairs: int = 1, method: str = "auto") -> str:
       pair costs), or
     - the model's transfer-function coefficients are evaluated numerically
       (more than :data:`symveh.transfer_policy.EXPANDED_MAX_DOF` coordinates
-      and internal states: its generated ``tf_pair`` runs a minor expansion of
+      and internal states: its generated coefficients are a minor expansion of
       the impedance matrix on every call, which costs more than the whole
       state-space evaluation);
 
@@ -80,8 +80,7 @@ def choose_method(model: Model, pairs: int = 1, method: str = "auto") -> str:
         raise SymvehError(f"unknown frequency-response method {method!r}; give one of {', '.join(METHODS)}.")
     if method != "auto":
         return method
-    mod = load_generated(model)
-    large = len(mod.COORDINATES) + len(mod.INTERNAL_STATES) > EXPANDED_MAX_DOF
+    large = len(model.coordinates) + len(model.states) > EXPANDED_MAX_DOF
     return "state-space" if pairs > 1 or large else "coefficients"
 
 
@@ -388,7 +387,7 @@ def _state_space_pairs(model: Model, inputs: Sequence[int], outputs: Sequence[in
     pset = ParameterSet.of(model, params)
     designs = int(np.prod(pset.shape, dtype=float))
     budget.frequency_points(w.size, designs * len(inputs) * len(outputs))
-    A, B, C, D = load_generated(model).state_space(**pset.si)
+    A, B, C, D = state_space_matrices(model, pset)
     ins, outs = np.asarray(inputs), np.asarray(outputs)
     return state_space_response(A, B[..., :, ins], C[..., outs, :], D[..., outs[:, None], ins], np.ravel(w))
 
