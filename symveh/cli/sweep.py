@@ -62,10 +62,16 @@ def cmd_sweep(args) -> int:
     csv, plot = outs.file("--csv", args.csv), outs.file("--plot", args.plot, "plot")
     model = load_model_arg(args)
     base = numeric.parse_settings(model, args.set)
-    p.add_argument("--plot", metavar="FILE", help="write metrics against the swept parameter, or as colour maps over two (.png, .pdf, .svg, ...)")
-    p.add_argument("--scheduler", metavar="local|ADDRESS",
-                   help="evaluate chunks of designs on dask: 'local' starts a cluster on this machine, ADDRESS "
-                        "(tcp://host:8786) uses a running one; default: this process, no dask needed")
+    if args.scheduler is None:
+        metrics.sweep_size(args.param)  # every grid size checked before any is allocated
+    else:  # the grid is split into chunks on the cluster; each swept range is still allocated here
+        for text in args.param:
+            metrics.sweep_size([text])
+    grid = sweep.grid_from_ranges(*zip(*(parse_range(model, p) for p in args.param)))
+    names = list(grid.names)
+    if plot and len(names) > 2:
+        raise SymvehError("--plot draws metrics against one swept parameter, or as a map over two; "
+                          "sweep one or two --param to plot.")
     road = roads.parse_road(args.road)
     if not isinstance(road, roads.RandomRoad):
         raise SymvehError("sweep metrics are RMS values over a random road; give --road iso:CLASS,speed=V.")
