@@ -2,12 +2,14 @@
 # model-sha256: b34a10d1943ac4f8dd842877731402fff737ddf7582c595982b21f6cce417140
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 1064eab130881fe465295e475056e7c20852ce8ead90bcaf54aa9950e2a65646
+# body-sha256: 45e5e4df0794e2b0b4bcb5e707d885e29bf0019d1a04c35f793eff2cb6adc381
 """Generated numeric code for the model 'bicycle': Bicycle (single-track) handling model: sideslip and yaw at constant speed.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -1583,6 +1585,130 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'bicycle' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        I_z = params[_i, 1]
+        a = params[_i, 2]
+        b = params[_i, 3]
+        C_F = params[_i, 4]
+        C_R = params[_i, 5]
+        V = params[_i, 6]
+        psi = state[_i, 1]
+        y__dot = state[_i, 2]
+        psi__dot = state[_i, 3]
+        delta = inputs[_i, 0]
+        F_y = inputs[_i, 1]
+        M_z = inputs[_i, 2]
+        _c0 = 1/V
+        _c1 = C_F*_c0
+        _c2 = C_R*_c0
+        _c5 = _c1*a
+        _c6 = _c2*b
+        _c10 = a**2
+        _c11 = _c1*_c10
+        _c12 = b**2
+        _c13 = _c12*_c2
+        _c17 = C_F*a
+        _c18 = C_R*b
+        _c22 = 1/m
+        _c30 = 1/I_z
+        _c48 = _c22*(C_F*_c0*a*psi__dot + C_F*_c0*y__dot - C_F*delta - C_F*psi + C_R*_c0*y__dot - C_R*psi + F_y - _c6*psi__dot)
+        out[_i, 0] = y__dot
+        out[_i, 1] = psi__dot
+        out[_i, 2] = _c48
+        out[_i, 3] = _c30*(M_z + _c11*psi__dot + _c13*psi__dot - _c17*delta - _c17*psi + _c18*psi + _c5*y__dot - _c6*y__dot)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        I_z = params[_i, 1]
+        a = params[_i, 2]
+        b = params[_i, 3]
+        C_F = params[_i, 4]
+        C_R = params[_i, 5]
+        V = params[_i, 6]
+        _c0 = 1/V
+        _c1 = C_F*_c0
+        _c2 = C_R*_c0
+        _c3 = _c1 + _c2
+        _c5 = _c1*a
+        _c6 = _c2*b
+        _c7 = -_c6
+        _c8 = _c5 + _c7
+        _c10 = a**2
+        _c11 = _c1*_c10
+        _c12 = b**2
+        _c13 = _c12*_c2
+        _c14 = _c11 + _c13
+        _c16 = C_F + C_R
+        _c17 = C_F*a
+        _c18 = C_R*b
+        _c19 = _c17 - _c18
+        _c22 = 1/m
+        _c25 = -_c16
+        _c26 = _c22*_c25
+        _c28 = -_c19
+        _c30 = 1/I_z
+        _c32 = _c28*_c30
+        out[_i, 0, 2] = 1
+        out[_i, 1, 3] = 1
+        out[_i, 2, 1] = _c26
+        out[_i, 2, 2] = _c22*_c3
+        out[_i, 2, 3] = _c22*_c8
+        out[_i, 3, 1] = _c32
+        out[_i, 3, 2] = _c30*_c8
+        out[_i, 3, 3] = _c14*_c30
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        a = params[_i, 2]
+        b = params[_i, 3]
+        C_F = params[_i, 4]
+        C_R = params[_i, 5]
+        V = params[_i, 6]
+        psi = state[_i, 1]
+        y__dot = state[_i, 2]
+        psi__dot = state[_i, 3]
+        delta = inputs[_i, 0]
+        F_y = inputs[_i, 1]
+        _c0 = 1/V
+        _c2 = C_R*_c0
+        _c6 = _c2*b
+        _c22 = 1/m
+        _c45 = _c0*b
+        _c48 = _c22*(C_F*_c0*a*psi__dot + C_F*_c0*y__dot - C_F*delta - C_F*psi + C_R*_c0*y__dot - C_R*psi + F_y - _c6*psi__dot)
+        _c49 = -_c0*y__dot + psi
+        _c50 = _c0*a*psi__dot - _c49 - delta
+        _c51 = -_c45*psi__dot - _c49
+        out[_i, 0] = -_c49
+        out[_i, 1] = psi__dot
+        out[_i, 2] = _c48
+        out[_i, 3] = _c0*psi__dot
+        out[_i, 4] = _c50
+        out[_i, 5] = _c51
+        out[_i, 6] = C_F*_c50
+        out[_i, 7] = C_R*_c51
 
 
 def tf_pair(output, input, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):

@@ -2,12 +2,14 @@
 # model-sha256: 0ebc8485ae47802aab995e2b0cd2de3155731688f25f9c43165cf0caf61d96e1
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: e0df9eaa50dcbe72be6fb48f1d5a35ca69719899fb88ccb61bdf26a6cde55254
+# body-sha256: 56f0f94bab0ea42dd5f63cb53e07e9e0ae0a041206a50166eb20df10b36f5800
 """Generated numeric code for the model 'four_wheel': Four-wheel handling model: sideslip, yaw and roll on Fiala tyres with load transfer.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -3707,6 +3709,379 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'four_wheel' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        I_z = params[_i, 1]
+        I_x = params[_i, 2]
+        a = params[_i, 3]
+        b = params[_i, 4]
+        track_f = params[_i, 5]
+        track_r = params[_i, 6]
+        h_rf = params[_i, 7]
+        h_rr = params[_i, 8]
+        h_roll = params[_i, 9]
+        K_phi = params[_i, 10]
+        roll_share_f = params[_i, 11]
+        c_phi = params[_i, 12]
+        eps_f = params[_i, 13]
+        eps_r = params[_i, 14]
+        a_x = params[_i, 15]
+        q_aero = params[_i, 16]
+        CALPHA_f = params[_i, 17]
+        CALPHA_r = params[_i, 18]
+        UMAX_f = params[_i, 19]
+        UMIN_f = params[_i, 20]
+        UMAX_r = params[_i, 21]
+        UMIN_r = params[_i, 22]
+        V = params[_i, 23]
+        psi = state[_i, 1]
+        phi = state[_i, 2]
+        y__dot = state[_i, 3]
+        psi__dot = state[_i, 4]
+        phi__dot = state[_i, 5]
+        delta = inputs[_i, 0]
+        F_y = inputs[_i, 1]
+        M_z = inputs[_i, 2]
+        _c0 = 1/V
+        _c8 = _c0*b
+        _c11 = a**2
+        _c12 = b**2
+        _c14 = h_roll*m
+        _c28 = 1/m
+        _c36 = 1/I_z
+        _c43 = 1/I_x
+        _c60 = 1/track_f
+        _c61 = K_phi*roll_share_f
+        _c62 = _c60*_c61
+        _c64 = a*track_f
+        _c65 = b*track_f
+        _c66 = 1/(_c64 + _c65)
+        _c67 = h_rf*m
+        _c68 = V*b
+        _c69 = _c67*_c68
+        _c70 = _c66*_c69
+        _c72 = 1/track_r
+        _c75 = a*m
+        _c76 = _c75*h_rr
+        _c77 = a*track_r
+        _c78 = b*track_r
+        _c79 = 1/(_c77 + _c78)
+        _c80 = V*_c79
+        _c81 = _c76*_c80
+        _c84 = -_c0*y__dot + psi
+        _c85 = _c0*a*psi__dot - _c84 - delta - eps_f*phi
+        _c86 = 40000*a
+        _c87 = 40000*b
+        _c88 = 1/(_c86 + _c87)
+        _c89 = 196133*_c88
+        _c90 = b*m
+        _c91 = 1/(2*a + 2*b)
+        _c92 = V**2
+        _c93 = _c92*q_aero
+        _c94 = _c91*_c93
+        _c95 = _c91*a_x
+        _c96 = _c67*_c95
+        _c97 = _c14*_c95
+        _c98 = 4*a
+        _c99 = _c98*b
+        _c100 = a_x/(2*_c11 + 2*_c12 + _c99)
+        _c101 = _c75*h_rf
+        _c102 = _c100*_c101
+        _c103 = _c100*_c76
+        _c104 = _c62*phi + _c70*psi__dot
+        _c105 = _c102 - _c103 + _c104 + _c89*_c90 + _c94*b - _c96 - _c97
+        _c106 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) != 0))
+        _c107 = -_c102 + _c103 + _c96 + _c97
+        _c108 = -_c104 - _c107 + 196133*_c88*b*m + _c91*_c92*b*q_aero
+        _c109 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) != 0))
+        _c110 = -_c8*psi__dot - _c84 - eps_r*phi
+        _c111 = K_phi*phi
+        _c112 = _c111*_c72
+        _c113 = _c61*_c72
+        _c114 = _c113*phi
+        _c115 = _c81*psi__dot
+        _c116 = _c107 + _c75*_c89 + _c94*a
+        _c117 = _c112 - _c114 + _c115 + _c116
+        _c118 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) != 0))
+        _c119 = -_c112 + _c114 - _c115 + _c116
+        _c120 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) != 0))
+        _c121 = _c28*(F_y + _c106 + _c109 + _c118 + _c120)
+        out[_i, 0] = y__dot
+        out[_i, 1] = psi__dot
+        out[_i, 2] = phi__dot
+        out[_i, 3] = _c121
+        out[_i, 4] = _c36*(M_z + _c106*a + _c109*a - _c118*b - _c120*b)
+        out[_i, 5] = _c43*(V*h_roll*m*psi__dot - _c111 - c_phi*phi__dot + (196133/20000)*h_roll*m*phi)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        I_z = params[_i, 1]
+        I_x = params[_i, 2]
+        a = params[_i, 3]
+        b = params[_i, 4]
+        track_f = params[_i, 5]
+        track_r = params[_i, 6]
+        h_rf = params[_i, 7]
+        h_rr = params[_i, 8]
+        h_roll = params[_i, 9]
+        K_phi = params[_i, 10]
+        roll_share_f = params[_i, 11]
+        c_phi = params[_i, 12]
+        eps_f = params[_i, 13]
+        eps_r = params[_i, 14]
+        a_x = params[_i, 15]
+        q_aero = params[_i, 16]
+        CALPHA_f = params[_i, 17]
+        CALPHA_r = params[_i, 18]
+        UMAX_f = params[_i, 19]
+        UMIN_f = params[_i, 20]
+        UMAX_r = params[_i, 21]
+        UMIN_r = params[_i, 22]
+        V = params[_i, 23]
+        psi = state[_i, 1]
+        phi = state[_i, 2]
+        y__dot = state[_i, 3]
+        psi__dot = state[_i, 4]
+        delta = inputs[_i, 0]
+        _c0 = 1/V
+        _c6 = _c0*a
+        _c8 = _c0*b
+        _c11 = a**2
+        _c12 = b**2
+        _c14 = h_roll*m
+        _c15 = V*_c14
+        _c27 = K_phi - 196133/20000*_c14
+        _c28 = 1/m
+        _c36 = 1/I_z
+        _c43 = 1/I_x
+        _c47 = _c15*_c43
+        _c48 = -_c43*c_phi
+        _c60 = 1/track_f
+        _c61 = K_phi*roll_share_f
+        _c62 = _c60*_c61
+        _c64 = a*track_f
+        _c65 = b*track_f
+        _c66 = 1/(_c64 + _c65)
+        _c67 = h_rf*m
+        _c68 = V*b
+        _c69 = _c67*_c68
+        _c70 = _c66*_c69
+        _c72 = 1/track_r
+        _c75 = a*m
+        _c76 = _c75*h_rr
+        _c77 = a*track_r
+        _c78 = b*track_r
+        _c79 = 1/(_c77 + _c78)
+        _c80 = V*_c79
+        _c81 = _c76*_c80
+        _c84 = -_c0*y__dot + psi
+        _c85 = _c0*a*psi__dot - _c84 - delta - eps_f*phi
+        _c86 = 40000*a
+        _c87 = 40000*b
+        _c88 = 1/(_c86 + _c87)
+        _c89 = 196133*_c88
+        _c90 = b*m
+        _c91 = 1/(2*a + 2*b)
+        _c92 = V**2
+        _c93 = _c92*q_aero
+        _c94 = _c91*_c93
+        _c95 = _c91*a_x
+        _c96 = _c67*_c95
+        _c97 = _c14*_c95
+        _c98 = 4*a
+        _c99 = _c98*b
+        _c100 = a_x/(2*_c11 + 2*_c12 + _c99)
+        _c101 = _c75*h_rf
+        _c102 = _c100*_c101
+        _c103 = _c100*_c76
+        _c104 = _c62*phi + _c70*psi__dot
+        _c105 = _c102 - _c103 + _c104 + _c89*_c90 + _c94*b - _c96 - _c97
+        _c107 = -_c102 + _c103 + _c96 + _c97
+        _c108 = -_c104 - _c107 + 196133*_c88*b*m + _c91*_c92*b*q_aero
+        _c110 = -_c8*psi__dot - _c84 - eps_r*phi
+        _c111 = K_phi*phi
+        _c112 = _c111*_c72
+        _c113 = _c61*_c72
+        _c114 = _c113*phi
+        _c115 = _c81*psi__dot
+        _c116 = _c107 + _c75*_c89 + _c94*a
+        _c117 = _c112 - _c114 + _c115 + _c116
+        _c119 = -_c112 + _c114 - _c115 + _c116
+        _c122 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*(3*CALPHA_f*(UMAX_f - UMIN_f)*(-1/2*(math.tan(_c85)**2 + 1)*(0.0 if abs(math.tan(_c85)) - 1 == 0 else math.copysign(1, abs(math.tan(_c85)) - 1))*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))) + (1/2)*(math.tan(_c85)**2 + 1)*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))))*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))**2*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)) + CALPHA_f*(math.tan(_c85)**2 + 1)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_f - UMIN_f)*(-1/2*(math.tan(_c85)**2 + 1)*(0.0 if abs(math.tan(_c85)) - 1 == 0 else math.copysign(1, abs(math.tan(_c85)) - 1))*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))) + (1/2)*(math.tan(_c85)**2 + 1)*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) != 0))
+        _c123 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*(3*CALPHA_f*(UMAX_f - UMIN_f)*(-1/2*(math.tan(_c85)**2 + 1)*(0.0 if abs(math.tan(_c85)) - 1 == 0 else math.copysign(1, abs(math.tan(_c85)) - 1))*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))) + (1/2)*(math.tan(_c85)**2 + 1)*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))))*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))**2*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)) + CALPHA_f*(math.tan(_c85)**2 + 1)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_f - UMIN_f)*(-1/2*(math.tan(_c85)**2 + 1)*(0.0 if abs(math.tan(_c85)) - 1 == 0 else math.copysign(1, abs(math.tan(_c85)) - 1))*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))) + (1/2)*(math.tan(_c85)**2 + 1)*(0.0 if math.tan(_c85) == 0 else math.copysign(1, math.tan(_c85))))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) != 0))
+        _c124 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*(3*CALPHA_r*(UMAX_r - UMIN_r)*(-1/2*(math.tan(_c110)**2 + 1)*(0.0 if abs(math.tan(_c110)) - 1 == 0 else math.copysign(1, abs(math.tan(_c110)) - 1))*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))) + (1/2)*(math.tan(_c110)**2 + 1)*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))))*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))**2*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)) + CALPHA_r*(math.tan(_c110)**2 + 1)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_r - UMIN_r)*(-1/2*(math.tan(_c110)**2 + 1)*(0.0 if abs(math.tan(_c110)) - 1 == 0 else math.copysign(1, abs(math.tan(_c110)) - 1))*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))) + (1/2)*(math.tan(_c110)**2 + 1)*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) != 0))
+        _c125 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*(3*CALPHA_r*(UMAX_r - UMIN_r)*(-1/2*(math.tan(_c110)**2 + 1)*(0.0 if abs(math.tan(_c110)) - 1 == 0 else math.copysign(1, abs(math.tan(_c110)) - 1))*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))) + (1/2)*(math.tan(_c110)**2 + 1)*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))))*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))**2*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)) + CALPHA_r*(math.tan(_c110)**2 + 1)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(3.0 * (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2) + (UMAX_r - UMIN_r)*(-1/2*(math.tan(_c110)**2 + 1)*(0.0 if abs(math.tan(_c110)) - 1 == 0 else math.copysign(1, abs(math.tan(_c110)) - 1))*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))) + (1/2)*(math.tan(_c110)**2 + 1)*(0.0 if math.tan(_c110) == 0 else math.copysign(1, math.tan(_c110))))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) != 0))
+        _c126 = _c122*eps_f
+        _c127 = CALPHA_f*(-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*(-1/2*(0.0 if _c105 - 1.0e-6 == 0 else math.copysign(1, _c105 - 1.0e-6)) - 1/2)*math.tan(_c85)*(3.0 * (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)) + (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*(0.0 if _c105 - 1.0e-6 == 0 else math.copysign(1, _c105 - 1.0e-6)) + 1/2)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) != 0))
+        _c128 = CALPHA_f*(-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*(-1/2*(0.0 if _c108 - 1.0e-6 == 0 else math.copysign(1, _c108 - 1.0e-6)) - 1/2)*math.tan(_c85)*(3.0 * (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)) + (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*(0.0 if _c108 - 1.0e-6 == 0 else math.copysign(1, _c108 - 1.0e-6)) + 1/2)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) != 0))
+        _c129 = _c123*eps_f + _c128*_c62
+        _c130 = -K_phi*_c72 + _c113
+        _c131 = -_c130
+        _c132 = CALPHA_r*(-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*(-1/2*(0.0 if _c117 - 1.0e-6 == 0 else math.copysign(1, _c117 - 1.0e-6)) - 1/2)*math.tan(_c110)*(3.0 * (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)) + (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*(0.0 if _c117 - 1.0e-6 == 0 else math.copysign(1, _c117 - 1.0e-6)) + 1/2)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) != 0))
+        _c133 = _c124*eps_r - _c131*_c132
+        _c134 = CALPHA_r*(-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*(-1/2*(0.0 if _c119 - 1.0e-6 == 0 else math.copysign(1, _c119 - 1.0e-6)) - 1/2)*math.tan(_c110)*(3.0 * (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 2)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)) + (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*(0.0 if _c119 - 1.0e-6 == 0 else math.copysign(1, _c119 - 1.0e-6)) + 1/2)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) != 0))
+        _c135 = _c125*eps_r - _c130*_c134
+        _c136 = _c128*_c70
+        _c137 = _c134*_c81
+        _c138 = _c122*_c6
+        _c139 = _c127*_c70 + _c138
+        _c140 = -_c124*_c8
+        _c141 = _c132*_c81 + _c140
+        _c142 = _c125*_c8
+        _c143 = _c123*_c6 - _c142
+        out[_i, 0, 3] = 1
+        out[_i, 1, 4] = 1
+        out[_i, 2, 5] = 1
+        out[_i, 3, 1] = _c28*(-_c122 - _c123 - _c124 - _c125)
+        out[_i, 3, 2] = _c28*(K_phi*_c127*_c60*roll_share_f - _c126 - _c129 - _c133 - _c135)
+        out[_i, 3, 3] = _c28*(_c0*_c122 + _c0*_c123 + _c0*_c124 + _c0*_c125)
+        out[_i, 3, 4] = _c28*(-_c136 - _c137 + _c139 + _c141 + _c143)
+        out[_i, 4, 1] = _c36*(-_c122*a - _c123*a + _c124*b + _c125*b)
+        out[_i, 4, 2] = _c36*(-_c129*a + _c133*b + _c135*b + a*(-_c126 + _c127*_c62))
+        out[_i, 4, 3] = _c36*(_c138 + _c140 + _c143)
+        out[_i, 4, 4] = _c36*(_c139*a - _c141*b + a*(_c0*_c123*a - _c136) - b*(-_c137 - _c142))
+        out[_i, 5, 2] = -_c27*_c43
+        out[_i, 5, 4] = _c47
+        out[_i, 5, 5] = _c48
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        a = params[_i, 3]
+        b = params[_i, 4]
+        track_f = params[_i, 5]
+        track_r = params[_i, 6]
+        h_rf = params[_i, 7]
+        h_rr = params[_i, 8]
+        h_roll = params[_i, 9]
+        K_phi = params[_i, 10]
+        roll_share_f = params[_i, 11]
+        eps_f = params[_i, 13]
+        eps_r = params[_i, 14]
+        a_x = params[_i, 15]
+        q_aero = params[_i, 16]
+        CALPHA_f = params[_i, 17]
+        CALPHA_r = params[_i, 18]
+        UMAX_f = params[_i, 19]
+        UMIN_f = params[_i, 20]
+        UMAX_r = params[_i, 21]
+        UMIN_r = params[_i, 22]
+        V = params[_i, 23]
+        psi = state[_i, 1]
+        phi = state[_i, 2]
+        y__dot = state[_i, 3]
+        psi__dot = state[_i, 4]
+        delta = inputs[_i, 0]
+        F_y = inputs[_i, 1]
+        _c0 = 1/V
+        _c8 = _c0*b
+        _c11 = a**2
+        _c12 = b**2
+        _c14 = h_roll*m
+        _c28 = 1/m
+        _c60 = 1/track_f
+        _c61 = K_phi*roll_share_f
+        _c62 = _c60*_c61
+        _c64 = a*track_f
+        _c65 = b*track_f
+        _c66 = 1/(_c64 + _c65)
+        _c67 = h_rf*m
+        _c68 = V*b
+        _c69 = _c67*_c68
+        _c70 = _c66*_c69
+        _c72 = 1/track_r
+        _c75 = a*m
+        _c76 = _c75*h_rr
+        _c77 = a*track_r
+        _c78 = b*track_r
+        _c79 = 1/(_c77 + _c78)
+        _c80 = V*_c79
+        _c81 = _c76*_c80
+        _c84 = -_c0*y__dot + psi
+        _c85 = _c0*a*psi__dot - _c84 - delta - eps_f*phi
+        _c86 = 40000*a
+        _c87 = 40000*b
+        _c88 = 1/(_c86 + _c87)
+        _c89 = 196133*_c88
+        _c90 = b*m
+        _c91 = 1/(2*a + 2*b)
+        _c92 = V**2
+        _c93 = _c92*q_aero
+        _c94 = _c91*_c93
+        _c95 = _c91*a_x
+        _c96 = _c67*_c95
+        _c97 = _c14*_c95
+        _c98 = 4*a
+        _c99 = _c98*b
+        _c100 = a_x/(2*_c11 + 2*_c12 + _c99)
+        _c101 = _c75*h_rf
+        _c102 = _c100*_c101
+        _c103 = _c100*_c76
+        _c104 = _c62*phi + _c70*psi__dot
+        _c105 = _c102 - _c103 + _c104 + _c89*_c90 + _c94*b - _c96 - _c97
+        _c106 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c105 + (1/2)*abs(_c105 - 1.0e-6) + 5.0e-7))) != 0))
+        _c107 = -_c102 + _c103 + _c96 + _c97
+        _c108 = -_c104 - _c107 + 196133*_c88*b*m + _c91*_c92*b*q_aero
+        _c109 = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c108 + (1/2)*abs(_c108 - 1.0e-6) + 5.0e-7))) != 0))
+        _c110 = -_c8*psi__dot - _c84 - eps_r*phi
+        _c111 = K_phi*phi
+        _c112 = _c111*_c72
+        _c113 = _c61*_c72
+        _c114 = _c113*phi
+        _c115 = _c81*psi__dot
+        _c116 = _c107 + _c75*_c89 + _c94*a
+        _c117 = _c112 - _c114 + _c115 + _c116
+        _c118 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c117 + (1/2)*abs(_c117 - 1.0e-6) + 5.0e-7))) != 0))
+        _c119 = -_c112 + _c114 - _c115 + _c116
+        _c120 = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c119 + (1/2)*abs(_c119 - 1.0e-6) + 5.0e-7))) != 0))
+        _c121 = _c28*(F_y + _c106 + _c109 + _c118 + _c120)
+        _c144 = 1/(a + b)
+        _c145 = _c60*(_c144*_c69*psi__dot + _c61*phi)
+        _c146 = (1/2)*_c144
+        _c147 = _c144*a
+        _c148 = _c146*a_x*m*(_c147*(-h_rf + h_rr) + h_rf + h_roll)
+        _c149 = (196133/40000)*_c144*_c90 + _c146*_c93*b - _c148
+        _c150 = _c145 + _c149
+        _c151 = -_c145 + _c149
+        _c152 = _c147*m
+        _c153 = V*h_rr
+        _c154 = _c72*(_c111*(1 - roll_share_f) + _c152*_c153*psi__dot)
+        _c155 = (1/2)*_c147*_c93 + _c148 + (196133/40000)*_c152
+        _c156 = _c154 + _c155
+        _c157 = -_c154 + _c155
+        out[_i, 0] = -_c84
+        out[_i, 1] = psi__dot
+        out[_i, 2] = phi
+        out[_i, 3] = _c121
+        out[_i, 4] = _c85
+        out[_i, 5] = _c110
+        out[_i, 6] = (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c150 + (1/2)*abs(_c150 - 1.0e-6) + 5.0e-7))) != 0)) + (-UMAX_f + (UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c151 + (1/2)*abs(_c151 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c151 + (1/2)*abs(_c151 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c151 + (1/2)*abs(_c151 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_f*math.tan(_c85)/((3*UMAX_f - 3*(UMAX_f - UMIN_f)*(-1/2*abs(abs(math.tan(_c85)) - 1) + (1/2)*abs(math.tan(_c85)) + 1/2))*((1/2)*_c151 + (1/2)*abs(_c151 - 1.0e-6) + 5.0e-7))) != 0))
+        out[_i, 7] = (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c156 + (1/2)*abs(_c156 - 1.0e-6) + 5.0e-7))) != 0)) + (-UMAX_r + (UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c157 + (1/2)*abs(_c157 - 1.0e-6) + 5.0e-7)*(math.copysign(1.0, CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c157 + (1/2)*abs(_c157 - 1.0e-6) + 5.0e-7))) * (1.0 - (1.0 - min(abs(CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c157 + (1/2)*abs(_c157 - 1.0e-6) + 5.0e-7))), 1.0)) ** 3) * ((CALPHA_r*math.tan(_c110)/((3*UMAX_r - 3*(UMAX_r - UMIN_r)*(-1/2*abs(abs(math.tan(_c110)) - 1) + (1/2)*abs(math.tan(_c110)) + 1/2))*((1/2)*_c157 + (1/2)*abs(_c157 - 1.0e-6) + 5.0e-7))) != 0))
+        out[_i, 8] = _c151
+        out[_i, 9] = _c150
+        out[_i, 10] = _c157
+        out[_i, 11] = _c156
 
 
 def tf_pair(output, input, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):

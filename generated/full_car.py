@@ -2,12 +2,14 @@
 # model-sha256: ac03aee4636d9b3a864bc2c8cf7f1c10e29803e3a349c5973f2ebdb52324cc2f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: b24a452a3bcdd8da3e799ad12d7297219594be4f5bcbb4e579283b47b30ae135
+# body-sha256: 246275a8fe802c85f70834f161c55196787e9a86792b116b020d9112c0c4aa53
 """Generated numeric code for the model 'full_car': Full car 7-DOF ride model: heave, pitch, roll and four wheels.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -3171,6 +3173,420 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'full_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        I_roll = params[_i, 1]
+        I_pitch = params[_i, 2]
+        m_u = params[_i, 3]
+        k_sf = params[_i, 4]
+        k_sr = params[_i, 5]
+        c_s = params[_i, 6]
+        k_t = params[_i, 7]
+        c_t = params[_i, 8]
+        a = params[_i, 9]
+        b = params[_i, 10]
+        track = params[_i, 11]
+        k_arb_f = params[_i, 14]
+        k_arb_r = params[_i, 15]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        phi = state[_i, 2]
+        z_fl = state[_i, 3]
+        z_fr = state[_i, 4]
+        z_rl = state[_i, 5]
+        z_rr = state[_i, 6]
+        z__dot = state[_i, 7]
+        theta__dot = state[_i, 8]
+        phi__dot = state[_i, 9]
+        z_fl__dot = state[_i, 10]
+        z_fr__dot = state[_i, 11]
+        z_rl__dot = state[_i, 12]
+        z_rr__dot = state[_i, 13]
+        r_fl = inputs[_i, 0]
+        r_fr = inputs[_i, 1]
+        r_rl = inputs[_i, 2]
+        r_rr = inputs[_i, 3]
+        u_fl = inputs[_i, 4]
+        u_fr = inputs[_i, 5]
+        u_rl = inputs[_i, 6]
+        u_rr = inputs[_i, 7]
+        r_fl__dot = input_rates[_i, 0]
+        r_fr__dot = input_rates[_i, 1]
+        r_rl__dot = input_rates[_i, 2]
+        r_rr__dot = input_rates[_i, 3]
+        _c0 = 4*c_s
+        _c1 = a*c_s
+        _c2 = 2*_c1
+        _c3 = b*c_s
+        _c4 = 2*_c3
+        _c7 = a**2
+        _c8 = 2*c_s
+        _c9 = _c7*_c8
+        _c10 = b**2
+        _c11 = _c10*_c8
+        _c14 = track**2
+        _c15 = _c14*c_s
+        _c16 = (1/2)*track
+        _c17 = _c16*c_s
+        _c20 = 2*k_sf
+        _c21 = 2*k_sr
+        _c23 = _c20*a
+        _c28 = _c20*_c7
+        _c29 = _c10*_c21
+        _c31 = a*k_sf
+        _c33 = b*k_sr
+        _c34 = (1/2)*k_arb_f
+        _c35 = _c14*_c34
+        _c36 = (1/2)*k_arb_r
+        _c37 = _c14*_c36
+        _c38 = _c14*k_sf
+        _c39 = (1/2)*_c38
+        _c40 = _c14*k_sr
+        _c41 = (1/2)*_c40
+        _c43 = _c34*track
+        _c44 = _c16*k_sf
+        _c47 = _c36*track
+        _c48 = _c16*k_sr
+        _c57 = 1/m_s
+        _c65 = 1/I_pitch
+        _c77 = 1/I_roll
+        _c96 = 1/m_u
+        _c186 = k_sf*z_fl
+        _c187 = c_s*z_fl__dot
+        _c188 = a*theta
+        _c189 = b*theta
+        _c190 = k_sf*z_fr
+        _c191 = c_s*z_fr__dot
+        _c192 = _c190 + _c191 + u_fr
+        _c193 = c_s*z_rl__dot + k_sr*z_rl + u_rl
+        _c194 = k_sr*z_rr
+        _c195 = c_s*z_rr__dot
+        _c196 = _c194 + _c195 + u_rr
+        _c197 = _c57*(-_c0*z__dot + _c186 + _c187 - _c188*_c20 + _c189*_c21 + _c192 + _c193 + _c196 - _c2*theta__dot - _c20*z - _c21*z + _c4*theta__dot + u_fl)
+        _c198 = _c65*(-_c11*theta__dot - _c2*z__dot - _c23*z - _c28*theta - _c29*theta - _c3*z_rl__dot - _c3*z_rr__dot - _c33*z_rl - _c33*z_rr - _c9*theta__dot + a*c_s*z_fl__dot + a*c_s*z_fr__dot + a*k_sf*z_fl + a*k_sf*z_fr + a*u_fl + a*u_fr + 2*b*c_s*z__dot + 2*b*k_sr*z - b*u_rl - b*u_rr)
+        _c199 = _c77*(-_c15*phi__dot - _c16*_c190 - _c16*_c191 - _c16*_c194 - _c16*_c195 - _c16*u_fr - _c16*u_rr - _c35*phi - _c37*phi - _c39*phi - _c41*phi - _c43*z_fr - _c47*z_rr + (1/2)*c_s*track*z_fl__dot + (1/2)*c_s*track*z_rl__dot + (1/2)*k_arb_f*track*z_fl + (1/2)*k_arb_r*track*z_rl + (1/2)*k_sf*track*z_fl + (1/2)*k_sr*track*z_rl + (1/2)*track*u_fl + (1/2)*track*u_rl)
+        _c200 = _c17*phi__dot
+        _c201 = _c200 - _c34*z_fl + _c34*z_fr + _c43*phi + _c44*phi
+        _c202 = -c_s*z__dot
+        _c203 = _c36*z_rl
+        _c204 = _c36*z_rr
+        _c205 = _c47*phi
+        _c206 = _c48*phi
+        _c207 = _c202 + _c3*theta__dot + _c33*theta - k_sr*z
+        out[_i, 0] = z__dot
+        out[_i, 1] = theta__dot
+        out[_i, 2] = phi__dot
+        out[_i, 3] = z_fl__dot
+        out[_i, 4] = z_fr__dot
+        out[_i, 5] = z_rl__dot
+        out[_i, 6] = z_rr__dot
+        out[_i, 7] = _c197
+        out[_i, 8] = _c198
+        out[_i, 9] = _c199
+        out[_i, 10] = _c96*(_c1*theta__dot - _c186 - _c187 + _c201 + _c31*theta + c_s*z__dot + c_t*r_fl__dot - c_t*z_fl__dot + k_sf*z + k_t*r_fl - k_t*z_fl - u_fl)
+        out[_i, 11] = _c96*(-_c192 - _c201 - _c202 + a*c_s*theta__dot + a*k_sf*theta + c_t*r_fr__dot - c_t*z_fr__dot + k_sf*z + k_t*r_fr - k_t*z_fr)
+        out[_i, 12] = _c96*(-_c193 + _c200 - _c203 + _c204 + _c205 + _c206 - _c207 + c_t*r_rl__dot - c_t*z_rl__dot + k_t*r_rl - k_t*z_rl)
+        out[_i, 13] = _c96*(-_c196 - _c200 + _c203 - _c204 - _c205 - _c206 - _c207 + c_t*r_rr__dot - c_t*z_rr__dot + k_t*r_rr - k_t*z_rr)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        I_roll = params[_i, 1]
+        I_pitch = params[_i, 2]
+        m_u = params[_i, 3]
+        k_sf = params[_i, 4]
+        k_sr = params[_i, 5]
+        c_s = params[_i, 6]
+        k_t = params[_i, 7]
+        c_t = params[_i, 8]
+        a = params[_i, 9]
+        b = params[_i, 10]
+        track = params[_i, 11]
+        k_arb_f = params[_i, 14]
+        k_arb_r = params[_i, 15]
+        _c0 = 4*c_s
+        _c1 = a*c_s
+        _c2 = 2*_c1
+        _c3 = b*c_s
+        _c4 = 2*_c3
+        _c5 = _c2 - _c4
+        _c7 = a**2
+        _c8 = 2*c_s
+        _c9 = _c7*_c8
+        _c10 = b**2
+        _c11 = _c10*_c8
+        _c12 = _c11 + _c9
+        _c14 = track**2
+        _c15 = _c14*c_s
+        _c16 = (1/2)*track
+        _c17 = _c16*c_s
+        _c19 = c_s + c_t
+        _c20 = 2*k_sf
+        _c21 = 2*k_sr
+        _c22 = _c20 + _c21
+        _c23 = _c20*a
+        _c24 = _c21*b
+        _c25 = _c23 - _c24
+        _c28 = _c20*_c7
+        _c29 = _c10*_c21
+        _c30 = _c28 + _c29
+        _c31 = a*k_sf
+        _c33 = b*k_sr
+        _c34 = (1/2)*k_arb_f
+        _c35 = _c14*_c34
+        _c36 = (1/2)*k_arb_r
+        _c37 = _c14*_c36
+        _c38 = _c14*k_sf
+        _c39 = (1/2)*_c38
+        _c40 = _c14*k_sr
+        _c41 = (1/2)*_c40
+        _c42 = _c35 + _c37 + _c39 + _c41
+        _c43 = _c34*track
+        _c44 = _c16*k_sf
+        _c45 = _c43 + _c44
+        _c46 = -_c45
+        _c47 = _c36*track
+        _c48 = _c16*k_sr
+        _c49 = _c47 + _c48
+        _c50 = -_c49
+        _c51 = _c34 + k_sf + k_t
+        _c53 = _c36 + k_sr + k_t
+        _c57 = 1/m_s
+        _c60 = _c57*k_sf
+        _c61 = _c57*k_sr
+        _c62 = -_c0*_c57
+        _c64 = _c57*c_s
+        _c65 = 1/I_pitch
+        _c68 = _c31*_c65
+        _c69 = -_c33*_c65
+        _c72 = _c1*_c65
+        _c73 = _c3*_c65
+        _c74 = -_c73
+        _c77 = 1/I_roll
+        _c92 = _c15*_c77
+        _c93 = -_c92
+        _c94 = _c17*_c77
+        _c95 = -_c94
+        _c96 = 1/m_u
+        _c97 = _c96*k_sf
+        _c98 = _c31*_c96
+        _c103 = _c34*_c96
+        _c104 = _c96*c_s
+        _c105 = _c1*_c96
+        _c106 = _c104*_c16
+        _c109 = -_c106
+        _c110 = _c96*k_sr
+        _c111 = -_c33*_c96
+        _c114 = _c36*_c96
+        _c115 = -_c3*_c96
+        _c130 = -_c22*_c57
+        _c131 = -_c25
+        _c132 = _c131*_c57
+        _c133 = -_c5
+        _c134 = _c133*_c57
+        _c208 = -_c51*_c96
+        _c209 = -_c19*_c96
+        _c210 = -_c53*_c96
+        out[_i, 0, 7] = 1
+        out[_i, 1, 8] = 1
+        out[_i, 2, 9] = 1
+        out[_i, 3, 10] = 1
+        out[_i, 4, 11] = 1
+        out[_i, 5, 12] = 1
+        out[_i, 6, 13] = 1
+        out[_i, 7, 0] = _c130
+        out[_i, 7, 1] = _c132
+        out[_i, 7, 3] = _c60
+        out[_i, 7, 4] = _c60
+        out[_i, 7, 5] = _c61
+        out[_i, 7, 6] = _c61
+        out[_i, 7, 7] = _c62
+        out[_i, 7, 8] = _c134
+        out[_i, 7, 10] = _c64
+        out[_i, 7, 11] = _c64
+        out[_i, 7, 12] = _c64
+        out[_i, 7, 13] = _c64
+        out[_i, 8, 0] = _c131*_c65
+        out[_i, 8, 1] = -_c30*_c65
+        out[_i, 8, 3] = _c68
+        out[_i, 8, 4] = _c68
+        out[_i, 8, 5] = _c69
+        out[_i, 8, 6] = _c69
+        out[_i, 8, 7] = _c133*_c65
+        out[_i, 8, 8] = -_c12*_c65
+        out[_i, 8, 10] = _c72
+        out[_i, 8, 11] = _c72
+        out[_i, 8, 12] = _c74
+        out[_i, 8, 13] = _c74
+        out[_i, 9, 2] = -_c42*_c77
+        out[_i, 9, 3] = _c45*_c77
+        out[_i, 9, 4] = _c46*_c77
+        out[_i, 9, 5] = _c49*_c77
+        out[_i, 9, 6] = _c50*_c77
+        out[_i, 9, 9] = _c93
+        out[_i, 9, 10] = _c94
+        out[_i, 9, 11] = _c95
+        out[_i, 9, 12] = _c94
+        out[_i, 9, 13] = _c95
+        out[_i, 10, 0] = _c97
+        out[_i, 10, 1] = _c98
+        out[_i, 10, 2] = _c45*_c96
+        out[_i, 10, 3] = _c208
+        out[_i, 10, 4] = _c103
+        out[_i, 10, 7] = _c104
+        out[_i, 10, 8] = _c105
+        out[_i, 10, 9] = _c106
+        out[_i, 10, 10] = _c209
+        out[_i, 11, 0] = _c97
+        out[_i, 11, 1] = _c98
+        out[_i, 11, 2] = _c46*_c96
+        out[_i, 11, 3] = _c103
+        out[_i, 11, 4] = _c208
+        out[_i, 11, 7] = _c104
+        out[_i, 11, 8] = _c105
+        out[_i, 11, 9] = _c109
+        out[_i, 11, 11] = _c209
+        out[_i, 12, 0] = _c110
+        out[_i, 12, 1] = _c111
+        out[_i, 12, 2] = _c49*_c96
+        out[_i, 12, 5] = _c210
+        out[_i, 12, 6] = _c114
+        out[_i, 12, 7] = _c104
+        out[_i, 12, 8] = _c115
+        out[_i, 12, 9] = _c106
+        out[_i, 12, 12] = _c209
+        out[_i, 13, 0] = _c110
+        out[_i, 13, 1] = _c111
+        out[_i, 13, 2] = _c50*_c96
+        out[_i, 13, 5] = _c114
+        out[_i, 13, 6] = _c210
+        out[_i, 13, 7] = _c104
+        out[_i, 13, 8] = _c115
+        out[_i, 13, 9] = _c109
+        out[_i, 13, 13] = _c209
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        I_roll = params[_i, 1]
+        I_pitch = params[_i, 2]
+        k_sf = params[_i, 4]
+        k_sr = params[_i, 5]
+        c_s = params[_i, 6]
+        a = params[_i, 9]
+        b = params[_i, 10]
+        track = params[_i, 11]
+        x_d = params[_i, 12]
+        y_d = params[_i, 13]
+        k_arb_f = params[_i, 14]
+        k_arb_r = params[_i, 15]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        phi = state[_i, 2]
+        z_fl = state[_i, 3]
+        z_fr = state[_i, 4]
+        z_rl = state[_i, 5]
+        z_rr = state[_i, 6]
+        z__dot = state[_i, 7]
+        theta__dot = state[_i, 8]
+        phi__dot = state[_i, 9]
+        z_fl__dot = state[_i, 10]
+        z_fr__dot = state[_i, 11]
+        z_rl__dot = state[_i, 12]
+        z_rr__dot = state[_i, 13]
+        r_fl = inputs[_i, 0]
+        r_fr = inputs[_i, 1]
+        r_rl = inputs[_i, 2]
+        r_rr = inputs[_i, 3]
+        u_fl = inputs[_i, 4]
+        u_fr = inputs[_i, 5]
+        u_rl = inputs[_i, 6]
+        u_rr = inputs[_i, 7]
+        _c0 = 4*c_s
+        _c1 = a*c_s
+        _c2 = 2*_c1
+        _c3 = b*c_s
+        _c4 = 2*_c3
+        _c7 = a**2
+        _c8 = 2*c_s
+        _c9 = _c7*_c8
+        _c10 = b**2
+        _c11 = _c10*_c8
+        _c14 = track**2
+        _c15 = _c14*c_s
+        _c16 = (1/2)*track
+        _c20 = 2*k_sf
+        _c21 = 2*k_sr
+        _c23 = _c20*a
+        _c28 = _c20*_c7
+        _c29 = _c10*_c21
+        _c33 = b*k_sr
+        _c34 = (1/2)*k_arb_f
+        _c35 = _c14*_c34
+        _c36 = (1/2)*k_arb_r
+        _c37 = _c14*_c36
+        _c38 = _c14*k_sf
+        _c39 = (1/2)*_c38
+        _c40 = _c14*k_sr
+        _c41 = (1/2)*_c40
+        _c43 = _c34*track
+        _c47 = _c36*track
+        _c57 = 1/m_s
+        _c65 = 1/I_pitch
+        _c77 = 1/I_roll
+        _c186 = k_sf*z_fl
+        _c187 = c_s*z_fl__dot
+        _c188 = a*theta
+        _c189 = b*theta
+        _c190 = k_sf*z_fr
+        _c191 = c_s*z_fr__dot
+        _c192 = _c190 + _c191 + u_fr
+        _c193 = c_s*z_rl__dot + k_sr*z_rl + u_rl
+        _c194 = k_sr*z_rr
+        _c195 = c_s*z_rr__dot
+        _c196 = _c194 + _c195 + u_rr
+        _c197 = _c57*(-_c0*z__dot + _c186 + _c187 - _c188*_c20 + _c189*_c21 + _c192 + _c193 + _c196 - _c2*theta__dot - _c20*z - _c21*z + _c4*theta__dot + u_fl)
+        _c198 = _c65*(-_c11*theta__dot - _c2*z__dot - _c23*z - _c28*theta - _c29*theta - _c3*z_rl__dot - _c3*z_rr__dot - _c33*z_rl - _c33*z_rr - _c9*theta__dot + a*c_s*z_fl__dot + a*c_s*z_fr__dot + a*k_sf*z_fl + a*k_sf*z_fr + a*u_fl + a*u_fr + 2*b*c_s*z__dot + 2*b*k_sr*z - b*u_rl - b*u_rr)
+        _c199 = _c77*(-_c15*phi__dot - _c16*_c190 - _c16*_c191 - _c16*_c194 - _c16*_c195 - _c16*u_fr - _c16*u_rr - _c35*phi - _c37*phi - _c39*phi - _c41*phi - _c43*z_fr - _c47*z_rr + (1/2)*c_s*track*z_fl__dot + (1/2)*c_s*track*z_rl__dot + (1/2)*k_arb_f*track*z_fl + (1/2)*k_arb_r*track*z_rl + (1/2)*k_sf*track*z_fl + (1/2)*k_sr*track*z_rl + (1/2)*track*u_fl + (1/2)*track*u_rl)
+        _c211 = -z_fl
+        _c212 = _c16*phi
+        _c213 = _c188 + z
+        _c214 = -z_fr
+        _c215 = -_c212
+        _c216 = _c189 - z
+        out[_i, 0] = z
+        out[_i, 1] = theta
+        out[_i, 2] = phi
+        out[_i, 3] = _c211 + _c212 + _c213
+        out[_i, 4] = -_c211 - r_fl
+        out[_i, 5] = _c213 + _c214 + _c215
+        out[_i, 6] = -_c214 - r_fr
+        out[_i, 7] = -_c215 - _c216 - z_rl
+        out[_i, 8] = -r_rl + z_rl
+        out[_i, 9] = -_c212 - _c216 - z_rr
+        out[_i, 10] = -r_rr + z_rr
+        out[_i, 11] = _c197
+        out[_i, 12] = _c197 + _c198*x_d + _c199*y_d
 
 
 def _polymul(a, b):

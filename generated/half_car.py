@@ -2,12 +2,14 @@
 # model-sha256: 8e5f7319251c26572645977b67161f38e63f946fb953e52056c1e90292cd895f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: a24d16a9faa424be8d0acc34d6593b88445ae1360edd72efb555260d565f5dda
+# body-sha256: d8f667310ed23f8ddd6c0aee9bd56af86bea01f8806fb53472bdea5df122d9c8
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -1675,6 +1677,119 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'half_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        a = params[_i, 6]
+        b = params[_i, 7]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        z__dot = state[_i, 2]
+        theta__dot = state[_i, 3]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        y_f__dot = input_rates[_i, 0]
+        y_r__dot = input_rates[_i, 1]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c5 = a**2
+        _c6 = _c5*c_f
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c11 = a*k_f
+        _c12 = b*k_r
+        _c15 = _c5*k_f
+        _c16 = _c7*k_r
+        _c18 = 1/m
+        _c23 = 1/J_y
+        out[_i, 0] = z__dot
+        out[_i, 1] = theta__dot
+        out[_i, 2] = _c18*(-_c1*theta__dot - _c11*theta + b*c_r*theta__dot + b*k_r*theta + c_f*y_f__dot - c_f*z__dot + c_r*y_r__dot - c_r*z__dot + k_f*y_f - k_f*z + k_r*y_r - k_r*z)
+        out[_i, 3] = _c23*(-_c1*z__dot - _c11*z - _c12*y_r - _c15*theta - _c16*theta - _c2*y_r__dot - _c6*theta__dot - _c8*theta__dot + a*c_f*y_f__dot + a*k_f*y_f + b*c_r*z__dot + b*k_r*z)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        a = params[_i, 6]
+        b = params[_i, 7]
+        _c0 = c_f + c_r
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c3 = -_c2
+        _c4 = _c1 + _c3
+        _c5 = a**2
+        _c6 = _c5*c_f
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c9 = _c6 + _c8
+        _c10 = k_f + k_r
+        _c11 = a*k_f
+        _c12 = b*k_r
+        _c13 = -_c12
+        _c14 = _c11 + _c13
+        _c15 = _c5*k_f
+        _c16 = _c7*k_r
+        _c17 = _c15 + _c16
+        _c18 = 1/m
+        _c23 = 1/J_y
+        _c51 = -_c14
+        _c52 = -_c4
+        out[_i, 0, 2] = 1
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = -_c10*_c18
+        out[_i, 2, 1] = _c18*_c51
+        out[_i, 2, 2] = -_c0*_c18
+        out[_i, 2, 3] = _c18*_c52
+        out[_i, 3, 0] = _c23*_c51
+        out[_i, 3, 1] = -_c17*_c23
+        out[_i, 3, 2] = _c23*_c52
+        out[_i, 3, 3] = -_c23*_c9
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        a = params[_i, 6]
+        b = params[_i, 7]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        _c53 = a*theta + z
+        _c54 = b*theta - z
+        out[_i, 0] = z
+        out[_i, 1] = theta
+        out[_i, 2] = _c53 - y_f
+        out[_i, 3] = -_c54 - y_r
+        out[_i, 4] = _c53
+        out[_i, 5] = -_c54
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):

@@ -2,12 +2,14 @@
 # model-sha256: f10db07c3327620c6b1a2d4ed24e821ec2226a52e61a955fcc5fb0a676b3502d
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: aa28bbd8feba0cddd34864f8234a26908b56c7091fdb9b58d1f6ec7a237c04b5
+# body-sha256: 68ae136f231ca9cd62b0d58cb9d238a1c34ec62bf320fce4096643dee4761a00
 """Generated numeric code for the model 'half_car_4dof': Half car in heave and pitch with unsprung masses and tyres at front and rear axles.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -2934,6 +2936,235 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'half_car_4dof' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        a = params[_i, 6]
+        b = params[_i, 7]
+        m_uf = params[_i, 8]
+        m_ur = params[_i, 9]
+        k_tf = params[_i, 10]
+        k_tr = params[_i, 11]
+        c_tf = params[_i, 12]
+        c_tr = params[_i, 13]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        z_uf = state[_i, 2]
+        z_ur = state[_i, 3]
+        z__dot = state[_i, 4]
+        theta__dot = state[_i, 5]
+        z_uf__dot = state[_i, 6]
+        z_ur__dot = state[_i, 7]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        y_f__dot = input_rates[_i, 0]
+        y_r__dot = input_rates[_i, 1]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c6 = a**2
+        _c7 = _c6*c_f
+        _c8 = b**2
+        _c9 = _c8*c_r
+        _c15 = a*k_f
+        _c16 = b*k_r
+        _c20 = _c6*k_f
+        _c21 = _c8*k_r
+        _c26 = 1/m
+        _c35 = 1/J_y
+        _c45 = 1/m_uf
+        _c52 = 1/m_ur
+        _c80 = k_r*z
+        _c81 = c_r*z__dot
+        _c82 = k_r*z_ur
+        _c83 = c_r*z_ur__dot
+        _c84 = _c16*theta
+        _c85 = _c2*theta__dot
+        _c86 = _c1*theta__dot + _c15*theta + c_f*z__dot - c_f*z_uf__dot + k_f*z - k_f*z_uf
+        _c87 = _c26*(-_c80 - _c81 + _c82 + _c83 + _c84 + _c85 - _c86)
+        _c88 = _c35*(-_c1*z__dot - _c15*z - _c16*z_ur - _c2*z_ur__dot - _c20*theta - _c21*theta - _c7*theta__dot - _c9*theta__dot + a*c_f*z_uf__dot + a*k_f*z_uf + b*c_r*z__dot + b*k_r*z)
+        out[_i, 0] = z__dot
+        out[_i, 1] = theta__dot
+        out[_i, 2] = z_uf__dot
+        out[_i, 3] = z_ur__dot
+        out[_i, 4] = _c87
+        out[_i, 5] = _c88
+        out[_i, 6] = _c45*(_c86 + c_tf*y_f__dot - c_tf*z_uf__dot + k_tf*y_f - k_tf*z_uf)
+        out[_i, 7] = _c52*(_c80 + _c81 - _c82 - _c83 - _c84 - _c85 + c_tr*y_r__dot - c_tr*z_ur__dot + k_tr*y_r - k_tr*z_ur)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        a = params[_i, 6]
+        b = params[_i, 7]
+        m_uf = params[_i, 8]
+        m_ur = params[_i, 9]
+        k_tf = params[_i, 10]
+        k_tr = params[_i, 11]
+        c_tf = params[_i, 12]
+        c_tr = params[_i, 13]
+        _c0 = c_f + c_r
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c3 = _c1 - _c2
+        _c6 = a**2
+        _c7 = _c6*c_f
+        _c8 = b**2
+        _c9 = _c8*c_r
+        _c10 = _c7 + _c9
+        _c12 = c_f + c_tf
+        _c13 = c_r + c_tr
+        _c14 = k_f + k_r
+        _c15 = a*k_f
+        _c16 = b*k_r
+        _c17 = _c15 - _c16
+        _c20 = _c6*k_f
+        _c21 = _c8*k_r
+        _c22 = _c20 + _c21
+        _c24 = k_f + k_tf
+        _c25 = k_r + k_tr
+        _c26 = 1/m
+        _c29 = _c26*k_f
+        _c30 = _c26*k_r
+        _c33 = _c26*c_f
+        _c34 = _c26*c_r
+        _c35 = 1/J_y
+        _c38 = _c15*_c35
+        _c39 = -_c16*_c35
+        _c42 = _c1*_c35
+        _c43 = _c2*_c35
+        _c44 = -_c43
+        _c45 = 1/m_uf
+        _c46 = _c45*k_f
+        _c47 = _c15*_c45
+        _c49 = _c45*c_f
+        _c50 = _c1*_c45
+        _c52 = 1/m_ur
+        _c53 = _c52*k_r
+        _c54 = -_c16*_c52
+        _c56 = _c52*c_r
+        _c57 = -_c2*_c52
+        _c70 = -_c14*_c26
+        _c71 = -_c17
+        _c72 = _c26*_c71
+        _c73 = -_c0*_c26
+        _c74 = -_c3
+        _c75 = _c26*_c74
+        _c76 = _c35*_c71
+        _c77 = -_c22*_c35
+        _c78 = _c35*_c74
+        _c79 = -_c10*_c35
+        out[_i, 0, 4] = 1
+        out[_i, 1, 5] = 1
+        out[_i, 2, 6] = 1
+        out[_i, 3, 7] = 1
+        out[_i, 4, 0] = _c70
+        out[_i, 4, 1] = _c72
+        out[_i, 4, 2] = _c29
+        out[_i, 4, 3] = _c30
+        out[_i, 4, 4] = _c73
+        out[_i, 4, 5] = _c75
+        out[_i, 4, 6] = _c33
+        out[_i, 4, 7] = _c34
+        out[_i, 5, 0] = _c76
+        out[_i, 5, 1] = _c77
+        out[_i, 5, 2] = _c38
+        out[_i, 5, 3] = _c39
+        out[_i, 5, 4] = _c78
+        out[_i, 5, 5] = _c79
+        out[_i, 5, 6] = _c42
+        out[_i, 5, 7] = _c44
+        out[_i, 6, 0] = _c46
+        out[_i, 6, 1] = _c47
+        out[_i, 6, 2] = -_c24*_c45
+        out[_i, 6, 4] = _c49
+        out[_i, 6, 5] = _c50
+        out[_i, 6, 6] = -_c12*_c45
+        out[_i, 7, 0] = _c53
+        out[_i, 7, 1] = _c54
+        out[_i, 7, 3] = -_c25*_c52
+        out[_i, 7, 4] = _c56
+        out[_i, 7, 5] = _c57
+        out[_i, 7, 7] = -_c13*_c52
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        a = params[_i, 6]
+        b = params[_i, 7]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        z_uf = state[_i, 2]
+        z_ur = state[_i, 3]
+        z__dot = state[_i, 4]
+        theta__dot = state[_i, 5]
+        z_uf__dot = state[_i, 6]
+        z_ur__dot = state[_i, 7]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c6 = a**2
+        _c7 = _c6*c_f
+        _c8 = b**2
+        _c9 = _c8*c_r
+        _c15 = a*k_f
+        _c16 = b*k_r
+        _c20 = _c6*k_f
+        _c21 = _c8*k_r
+        _c26 = 1/m
+        _c35 = 1/J_y
+        _c80 = k_r*z
+        _c81 = c_r*z__dot
+        _c82 = k_r*z_ur
+        _c83 = c_r*z_ur__dot
+        _c84 = _c16*theta
+        _c85 = _c2*theta__dot
+        _c86 = _c1*theta__dot + _c15*theta + c_f*z__dot - c_f*z_uf__dot + k_f*z - k_f*z_uf
+        _c87 = _c26*(-_c80 - _c81 + _c82 + _c83 + _c84 + _c85 - _c86)
+        _c88 = _c35*(-_c1*z__dot - _c15*z - _c16*z_ur - _c2*z_ur__dot - _c20*theta - _c21*theta - _c7*theta__dot - _c9*theta__dot + a*c_f*z_uf__dot + a*k_f*z_uf + b*c_r*z__dot + b*k_r*z)
+        _c89 = -z_uf
+        out[_i, 0] = z
+        out[_i, 1] = theta
+        out[_i, 2] = _c89 + a*theta + z
+        out[_i, 3] = -b*theta + z - z_ur
+        out[_i, 4] = -_c89 - y_f
+        out[_i, 5] = -y_r + z_ur
+        out[_i, 6] = _c87
+        out[_i, 7] = _c88
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):

@@ -2,12 +2,14 @@
 # model-sha256: 6f57590520267952a6e59a99ce6ac9fd9da6f29d916b442f3d951915ad4b59f1
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 4f3e90dfd95a268449dbb3c9e8a97aa60748e69e629cba334c376cc915f0395e
+# body-sha256: fe5d36ce8446fd2944287d39d7641d148ea01cce31c356bd1b8bdbaec75666ae
 """Generated numeric code for the model 'half_car_interconnected': Half car with unsprung masses and a front-rear (Hydrolastic) interconnection.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -4464,6 +4466,353 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'half_car_interconnected' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        k_ic_sum = params[_i, 6]
+        k_ic_diff = params[_i, 7]
+        c_ic_sum = params[_i, 8]
+        c_ic_diff = params[_i, 9]
+        a = params[_i, 10]
+        b = params[_i, 11]
+        m_uf = params[_i, 12]
+        m_ur = params[_i, 13]
+        k_tf = params[_i, 14]
+        k_tr = params[_i, 15]
+        c_tf = params[_i, 16]
+        c_tr = params[_i, 17]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        z_uf = state[_i, 2]
+        z_ur = state[_i, 3]
+        z__dot = state[_i, 4]
+        theta__dot = state[_i, 5]
+        z_uf__dot = state[_i, 6]
+        z_ur__dot = state[_i, 7]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        y_f__dot = input_rates[_i, 0]
+        y_r__dot = input_rates[_i, 1]
+        _c0 = 2*c_ic_sum
+        _c2 = a*c_f
+        _c3 = b*c_r
+        _c4 = a*c_ic_sum
+        _c5 = b*c_ic_sum
+        _c12 = a*c_ic_diff
+        _c13 = _c12*b
+        _c14 = a**2
+        _c15 = _c14*c_f
+        _c16 = b**2
+        _c17 = _c16*c_r
+        _c19 = (1/2)*c_ic_diff
+        _c20 = _c14*_c19
+        _c21 = (1/2)*c_ic_sum
+        _c22 = _c14*_c21
+        _c23 = _c16*_c19
+        _c24 = _c16*_c21
+        _c26 = (1/2)*_c4
+        _c27 = (1/2)*_c5
+        _c28 = _c19*a
+        _c29 = _c19*b
+        _c39 = 2*k_ic_sum
+        _c41 = a*k_f
+        _c42 = b*k_r
+        _c43 = a*k_ic_sum
+        _c44 = b*k_ic_sum
+        _c51 = a*k_ic_diff
+        _c53 = _c14*k_f
+        _c54 = _c16*k_r
+        _c56 = (1/2)*k_ic_diff
+        _c57 = _c14*_c56
+        _c58 = (1/2)*k_ic_sum
+        _c59 = _c14*_c58
+        _c60 = _c16*_c56
+        _c61 = _c16*_c58
+        _c63 = (1/2)*_c43
+        _c64 = (1/2)*_c44
+        _c65 = _c56*a
+        _c66 = _c56*b
+        _c76 = 1/m
+        _c85 = 1/J_y
+        _c117 = 1/m_uf
+        _c134 = 1/m_ur
+        _c192 = k_f*z_uf
+        _c193 = c_f*z_uf__dot
+        _c194 = k_f*z
+        _c195 = c_f*z__dot
+        _c196 = _c41*theta
+        _c197 = _c2*theta__dot
+        _c198 = _c3*theta__dot + _c42*theta - c_r*z__dot + c_r*z_ur__dot - k_r*z + k_r*z_ur
+        _c199 = _c76*(-_c0*z__dot + _c192 + _c193 - _c194 - _c195 - _c196 - _c197 + _c198 - _c39*z - _c4*theta__dot - _c43*theta + _c44*theta + _c5*theta__dot + c_ic_sum*z_uf__dot + c_ic_sum*z_ur__dot + k_ic_sum*z_uf + k_ic_sum*z_ur)
+        _c200 = b*theta
+        _c201 = _c85*(-_c13*theta__dot - _c15*theta__dot - _c17*theta__dot - _c2*z__dot - _c20*theta__dot - _c200*_c51 - _c22*theta__dot - _c23*theta__dot - _c24*theta__dot - _c27*z_uf__dot - _c27*z_ur__dot - _c28*z_ur__dot - _c29*z_ur__dot - _c3*z_ur__dot - _c4*z__dot - _c41*z - _c42*z_ur - _c43*z - _c53*theta - _c54*theta - _c57*theta - _c59*theta - _c60*theta - _c61*theta - _c64*z_uf - _c64*z_ur - _c65*z_ur - _c66*z_ur + a*b*c_ic_sum*theta__dot + a*b*k_ic_sum*theta + a*c_f*z_uf__dot + (1/2)*a*c_ic_diff*z_uf__dot + (1/2)*a*c_ic_sum*z_uf__dot + (1/2)*a*c_ic_sum*z_ur__dot + a*k_f*z_uf + (1/2)*a*k_ic_diff*z_uf + (1/2)*a*k_ic_sum*z_uf + (1/2)*a*k_ic_sum*z_ur + (1/2)*b*c_ic_diff*z_uf__dot + b*c_ic_sum*z__dot + b*c_r*z__dot + (1/2)*b*k_ic_diff*z_uf + b*k_ic_sum*z + b*k_r*z)
+        _c202 = _c58*z_uf
+        _c203 = _c21*z_uf__dot
+        _c204 = _c58*z_ur
+        _c205 = _c21*z_ur__dot
+        _c206 = _c64*theta
+        _c207 = _c27*theta__dot
+        _c208 = a*theta
+        _c209 = -_c19*z_uf__dot + _c19*z_ur__dot + _c200*_c56 + _c208*_c56 + _c28*theta__dot + _c29*theta__dot - _c56*z_uf + _c56*z_ur
+        out[_i, 0] = z__dot
+        out[_i, 1] = theta__dot
+        out[_i, 2] = z_uf__dot
+        out[_i, 3] = z_ur__dot
+        out[_i, 4] = _c199
+        out[_i, 5] = _c201
+        out[_i, 6] = _c117*(-_c192 - _c193 + _c194 + _c195 + _c196 + _c197 - _c202 - _c203 - _c204 - _c205 - _c206 - _c207 + _c209 + _c26*theta__dot + _c63*theta + c_ic_sum*z__dot + c_tf*y_f__dot - c_tf*z_uf__dot + k_ic_sum*z + k_tf*y_f - k_tf*z_uf)
+        out[_i, 7] = _c134*(-_c198 - _c202 - _c203 - _c204 - _c205 - _c206 - _c207 - _c209 + (1/2)*a*c_ic_sum*theta__dot + (1/2)*a*k_ic_sum*theta + c_ic_sum*z__dot + c_tr*y_r__dot - c_tr*z_ur__dot + k_ic_sum*z + k_tr*y_r - k_tr*z_ur)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        k_ic_sum = params[_i, 6]
+        k_ic_diff = params[_i, 7]
+        c_ic_sum = params[_i, 8]
+        c_ic_diff = params[_i, 9]
+        a = params[_i, 10]
+        b = params[_i, 11]
+        m_uf = params[_i, 12]
+        m_ur = params[_i, 13]
+        k_tf = params[_i, 14]
+        k_tr = params[_i, 15]
+        c_tf = params[_i, 16]
+        c_tr = params[_i, 17]
+        _c0 = 2*c_ic_sum
+        _c1 = _c0 + c_f + c_r
+        _c2 = a*c_f
+        _c3 = b*c_r
+        _c4 = a*c_ic_sum
+        _c5 = b*c_ic_sum
+        _c6 = _c4 - _c5
+        _c7 = _c2 - _c3 + _c6
+        _c8 = c_f + c_ic_sum
+        _c10 = c_ic_sum + c_r
+        _c12 = a*c_ic_diff
+        _c13 = _c12*b
+        _c14 = a**2
+        _c15 = _c14*c_f
+        _c16 = b**2
+        _c17 = _c16*c_r
+        _c18 = _c4*b
+        _c19 = (1/2)*c_ic_diff
+        _c20 = _c14*_c19
+        _c21 = (1/2)*c_ic_sum
+        _c22 = _c14*_c21
+        _c23 = _c16*_c19
+        _c24 = _c16*_c21
+        _c25 = _c13 + _c15 + _c17 - _c18 + _c20 + _c22 + _c23 + _c24
+        _c26 = (1/2)*_c4
+        _c27 = (1/2)*_c5
+        _c28 = _c19*a
+        _c29 = _c19*b
+        _c30 = _c28 + _c29
+        _c31 = _c2 + _c26 - _c27 + _c30
+        _c33 = -_c26 + _c27 + _c3 + _c30
+        _c34 = _c19 + _c21
+        _c35 = _c34 + c_f + c_tf
+        _c36 = _c19 - _c21
+        _c38 = _c34 + c_r + c_tr
+        _c39 = 2*k_ic_sum
+        _c40 = _c39 + k_f + k_r
+        _c41 = a*k_f
+        _c42 = b*k_r
+        _c43 = a*k_ic_sum
+        _c44 = b*k_ic_sum
+        _c45 = _c43 - _c44
+        _c46 = _c41 - _c42 + _c45
+        _c47 = k_f + k_ic_sum
+        _c49 = k_ic_sum + k_r
+        _c51 = a*k_ic_diff
+        _c52 = _c51*b
+        _c53 = _c14*k_f
+        _c54 = _c16*k_r
+        _c55 = _c43*b
+        _c56 = (1/2)*k_ic_diff
+        _c57 = _c14*_c56
+        _c58 = (1/2)*k_ic_sum
+        _c59 = _c14*_c58
+        _c60 = _c16*_c56
+        _c61 = _c16*_c58
+        _c62 = _c52 + _c53 + _c54 - _c55 + _c57 + _c59 + _c60 + _c61
+        _c63 = (1/2)*_c43
+        _c64 = (1/2)*_c44
+        _c65 = _c56*a
+        _c66 = _c56*b
+        _c67 = _c65 + _c66
+        _c68 = _c41 + _c63 - _c64 + _c67
+        _c70 = _c42 - _c63 + _c64 + _c67
+        _c71 = _c56 + _c58
+        _c72 = _c71 + k_f + k_tf
+        _c73 = _c56 - _c58
+        _c75 = _c71 + k_r + k_tr
+        _c76 = 1/m
+        _c85 = 1/J_y
+        _c117 = 1/m_uf
+        _c134 = 1/m_ur
+        _c174 = -_c40*_c76
+        _c175 = -_c46
+        _c176 = _c175*_c76
+        _c177 = _c47*_c76
+        _c178 = _c49*_c76
+        _c179 = -_c1*_c76
+        _c180 = -_c7
+        _c181 = _c180*_c76
+        _c182 = _c76*_c8
+        _c183 = _c10*_c76
+        _c184 = _c175*_c85
+        _c188 = _c180*_c85
+        _c210 = -_c70
+        _c211 = -_c33
+        out[_i, 0, 4] = 1
+        out[_i, 1, 5] = 1
+        out[_i, 2, 6] = 1
+        out[_i, 3, 7] = 1
+        out[_i, 4, 0] = _c174
+        out[_i, 4, 1] = _c176
+        out[_i, 4, 2] = _c177
+        out[_i, 4, 3] = _c178
+        out[_i, 4, 4] = _c179
+        out[_i, 4, 5] = _c181
+        out[_i, 4, 6] = _c182
+        out[_i, 4, 7] = _c183
+        out[_i, 5, 0] = _c184
+        out[_i, 5, 1] = -_c62*_c85
+        out[_i, 5, 2] = _c68*_c85
+        out[_i, 5, 3] = _c210*_c85
+        out[_i, 5, 4] = _c188
+        out[_i, 5, 5] = -_c25*_c85
+        out[_i, 5, 6] = _c31*_c85
+        out[_i, 5, 7] = _c211*_c85
+        out[_i, 6, 0] = _c117*_c47
+        out[_i, 6, 1] = _c117*_c68
+        out[_i, 6, 2] = -_c117*_c72
+        out[_i, 6, 3] = _c117*_c73
+        out[_i, 6, 4] = _c117*_c8
+        out[_i, 6, 5] = _c117*_c31
+        out[_i, 6, 6] = -_c117*_c35
+        out[_i, 6, 7] = _c117*_c36
+        out[_i, 7, 0] = _c134*_c49
+        out[_i, 7, 1] = _c134*_c210
+        out[_i, 7, 2] = _c134*_c73
+        out[_i, 7, 3] = -_c134*_c75
+        out[_i, 7, 4] = _c10*_c134
+        out[_i, 7, 5] = _c134*_c211
+        out[_i, 7, 6] = _c134*_c36
+        out[_i, 7, 7] = -_c134*_c38
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        J_y = params[_i, 1]
+        k_f = params[_i, 2]
+        k_r = params[_i, 3]
+        c_f = params[_i, 4]
+        c_r = params[_i, 5]
+        k_ic_sum = params[_i, 6]
+        k_ic_diff = params[_i, 7]
+        c_ic_sum = params[_i, 8]
+        c_ic_diff = params[_i, 9]
+        a = params[_i, 10]
+        b = params[_i, 11]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        z_uf = state[_i, 2]
+        z_ur = state[_i, 3]
+        z__dot = state[_i, 4]
+        theta__dot = state[_i, 5]
+        z_uf__dot = state[_i, 6]
+        z_ur__dot = state[_i, 7]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        _c0 = 2*c_ic_sum
+        _c2 = a*c_f
+        _c3 = b*c_r
+        _c4 = a*c_ic_sum
+        _c5 = b*c_ic_sum
+        _c12 = a*c_ic_diff
+        _c13 = _c12*b
+        _c14 = a**2
+        _c15 = _c14*c_f
+        _c16 = b**2
+        _c17 = _c16*c_r
+        _c19 = (1/2)*c_ic_diff
+        _c20 = _c14*_c19
+        _c21 = (1/2)*c_ic_sum
+        _c22 = _c14*_c21
+        _c23 = _c16*_c19
+        _c24 = _c16*_c21
+        _c27 = (1/2)*_c5
+        _c28 = _c19*a
+        _c29 = _c19*b
+        _c39 = 2*k_ic_sum
+        _c41 = a*k_f
+        _c42 = b*k_r
+        _c43 = a*k_ic_sum
+        _c44 = b*k_ic_sum
+        _c51 = a*k_ic_diff
+        _c53 = _c14*k_f
+        _c54 = _c16*k_r
+        _c56 = (1/2)*k_ic_diff
+        _c57 = _c14*_c56
+        _c58 = (1/2)*k_ic_sum
+        _c59 = _c14*_c58
+        _c60 = _c16*_c56
+        _c61 = _c16*_c58
+        _c64 = (1/2)*_c44
+        _c65 = _c56*a
+        _c66 = _c56*b
+        _c76 = 1/m
+        _c85 = 1/J_y
+        _c192 = k_f*z_uf
+        _c193 = c_f*z_uf__dot
+        _c194 = k_f*z
+        _c195 = c_f*z__dot
+        _c196 = _c41*theta
+        _c197 = _c2*theta__dot
+        _c198 = _c3*theta__dot + _c42*theta - c_r*z__dot + c_r*z_ur__dot - k_r*z + k_r*z_ur
+        _c199 = _c76*(-_c0*z__dot + _c192 + _c193 - _c194 - _c195 - _c196 - _c197 + _c198 - _c39*z - _c4*theta__dot - _c43*theta + _c44*theta + _c5*theta__dot + c_ic_sum*z_uf__dot + c_ic_sum*z_ur__dot + k_ic_sum*z_uf + k_ic_sum*z_ur)
+        _c200 = b*theta
+        _c201 = _c85*(-_c13*theta__dot - _c15*theta__dot - _c17*theta__dot - _c2*z__dot - _c20*theta__dot - _c200*_c51 - _c22*theta__dot - _c23*theta__dot - _c24*theta__dot - _c27*z_uf__dot - _c27*z_ur__dot - _c28*z_ur__dot - _c29*z_ur__dot - _c3*z_ur__dot - _c4*z__dot - _c41*z - _c42*z_ur - _c43*z - _c53*theta - _c54*theta - _c57*theta - _c59*theta - _c60*theta - _c61*theta - _c64*z_uf - _c64*z_ur - _c65*z_ur - _c66*z_ur + a*b*c_ic_sum*theta__dot + a*b*k_ic_sum*theta + a*c_f*z_uf__dot + (1/2)*a*c_ic_diff*z_uf__dot + (1/2)*a*c_ic_sum*z_uf__dot + (1/2)*a*c_ic_sum*z_ur__dot + a*k_f*z_uf + (1/2)*a*k_ic_diff*z_uf + (1/2)*a*k_ic_sum*z_uf + (1/2)*a*k_ic_sum*z_ur + (1/2)*b*c_ic_diff*z_uf__dot + b*c_ic_sum*z__dot + b*c_r*z__dot + (1/2)*b*k_ic_diff*z_uf + b*k_ic_sum*z + b*k_r*z)
+        _c208 = a*theta
+        _c212 = -z_uf
+        out[_i, 0] = z
+        out[_i, 1] = theta
+        out[_i, 2] = _c208 + _c212 + z
+        out[_i, 3] = -_c200 + z - z_ur
+        out[_i, 4] = -_c212 - y_f
+        out[_i, 5] = -y_r + z_ur
+        out[_i, 6] = _c199
+        out[_i, 7] = _c201
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=20000.0, k_r=20000.0, c_f=3000.0, c_r=3000.0, k_ic_sum=10000.0, k_ic_diff=0.0, c_ic_sum=0.0, c_ic_diff=0.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):

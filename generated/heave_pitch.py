@@ -2,12 +2,14 @@
 # model-sha256: 50f9e6979a381962e0ca7840b1ab40a450a9d34c0f97d9d104986ecb8f0f24cd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: b9182f3266385de4125bd682e1b7f77a180b1f812081890199f5f1dfc2311ef4
+# body-sha256: 5b18a023b4557bce292484d86986f5e122c7a6c953ac4b24fdb184e82895c865
 """Generated numeric code for the model 'heave_pitch': Heave and pitch of the bicycle model, with a front-rear interconnection.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -1958,6 +1960,150 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'heave_pitch' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        I_y = params[_i, 1]
+        a = params[_i, 2]
+        b = params[_i, 3]
+        k_f = params[_i, 4]
+        k_r = params[_i, 5]
+        c_f = params[_i, 6]
+        c_r = params[_i, 7]
+        k_ic_sum = params[_i, 8]
+        k_ic_diff = params[_i, 9]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        z__dot = state[_i, 2]
+        theta__dot = state[_i, 3]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        y_f__dot = input_rates[_i, 0]
+        y_r__dot = input_rates[_i, 1]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c5 = a**2
+        _c6 = _c5*c_f
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c10 = 2*k_ic_sum
+        _c12 = a*k_f
+        _c13 = a*k_ic_sum
+        _c14 = b*k_ic_sum
+        _c15 = b*k_r
+        _c17 = a*k_ic_diff
+        _c19 = _c5*k_f
+        _c20 = _c7*k_r
+        _c22 = _c5*k_ic_diff
+        _c23 = (1/2)*_c22
+        _c24 = _c5*k_ic_sum
+        _c25 = (1/2)*_c24
+        _c26 = _c7*k_ic_diff
+        _c27 = (1/2)*_c26
+        _c28 = _c7*k_ic_sum
+        _c29 = (1/2)*_c28
+        _c34 = (1/2)*_c14
+        _c35 = (1/2)*_c17
+        _c36 = b*k_ic_diff
+        _c37 = (1/2)*_c36
+        _c41 = 1/m
+        _c46 = 1/I_y
+        _c75 = a*theta
+        out[_i, 0] = z__dot
+        out[_i, 1] = theta__dot
+        out[_i, 2] = _c41*(-_c1*theta__dot - _c10*z - _c12*theta - _c13*theta + _c14*theta + _c15*theta + _c2*theta__dot + c_f*y_f__dot - c_f*z__dot + c_r*y_r__dot - c_r*z__dot + k_f*y_f - k_f*z + k_ic_sum*y_f + k_ic_sum*y_r + k_r*y_r - k_r*z)
+        out[_i, 3] = _c46*(-_c1*z__dot - _c12*z - _c13*z - _c15*y_r - _c19*theta - _c2*y_r__dot - _c20*theta - _c23*theta - _c25*theta - _c27*theta - _c29*theta - _c34*y_f - _c34*y_r - _c35*y_r - _c36*_c75 - _c37*y_r - _c6*theta__dot - _c8*theta__dot + a*b*k_ic_sum*theta + a*c_f*y_f__dot + a*k_f*y_f + (1/2)*a*k_ic_diff*y_f + (1/2)*a*k_ic_sum*y_f + (1/2)*a*k_ic_sum*y_r + b*c_r*z__dot + (1/2)*b*k_ic_diff*y_f + b*k_ic_sum*z + b*k_r*z)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        I_y = params[_i, 1]
+        a = params[_i, 2]
+        b = params[_i, 3]
+        k_f = params[_i, 4]
+        k_r = params[_i, 5]
+        c_f = params[_i, 6]
+        c_r = params[_i, 7]
+        k_ic_sum = params[_i, 8]
+        k_ic_diff = params[_i, 9]
+        _c0 = c_f + c_r
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c3 = -_c2
+        _c4 = _c1 + _c3
+        _c5 = a**2
+        _c6 = _c5*c_f
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c9 = _c6 + _c8
+        _c10 = 2*k_ic_sum
+        _c11 = _c10 + k_f + k_r
+        _c12 = a*k_f
+        _c13 = a*k_ic_sum
+        _c14 = b*k_ic_sum
+        _c15 = b*k_r
+        _c16 = _c12 + _c13 - _c14 - _c15
+        _c17 = a*k_ic_diff
+        _c18 = _c17*b
+        _c19 = _c5*k_f
+        _c20 = _c7*k_r
+        _c21 = _c13*b
+        _c22 = _c5*k_ic_diff
+        _c23 = (1/2)*_c22
+        _c24 = _c5*k_ic_sum
+        _c25 = (1/2)*_c24
+        _c26 = _c7*k_ic_diff
+        _c27 = (1/2)*_c26
+        _c28 = _c7*k_ic_sum
+        _c29 = (1/2)*_c28
+        _c30 = _c18 + _c19 + _c20 - _c21 + _c23 + _c25 + _c27 + _c29
+        _c41 = 1/m
+        _c46 = 1/I_y
+        _c76 = -_c16
+        _c77 = -_c4
+        out[_i, 0, 2] = 1
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = -_c11*_c41
+        out[_i, 2, 1] = _c41*_c76
+        out[_i, 2, 2] = -_c0*_c41
+        out[_i, 2, 3] = _c41*_c77
+        out[_i, 3, 0] = _c46*_c76
+        out[_i, 3, 1] = -_c30*_c46
+        out[_i, 3, 2] = _c46*_c77
+        out[_i, 3, 3] = -_c46*_c9
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        a = params[_i, 2]
+        b = params[_i, 3]
+        z = state[_i, 0]
+        theta = state[_i, 1]
+        y_f = inputs[_i, 0]
+        y_r = inputs[_i, 1]
+        _c75 = a*theta
+        out[_i, 0] = z
+        out[_i, 1] = theta
+        out[_i, 2] = _c75 - y_f + z
+        out[_i, 3] = -b*theta - y_r + z
 
 
 def tf_pair(output, input, *, m=2000.0, I_y=2500.0, a=1.25, b=1.25, k_f=30000.0, k_r=30000.0, c_f=2000.0, c_r=2000.0, k_ic_sum=0.0, k_ic_diff=0.0, equilibrium=None):

@@ -2,12 +2,14 @@
 # model-sha256: 6f60a0d3c9197dbf846c6a9af7c05f4a5feda71ea692bd6d25308c528d89f529
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 7466d46b435b9391929c67539b05fe40124c094dbc4eb74bf0dafc239bd1dade
+# body-sha256: e2bc88173dde0437ba5afe4b15e80e566bf73f33f3202183377964065e15102b
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -1312,6 +1314,98 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'quarter_bus' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        M1 = params[_i, 0]
+        M2 = params[_i, 1]
+        K1 = params[_i, 2]
+        K2 = params[_i, 3]
+        B1 = params[_i, 4]
+        B2 = params[_i, 5]
+        X1 = state[_i, 0]
+        X2 = state[_i, 1]
+        X1__dot = state[_i, 2]
+        X2__dot = state[_i, 3]
+        U = inputs[_i, 0]
+        W = inputs[_i, 1]
+        W__dot = input_rates[_i, 1]
+        _c4 = 1/M1
+        _c9 = 1/M2
+        _c19 = -B1*X1__dot + B1*X2__dot - K1*X1 + K1*X2 + U
+        _c20 = _c19*_c4
+        out[_i, 0] = X1__dot
+        out[_i, 1] = X2__dot
+        out[_i, 2] = _c20
+        out[_i, 3] = _c9*(B2*W__dot - B2*X2__dot + K2*W - K2*X2 - _c19)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        M1 = params[_i, 0]
+        M2 = params[_i, 1]
+        K1 = params[_i, 2]
+        K2 = params[_i, 3]
+        B1 = params[_i, 4]
+        B2 = params[_i, 5]
+        _c1 = B1 + B2
+        _c3 = K1 + K2
+        _c4 = 1/M1
+        _c5 = K1*_c4
+        _c6 = -_c5
+        _c7 = B1*_c4
+        _c8 = -_c7
+        _c9 = 1/M2
+        _c10 = K1*_c9
+        _c12 = B1*_c9
+        out[_i, 0, 2] = 1
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = _c6
+        out[_i, 2, 1] = _c5
+        out[_i, 2, 2] = _c8
+        out[_i, 2, 3] = _c7
+        out[_i, 3, 0] = _c10
+        out[_i, 3, 1] = -_c3*_c9
+        out[_i, 3, 2] = _c12
+        out[_i, 3, 3] = -_c1*_c9
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        M1 = params[_i, 0]
+        K1 = params[_i, 2]
+        B1 = params[_i, 4]
+        X1 = state[_i, 0]
+        X2 = state[_i, 1]
+        X1__dot = state[_i, 2]
+        X2__dot = state[_i, 3]
+        U = inputs[_i, 0]
+        W = inputs[_i, 1]
+        _c4 = 1/M1
+        _c19 = -B1*X1__dot + B1*X2__dot - K1*X1 + K1*X2 + U
+        _c20 = _c19*_c4
+        _c21 = -X2
+        out[_i, 0] = X1
+        out[_i, 1] = X2
+        out[_i, 2] = X1 + _c21
+        out[_i, 3] = -W - _c21
+        out[_i, 4] = _c20
 
 
 def tf_pair(output, input, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):

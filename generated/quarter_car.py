@@ -2,12 +2,14 @@
 # model-sha256: 81744f72649845cfc99f5afc4596d136109f3aa70c5b58349be77a2a020fa578
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: ca39d3067977a866d02edbc1bc448b2d86d53b8331059765bfac9895b67cb7f7
+# body-sha256: 71c95bc39f636643ecf3bc1685e6d0c377c6ed551b80f26a307456999468f392
 """Generated numeric code for the model 'quarter_car': Quarter car (dual spring-mass-damper) on a road input.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -1284,6 +1286,96 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'quarter_car' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        m_u = params[_i, 1]
+        k_s = params[_i, 2]
+        c_s = params[_i, 3]
+        k_t = params[_i, 4]
+        c_t = params[_i, 5]
+        z_s = state[_i, 0]
+        z_u = state[_i, 1]
+        z_s__dot = state[_i, 2]
+        z_u__dot = state[_i, 3]
+        z_r = inputs[_i, 0]
+        z_r__dot = input_rates[_i, 0]
+        _c4 = 1/m_s
+        _c9 = 1/m_u
+        _c18 = c_s*z_s__dot - c_s*z_u__dot + k_s*z_s - k_s*z_u
+        _c19 = -_c18*_c4
+        out[_i, 0] = z_s__dot
+        out[_i, 1] = z_u__dot
+        out[_i, 2] = _c19
+        out[_i, 3] = _c9*(_c18 + c_t*z_r__dot - c_t*z_u__dot + k_t*z_r - k_t*z_u)
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        m_u = params[_i, 1]
+        k_s = params[_i, 2]
+        c_s = params[_i, 3]
+        k_t = params[_i, 4]
+        c_t = params[_i, 5]
+        _c1 = c_s + c_t
+        _c3 = k_s + k_t
+        _c4 = 1/m_s
+        _c5 = _c4*k_s
+        _c6 = -_c5
+        _c7 = _c4*c_s
+        _c8 = -_c7
+        _c9 = 1/m_u
+        _c10 = _c9*k_s
+        _c12 = _c9*c_s
+        out[_i, 0, 2] = 1
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = _c6
+        out[_i, 2, 1] = _c5
+        out[_i, 2, 2] = _c8
+        out[_i, 2, 3] = _c7
+        out[_i, 3, 0] = _c10
+        out[_i, 3, 1] = -_c3*_c9
+        out[_i, 3, 2] = _c12
+        out[_i, 3, 3] = -_c1*_c9
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        k_s = params[_i, 2]
+        c_s = params[_i, 3]
+        z_s = state[_i, 0]
+        z_u = state[_i, 1]
+        z_s__dot = state[_i, 2]
+        z_u__dot = state[_i, 3]
+        z_r = inputs[_i, 0]
+        _c4 = 1/m_s
+        _c18 = c_s*z_s__dot - c_s*z_u__dot + k_s*z_s - k_s*z_u
+        _c19 = -_c18*_c4
+        _c20 = -z_u
+        out[_i, 0] = z_s
+        out[_i, 1] = z_u
+        out[_i, 2] = _c20 + z_s
+        out[_i, 3] = -_c20 - z_r
+        out[_i, 4] = _c19
 
 
 def tf_pair(output, input, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):

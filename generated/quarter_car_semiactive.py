@@ -2,12 +2,14 @@
 # model-sha256: 325cd7ecbe85951ba16a8b186febf3e1703f2e749127c13b2ecb935430ad77df
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 1ba2926ebabae41b704aa3e7514c09913cf34a2bddf95651881035e3059e6516
+# body-sha256: 6ff5a6d95a94a2b1c47e781d2b2736c39c48ecca0aa288f24a4e51e38523051c
 """Generated numeric code for the model 'quarter_car_semiactive': Quarter car with an MR damper under on/off skyhook control.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -2571,6 +2573,328 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'quarter_car_semiactive' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        m_u = params[_i, 1]
+        k_s = params[_i, 2]
+        k_t = params[_i, 3]
+        c_t = params[_i, 4]
+        V_max = params[_i, 5]
+        mr_c0a = params[_i, 6]
+        mr_c0b = params[_i, 7]
+        mr_k0 = params[_i, 8]
+        mr_c1a = params[_i, 9]
+        mr_c1b = params[_i, 10]
+        mr_k1 = params[_i, 11]
+        mr_alpha_a = params[_i, 13]
+        mr_alpha_b = params[_i, 14]
+        mr_gamma = params[_i, 15]
+        mr_beta = params[_i, 16]
+        mr_A = params[_i, 17]
+        mr_eta = params[_i, 18]
+        z_s = state[_i, 0]
+        z_u = state[_i, 1]
+        z_s__dot = state[_i, 2]
+        z_u__dot = state[_i, 3]
+        mr_y = state[_i, 4]
+        mr_z = state[_i, 5]
+        mr_u = state[_i, 6]
+        z_r = inputs[_i, 0]
+        z_r__dot = input_rates[_i, 0]
+        _c0 = mr_c0a + mr_c1a
+        _c2 = mr_c0a*mr_c1a
+        _c6 = mr_c1a*mr_k0
+        _c56 = 1/m_u
+        _c68 = 1/m_s
+        _c69 = mr_c0b*mr_u
+        _c70 = mr_c1b*mr_u
+        _c71 = _c0 + _c69 + _c70
+        _c72 = 1/_c71
+        _c73 = mr_alpha_a*mr_z
+        _c74 = _c72*_c73
+        _c75 = _c2*_c72
+        _c76 = _c6*_c72
+        _c77 = mr_alpha_b*mr_u
+        _c78 = _c77*mr_z
+        _c79 = _c72*_c78
+        _c80 = mr_c0a*z_s__dot
+        _c81 = _c72*_c80
+        _c82 = _c69*z_s__dot
+        _c83 = _c72*_c82
+        _c84 = mr_k0*z_s
+        _c85 = _c72*_c84
+        _c86 = mr_c0a*z_u__dot
+        _c87 = _c72*_c86
+        _c88 = _c69*z_u__dot
+        _c89 = _c72*_c88
+        _c90 = mr_k0*mr_y
+        _c91 = _c72*_c90
+        _c92 = mr_k0*z_u
+        _c93 = _c72*_c92
+        _c94 = mr_alpha_b*mr_z
+        _c95 = _c72*_c94
+        _c96 = mr_u**2
+        _c97 = _c96*mr_c1b
+        _c98 = mr_c0b*z_s__dot
+        _c99 = _c72*_c98
+        _c100 = mr_c0b*z_u__dot
+        _c101 = _c100*_c72
+        _c102 = -_c101*_c97 + _c70*_c74 + _c70*_c81 + _c70*_c85 - _c70*_c87 - _c70*_c91 - _c70*_c93 + _c74*mr_c1a + _c75*z_s__dot - _c75*z_u__dot - _c76*mr_y + _c76*z_s - _c76*z_u + _c79*mr_c1a + _c83*mr_c1a - _c89*mr_c1a + _c95*_c97 + _c97*_c99 + k_s*z_s - k_s*z_u + mr_k1*z_s - mr_k1*z_u
+        _c103 = -_c102*_c68
+        _c104 = _c73 + _c78 + _c80 + _c82 + _c84 - _c86 - _c88 - _c90 - _c92
+        _c105 = mr_z**2
+        _c106 = _c105*mr_beta
+        _c107 = mr_A*z_s__dot
+        _c108 = _c69*_c72
+        _c109 = mr_z**3
+        _c110 = abs(mr_z)
+        _c111 = _c74 + _c79 + _c81 + _c83 + _c85 - _c87 - _c89 - _c91 - _c93 - z_s__dot + z_u__dot
+        _c112 = mr_gamma*abs(_c111)
+        _c113 = _c110*_c112
+        out[_i, 0] = z_s__dot
+        out[_i, 1] = z_u__dot
+        out[_i, 2] = _c103
+        out[_i, 3] = _c56*(_c102 + c_t*z_r__dot - c_t*z_u__dot + k_t*z_r - k_t*z_u)
+        out[_i, 4] = _c104*_c72
+        out[_i, 5] = _c105*_c72*mr_beta*mr_c0a*z_s__dot + _c105*_c72*mr_beta*mr_c0b*mr_u*z_s__dot + _c105*_c72*mr_beta*mr_k0*z_s + _c105*mr_beta*z_u__dot - _c106*_c87 - _c106*_c89 - _c106*_c91 - _c106*_c93 - _c106*z_s__dot - _c107*_c108 + _c109*_c72*mr_alpha_a*mr_beta + _c109*_c72*mr_alpha_b*mr_beta*mr_u - _c113*mr_z + _c72*mr_A*mr_c0a*z_u__dot + _c72*mr_A*mr_c0b*mr_u*z_u__dot + _c72*mr_A*mr_k0*mr_y + _c72*mr_A*mr_k0*z_u - _c74*mr_A - _c79*mr_A - _c81*mr_A - _c85*mr_A + mr_A*z_s__dot - mr_A*z_u__dot
+        out[_i, 6] = V_max*mr_eta*((1) if (z_s__dot**2 - z_s__dot*z_u__dot > 0) else (0)) - mr_eta*mr_u
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        m_u = params[_i, 1]
+        k_s = params[_i, 2]
+        k_t = params[_i, 3]
+        c_t = params[_i, 4]
+        mr_c0a = params[_i, 6]
+        mr_c0b = params[_i, 7]
+        mr_k0 = params[_i, 8]
+        mr_c1a = params[_i, 9]
+        mr_c1b = params[_i, 10]
+        mr_k1 = params[_i, 11]
+        mr_alpha_a = params[_i, 13]
+        mr_alpha_b = params[_i, 14]
+        mr_gamma = params[_i, 15]
+        mr_beta = params[_i, 16]
+        mr_A = params[_i, 17]
+        mr_eta = params[_i, 18]
+        z_s = state[_i, 0]
+        z_u = state[_i, 1]
+        z_s__dot = state[_i, 2]
+        z_u__dot = state[_i, 3]
+        mr_y = state[_i, 4]
+        mr_z = state[_i, 5]
+        mr_u = state[_i, 6]
+        _c0 = mr_c0a + mr_c1a
+        _c2 = mr_c0a*mr_c1a
+        _c6 = mr_c1a*mr_k0
+        _c21 = -mr_A
+        _c27 = -mr_eta
+        _c56 = 1/m_u
+        _c68 = 1/m_s
+        _c69 = mr_c0b*mr_u
+        _c70 = mr_c1b*mr_u
+        _c71 = _c0 + _c69 + _c70
+        _c72 = 1/_c71
+        _c73 = mr_alpha_a*mr_z
+        _c74 = _c72*_c73
+        _c75 = _c2*_c72
+        _c76 = _c6*_c72
+        _c77 = mr_alpha_b*mr_u
+        _c78 = _c77*mr_z
+        _c79 = _c72*_c78
+        _c80 = mr_c0a*z_s__dot
+        _c81 = _c72*_c80
+        _c82 = _c69*z_s__dot
+        _c83 = _c72*_c82
+        _c84 = mr_k0*z_s
+        _c85 = _c72*_c84
+        _c86 = mr_c0a*z_u__dot
+        _c87 = _c72*_c86
+        _c88 = _c69*z_u__dot
+        _c89 = _c72*_c88
+        _c90 = mr_k0*mr_y
+        _c91 = _c72*_c90
+        _c92 = mr_k0*z_u
+        _c93 = _c72*_c92
+        _c94 = mr_alpha_b*mr_z
+        _c95 = _c72*_c94
+        _c96 = mr_u**2
+        _c97 = _c96*mr_c1b
+        _c98 = mr_c0b*z_s__dot
+        _c99 = _c72*_c98
+        _c100 = mr_c0b*z_u__dot
+        _c101 = _c100*_c72
+        _c104 = _c73 + _c78 + _c80 + _c82 + _c84 - _c86 - _c88 - _c90 - _c92
+        _c105 = mr_z**2
+        _c106 = _c105*mr_beta
+        _c107 = mr_A*z_s__dot
+        _c108 = _c69*_c72
+        _c109 = mr_z**3
+        _c110 = abs(mr_z)
+        _c111 = _c74 + _c79 + _c81 + _c83 + _c85 - _c87 - _c89 - _c91 - _c93 - z_s__dot + z_u__dot
+        _c112 = mr_gamma*abs(_c111)
+        _c113 = _c110*_c112
+        _c114 = _c72*mr_k0
+        _c115 = _c114*_c70 + _c76
+        _c116 = _c115 + k_s + mr_k1
+        _c117 = _c72*mr_c0a
+        _c118 = _c72*mr_c0b
+        _c119 = _c108*mr_c1a + _c117*_c70 + _c118*_c97 + _c75
+        _c120 = _c72*mr_alpha_a
+        _c121 = _c72*_c77
+        _c122 = _c120*_c70 + _c120*mr_c1a + _c121*mr_c1a + _c72*_c97*mr_alpha_b
+        _c123 = _c71**(-2)
+        _c124 = -mr_c0b - mr_c1b
+        _c125 = _c123*_c124
+        _c126 = _c125*_c73
+        _c127 = _c125*_c78
+        _c128 = _c125*_c80
+        _c129 = _c125*_c82
+        _c130 = _c125*_c84
+        _c131 = _c125*_c97
+        _c132 = -_c123*_c124*_c96*mr_c0b*mr_c1b*z_u__dot - _c123*_c124*mr_c0a*mr_c1a*z_u__dot - _c123*_c124*mr_c0a*mr_c1b*mr_u*z_u__dot - _c123*_c124*mr_c0b*mr_c1a*mr_u*z_u__dot - _c123*_c124*mr_c1a*mr_k0*mr_y - _c123*_c124*mr_c1a*mr_k0*z_u - _c123*_c124*mr_c1b*mr_k0*mr_u*mr_y - _c123*_c124*mr_c1b*mr_k0*mr_u*z_u + _c125*_c2*z_s__dot + _c125*_c6*z_s + _c126*_c70 + _c126*mr_c1a + _c127*mr_c1a + _c128*_c70 + _c129*mr_c1a + _c130*_c70 + _c131*_c94 + _c131*_c98 + 2*_c70*_c95 - _c72*mr_c0a*mr_c1b*z_u__dot - _c72*mr_c0b*mr_c1a*z_u__dot - 2*_c72*mr_c0b*mr_c1b*mr_u*z_u__dot - _c72*mr_c1b*mr_k0*mr_y - _c72*mr_c1b*mr_k0*z_u + _c74*mr_c1b + _c81*mr_c1b + 2*_c83*mr_c1b + _c85*mr_c1b + _c95*mr_c1a + _c99*mr_c1a
+        _c133 = -_c114
+        _c134 = _c69 + mr_c0a
+        _c135 = _c77 + mr_alpha_a
+        _c136 = _c110*mr_gamma*mr_z*(0.0 if _c111 == 0 else math.copysign(1, _c111))
+        _c137 = -_c105*_c72*mr_beta*mr_k0 + _c114*_c136 + _c114*mr_A
+        _c138 = _c117*mr_A
+        _c139 = _c108*mr_A
+        _c140 = _c106*_c117
+        _c141 = _c106*_c108
+        _c142 = _c108 + _c117 - 1
+        _c143 = 2*mr_beta*mr_z
+        _c144 = _c125*_c86
+        _c145 = _c125*_c90
+        _c146 = _c125*_c92
+        _c147 = _c125*_c88
+        out[_i, 0, 2] = 1
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = -_c116*_c68
+        out[_i, 2, 1] = _c116*_c68
+        out[_i, 2, 2] = -_c119*_c68
+        out[_i, 2, 3] = _c119*_c68
+        out[_i, 2, 4] = _c115*_c68
+        out[_i, 2, 5] = -_c122*_c68
+        out[_i, 2, 6] = -_c132*_c68
+        out[_i, 3, 0] = _c116*_c56
+        out[_i, 3, 1] = _c56*(-_c116 - k_t)
+        out[_i, 3, 2] = _c119*_c56
+        out[_i, 3, 3] = _c56*(-_c119 - c_t)
+        out[_i, 3, 4] = -_c115*_c56
+        out[_i, 3, 5] = _c122*_c56
+        out[_i, 3, 6] = _c132*_c56
+        out[_i, 4, 0] = _c114
+        out[_i, 4, 1] = _c133
+        out[_i, 4, 2] = _c134*_c72
+        out[_i, 4, 3] = -_c134*_c72
+        out[_i, 4, 4] = _c133
+        out[_i, 4, 5] = _c135*_c72
+        out[_i, 4, 6] = _c104*_c125 + _c72*(-_c100 + _c94 + _c98)
+        out[_i, 5, 0] = -_c137
+        out[_i, 5, 1] = _c137
+        out[_i, 5, 2] = -_c106 - _c136*_c142 - _c138 - _c139 + _c140 + _c141 - _c21
+        out[_i, 5, 3] = _c106 + _c136*_c142 + _c138 + _c139 - _c140 - _c141 - mr_A
+        out[_i, 5, 4] = _c137
+        out[_i, 5, 5] = 3*_c105*_c72*mr_alpha_a*mr_beta + 3*_c105*_c72*mr_alpha_b*mr_beta*mr_u - _c112*mr_z*(0.0 if mr_z == 0 else math.copysign(1, mr_z)) - _c113 - _c120*mr_A - _c121*mr_A - _c136*(_c120 + _c121) - _c143*_c87 - _c143*_c89 - _c143*_c91 - _c143*_c93 - _c143*z_s__dot + 2*_c72*mr_beta*mr_c0a*mr_z*z_s__dot + 2*_c72*mr_beta*mr_c0b*mr_u*mr_z*z_s__dot + 2*_c72*mr_beta*mr_k0*mr_z*z_s + 2*mr_beta*mr_z*z_u__dot
+        out[_i, 5, 6] = -_c101*_c106 + _c105*_c123*_c124*mr_beta*mr_c0a*z_s__dot + _c105*_c123*_c124*mr_beta*mr_c0b*mr_u*z_s__dot + _c105*_c123*_c124*mr_beta*mr_k0*z_s + _c105*_c72*mr_beta*mr_c0b*z_s__dot - _c106*_c144 - _c106*_c145 - _c106*_c146 - _c106*_c147 - _c107*_c118 - _c107*_c125*_c69 + _c109*_c123*_c124*mr_alpha_a*mr_beta + _c109*_c123*_c124*mr_alpha_b*mr_beta*mr_u + _c109*_c72*mr_alpha_b*mr_beta + _c123*_c124*mr_A*mr_c0a*z_u__dot + _c123*_c124*mr_A*mr_c0b*mr_u*z_u__dot + _c123*_c124*mr_A*mr_k0*mr_y + _c123*_c124*mr_A*mr_k0*z_u - _c126*mr_A - _c127*mr_A - _c128*mr_A - _c130*mr_A - _c136*(-_c101 + _c126 + _c127 + _c128 + _c129 + _c130 - _c144 - _c145 - _c146 - _c147 + _c95 + _c99) + _c72*mr_A*mr_c0b*z_u__dot - _c95*mr_A
+        out[_i, 6, 6] = _c27
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m_s = params[_i, 0]
+        k_s = params[_i, 2]
+        V_max = params[_i, 5]
+        mr_c0a = params[_i, 6]
+        mr_c0b = params[_i, 7]
+        mr_k0 = params[_i, 8]
+        mr_c1a = params[_i, 9]
+        mr_c1b = params[_i, 10]
+        mr_k1 = params[_i, 11]
+        mr_alpha_a = params[_i, 13]
+        mr_alpha_b = params[_i, 14]
+        z_s = state[_i, 0]
+        z_u = state[_i, 1]
+        z_s__dot = state[_i, 2]
+        z_u__dot = state[_i, 3]
+        mr_y = state[_i, 4]
+        mr_z = state[_i, 5]
+        mr_u = state[_i, 6]
+        z_r = inputs[_i, 0]
+        _c0 = mr_c0a + mr_c1a
+        _c2 = mr_c0a*mr_c1a
+        _c6 = mr_c1a*mr_k0
+        _c68 = 1/m_s
+        _c69 = mr_c0b*mr_u
+        _c70 = mr_c1b*mr_u
+        _c71 = _c0 + _c69 + _c70
+        _c72 = 1/_c71
+        _c73 = mr_alpha_a*mr_z
+        _c74 = _c72*_c73
+        _c75 = _c2*_c72
+        _c76 = _c6*_c72
+        _c77 = mr_alpha_b*mr_u
+        _c78 = _c77*mr_z
+        _c79 = _c72*_c78
+        _c80 = mr_c0a*z_s__dot
+        _c81 = _c72*_c80
+        _c82 = _c69*z_s__dot
+        _c83 = _c72*_c82
+        _c84 = mr_k0*z_s
+        _c85 = _c72*_c84
+        _c86 = mr_c0a*z_u__dot
+        _c87 = _c72*_c86
+        _c88 = _c69*z_u__dot
+        _c89 = _c72*_c88
+        _c90 = mr_k0*mr_y
+        _c91 = _c72*_c90
+        _c92 = mr_k0*z_u
+        _c93 = _c72*_c92
+        _c94 = mr_alpha_b*mr_z
+        _c95 = _c72*_c94
+        _c96 = mr_u**2
+        _c97 = _c96*mr_c1b
+        _c98 = mr_c0b*z_s__dot
+        _c99 = _c72*_c98
+        _c100 = mr_c0b*z_u__dot
+        _c101 = _c100*_c72
+        _c102 = -_c101*_c97 + _c70*_c74 + _c70*_c81 + _c70*_c85 - _c70*_c87 - _c70*_c91 - _c70*_c93 + _c74*mr_c1a + _c75*z_s__dot - _c75*z_u__dot - _c76*mr_y + _c76*z_s - _c76*z_u + _c79*mr_c1a + _c83*mr_c1a - _c89*mr_c1a + _c95*_c97 + _c97*_c99 + k_s*z_s - k_s*z_u + mr_k1*z_s - mr_k1*z_u
+        _c103 = -_c102*_c68
+        _c134 = _c69 + mr_c0a
+        _c135 = _c77 + mr_alpha_a
+        _c148 = -z_u
+        _c149 = _c148 + z_s
+        _c150 = z_s__dot - z_u__dot
+        _c151 = _c149*mr_k1 + _c72*(_c70 + mr_c1a)*(_c134*_c150 + _c135*mr_z + mr_k0*(-mr_y + z_s - z_u))
+        out[_i, 0] = z_s
+        out[_i, 1] = z_u
+        out[_i, 2] = _c149
+        out[_i, 3] = -_c148 - z_r
+        out[_i, 4] = _c103
+        out[_i, 5] = _c151
+        out[_i, 6] = _c150*_c151
+        out[_i, 7] = V_max*((1) if (_c150*z_s__dot > 0) else (0))
 
 
 def _polymul(a, b):

@@ -2,12 +2,14 @@
 # model-sha256: 6f3ee13d29149238acb82400d7e34e92d3f2f8dda08b126f8361ad7acbca8efd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 207274b6d0f3722df2f8904aff5afa1c994045d4764b7f5e2604e71e3dffd00f
+# body-sha256: 25d7d3d2de9385a3b961f10aaedcce14012a95f59db4956e6211c364890496d3
 """Generated numeric code for the model 'smd': Single spring-mass-damper driven by a force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
 and every matrix comes back with its axes last, shape (..., rows, cols).
 """
+
+import math
 
 import numpy
 
@@ -911,6 +913,63 @@ def static_jacobian(coordinates, **params):
         Always, saying why.
     """
     raise ValueError("model 'smd' has its static equilibrium in closed form, so it has no static_jacobian; call static_equilibrium() for the operating point.")
+
+
+def rhs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        c = params[_i, 1]
+        k = params[_i, 2]
+        x = state[_i, 0]
+        x__dot = state[_i, 1]
+        F = inputs[_i, 0]
+        _c0 = 1/m
+        _c3 = _c0*(F - c*x__dot - k*x)
+        out[_i, 0] = x__dot
+        out[_i, 1] = _c3
+
+
+def rhs_jacobian_kernel(state, inputs, input_rates, params, out):
+    """Row by row, rhs_jacobian of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        c = params[_i, 1]
+        k = params[_i, 2]
+        _c0 = 1/m
+        _c1 = -_c0*k
+        _c2 = -_c0*c
+        out[_i, 0, 1] = 1
+        out[_i, 1, 0] = _c1
+        out[_i, 1, 1] = _c2
+
+
+def outputs_kernel(state, inputs, input_rates, params, out):
+    """Row by row, outputs of state[i], inputs[i], input_rates[i] and params[i] into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds the
+    parameters in PARAMETERS order, out is zero-filled and only its nonzero entries are written.
+    """
+    for _i in range(state.shape[0]):
+        m = params[_i, 0]
+        c = params[_i, 1]
+        k = params[_i, 2]
+        x = state[_i, 0]
+        x__dot = state[_i, 1]
+        F = inputs[_i, 0]
+        _c0 = 1/m
+        _c3 = _c0*(F - c*x__dot - k*x)
+        out[_i, 0] = x
+        out[_i, 1] = x__dot
+        out[_i, 2] = _c3
 
 
 def tf_pair(output, input, *, m=1.0, c=4.0, k=400.0, equilibrium=None):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -12,6 +13,11 @@ from symveh.cli import main
 from symveh.loader import builtin_names, load_model
 
 ROOT = Path(__file__).resolve().parent.parent
+
+# The suite runs the nonlinear functions on the numpy reference path: compiling a large model with
+# numba takes tens of seconds on a cold cache.  tests/test_compiled_kernels.py checks the compiled
+# path against it; SYMVEH_KERNELS=auto runs the whole suite compiled.
+os.environ.setdefault("SYMVEH_KERNELS", "numpy")
 MODEL_NAMES = builtin_names(ROOT)
 
 

@@ -39,7 +39,7 @@ def _import_file(name):
 def test_every_generated_file_has_exactly_the_protocol_members(name):
     mod = _import_file(name)
     assert isinstance(mod, GeneratedModule)
-    public = {k for k in vars(mod) if not k.startswith("_")} - {"numpy"}  # its one import
+    public = {k for k in vars(mod) if not k.startswith("_")} - {"numpy", "math"}  # its imports
     assert public == members()
 
 

@@ -32,6 +32,7 @@ import sympy as sp
 from symveh.derivation import derive
 from symveh.model import Model, t
 from symveh.numeric import parameter_values
+from symveh.numeric.compiled import nonlinear_kernels, pack_parameters
 from symveh.numeric.loader import load_generated
 
 if TYPE_CHECKING:  # python-control is imported lazily: it pulls in matplotlib
@@ -66,7 +67,7 @@ def rest_state(model: Model, params: Mapping[str, float | str] | None = None) ->
 
 
 def nonlinear_system(model: Model, params: Mapping[str, float | str] | None = None,
-                     name: str | None = None) -> control.NonlinearIOSystem:
+                     name: str | None = None, backend: str = "auto") -> control.NonlinearIOSystem:
     """The model's nonlinear equations as a continuous-time ``control.nlsys``.
 
     Parameters
@@ -78,6 +79,9 @@ def nonlinear_system(model: Model, params: Mapping[str, float | str] | None = No
         can override again (SI numbers there).
     name : str, optional
         System name (default the model's).
+    backend : {"auto", "numba", "numpy"}
+        Where the update and output functions run (:mod:`symveh.numeric.compiled`;
+        ``"auto"``: compiled where numba is installed).
 
     Returns
     -------
@@ -110,13 +114,24 @@ def nonlinear_system(model: Model, params: Mapping[str, float | str] | None = No
         rates[rated] = u[m:]
         return u[:m], rates
 
+    kernels = nonlinear_kernels(mod, backend)
+    bound: dict = {}
+
+    def functions(p):
+        # The parameters are packed once per parameter set (input_output_response may override them).
+        key = tuple(sorted(p.items()))
+        if key not in bound:
+            bound.clear()
+            bound[key] = kernels.single(pack_parameters(mod, p))
+        return bound[key]
+
     def update(time, x, u, p):
         inputs, rates = split(u)
-        return mod.rhs(x, inputs, rates, **p)
+        return functions(p)[0](x, inputs, rates)
 
     def output(time, x, u, p):
         inputs, rates = split(u)
-        return mod.outputs(x, inputs, rates, **p)
+        return functions(p)[2](x, inputs, rates)
 
     inputs = [u.name for u in model.inputs] + [f"{model.inputs[j].name}_dot" for j in rated]
     # A model without outputs shows its states, python-control's default.

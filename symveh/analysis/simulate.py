@@ -19,6 +19,7 @@ never step over a bump.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -32,6 +33,7 @@ from symveh.analysis.results import TimeResultMixin, TimeSignals
 from symveh.analysis.roads import Excitation, InputSignals, apply_excitation
 from symveh.errors import SymvehError
 from symveh.model import Model
+from symveh.numeric.compiled import nonlinear_kernels, pack_parameters
 from symveh.numeric.loader import load_generated
 from symveh.numeric.parameters import ParameterSet
 from symveh.units import to_si
@@ -424,6 +426,7 @@ def simulate_nonlinear(
     max_step: float | None = None,
     rtol: float = 1e-6,
     atol: float = 1e-9,
+    backend: str = "auto",
 ) -> TimeResponse:
     """Integrate the generated nonlinear right-hand side with ``scipy.integrate.solve_ivp``.
 
@@ -449,6 +452,9 @@ def simulate_nonlinear(
         Override the step bound [s].
     rtol, atol : float
         Tolerances of ``solve_ivp``.
+    backend : {"auto", "numba", "numpy"}
+        Where the right-hand side, its Jacobian and the outputs run
+        (:mod:`symveh.numeric.compiled`; ``"auto"``: compiled where numba is installed).
 
     Returns
     -------
@@ -480,11 +486,20 @@ def simulate_nonlinear(
     EinvHd = (np.linalg.solve(mod.state_rate_matrix(**values), mod.state_equation_input_rate_matrix(**values))
               if nw else np.zeros((0, len(model.inputs))))
 
+    kernels = nonlinear_kernels(mod, backend)
+    packed = pack_parameters(mod, values)
+    rhs, jacobian, _ = kernels.single(packed)
+
+    @functools.lru_cache(maxsize=16)
+    def drive(time):
+        # Radau evaluates its stages at the same times over its Newton iterations: each input once per time.
+        return signals.value(time), signals.rate(time)
+
     def fun(time, x):
-        return mod.rhs(x, signals.value(time), signals.rate(time), **values)
+        return rhs(x, *drive(time))
 
     def jac(time, x):
-        return mod.rhs_jacobian(x, signals.value(time), signals.rate(time), **values)
+        return jacobian(x, *drive(time))
 
     kwargs = {"jac": jac} if method in ("Radau", "BDF", "LSODA") else {}
     jumps = dict(signals.jumps())
@@ -517,7 +532,7 @@ def simulate_nonlinear(
     # Outputs from the nonlinear output functions, as deviations from their values at rest
     # (the linear responses' convention), so the two compare directly.
     zero = np.zeros(len(model.inputs))
-    y = (mod.outputs(states, u, signals.rate(t), **values) - mod.outputs(x0, zero, zero, **values))[:, idx]
+    y = (kernels.outputs(states, u, signals.rate(t), packed) - kernels.outputs(x0, zero, zero, packed))[:, idx]
     _check_finite(y, t, model)
     return TimeResponse(model.name, t, u, y, signals.input_names, tuple(model.outputs[i].name for i in idx),
                         tuple(model.outputs[i].unit for i in idx), f"solve_ivp:{method}", signals.describe(),

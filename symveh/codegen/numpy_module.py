@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from symveh.codegen import equilibrium, numeric_tf, uniform
+from symveh.codegen import equilibrium, numeric_tf, scalar_kernels, uniform
 from symveh.codegen.equilibrium import CLOSED_FORM_DOC, EQUILIBRIUM_DOC
 from symveh.derivation import Derivation
 from symveh.linear import inverse
@@ -201,6 +201,8 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
         "and every matrix comes back with its axes last, shape (..., rows, cols).",
         '"""',
         "",
+        "import math",
+        "",
         "import numpy",
         "",
         f"MODEL = {model.name!r}",
@@ -241,6 +243,12 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
         lines += uniform.closed_form_stubs(model)
     if not model.outputs:
         lines += uniform.no_outputs_stub(model)
+    for fn in functions:
+        if fn.name in scalar_kernels.KERNELS:
+            needed, used = _needed(fn, reduced, replacements, depends)
+            lines += scalar_kernels.render_kernel(fn, sym, params, reduced, replacements, needed, used)
+    if not model.outputs:
+        lines += scalar_kernels.no_outputs_kernel()
     if not expanded:
         lines += numeric_tf.template(bool(model.states)).splitlines()
         lines += numeric_tf.wrappers(model, signature, _param_doc(model), bool(eq_symbols))

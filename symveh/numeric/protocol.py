@@ -148,6 +148,15 @@ class GeneratedModule(Protocol):
     def outputs(self, state, inputs, input_rates, **params) -> Array:
         """Nonlinear outputs ``y(x, u, u')`` (absolute values)."""
 
+    def rhs_kernel(self, state, inputs, input_rates, params, out) -> None:
+        """``rhs`` row by row in scalar code, into ``out`` (compiled by :mod:`symveh.numeric.compiled`)."""
+
+    def rhs_jacobian_kernel(self, state, inputs, input_rates, params, out) -> None:
+        """``rhs_jacobian`` row by row in scalar code, into ``out``."""
+
+    def outputs_kernel(self, state, inputs, input_rates, params, out) -> None:
+        """``outputs`` row by row in scalar code, into ``out``."""
+
     def static_equilibrium(self, **params) -> Array:
         """The coordinates at rest, shape (..., n): solved numerically, or the closed form."""
 

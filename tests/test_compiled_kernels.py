@@ -1,0 +1,74 @@
+"""The generated scalar kernels and their numba compilation against the vectorized numpy functions."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from symveh.errors import SymvehError
+from symveh.loader import load_model
+from symveh.numeric import compiled
+from symveh.numeric.compiled import nonlinear_kernels, pack_parameters
+from symveh.numeric.loader import load_generated
+from tests.conftest import MODEL_NAMES, ROOT
+
+
+def _point(mod, seed=3):
+    """One state point near rest, small inputs and rates (a single row)."""
+    rng = np.random.default_rng(seed)
+    nx, nu = len(mod.NONLINEAR_STATES), len(mod.INPUTS)
+    x = rng.normal(size=(1, nx)) * 0.01
+    x[0, :len(mod.COORDINATES) + 0] += np.asarray(mod.static_equilibrium(), dtype=float)[:len(mod.COORDINATES)]
+    return x, rng.normal(size=(1, nu)) * 0.01, rng.normal(size=(1, nu)) * 0.1
+
+
+def _numpy_reference(mod, x, u, ud):
+    out = {"rhs": mod.rhs(x, u, ud), "rhs_jacobian": mod.rhs_jacobian(x, u, ud)}
+    if mod.OUTPUTS:
+        out["outputs"] = mod.outputs(x, u, ud)
+    return out
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_scalar_kernels_equal_the_numpy_functions(name):
+    # The kernels run as plain Python here (the very source numba compiles), on every built-in model.
+    mod = load_generated(load_model(name, ROOT))
+    x, u, ud = _point(mod)
+    p = pack_parameters(mod, mod.DEFAULTS)[None]
+    for function, expected in _numpy_reference(mod, x, u, ud).items():
+        out = np.zeros(expected.shape)
+        getattr(mod, f"{function}_kernel")(x, u, ud, p, out)
+        np.testing.assert_allclose(out, expected, rtol=1e-12, atol=1e-12 * max(1.0, np.max(np.abs(expected))),
+                                   err_msg=f"{name}.{function}")
+
+
+@pytest.mark.parametrize("name", ["quarter_car", "full_car"])
+def test_numba_kernels_equal_the_numpy_path(name):
+    # Compiled once per session and cached on disk; full_car's kernels have the tyres' one-sided branches.
+    pytest.importorskip("numba")
+    mod = load_generated(load_model(name, ROOT))
+    x, u, ud = _point(mod)
+    rows = np.concatenate([x, 2 * x])  # two rows, the second with its own parameters
+    params = pack_parameters(mod, mod.DEFAULTS)
+    params = np.stack([params, params * 1.1])
+    fast, ref = nonlinear_kernels(mod, "numba"), nonlinear_kernels(mod, "numpy")
+    assert fast.backend == "numba"
+    for f in ("rhs", "jacobian", "outputs"):
+        np.testing.assert_allclose(getattr(fast, f)(rows, u, ud, params), getattr(ref, f)(rows, u, ud, params),
+                                   rtol=1e-12, atol=1e-9, err_msg=f"{name}.{f}")
+    rhs, jac, out = fast.single(params[0])
+    np.testing.assert_allclose(rhs(x[0], u[0], ud[0]), ref.rhs(x[0], u[0], ud[0], params[0]), rtol=1e-12, atol=1e-12)
+
+
+def test_backend_choice(monkeypatch):
+    mod = load_generated(load_model("smd", ROOT))
+    with pytest.raises(SymvehError, match="unknown kernel backend 'cuda'"):
+        nonlinear_kernels(mod, "cuda")
+    monkeypatch.setattr(compiled, "numba_available", lambda: False)
+    assert compiled.choose_backend(mod, "auto") == "numpy" or compiled.os.environ.get(compiled.BACKEND_ENV)
+    with pytest.raises(SymvehError, match="pip install 'symveh\\[fast\\]'"):
+        nonlinear_kernels(mod, "numba")
+    monkeypatch.setenv(compiled.BACKEND_ENV, "auto")
+    assert compiled.choose_backend(mod, "auto") == "numpy"
+    monkeypatch.setattr(compiled, "numba_available", lambda: True)
+    assert compiled.choose_backend(mod, "auto") == "numba"
