@@ -42,9 +42,10 @@ def test_scalar_kernels_equal_the_numpy_functions(name):
                                    err_msg=f"{name}.{function}")
 
 
-@pytest.mark.parametrize("name", ["quarter_car", "full_car"])
+@pytest.mark.parametrize("name", ["smd"])
 def test_numba_kernels_equal_the_numpy_path(name):
-    # Compiled once per session and cached on disk; full_car's kernels have the tyres' one-sided branches.
+    # The smallest model, as compiling is seconds per kernel on a cold cache (a fresh clone); the test above
+    # checks the same source on every model, and benchmarks/bench_nonlinear.py checks full_car_nl compiled.
     pytest.importorskip("numba")
     mod = load_generated(load_model(name, ROOT))
     x, u, ud = _point(mod)
