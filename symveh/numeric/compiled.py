@@ -119,7 +119,7 @@ class NonlinearKernels:
     >>> k = nonlinear_kernels(load_generated(load_model("smd")), "numpy")
     >>> p = pack_parameters(k.module, k.module.DEFAULTS)
     >>> k.rhs([0.01, 0.0], [0.0], [0.0], p).round(3).tolist()
-    [0.0, -0.1]
+    [0.0, -4.0]
     """
 
     module: GeneratedModule
