@@ -156,10 +156,11 @@ def test_arguments_follow_the_declared_order_not_the_alphabet():
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
-def test_generated_module_imports_only_numpy_and_documents_units(name):
+def test_generated_module_imports_only_numpy_and_math_and_documents_units(name):
     source = (ROOT / "generated" / f"{name}.py").read_text()
     imports = [node for node in ast.walk(ast.parse(source)) if isinstance(node, (ast.Import, ast.ImportFrom))]
-    assert [alias.name for node in imports for alias in node.names] == ["numpy"]
+    # math: the scalar kernels' functions (symveh.codegen.scalar_kernels), from the standard library.
+    assert [alias.name for node in imports for alias in node.names] == ["math", "numpy"]
     model = load_model(name)
     doc = load_generated(model).stiffness_matrix.__doc__
     for p in model.params:
