@@ -15,6 +15,7 @@ Built in, for every model:
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -26,7 +27,7 @@ from symveh.derivation import Derivation, derive
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.numeric.loader import load_generated
-from symveh.transfer import bordered, determinant_poly, impedance, state_space_transfer
+from symveh.transfer import bordered, determinant_poly, impedance, s
 from symveh.transfer_policy import tf_policy
 
 
@@ -78,20 +79,51 @@ def _random_points(model: Model, rng: np.random.Generator, count: int) -> list[d
     return points
 
 
+def _rational_points(d: Derivation, rng: np.random.Generator, count: int) -> list[dict[sp.Symbol, sp.Rational]]:
+    """Random rational values for every symbol of the state space and the transfer functions but ``s``."""
+    ss = d.state_space
+    free = set().union(*(m.free_symbols for m in (ss.A, ss.B, ss.C, ss.D))) - {s}
+    by_name = {p.symbol: p for p in d.model.params}
+    points = []
+    for _ in range(count):
+        point = {}
+        for sym in sorted(free, key=str):
+            p = by_name.get(sym)
+            scale = abs(p.default) if p is not None and p.default != 0 else 1.0
+            value = sp.Rational(int(rng.integers(500, 2000)), 1000) * sp.nsimplify(scale, rational=True)
+            point[sym] = -value if p is not None and p.constraint == "negative" else value
+        points.append(point)
+    return points
+
+
 def check_cramer_vs_state_space(d: Derivation) -> tuple[bool, str]:
-    """Impedance-matrix transfer functions equal ``C (sI - A)^-1 B + D``."""
+    """Impedance-matrix transfer functions equal ``C (sI - A)^-1 B + D``.
+
+    Up to the size of ``tf_policy(...).symbolic_check``: every pair in exact rational
+    arithmetic at random rational parameter points and values of ``s`` (two rational
+    functions that differ agree at a random point with probability near zero, the
+    Schwartz-Zippel lemma); the symbolic cross-multiplication it replaces took 26 s
+    on four_wheel, this takes a fraction of a second.  Larger models: see below.
+    """
     model, ss = d.model, d.state_space
     if tf_policy(d.linear).symbolic_check:
         tf = d.transfer
-        for j, u in enumerate(model.inputs):
-            ss_num, ss_den = state_space_transfer(ss, j)
-            for k, y in enumerate(model.outputs):
-                num, den = tf.get(u.name, y.name)
-                # num/den == ss_num/ss_den  <=>  num*ss_den - den*ss_num == 0
-                cross = sp.expand(sp.numer(sp.together(num.as_expr() * ss_den - den.as_expr() * ss_num[k])))
-                if cross != 0:
-                    return False, f"{u.name} -> {y.name}: the cross-multiplied difference is {cross}"
-        return True, f"{len(model.outputs) * len(model.inputs)} transfer functions equal symbolically"
+        rng = np.random.default_rng(0)
+        pairs = [(j, u, k, y) for j, u in enumerate(model.inputs) for k, y in enumerate(model.outputs)]
+        polys = {(j, k): tf.get(u.name, y.name) for j, u, k, y in pairs}
+        points = _rational_points(d, rng, 2)
+        for point in points:
+            A, B, C, D = (m.xreplace(point) for m in (ss.A, ss.B, ss.C, ss.D))
+            for sval in (sp.Rational(int(rng.integers(1, 1000)), 97), sp.Rational(-int(rng.integers(1, 1000)), 89)):
+                H = C * (sval * sp.eye(A.shape[0]) - A).LUsolve(B) + D
+                for j, u, k, y in pairs:
+                    num, den = polys[j, k]
+                    value = sp.Poly(num.as_expr().xreplace(point), s).eval(sval)
+                    if H[k, j] * sp.Poly(den.as_expr().xreplace(point), s).eval(sval) != value:
+                        return False, (f"{u.name} -> {y.name}: the impedance-matrix and state-space transfer "
+                                       f"functions differ at s = {sval}, {point}")
+        return True, (f"{len(pairs)} transfer functions equal in exact rational arithmetic at {len(points)} random "
+                      "parameter points x 2 values of s")
     # Larger models: the generated Cramer coefficients against the generated state space,
     # all pairs at once, batched over three random parameter points.
     mod = load_generated(model)
@@ -203,9 +235,22 @@ BUILTIN: tuple[tuple[str, str, Callable[[Derivation], tuple[bool, str]]], ...] =
 )
 
 
+#: Outcomes per derivation: the checks are pure functions of it, and derivations are cached per model.
+_OUTCOMES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def run_checks(model: Model) -> list[CheckOutcome]:
-    """Run every built-in check and the model's own; a crashing check fails with its error."""
+    """Run every built-in check and the model's own; a crashing check fails with its error.
+
+    The outcomes are kept with the model's (cached) derivation, so asking twice costs nothing.
+    """
     d = derive(model)
+    if d not in _OUTCOMES:
+        _OUTCOMES[d] = _run_checks(model, d)
+    return list(_OUTCOMES[d])
+
+
+def _run_checks(model: Model, d: Derivation) -> list[CheckOutcome]:
     checks = list(BUILTIN)
     if _is_linear(d):
         checks.insert(1, ("linearization_exact", "linearization of the linear model is exact", check_linearization))

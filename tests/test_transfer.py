@@ -55,3 +55,22 @@ def test_cramer_transfer_functions_equal_the_state_space_at_random_points(scale,
         num, den = numeric.tf_coefficients(model, "z_r", y.name, params)
         g = np.polyval(num, 1j * w) / np.polyval(den, 1j * w)
         assert np.isclose(g, H[k, 0], rtol=1e-7, atol=1e-12 * abs(H[k, 0]) + 1e-300), y.name
+
+
+def test_cramer_check_catches_a_transfer_function_off_by_one_part_in_a_million():
+    from symveh.checks import check_cramer_vs_state_space
+    from symveh.derivation import Derivation
+
+    d = derive(load_model("quarter_car"))
+    honest = d.transfer
+
+    class Skewed:
+        def get(self, u, y):
+            num, den = honest.get(u, y)
+            return (num * sp.Rational(1000001, 1000000) if y == "z_s" else num), den
+
+    assert check_cramer_vs_state_space(d)[0]
+    skewed = Derivation.__new__(Derivation)
+    skewed.__dict__.update(d.__dict__, transfer=Skewed())
+    passed, detail = check_cramer_vs_state_space(skewed)
+    assert not passed and "z_r -> z_s" in detail
