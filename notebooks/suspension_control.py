@@ -132,7 +132,7 @@ car_rows = compare({"passive": Variant(car, "passive"),
                     "clipped skyhook dampers": Variant(semi_car.model, "semi-active", forces, strokes=travels,
                                                        loop=semi_car),
                     "ideal skyhook actuators": Variant(active_car.model, "active", forces, strokes=travels,
-                                                       loop=active_car)}, bump, 2.0)
+                                                       loop=active_car)}, bump, 1.0)
 print(table_csv(car_rows))
 figure(car_rows)
 

@@ -14,6 +14,7 @@ import os
 import re
 import subprocess
 import sys
+import sysconfig
 import tomllib
 import venv
 from pathlib import Path
@@ -53,10 +54,21 @@ def installed(tmp_path_factory):
     wheels = list(dist.glob("symveh-*.whl"))
     assert len(wheels) == 1
     env_dir = base / "venv"
-    venv.create(env_dir, with_pip=True)
+    venv.create(env_dir, with_pip=False)  # the suite's own pip installs into it (pip --python)
     bindir = env_dir / ("Scripts" if os.name == "nt" else "bin")
-    proc = _run([str(bindir / "python"), "-m", "pip", "install", "-q", str(wheels[0]), *_oldest_pins()], cwd=base)
+    # The heavy dependencies (numpy, scipy, matplotlib, ...) come from the suite's environment, behind
+    # the fresh one's own site-packages, where the wheel and the oldest sympy and control go: the
+    # install takes seconds instead of half a minute, and `pip check` still holds the wheel's declared
+    # requirements against what it runs with.
+    purelib = _run([str(bindir / "python"), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                   cwd=base).stdout.strip()
+    (Path(purelib) / "zz_suite_environment.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    pip = [sys.executable, "-m", "pip", "--python", str(bindir / "python")]
+    proc = _run([*pip, "install", "-q", "--no-deps", "--force-reinstall", str(wheels[0]),
+                 *_oldest_pins(), "mpmath"], cwd=base)
     assert proc.returncode == 0, proc.stderr
+    proc = _run([*pip, "check"], cwd=base)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
     elsewhere = base / "elsewhere"
     elsewhere.mkdir()
     return bindir, elsewhere
