@@ -16,9 +16,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from symveh.analysis.roads import apply_excitation
 from symveh.control.controllers import SemiActiveSkyhook
-from symveh.control.evaluate import Evaluation, _settle, _stats_traces, _value, default_t_end
+from symveh.control.evaluate import Evaluation, _final_values, _settle, _stats_traces, _value, default_t_end
 from symveh.control.loop import ClosedLoop, _stroke_rate
 from symveh.control.requirements import Requirement
 from symveh.control.sampled import simulate_sampled
@@ -114,16 +113,11 @@ def evaluate_sampled(loop: ClosedLoop, requirements: Sequence[Requirement], para
 
 def _final_value(loop: ClosedLoop, req: Requirement, values: Mapping[str, float]) -> float:
     """The output's steady value under the road's final value: at rest the damper gives no force."""
-    final_value = req.road.final_value or 0.0
     plant = loop.plant
     names = [y.name for y in plant.outputs]
-    if final_value == 0 or req.output not in names:
+    if not req.road.final_value or req.output not in names:
         return 0.0
     plant_values = {p.name: values[p.name] for p in plant.params}
-    A, B, C, D = (np.asarray(m, dtype=float) for m in load_generated(plant).state_space(**plant_values))
-    u = np.zeros(B.shape[-1])
-    for name in apply_excitation(plant, req.road, plant_values).delays:
-        u[plant.input_index(name)] = final_value
-    x = -np.linalg.solve(A, B @ u)
-    k = names.index(req.output)
-    return float(C[k] @ x + D[k] @ u)
+    A, B, C, D = (np.asarray(m, dtype=float)[None] for m in load_generated(plant).state_space(**plant_values))
+    batch = {k: np.array([v]) for k, v in plant_values.items()}
+    return float(_final_values(A, B, C, D, plant, req, batch, names.index(req.output))[0])

@@ -149,6 +149,6 @@ def simulate_sampled(loop: ClosedLoop, road: Excitation, t_end: float, dt: float
                         tuple(keep), tuple(units[name] for name in keep), "sampled",
                         f"{signals.describe()}; control sampled every {dt:g} s and held",
                         input_units=tuple(u.unit for u in others), states=states,
-                        state_names=tuple(derive(plant).state_space.states),
+                        state_names=tuple(gen.STATES),
                         state_units=tuple([q.unit for q in plant.coordinates] + [f"({q.unit})/s" for q in plant.coordinates]
                                           + [w.unit for w in plant.states]))
