@@ -14,10 +14,11 @@ from symveh.loader import builtin_names, load_model
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# The suite runs the nonlinear functions on the numpy reference path: compiling a large model with
-# numba takes tens of seconds on a cold cache.  tests/test_compiled_kernels.py checks the compiled
-# path against it; SYMVEH_KERNELS=auto runs the whole suite compiled.
-os.environ.setdefault("SYMVEH_KERNELS", "numpy")
+# The suite runs the nonlinear functions as the interpreter's scalar kernels (what a machine without
+# numba gets): compiling a large model with numba takes tens of seconds on a cold cache.
+# tests/test_compiled_kernels.py checks both against the numpy reference; SYMVEH_KERNELS=auto runs
+# the whole suite compiled.
+os.environ.setdefault("SYMVEH_KERNELS", "python")
 MODEL_NAMES = builtin_names(ROOT)
 
 

@@ -66,10 +66,33 @@ def test_backend_choice(monkeypatch):
     with pytest.raises(SymvehError, match="unknown kernel backend 'cuda'"):
         nonlinear_kernels(mod, "cuda")
     monkeypatch.setattr(compiled, "numba_available", lambda: False)
-    assert compiled.choose_backend(mod, "auto") == "numpy" or compiled.os.environ.get(compiled.BACKEND_ENV)
     with pytest.raises(SymvehError, match="pip install 'symveh\\[fast\\]'"):
         nonlinear_kernels(mod, "numba")
     monkeypatch.setenv(compiled.BACKEND_ENV, "auto")
+    assert compiled.choose_backend(mod, "auto") == "python"
+    monkeypatch.setenv(compiled.BACKEND_ENV, "numpy")
     assert compiled.choose_backend(mod, "auto") == "numpy"
+    assert compiled.choose_backend(mod, "python") == "python"  # an explicit choice beats the variable
+    monkeypatch.setenv(compiled.BACKEND_ENV, "auto")
     monkeypatch.setattr(compiled, "numba_available", lambda: True)
     assert compiled.choose_backend(mod, "auto") == "numba"
+
+
+def test_interpreted_single_design_is_the_numpy_path_even_where_math_raises():
+    # One design through the interpreter's kernels; at a state where math raises (the sine of an infinite
+    # roll angle), the call falls back to numpy's nan instead of an exception.
+    mod = load_generated(load_model("full_car_nl", ROOT))
+    x, u, ud = _point(mod)
+    p = pack_parameters(mod, mod.DEFAULTS)
+    fast, ref = nonlinear_kernels(mod, "python"), nonlinear_kernels(mod, "numpy")
+    for f, single in zip(("rhs", "jacobian", "outputs"), fast.single(p)):
+        np.testing.assert_allclose(single(x[0], u[0], ud[0]), getattr(ref, f)(x[0], u[0], ud[0], p),
+                                   rtol=1e-12, atol=1e-12, err_msg=f)
+    huge = x[0].copy()
+    huge[: len(mod.COORDINATES)] = np.inf
+    with pytest.raises(ValueError, match="math domain"):  # what the bare kernel does there
+        mod.rhs_kernel(huge[None], u, ud, p[None], np.zeros((1, len(huge))))
+    with np.errstate(all="ignore"):
+        expected = ref.rhs(huge, u[0], ud[0], p)
+        np.testing.assert_array_equal(fast.single(p)[0](huge, u[0], ud[0]), expected)
+    assert np.isnan(expected).any()

@@ -193,7 +193,7 @@ def simulate_nonlinear_batch(
         Drive this one input instead of the road input(s).
     outputs : sequence of str, optional
         Outputs to keep (default all).
-    backend : {"auto", "numba", "numpy"}
+    backend : {"auto", "numba", "python", "numpy"}
         Where the right-hand side runs (:mod:`symveh.numeric.compiled`).
 
     Returns

@@ -79,7 +79,7 @@ def nonlinear_system(model: Model, params: Mapping[str, float | str] | None = No
         can override again (SI numbers there).
     name : str, optional
         System name (default the model's).
-    backend : {"auto", "numba", "numpy"}
+    backend : {"auto", "numba", "python", "numpy"}
         Where the update and output functions run (:mod:`symveh.numeric.compiled`;
         ``"auto"``: compiled where numba is installed).
 

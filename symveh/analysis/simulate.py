@@ -474,7 +474,7 @@ def simulate_nonlinear(
     progress : callable, optional
         Called with the fraction of ``t_end`` integrated, about every 2 % and
         at the end (the command line draws a progress line with it).
-    backend : {"auto", "numba", "numpy"}
+    backend : {"auto", "numba", "python", "numpy"}
         Where the right-hand side, its Jacobian and the outputs run
         (:mod:`symveh.numeric.compiled`; ``"auto"``: compiled where numba is installed).
 

@@ -13,13 +13,19 @@ object with the three functions from either backend:
   environment variable ``NUMBA_CACHE_DIR`` sets another.  Measured on the
   nonlinear full car (benchmarks/bench_nonlinear.py): one right-hand side call
   in a few microseconds against about a millisecond for numpy.
+- ``"python"``: one design at a time through the same scalar kernels run by
+  the interpreter, batches through numpy.  For one state numpy's per-operation
+  overhead dominates: one right-hand side call of the nonlinear full car took
+  26 us as plain Python against 464 us for numpy (quarter_car_semiactive: 28
+  against 307 us), which is what ``solve_ivp`` calls thousands of times.
 - ``"numpy"``: the vectorized generated functions, the reference.
 
 ``"auto"`` (the default) takes numba where it is installed and the model's
 module is a file (a module built in memory would compile again in every
-process), numpy otherwise; the environment variable ``SYMVEH_KERNELS``
-(``numba`` or ``numpy``) overrides it.  The first use of a model compiles it:
-seconds for a small model, about half a minute for the nonlinear full car.
+process), ``"python"`` otherwise; the environment variable ``SYMVEH_KERNELS``
+(``numba``, ``python`` or ``numpy``) overrides it.  The first use of a model
+compiles it: seconds for a small model, about half a minute for the nonlinear
+full car.
 """
 
 from __future__ import annotations
@@ -36,7 +42,7 @@ import numpy as np
 from symveh.errors import SymvehError
 from symveh.numeric.protocol import GeneratedModule
 
-BACKENDS = ("auto", "numba", "numpy")
+BACKENDS = ("auto", "numba", "python", "numpy")
 #: Environment variable naming the backend ``"auto"`` takes.
 BACKEND_ENV = "SYMVEH_KERNELS"
 
@@ -59,7 +65,7 @@ def _on_disk(mod: GeneratedModule) -> bool:
 
 
 def choose_backend(mod: GeneratedModule, backend: str = "auto") -> str:
-    """The backend ``"numba"`` or ``"numpy"`` that ``backend`` means for ``mod`` (see the module notes).
+    """The backend ``"numba"``, ``"python"`` or ``"numpy"`` that ``backend`` means for ``mod`` (see the module notes).
 
     Raises
     ------
@@ -71,10 +77,10 @@ def choose_backend(mod: GeneratedModule, backend: str = "auto") -> str:
     if backend not in BACKENDS:
         raise SymvehError(f"unknown kernel backend {backend!r}; give one of {', '.join(BACKENDS)}.")
     if backend == "auto":
-        return "numba" if numba_available() and _on_disk(mod) else "numpy"
+        return "numba" if numba_available() and _on_disk(mod) else "python"
     if backend == "numba" and not numba_available():
         raise SymvehError("the numba backend needs numba; install it with pip install 'symveh[fast]' "
-                          "or use backend='numpy'.")
+                          "or use backend='python'.")
     return backend
 
 
@@ -110,7 +116,7 @@ class NonlinearKernels:
     ----------
     module : GeneratedModule
     backend : str
-        ``"numba"`` or ``"numpy"``.
+        ``"numba"``, ``"python"`` or ``"numpy"``.
 
     Examples
     --------
@@ -147,31 +153,40 @@ class NonlinearKernels:
     def single(self, params) -> tuple:
         """``(rhs, jacobian, outputs)`` of one design as functions of ``(x, u, u')`` (1-D arrays).
 
-        The parameters are packed once; for numba each call is one kernel call
-        on preallocated-shape rows (what ``solve_ivp`` calls thousands of times).
+        The parameters are packed once; for numba and python each call is one
+        kernel call on a one-row array (what ``solve_ivp`` calls thousands of times).
         """
         if self.backend == "numpy":
             return tuple(lambda x, u, ud, f=f: f(x, u, ud, params) for f in (self.rhs, self.jacobian, self.outputs))
         nx, nu, ny = self._sizes
         p = np.ascontiguousarray(np.asarray(params, dtype=float).reshape(1, -1))
 
-        def bind(name, tail):
-            kernel = _compile(self.module, name)
+        def bind(name, tail, reference):
+            kernel = _compile(self.module, name) if self.backend == "numba" else getattr(self.module, name)
 
             def call(x, u, ud):
                 out = np.zeros((1,) + tail)
-                kernel(np.ascontiguousarray(x, dtype=float).reshape(1, nx), np.ascontiguousarray(u, dtype=float)
-                       .reshape(1, nu), np.ascontiguousarray(ud, dtype=float).reshape(1, nu), p, out)
+                rows = (np.ascontiguousarray(x, dtype=float).reshape(1, nx),
+                        np.ascontiguousarray(u, dtype=float).reshape(1, nu),
+                        np.ascontiguousarray(ud, dtype=float).reshape(1, nu))
+                try:
+                    kernel(*rows, p, out)
+                except (ArithmeticError, ValueError):
+                    # The interpreter's math raises where numpy gives inf or nan (math.exp overflowing, a root of
+                    # a negative number): numpy's answer, which the callers check, keeps the backends alike.
+                    return reference(x, u, ud, params)
                 return out[0]
             return call
 
-        return bind("rhs_kernel", (nx,)), bind("rhs_jacobian_kernel", (nx, nx)), bind("outputs_kernel", (ny,))
+        return (bind("rhs_kernel", (nx,), self.rhs), bind("rhs_jacobian_kernel", (nx, nx), self.jacobian),
+                bind("outputs_kernel", (ny,), self.outputs))
 
     def into(self, name: str):
         """``f(state, inputs, input_rates, params, out)`` writing ``rhs``, ``jacobian`` or ``outputs`` into ``out``.
 
         Every array is 2-D ``(N, ...)``, C-contiguous and writable (``out`` 3-D for the Jacobian, zero-filled
-        by the caller); for numba this is the compiled kernel itself, with no per-call checks.
+        by the caller); for numba this is the compiled kernel itself, with no per-call checks; python
+        writes a batch through numpy.
         """
         numpy_name, kernel_name = {"rhs": ("rhs", "rhs_kernel"), "jacobian": ("rhs_jacobian", "rhs_jacobian_kernel"),
                                    "outputs": ("outputs", "outputs_kernel")}[name]
@@ -185,7 +200,7 @@ class NonlinearKernels:
 
     def _call(self, numpy_name, kernel_name, tail, state, inputs, input_rates, params) -> np.ndarray:
         mod = self.module
-        if self.backend == "numpy":
+        if self.backend != "numba":  # a batch: numpy's vectorized functions beat the interpreter's loop
             p = np.asarray(params, dtype=float)
             return getattr(mod, numpy_name)(state, inputs, input_rates,
                                             **dict(zip(mod.PARAMETERS, np.moveaxis(p, -1, 0))))
@@ -207,7 +222,7 @@ def _rows(a: np.ndarray, batch: tuple, width: int, rows: int) -> np.ndarray:
 
 
 def nonlinear_kernels(mod: GeneratedModule, backend: str = "auto") -> NonlinearKernels:
-    """The nonlinear functions of ``mod`` from ``backend`` (``"auto"``, ``"numba"`` or ``"numpy"``).
+    """The nonlinear functions of ``mod`` from ``backend`` (``"auto"``, ``"numba"``, ``"python"`` or ``"numpy"``).
 
     See the module notes for what ``"auto"`` picks; compiling happens on the first call.
     """
