@@ -23,6 +23,8 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
+pytestmark = pytest.mark.xdist_group("fuzz_cli")  # one worker runs every case once (the module fixture)
+
 TIMEOUT_S = 60
 MEMORY_BYTES = 1 << 30  # 1 GB of address space: symveh's imports need about 0.6 GB
 

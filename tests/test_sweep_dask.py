@@ -13,6 +13,7 @@ from symveh.analysis.sweep import SweepTask, grid_from_ranges, run_sweep
 
 distributed = pytest.importorskip("distributed")
 cloudpickle = pytest.importorskip("cloudpickle")  # how dask ships a task to a worker process
+pytestmark = pytest.mark.xdist_group("dask")  # one worker holds the cluster
 
 
 @pytest.fixture(scope="module")

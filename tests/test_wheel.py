@@ -24,6 +24,7 @@ from conftest import MODEL_NAMES, ROOT
 
 pytestmark = [
     pytest.mark.network,
+    pytest.mark.xdist_group("wheel"),  # one worker builds the wheel and its venv (-n auto --dist loadgroup)
     pytest.mark.skipif(os.environ.get("SYMVEH_OFFLINE") == "1", reason="SYMVEH_OFFLINE=1: no package registry"),
 ]
 
