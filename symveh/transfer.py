@@ -80,8 +80,13 @@ def determinant_poly(matrix: sp.Matrix) -> sp.Poly:
     """:func:`determinant` as a Poly in ``s``, built term by term from the ring element.
 
     ``sp.Poly(expr, s)`` re-parses the expanded expression and is the slow step
-    for large models (5.5 s of the full car's 6 s denominator); collecting the
-    ring element's terms by their power of ``s`` takes under a second.
+    for large models (5.5 s of the full car's 6 s denominator).  Over an integer
+    or rational polynomial ring the ring element's terms are regrouped by their
+    power of ``s`` into coefficients of the ring of the other symbols, the
+    domain ``sp.Poly`` itself would choose (only the symbols that occur; ZZ when
+    every coefficient is an integer): the full car's denominator in 0.6 s
+    against 6.7 s for collecting sympy terms, the same Poly.  Other domains
+    (fraction fields) collect sympy terms.
     """
     if matrix.rows == 0:
         return sp.Poly(1, s)
@@ -90,11 +95,28 @@ def determinant_poly(matrix: sp.Matrix) -> sp.Poly:
     if s not in gens or not hasattr(value, "terms"):
         return sp.Poly(sp.expand(ring.to_sympy(value)), s)
     at = gens.index(s)
+    terms = value.terms()
+    if ring.domain.is_ZZ or ring.domain.is_QQ:
+        return _regrouped(terms, gens, at, ring.domain)
     groups: dict[int, list] = {}
-    for monom, coeff in value.terms():
+    for monom, coeff in terms:
         term = sp.Mul(ring.domain.to_sympy(coeff), *[g**k for g, k in zip(gens, monom) if k and g != s])
         groups.setdefault(monom[at], []).append(term)
     return sp.Poly.from_dict({(k,): sp.Add(*terms) for k, terms in groups.items()}, s)
+
+
+def _regrouped(terms: list, gens: tuple, at: int, ground: Any) -> sp.Poly:
+    """A Poly in ``s`` over ``ground[used symbols]`` from the terms of an element of ``ground[gens]``."""
+    used = [i for i, g in enumerate(gens) if i != at and any(monom[i] for monom, _ in terms)]
+    if ground.is_QQ and all(c.denominator == 1 for _, c in terms):
+        ground, terms = sp.ZZ, [(monom, sp.ZZ(int(c.numerator))) for monom, c in terms]
+    if not used:
+        return sp.Poly.from_dict({(monom[at],): c for monom, c in terms}, s, domain=ground)
+    domain = ground[tuple(gens[i] for i in used)]
+    groups: dict[int, dict] = {}
+    for monom, coeff in terms:
+        groups.setdefault(monom[at], {})[tuple(monom[i] for i in used)] = coeff
+    return sp.Poly.from_dict({(k,): domain.ring.from_dict(d) for k, d in groups.items()}, s, domain=domain)
 
 
 def impedance(lin: LinearModel) -> sp.Matrix:

@@ -179,8 +179,9 @@ def test_rhs_jacobian_matches_finite_differences():
 
 
 #: Models whose rendering is compared with the shipped file under another hash seed (which is
-#: also their sync check): a small one, and one with structural masks and a numeric equilibrium.
-HASH_SEED_MODELS = {"quarter_car": ("1",), "full_car_nl": ("12345",)}
+#: also their sync check): a small one, and one with structural masks and internal states (the
+#: nonlinear full car, with its numeric equilibrium, costs four times as much in a fresh process).
+HASH_SEED_MODELS = {"quarter_car": ("1",), "quarter_car_semiactive": ("12345",)}
 
 
 @pytest.mark.parametrize(("name", "seeds"), HASH_SEED_MODELS.items())

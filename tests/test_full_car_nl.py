@@ -202,7 +202,11 @@ def test_without_damping_energy_is_conserved_at_large_angles(model, mod):
                 V += k * d0**2 / (n * (n + 1)) * (max(delta, 0.0) / d0) ** (n + 1)
         return T + V, T
 
-    sol = solve_ivp(lambda t, x: mod.rhs(x, zero, zero, **p), (0.0, 1.0), x0, method="DOP853",
+    from symveh.numeric.compiled import nonlinear_kernels, pack_parameters
+
+    # The kernels of the suite's backend (tests/test_compiled_kernels.py holds them to numpy's rhs).
+    rhs = nonlinear_kernels(mod).single(pack_parameters(mod, p))[0]
+    sol = solve_ivp(lambda t, x: rhs(x, zero, zero), (0.0, 1.0), x0, method="DOP853",
                     rtol=1e-10, atol=1e-11, dense_output=True)
     assert sol.status == 0
     E, T = np.array([energy(sol.sol(t)) for t in np.linspace(0.0, 1.0, 150)]).T
