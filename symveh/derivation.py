@@ -21,6 +21,7 @@ import sympy as sp
 
 from symveh.errors import SymvehError
 from symveh.model import Model, t
+from symveh.signs import xreplace
 from symveh.symbols import PlainSymbols
 from symveh.transfer_policy import tf_policy
 
@@ -253,7 +254,9 @@ class Derivation:
         """The plain residuals with every rate, acceleration and input zero (:func:`symveh.linear.at_rest`)."""
         sym = self.symbols
         residual = self.plain_newton.col_join(self.plain_first_order) if sym.w else self.plain_newton
-        return residual.xreplace({s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.udd, *sym.wd)})
+        rest = {s: 0 for s in (*sym.qd, *sym.qdd, *sym.u, *sym.ud, *sym.udd, *sym.wd)}
+        memo = {}  # a law or damper met in several equations is put at rest once
+        return residual.applyfunc(lambda e: xreplace(e, rest, memo))
 
     @cached_property
     def lagrange(self) -> EquationsOfMotion:

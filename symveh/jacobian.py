@@ -35,6 +35,8 @@ from collections.abc import Mapping, Sequence
 
 import sympy as sp
 
+from symveh.signs import xreplace
+
 #: Take Jacobians with symengine where it is importable; False selects the sympy route everywhere.
 USE_SYMENGINE: bool = True
 
@@ -136,12 +138,13 @@ class _Converted:
         self.values: dict[se.Symbol, sp.Expr] = {}   # symbol or placeholder -> the sympy it stands for
         self.dummies: dict[se.Symbol, sp.Dummy] = {}  # placeholder of an atom-like node -> a sympy stand-in
         self.held: dict[se.Symbol, tuple[sp.Expr, frozenset]] = {}  # placeholder -> node, its free symbols
-        self.at: dict[se.Symbol, object] = {}
+        self.at = se.DictBasic()  # subs with a DictBasic: 6 us a call, with a dict of 80 entries 90 us
         self.inside: dict[object, tuple] = {}         # symengine expression -> the placeholders in it
         self.gradients: dict[tuple[object, se.Symbol], object] = {}
         self.rates: dict[tuple, object] = {}
-        self._conditions: dict[sp.Expr, list] = {}     # a Piecewise node -> its conditions at the point
+        self._conditions: dict[sp.Expr, list] = {}     # a Piecewise node -> its branches kept at the point
         self._at_nodes: dict[sp.Expr, sp.Expr] = {}    # a node -> the node at the point
+        self._point_memo: dict = {}                    # xreplace's memo for the point
         self.rows = [self.convert(e) for e in exprs]
         self.at.update({self.convert(s): self.convert(sp.sympify(v)) for s, v in point.items()})
 
@@ -185,11 +188,9 @@ class _Converted:
         return out
 
     def jacobian(self, variables: list[sp.Symbol], early: dict) -> sp.Matrix:
-        out = sp.zeros(len(self.rows), len(variables))
-        for j, v in enumerate(variables):
-            for i, row in enumerate(self.rows):
-                out[i, j] = self._back(self.derivative(row, v, early))
-        return out
+        columns = [[self._back(self.derivative(row, v, early)) for row in self.rows] for v in variables]
+        # One Matrix from a list: setting entries one by one costs sympy a check per entry.
+        return sp.Matrix(len(self.rows), len(variables), [c[i] for i in range(len(self.rows)) for c in columns])
 
     def derivative(self, expr, v: sp.Symbol, early: dict):
         """``d expr / dv`` in symengine, still to be taken to the point (``self.at``).
@@ -228,11 +229,11 @@ class _Converted:
         if key in self.rates:
             return self.rates[key]
         if isinstance(node, sp.Piecewise):
-            conditions = self._conditions.get(node)
-            if conditions is None:
-                conditions = self._conditions[node] = [c.xreplace(self.point) for _, c in node.args]
-            rate = sp.Piecewise(*[(self._at_point(self.derivative(self.convert(e), v, early)), c)
-                                  for (e, _), c in zip(node.args, conditions)])
+            branches = self._branches_at_point(node)
+            rates = [(self._at_point(self.derivative(self.convert(node.args[k].expr), v, early)), c)
+                     for k, c in branches]
+            # Piecewise returns the expression of a lone branch whose condition is true, as is.
+            rate = rates[0][0] if len(rates) == 1 and rates[0][1] is sp.true else sp.Piecewise(*rates)
         elif isinstance(node, sp.Function) and type(node)._eval_derivative is sp.Function._eval_derivative:
             at = self._node_at_point(node)
             terms = []
@@ -240,18 +241,44 @@ class _Converted:
                 da = self._at_point(self.derivative(self.convert(arg), v, early))
                 if da != 0:
                     # fdiff at the point: of the node there when it is still the same function (cheaper)
-                    slope = at.fdiff(i) if type(at) is type(node) else node.fdiff(i).xreplace(self.point)
+                    slope = at.fdiff(i) if type(at) is type(node) else xreplace(node.fdiff(i), self.point, self._point_memo)
                     terms.append(slope * da)
             rate = sp.Add(*terms)
         else:
-            rate = node.xreplace(early).diff(v).xreplace(self.point)
+            rate = xreplace(xreplace(node, early).diff(v), self.point, self._point_memo)
         out = self.rates[key] = None if rate == 0 else self.convert(rate)
         return out
+
+    def _branches_at_point(self, node: sp.Piecewise) -> list[tuple[int, sp.Basic]]:
+        """The branches of ``node`` that Piecewise keeps at the point: index and condition there.
+
+        As ``Piecewise`` itself does, a branch whose condition is false there is dropped, and so is
+        every branch after the first whose condition is true.
+        """
+        kept = self._conditions.get(node)
+        if kept is None:
+            kept = []
+            for k, (_, condition) in enumerate(node.args):
+                condition = xreplace(condition, self.point, self._point_memo)
+                if condition is sp.false:
+                    continue
+                kept.append((k, condition))
+                if condition is sp.true:
+                    break
+            self._conditions[node] = kept
+        return kept
 
     def _node_at_point(self, node: sp.Expr) -> sp.Expr:
         at = self._at_nodes.get(node)
         if at is None:
-            at = self._at_nodes[node] = node.xreplace(self.point)
+            branches = self._branches_at_point(node) if isinstance(node, sp.Piecewise) else ()
+            if len(branches) == 1 and branches[0][1] is sp.true:
+                # What Piecewise returns when one branch holds there: that branch's expression at the point
+                # (without building the others).
+                at = xreplace(node.args[branches[0][0]].expr, self.point, self._point_memo)
+            else:
+                at = xreplace(node, self.point, self._point_memo)
+            self._at_nodes[node] = at
         return at
 
     def row_is_affine(self, row: int, plain: sp.Expr, linear: sp.Expr) -> bool:

@@ -14,6 +14,8 @@ from __future__ import annotations
 import sympy as sp
 from sympy.core.function import ArgumentIndexError
 
+from symveh.signs import takes_both_signs
+
 
 class OneSidedPower(sp.Function):
     """``x^n`` for ``x > 0``, zero for ``x <= 0`` (``n >= 0``; ``n = 0`` is the unit step).
@@ -32,7 +34,10 @@ class OneSidedPower(sp.Function):
 
     @classmethod
     def eval(cls, x, n):  # noqa: D102 - sympy's evaluation hook
-        # Only where the sign of x is known; otherwise the guarded form stays.
+        # Only where the sign of x is known; otherwise the guarded form stays.  Two values of opposite
+        # sign settle "unknown" in microseconds, where sympy's assumption queries take milliseconds.
+        if not x.is_number and takes_both_signs(x):
+            return None
         if x.is_positive:
             return x**n
         if x.is_nonpositive:

@@ -34,6 +34,7 @@ import sympy as sp
 from symveh.errors import SymvehError
 from symveh.jacobian import JacobiansAt
 from symveh.model import Model
+from symveh.signs import xreplace
 
 
 @dataclass(frozen=True)
@@ -283,12 +284,13 @@ def linearize(derivation, operating_point: dict | None = None, use_symengine: bo
     if outputs.free_symbols & set(sym.udd):
         raise SymvehError(f"an output of model {model.name!r} uses the second derivative of an input; remove it.")
     jac = JacobiansAt(outputs, op, early=rest, use_symengine=use_symengine)
+    memo = {}
     return LinearModel(
         M=M, C=C, K=K, B0=B0, B1=B1,
         Cq=jac(sym.q), Cv=jac(sym.qd), Ca=jac(sym.qdd), Du=jac(sym.u), Dd=jac(sym.ud),
         Cw=jac(sym.w), Cwd=jac(sym.wd), **blocks,
         operating_point=point, exact=exact,
-        equilibrium_residual=at_rest(derivation).xreplace(point) if numeric_point else None,
+        equilibrium_residual=at_rest(derivation).applyfunc(lambda e: xreplace(e, point, memo)) if numeric_point else None,
     )
 
 

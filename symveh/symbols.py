@@ -7,11 +7,12 @@ ordinary symbols instead.  :class:`PlainSymbols` holds that mapping.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy as sp
 
 from symveh.model import Model, t
+from symveh.signs import xreplace
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,8 @@ class PlainSymbols:
     mapping: dict
     w: tuple[sp.Symbol, ...] = ()
     wd: tuple[sp.Symbol, ...] = ()
+    #: Nodes already turned plain: the same law or damper appears in several equations and outputs.
+    _plain: dict = field(default_factory=dict, compare=False, repr=False)
 
     @classmethod
     def of(cls, model: Model) -> PlainSymbols:
@@ -60,8 +63,8 @@ class PlainSymbols:
         ValueError
             When a derivative beyond those mapped remains (e.g. ``q'''``).
         """
-        # xreplace matches whole Derivative nodes before their arguments.
-        out = sp.sympify(expr).xreplace(self.mapping)
+        # xreplace matches whole Derivative nodes before their arguments; symveh.signs' is sympy's, faster on laws.
+        out = xreplace(sp.sympify(expr), self.mapping, self._plain)
         if out.has(sp.Derivative) or out.has(t):
             raise ValueError(f"expression {expr} has a derivative or time dependence symveh cannot map")
         return out
