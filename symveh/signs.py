@@ -190,8 +190,8 @@ def xreplace(expr: sp.Basic, rule: dict, memo: dict | None = None) -> sp.Basic:
     >>> from sympy import Function, Symbol
     >>> t, x, d = Symbol("t"), Symbol("x", real=True), Symbol("d", positive=True)
     >>> f = Function("f", real=True)(t)
-    >>> xreplace(f - d <= 0, {f: x}) == (x - d <= 0).xreplace({})
-    True
+    >>> xreplace(f - d <= 0, {f: x})
+    -d + x <= 0
     """
     if not rule:
         return expr
