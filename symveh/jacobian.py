@@ -309,15 +309,18 @@ class _Converted:
         are atoms to it and already expanded inside, and only when the result
         holds something it would change: a sum of products of symbols,
         stand-ins, positive integer powers and functions of symbols is
-        already expanded.
+        already expanded.  Then the nodes go in directly, which builds what
+        putting them in for their stand-ins would (the same constructors on
+        the same arguments), without the second pass.
         """
         expr = se.expand(expr.subs(self.at))
         if expr == 0:
             return sp.S.Zero
         memo = {}
-        plain = self._to_sympy(expr, memo, stand_ins=True)
-        if memo.pop(_UNEXPANDED, False):
-            plain = sp.expand(plain)
+        plain = self._to_sympy(expr, memo, stand_ins=False)
+        if not memo.pop(_UNEXPANDED, False):
+            return plain
+        plain = sp.expand(self._to_sympy(expr, {}, stand_ins=True))
         back = {d: self.values[o] for o, d in self.dummies.items()}
         return plain.xreplace(back) if plain.free_symbols & set(back) else plain
 
