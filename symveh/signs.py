@@ -180,8 +180,10 @@ def xreplace(expr: sp.Basic, rule: dict, memo: dict | None = None) -> sp.Basic:
 
     An inequality between an expression ``e`` and zero whose ``e`` takes both
     signs (:func:`takes_both_signs`) is what sympy's own evaluation returns for
-    it, the unevaluated inequality; every other node is rebuilt by sympy as
-    ``xreplace`` rebuilds it (``node.func(*args)`` where an argument changed).
+    it, the unevaluated inequality; a ``Piecewise`` whose first condition left
+    is true is that branch's expression, as ``Piecewise`` returns it; every
+    other node is rebuilt by sympy as ``xreplace`` rebuilds it
+    (``node.func(*args)`` where an argument changed).
     ``memo`` (node -> result) may be shared by calls with the same ``rule``:
     a node met again is not rebuilt.
 
@@ -204,6 +206,9 @@ def _replace(node: sp.Basic, rule: dict, memo: dict) -> tuple[sp.Basic, bool]:
     done = memo.get(node)
     if done is not None:
         return done
+    if type(node) is sp.Piecewise and (settled := _settled_branch(node, rule, memo)) is not None:
+        memo[node] = settled
+        return settled
     args, changed = [], False
     for a in node.args:
         if isinstance(a, sp.Basic):
@@ -218,6 +223,24 @@ def _replace(node: sp.Basic, rule: dict, memo: dict) -> tuple[sp.Basic, bool]:
         out = (node.func(*args), True)
     memo[node] = out
     return out
+
+
+def _settled_branch(node: sp.Piecewise, rule: dict, memo: dict) -> tuple[sp.Basic, bool] | None:
+    """The branch ``node`` becomes when the conditions before it turn false and its own true (None otherwise).
+
+    ``Piecewise`` drops the false branches and all after the first true one, and returns a lone
+    true branch's expression as it is: the later branches need not be built.
+    """
+    changed = False
+    for expr, condition in node.args:
+        condition, c = _replace(condition, rule, memo)
+        changed |= c
+        if condition is sp.false:
+            continue
+        if condition is sp.true and changed:
+            return sp.sympify(_replace(expr, rule, memo)[0], strict=True), True
+        return None
+    return None
 
 
 def _undecided(lhs: sp.Expr, rhs: sp.Expr) -> bool:

@@ -53,12 +53,13 @@ def test_random_sums_agree_with_sympy_whenever_a_proof_is_found():
     assert proved > 12
 
 
-def test_inequalities_are_rebuilt_as_sympy_builds_them():
+def test_inequalities_and_piecewise_laws_are_rebuilt_as_sympy_builds_them():
     f = sp.Function("f", real=True)(sp.Symbol("t"))
-    rule = {f: z}
-    for rel in (f - d <= 0, f * d > 0, 0 < 1 + d * f ** 2, sp.Piecewise((f, f - 1 >= 0), (0, True)),
-                (f > 0) & (d + f ** 2 > 0)):
-        assert xreplace(rel, rule) == rel.xreplace(rule)
+    law = sp.Piecewise((f * d, f - 1 >= 0), (f ** 2, f < -1), (0, True))
+    for rule in ({f: z}, {f: 2}, {f: -3}, {f: sp.Rational(1, 2)}, {f: 0}):
+        for expr in (f - d <= 0, f * d > 0, 0 < 1 + d * f ** 2, law, 3 * law + sp.sin(law),
+                     (f > 0) & (d + f ** 2 > 0)):
+            assert xreplace(expr, rule) == expr.xreplace(rule)
 
 
 def test_plain_newton_form_and_its_rest_are_sympy_xreplace(model):
