@@ -15,7 +15,8 @@ with an empty ``NUMBA_CACHE_DIR``)
    compiled rhs in the same setting; symveh's compiled rhs with its generated Jacobian (what
    ``simulate_nonlinear`` does); and the public ``simulate_nonlinear(..., backend="numba")`` and
    ``backend="numpy"`` calls (those include the parameter checks and the outputs).  ``--repeat`` rounds
-   of every row in turn, the best of each row kept (numpy: one run).
+   of every row in turn, the best wall and the best CPU (process) time of each row kept (numpy: one
+   run); on a shared machine the CPU figures are the steadier.
 3. **a sweep** -- ``simulate_nonlinear_batch`` of ``--designs`` designs (c_s and k_sf varied) in one call
    (trapezoidal rule, dt = 1 ms, four outputs kept) against looping ``simulate_nonlinear`` per design:
    ``--loop`` designs looped and scaled to ``--designs``, with the compiled kernels and with numpy.
@@ -40,6 +41,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import gc
 import os
 import subprocess
 import sys
@@ -103,14 +105,12 @@ def radau(fun, jac, signals, x0: np.ndarray, t: np.ndarray, step: float) -> np.n
     return states
 
 
-def best(run, repeat: int) -> tuple[float, object]:
-    """Best wall time of ``repeat`` calls of ``run()``, and the last result."""
-    times, out = [], None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = run()
-        times.append(time.perf_counter() - t0)
-    return min(times), out
+def timed(run) -> tuple[np.ndarray, object]:
+    """``([wall, CPU] seconds, result)`` of one call of ``run()``."""
+    gc.collect()  # the garbage of the run before is not charged to this one
+    wall, cpu = time.perf_counter(), time.process_time()
+    out = run()
+    return np.array([time.perf_counter() - wall, time.process_time() - cpu]), out
 
 
 def _designs(n: int, seed: int = 1) -> dict:
@@ -185,19 +185,19 @@ def main() -> None:
         # one buffer it overwrites at every call, which solve_ivp keeps: a contiguous state in, a copy out.
         runs["PyDy Cython rhs, differenced"] = (
             lambda s, y: pydy_rhs(np.ascontiguousarray(y), s, pydy_anchor.pydy_inputs(*drive(s)), pp).copy(), None)
-    print(f"\none design, {args.t_end:g} s bump, Radau (same solve_ivp calls), best of {args.repeat} (s):")
+    print(f"\none design, {args.t_end:g} s bump, Radau (same solve_ivp calls), best of {args.repeat} (wall and CPU s):")
     # Rounds of every row in turn, the best of each row kept: a drifting load on the machine touches all alike.
     radau_s, states = {}, {}
     for _ in range(args.repeat):
         for label, (fun, jac) in runs.items():
             drive.cache_clear()
-            seconds, states[label] = best(lambda f=fun, j=jac: radau(f, j, signals, rest, t, step), 1)
-            radau_s[label] = min(seconds, radau_s.get(label, np.inf))
+            seconds, states[label] = timed(lambda f=fun, j=jac: radau(f, j, signals, rest, t, step))
+            radau_s[label] = np.minimum(seconds, radau_s.get(label, np.inf))
         label = "simulate_nonlinear(numba)"
-        seconds, _ = best(lambda: simulate_nonlinear(model, bump, args.t_end, outputs=OUTPUTS, backend="numba"), 1)
-        radau_s[label] = min(seconds, radau_s.get(label, np.inf))
-    radau_s["simulate_nonlinear(numpy), once"], _ = best(
-        lambda: simulate_nonlinear(model, bump, args.t_end, outputs=OUTPUTS, backend="numpy"), 1)
+        seconds, _ = timed(lambda: simulate_nonlinear(model, bump, args.t_end, outputs=OUTPUTS, backend="numba"))
+        radau_s[label] = np.minimum(seconds, radau_s.get(label, np.inf))
+    radau_s["simulate_nonlinear(numpy), once"], _ = timed(
+        lambda: simulate_nonlinear(model, bump, args.t_end, outputs=OUTPUTS, backend="numpy"))
     ours = states["symveh numba rhs + Jacobian"]
     if pydy_rhs is not None:
         # Roll stays at rest on a bump under both tracks: its excursion is round-off, compared in absolute terms.
@@ -209,9 +209,10 @@ def main() -> None:
         print(f"  PyDy and symveh trajectories agree: largest gap {np.max(gap):.1e} of a state's excursion "
               f"({np.sum(~moving)} states at rest in both, within {np.max(diff[~moving], initial=0):.0e})")
     anchor = radau_s.get("PyDy Cython rhs, differenced")
-    for label, seconds in radau_s.items():
-        ratio = f"   ratio PyDy / this {anchor / seconds:5.2f}" if anchor else ""
-        print(f"  {label:32s} {seconds:6.3f}{ratio}")
+    print(f"  {'':32s} {'wall':>6s} {'CPU':>6s}" + ("   ratio PyDy / this: wall, CPU" if anchor is not None else ""))
+    for label, (wall, cpu) in radau_s.items():
+        ratio = f"   {anchor[0] / wall:5.2f} {anchor[1] / cpu:5.2f}" if anchor is not None else ""
+        print(f"  {label:32s} {wall:6.3f} {cpu:6.3f}{ratio}")
 
     if args.no_sweep:
         return
