@@ -21,7 +21,7 @@ import sympy as sp
 
 from symveh.errors import SymvehError
 from symveh.model import Model, t
-from symveh.signs import xreplace
+from symveh.replace import xreplace
 from symveh.symbols import PlainSymbols
 from symveh.transfer_policy import tf_policy
 

@@ -35,7 +35,7 @@ from collections.abc import Mapping, Sequence
 
 import sympy as sp
 
-from symveh.signs import xreplace
+from symveh.replace import xreplace
 
 #: Take Jacobians with symengine where it is importable; False selects the sympy route everywhere.
 USE_SYMENGINE: bool = True

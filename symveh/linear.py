@@ -34,7 +34,7 @@ import sympy as sp
 from symveh.errors import SymvehError
 from symveh.jacobian import JacobiansAt
 from symveh.model import Model
-from symveh.signs import xreplace
+from symveh.replace import xreplace
 
 
 @dataclass(frozen=True)

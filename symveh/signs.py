@@ -1,4 +1,4 @@
-"""Numeric proof that an expression takes both signs, before sympy is asked for its sign; ``xreplace`` that uses it.
+"""Numeric proof that an expression takes both signs, before sympy is asked for its sign.
 
 A one-sided law asks sympy whether its argument is positive or nonpositive.
 For the argument of a suspension spring (a sum of a coordinate, trigonometric
@@ -18,13 +18,6 @@ nonpositive, nonzero real); anything else, and any value whose sign is not
 certain, returns False, and the caller asks sympy as before.  A sign is taken
 as certain when a first-order bound on the rounding error of the whole
 evaluation is below a millionth of the value.
-
-The same holds for an inequality ``e > 0`` (``>=``, ``<``, ``<=``): sympy
-decides it from the sign of ``e`` and otherwise builds it unevaluated.
-:func:`xreplace` is sympy's ``xreplace`` that builds such an inequality
-unevaluated at once when ``e`` takes both signs, skipping the queries.  On the
-nonlinear full car the damper and tyre conditions made about half the time of
-turning its equations into plain symbols.
 """
 
 from __future__ import annotations
@@ -171,82 +164,3 @@ def takes_both_signs(expr: sp.Expr) -> bool:
                 return True
     return False
 
-
-_INEQUALITIES = (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan)
-
-
-def xreplace(expr: sp.Basic, rule: dict, memo: dict | None = None) -> sp.Basic:
-    """``expr.xreplace(rule)``, with inequalities shown undecided built without sympy's sign queries.
-
-    An inequality between an expression ``e`` and zero whose ``e`` takes both
-    signs (:func:`takes_both_signs`) is what sympy's own evaluation returns for
-    it, the unevaluated inequality; a ``Piecewise`` whose first condition left
-    is true is that branch's expression, as ``Piecewise`` returns it; every
-    other node is rebuilt by sympy as ``xreplace`` rebuilds it
-    (``node.func(*args)`` where an argument changed).
-    ``memo`` (node -> result) may be shared by calls with the same ``rule``:
-    a node met again is not rebuilt.
-
-    Examples
-    --------
-    >>> from sympy import Function, Symbol
-    >>> t, x, d = Symbol("t"), Symbol("x", real=True), Symbol("d", positive=True)
-    >>> f = Function("f", real=True)(t)
-    >>> xreplace(f - d <= 0, {f: x})
-    -d + x <= 0
-    """
-    if not rule:
-        return expr
-    return _replace(expr, rule, {} if memo is None else memo)[0]
-
-
-def _replace(node: sp.Basic, rule: dict, memo: dict) -> tuple[sp.Basic, bool]:
-    if node in rule:
-        return rule[node], True
-    done = memo.get(node)
-    if done is not None:
-        return done
-    if type(node) is sp.Piecewise and (settled := _settled_branch(node, rule, memo)) is not None:
-        memo[node] = settled
-        return settled
-    args, changed = [], False
-    for a in node.args:
-        if isinstance(a, sp.Basic):
-            a, c = _replace(a, rule, memo)
-            changed |= c
-        args.append(a)
-    if not changed:
-        out = (node, False)
-    elif type(node) in _INEQUALITIES and _undecided(*args):
-        out = (node.func(*args, evaluate=False), True)
-    else:
-        out = (node.func(*args), True)
-    memo[node] = out
-    return out
-
-
-def _settled_branch(node: sp.Piecewise, rule: dict, memo: dict) -> tuple[sp.Basic, bool] | None:
-    """The branch ``node`` becomes when the conditions before it turn false and its own true (None otherwise).
-
-    ``Piecewise`` drops the false branches and all after the first true one, and returns a lone
-    true branch's expression as it is: the later branches need not be built.
-    """
-    changed = False
-    for expr, condition in node.args:
-        condition, c = _replace(condition, rule, memo)
-        changed |= c
-        if condition is sp.false:
-            continue
-        if condition is sp.true and changed:
-            return sp.sympify(_replace(expr, rule, memo)[0], strict=True), True
-        return None
-    return None
-
-
-def _undecided(lhs: sp.Expr, rhs: sp.Expr) -> bool:
-    """True when ``lhs - rhs`` (one side zero) takes both signs, so that sympy leaves the inequality unevaluated."""
-    if not (isinstance(lhs, sp.Expr) and isinstance(rhs, sp.Expr)):  # a raw value from the rule: sympy sympifies it
-        return False
-    if rhs is sp.S.Zero:
-        return takes_both_signs(lhs)
-    return lhs is sp.S.Zero and takes_both_signs(rhs)

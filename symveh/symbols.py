@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from symveh.model import Model, t
-from symveh.signs import xreplace
+from symveh.replace import xreplace
 
 
 @dataclass(frozen=True)
@@ -63,7 +63,7 @@ class PlainSymbols:
         ValueError
             When a derivative beyond those mapped remains (e.g. ``q'''``).
         """
-        # xreplace matches whole Derivative nodes before their arguments; symveh.signs' is sympy's, faster on laws.
+        # xreplace matches whole Derivative nodes before their arguments; the memo rebuilds a law met again once.
         out = xreplace(sp.sympify(expr), self.mapping, self._plain)
         if out.has(sp.Derivative) or out.has(t):
             raise ValueError(f"expression {expr} has a derivative or time dependence symveh cannot map")
