@@ -8,7 +8,11 @@ Measured, all in one run, best of ``--repeat``:
    ``Derivation`` whose Newton form is already built (not timed) and from a
    cleared sympy cache (``sympy.core.cache.clear_cache()``), so sympy's cache
    carries nothing over from the run before.  Converting the Newton form to
-   plain symbols (``Derivation.plain_newton``) is part of the timed call.
+   plain symbols (``Derivation.plain_newton``) is part of the timed call, and
+   so is everything after it; symveh's own memos (the plain-symbol
+   substitutions of ``symveh.replace``, the placeholders of
+   ``symveh.jacobian``) belong to that fresh ``Derivation`` and its call, and
+   the sign proofs of ``symveh.signs`` keep nothing between calls.
 2. **anchor: symengine Jacobian** -- the Newton form in plain symbols (built
    beforehand, not timed) sent to symengine with ``symengine.sympify`` and
    differentiated with ``Matrix.jacobian`` in every coordinate, rate,
