@@ -2,7 +2,7 @@
 # model-sha256: b34a10d1943ac4f8dd842877731402fff737ddf7582c595982b21f6cce417140
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 45e5e4df0794e2b0b4bcb5e707d885e29bf0019d1a04c35f793eff2cb6adc381
+# body-sha256: f2d542e0d3b6b93c888c0db76c3de65b245f8ab173f44974b4e40a54a991ff9e
 """Generated numeric code for the model 'bicycle': Bicycle (single-track) handling model: sideslip and yaw at constant speed.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1709,6 +1709,203 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 5] = _c51
         out[_i, 6] = C_F*_c50
         out[_i, 7] = C_R*_c51
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        I_z = params[1, _i]
+        a = params[2, _i]
+        b = params[3, _i]
+        C_F = params[4, _i]
+        C_R = params[5, _i]
+        V = params[6, _i]
+        _c0 = 1/V
+        _c10 = a**2
+        _c12 = b**2
+        _c16 = C_F + C_R
+        _c17 = C_F*a
+        _c18 = C_R*b
+        _c19 = _c17 - _c18
+        _c22 = 1/m
+        _c23 = _c16*_c22
+        _c24 = -_c23
+        _c25 = -_c16
+        _c26 = _c22*_c25
+        _c27 = -_c0*_c26
+        _c28 = -_c19
+        _c29 = -_c0*_c22*_c28
+        _c30 = 1/I_z
+        _c31 = -_c19*_c30
+        _c32 = _c28*_c30
+        _c33 = -_c0*_c32
+        _c34 = C_F*_c10
+        _c35 = C_R*_c12
+        _c36 = -_c34 - _c35
+        _c37 = _c0*_c36
+        _c38 = -_c30*_c37
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 1
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = _c24
+        out[_i, 2, 2] = _c27
+        out[_i, 2, 3] = _c29
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = _c31
+        out[_i, 3, 2] = _c33
+        out[_i, 3, 3] = _c38
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        I_z = params[1, _i]
+        a = params[2, _i]
+        C_F = params[4, _i]
+        _c17 = C_F*a
+        _c22 = 1/m
+        _c30 = 1/I_z
+        _c39 = -C_F*_c22
+        _c40 = -_c17*_c30
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 2, 0] = _c39
+        out[_i, 2, 1] = _c22
+        out[_i, 2, 2] = 0
+        out[_i, 3, 0] = _c40
+        out[_i, 3, 1] = 0
+        out[_i, 3, 2] = _c30
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        a = params[2, _i]
+        b = params[3, _i]
+        C_F = params[4, _i]
+        C_R = params[5, _i]
+        V = params[6, _i]
+        _c0 = 1/V
+        _c1 = C_F*_c0
+        _c2 = C_R*_c0
+        _c5 = _c1*a
+        _c6 = _c2*b
+        _c7 = -_c6
+        _c16 = C_F + C_R
+        _c17 = C_F*a
+        _c18 = C_R*b
+        _c19 = _c17 - _c18
+        _c20 = -C_F
+        _c22 = 1/m
+        _c23 = _c16*_c22
+        _c25 = -_c16
+        _c26 = _c22*_c25
+        _c41 = _c0*_c23
+        _c42 = _c0*_c19
+        _c43 = _c22*_c42
+        _c44 = _c0*a
+        _c45 = _c0*b
+        _c46 = -_c45
+        _c47 = -C_R
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = -1
+        out[_i, 0, 2] = _c0
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = _c26
+        out[_i, 2, 2] = _c41
+        out[_i, 2, 3] = _c43
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 0
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = _c0
+        out[_i, 4, 0] = 0
+        out[_i, 4, 1] = -1
+        out[_i, 4, 2] = _c0
+        out[_i, 4, 3] = _c44
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = -1
+        out[_i, 5, 2] = _c0
+        out[_i, 5, 3] = _c46
+        out[_i, 6, 0] = 0
+        out[_i, 6, 1] = _c20
+        out[_i, 6, 2] = _c1
+        out[_i, 6, 3] = _c5
+        out[_i, 7, 0] = 0
+        out[_i, 7, 1] = _c47
+        out[_i, 7, 2] = _c2
+        out[_i, 7, 3] = _c7
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        C_F = params[4, _i]
+        _c20 = -C_F
+        _c22 = 1/m
+        _c39 = -C_F*_c22
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 2, 0] = _c39
+        out[_i, 2, 1] = _c22
+        out[_i, 2, 2] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 0
+        out[_i, 3, 2] = 0
+        out[_i, 4, 0] = -1
+        out[_i, 4, 1] = 0
+        out[_i, 4, 2] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = 0
+        out[_i, 5, 2] = 0
+        out[_i, 6, 0] = _c20
+        out[_i, 6, 1] = 0
+        out[_i, 6, 2] = 0
+        out[_i, 7, 0] = 0
+        out[_i, 7, 1] = 0
+        out[_i, 7, 2] = 0
 
 
 def tf_pair(output, input, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):

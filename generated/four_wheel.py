@@ -2,7 +2,7 @@
 # model-sha256: 0ebc8485ae47802aab995e2b0cd2de3155731688f25f9c43165cf0caf61d96e1
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 40b656511c3be539cf35104269f966ee226669fbe0f3762e7daaf00c7b620714
+# body-sha256: 45519b984814969821fe3ce67bfcd5d214a55a8c45884124a41ab264bb46f59d
 """Generated numeric code for the model 'four_wheel': Four-wheel handling model: sideslip, yaw and roll on Fiala tyres with load transfer.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -4082,6 +4082,341 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 9] = _c150
         out[_i, 10] = _c157
         out[_i, 11] = _c156
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        I_z = params[1, _i]
+        I_x = params[2, _i]
+        a = params[3, _i]
+        b = params[4, _i]
+        h_roll = params[9, _i]
+        K_phi = params[10, _i]
+        c_phi = params[12, _i]
+        eps_f = params[13, _i]
+        eps_r = params[14, _i]
+        CALPHA_f = params[17, _i]
+        CALPHA_r = params[18, _i]
+        V = params[23, _i]
+        _c0 = 1/V
+        _c1 = 2*CALPHA_f
+        _c3 = 2*CALPHA_r
+        _c11 = a**2
+        _c12 = b**2
+        _c14 = h_roll*m
+        _c15 = V*_c14
+        _c17 = _c1 + _c3
+        _c18 = -_c17
+        _c19 = _c1*eps_f
+        _c20 = _c3*eps_r
+        _c21 = _c19 + _c20
+        _c22 = -_c21
+        _c23 = _c1*a
+        _c24 = -2*CALPHA_r*b + _c23
+        _c25 = -_c24
+        _c26 = 2*CALPHA_r*b*eps_r - _c19*a
+        _c28 = 1/m
+        _c29 = _c18*_c28
+        _c30 = -_c29
+        _c31 = -_c22*_c28
+        _c32 = _c17*_c28
+        _c33 = -_c0*_c32
+        _c34 = _c0*_c24
+        _c35 = -_c28*_c34
+        _c36 = 1/I_z
+        _c37 = -_c25*_c36
+        _c38 = -_c26*_c36
+        _c39 = -_c34*_c36
+        _c40 = _c1*_c11
+        _c41 = _c12*_c3
+        _c42 = -_c0*_c36*(_c40 + _c41)
+        _c43 = 1/I_x
+        _c44 = 20000*K_phi
+        _c45 = 196133*_c14
+        _c46 = -1/20000*_c43*(_c44 - _c45)
+        _c47 = _c15*_c43
+        _c48 = -_c43*c_phi
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 1
+        out[_i, 0, 4] = 0
+        out[_i, 0, 5] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 1, 4] = 1
+        out[_i, 1, 5] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 2, 2] = 0
+        out[_i, 2, 3] = 0
+        out[_i, 2, 4] = 0
+        out[_i, 2, 5] = 1
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = _c30
+        out[_i, 3, 2] = _c31
+        out[_i, 3, 3] = _c33
+        out[_i, 3, 4] = _c35
+        out[_i, 3, 5] = 0
+        out[_i, 4, 0] = 0
+        out[_i, 4, 1] = _c37
+        out[_i, 4, 2] = _c38
+        out[_i, 4, 3] = _c39
+        out[_i, 4, 4] = _c42
+        out[_i, 4, 5] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = 0
+        out[_i, 5, 2] = _c46
+        out[_i, 5, 3] = 0
+        out[_i, 5, 4] = _c47
+        out[_i, 5, 5] = _c48
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        I_z = params[1, _i]
+        a = params[3, _i]
+        CALPHA_f = params[17, _i]
+        _c1 = 2*CALPHA_f
+        _c23 = _c1*a
+        _c28 = 1/m
+        _c36 = 1/I_z
+        _c49 = _c1*_c28
+        _c50 = _c23*_c36
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 2, 2] = 0
+        out[_i, 3, 0] = _c49
+        out[_i, 3, 1] = _c28
+        out[_i, 3, 2] = 0
+        out[_i, 4, 0] = _c50
+        out[_i, 4, 1] = 0
+        out[_i, 4, 2] = _c36
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = 0
+        out[_i, 5, 2] = 0
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        a = params[3, _i]
+        b = params[4, _i]
+        track_f = params[5, _i]
+        track_r = params[6, _i]
+        h_rf = params[7, _i]
+        h_rr = params[8, _i]
+        K_phi = params[10, _i]
+        roll_share_f = params[11, _i]
+        eps_f = params[13, _i]
+        eps_r = params[14, _i]
+        CALPHA_f = params[17, _i]
+        CALPHA_r = params[18, _i]
+        V = params[23, _i]
+        _c0 = 1/V
+        _c1 = 2*CALPHA_f
+        _c2 = _c0*_c1
+        _c3 = 2*CALPHA_r
+        _c4 = _c0*_c3
+        _c6 = _c0*a
+        _c7 = _c1*_c6
+        _c8 = _c0*b
+        _c9 = _c3*_c8
+        _c17 = _c1 + _c3
+        _c18 = -_c17
+        _c19 = _c1*eps_f
+        _c20 = _c3*eps_r
+        _c21 = _c19 + _c20
+        _c23 = _c1*a
+        _c24 = -2*CALPHA_r*b + _c23
+        _c25 = -_c24
+        _c28 = 1/m
+        _c29 = _c18*_c28
+        _c32 = _c17*_c28
+        _c51 = _c21*_c28
+        _c52 = _c0*_c29
+        _c53 = _c0*_c25*_c28
+        _c54 = -eps_f
+        _c55 = -eps_r
+        _c56 = -_c8
+        _c57 = -_c2
+        _c58 = -_c7
+        _c59 = -_c4
+        _c60 = 1/track_f
+        _c61 = K_phi*roll_share_f
+        _c62 = _c60*_c61
+        _c63 = -_c62
+        _c64 = a*track_f
+        _c65 = b*track_f
+        _c66 = 1/(_c64 + _c65)
+        _c67 = h_rf*m
+        _c68 = V*b
+        _c69 = _c67*_c68
+        _c70 = _c66*_c69
+        _c71 = -_c70
+        _c72 = 1/track_r
+        _c73 = -K_phi + _c61
+        _c74 = _c72*_c73
+        _c75 = a*m
+        _c76 = _c75*h_rr
+        _c77 = a*track_r
+        _c78 = b*track_r
+        _c79 = 1/(_c77 + _c78)
+        _c80 = V*_c79
+        _c81 = _c76*_c80
+        _c82 = -_c81
+        _c83 = -_c72*_c73
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = -1
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = _c0
+        out[_i, 0, 4] = 0
+        out[_i, 0, 5] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 1, 4] = 1
+        out[_i, 1, 5] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 2, 2] = 1
+        out[_i, 2, 3] = 0
+        out[_i, 2, 4] = 0
+        out[_i, 2, 5] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = _c32
+        out[_i, 3, 2] = _c51
+        out[_i, 3, 3] = _c52
+        out[_i, 3, 4] = _c53
+        out[_i, 3, 5] = 0
+        out[_i, 4, 0] = 0
+        out[_i, 4, 1] = -1
+        out[_i, 4, 2] = _c54
+        out[_i, 4, 3] = _c0
+        out[_i, 4, 4] = _c6
+        out[_i, 4, 5] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = -1
+        out[_i, 5, 2] = _c55
+        out[_i, 5, 3] = _c0
+        out[_i, 5, 4] = _c56
+        out[_i, 5, 5] = 0
+        out[_i, 6, 0] = 0
+        out[_i, 6, 1] = _c1
+        out[_i, 6, 2] = _c19
+        out[_i, 6, 3] = _c57
+        out[_i, 6, 4] = _c58
+        out[_i, 6, 5] = 0
+        out[_i, 7, 0] = 0
+        out[_i, 7, 1] = _c3
+        out[_i, 7, 2] = _c20
+        out[_i, 7, 3] = _c59
+        out[_i, 7, 4] = _c9
+        out[_i, 7, 5] = 0
+        out[_i, 8, 0] = 0
+        out[_i, 8, 1] = 0
+        out[_i, 8, 2] = _c63
+        out[_i, 8, 3] = 0
+        out[_i, 8, 4] = _c71
+        out[_i, 8, 5] = 0
+        out[_i, 9, 0] = 0
+        out[_i, 9, 1] = 0
+        out[_i, 9, 2] = _c62
+        out[_i, 9, 3] = 0
+        out[_i, 9, 4] = _c70
+        out[_i, 9, 5] = 0
+        out[_i, 10, 0] = 0
+        out[_i, 10, 1] = 0
+        out[_i, 10, 2] = _c74
+        out[_i, 10, 3] = 0
+        out[_i, 10, 4] = _c82
+        out[_i, 10, 5] = 0
+        out[_i, 11, 0] = 0
+        out[_i, 11, 1] = 0
+        out[_i, 11, 2] = _c83
+        out[_i, 11, 3] = 0
+        out[_i, 11, 4] = _c81
+        out[_i, 11, 5] = 0
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        CALPHA_f = params[17, _i]
+        _c1 = 2*CALPHA_f
+        _c28 = 1/m
+        _c49 = _c1*_c28
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 2, 2] = 0
+        out[_i, 3, 0] = _c49
+        out[_i, 3, 1] = _c28
+        out[_i, 3, 2] = 0
+        out[_i, 4, 0] = -1
+        out[_i, 4, 1] = 0
+        out[_i, 4, 2] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = 0
+        out[_i, 5, 2] = 0
+        out[_i, 6, 0] = _c1
+        out[_i, 6, 1] = 0
+        out[_i, 6, 2] = 0
+        out[_i, 7, 0] = 0
+        out[_i, 7, 1] = 0
+        out[_i, 7, 2] = 0
+        out[_i, 8, 0] = 0
+        out[_i, 8, 1] = 0
+        out[_i, 8, 2] = 0
+        out[_i, 9, 0] = 0
+        out[_i, 9, 1] = 0
+        out[_i, 9, 2] = 0
+        out[_i, 10, 0] = 0
+        out[_i, 10, 1] = 0
+        out[_i, 10, 2] = 0
+        out[_i, 11, 0] = 0
+        out[_i, 11, 1] = 0
+        out[_i, 11, 2] = 0
 
 
 def tf_pair(output, input, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):

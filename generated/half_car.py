@@ -2,7 +2,7 @@
 # model-sha256: 8e5f7319251c26572645977b67161f38e63f946fb953e52056c1e90292cd895f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: d8f667310ed23f8ddd6c0aee9bd56af86bea01f8806fb53472bdea5df122d9c8
+# body-sha256: 8d26098ae1394b85aa69d26bb37d941aa49112d795af23d8288c94f6ee3e0c54
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1790,6 +1790,184 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 3] = -_c54 - y_r
         out[_i, 4] = _c53
         out[_i, 5] = -_c54
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        k_f = params[2, _i]
+        k_r = params[3, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        a = params[6, _i]
+        b = params[7, _i]
+        _c0 = c_f + c_r
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c3 = -_c2
+        _c4 = _c1 + _c3
+        _c5 = a**2
+        _c6 = _c5*c_f
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c9 = _c6 + _c8
+        _c10 = k_f + k_r
+        _c11 = a*k_f
+        _c12 = b*k_r
+        _c13 = -_c12
+        _c14 = _c11 + _c13
+        _c15 = _c5*k_f
+        _c16 = _c7*k_r
+        _c17 = _c15 + _c16
+        _c18 = 1/m
+        _c19 = -_c10*_c18
+        _c20 = -_c14*_c18
+        _c21 = -_c0*_c18
+        _c22 = -_c18*_c4
+        _c23 = 1/J_y
+        _c24 = -_c14*_c23
+        _c25 = -_c17*_c23
+        _c26 = -_c23*_c4
+        _c27 = -_c23*_c9
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 1
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = _c19
+        out[_i, 2, 1] = _c20
+        out[_i, 2, 2] = _c21
+        out[_i, 2, 3] = _c22
+        out[_i, 3, 0] = _c24
+        out[_i, 3, 1] = _c25
+        out[_i, 3, 2] = _c26
+        out[_i, 3, 3] = _c27
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        k_f = params[2, _i]
+        k_r = params[3, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        a = params[6, _i]
+        b = params[7, _i]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c5 = a**2
+        _c6 = _c5*c_f
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c12 = b*k_r
+        _c18 = 1/m
+        _c23 = 1/J_y
+        _c28 = _c18*c_f
+        _c29 = _c18*c_r
+        _c30 = _c1*_c23
+        _c31 = -_c2*_c23
+        _c32 = c_f**2
+        _c33 = J_y*_c32
+        _c34 = _c32*m
+        _c35 = J_y*c_f
+        _c36 = _c35*c_r - a*b*c_f*c_r*m
+        _c37 = _c23/m**2
+        _c38 = _c37*(J_y*k_f*m - _c33 - _c34*_c5 - _c36)
+        _c39 = c_r**2
+        _c40 = J_y*_c39
+        _c41 = _c39*m
+        _c42 = _c37*(J_y*k_r*m - _c36 - _c40 - _c41*_c7)
+        _c43 = _c8*m
+        _c44 = _c18/J_y**2
+        _c45 = _c44*(J_y*a*k_f*m + J_y*b*c_f*c_r - _c1*_c43 - _c33*a - _c34*a**3)
+        _c46 = J_y*c_r
+        _c47 = J_y*m
+        _c48 = _c6*m
+        _c49 = _c44*(-_c1*_c46 - _c12*_c47 + _c2*_c48 + _c40*b + _c41*b**3)
+        out[_i, 0, 0] = _c28
+        out[_i, 0, 1] = _c29
+        out[_i, 1, 0] = _c30
+        out[_i, 1, 1] = _c31
+        out[_i, 2, 0] = _c38
+        out[_i, 2, 1] = _c42
+        out[_i, 3, 0] = _c45
+        out[_i, 3, 1] = _c49
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        a = params[6, _i]
+        b = params[7, _i]
+        _c50 = -b
+        out[_i, 0, 0] = 1
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 1
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 2, 0] = 1
+        out[_i, 2, 1] = a
+        out[_i, 2, 2] = 0
+        out[_i, 2, 3] = 0
+        out[_i, 3, 0] = 1
+        out[_i, 3, 1] = _c50
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = 0
+        out[_i, 4, 0] = 1
+        out[_i, 4, 1] = a
+        out[_i, 4, 2] = 0
+        out[_i, 4, 3] = 0
+        out[_i, 5, 0] = 1
+        out[_i, 5, 1] = _c50
+        out[_i, 5, 2] = 0
+        out[_i, 5, 3] = 0
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = -1
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = -1
+        out[_i, 4, 0] = 0
+        out[_i, 4, 1] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = 0
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):

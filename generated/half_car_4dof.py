@@ -2,7 +2,7 @@
 # model-sha256: f10db07c3327620c6b1a2d4ed24e821ec2226a52e61a955fcc5fb0a676b3502d
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 68ae136f231ca9cd62b0d58cb9d238a1c34ec62bf320fce4096643dee4761a00
+# body-sha256: c4213b4081b1d5e62b731a9363908a58755482bd0e785b1644635fca70172162
 """Generated numeric code for the model 'half_car_4dof': Half car in heave and pitch with unsprung masses and tyres at front and rear axles.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -3165,6 +3165,377 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 5] = -y_r + z_ur
         out[_i, 6] = _c87
         out[_i, 7] = _c88
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        k_f = params[2, _i]
+        k_r = params[3, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        a = params[6, _i]
+        b = params[7, _i]
+        m_uf = params[8, _i]
+        m_ur = params[9, _i]
+        k_tf = params[10, _i]
+        k_tr = params[11, _i]
+        c_tf = params[12, _i]
+        c_tr = params[13, _i]
+        _c0 = c_f + c_r
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c3 = _c1 - _c2
+        _c6 = a**2
+        _c7 = _c6*c_f
+        _c8 = b**2
+        _c9 = _c8*c_r
+        _c10 = _c7 + _c9
+        _c12 = c_f + c_tf
+        _c13 = c_r + c_tr
+        _c14 = k_f + k_r
+        _c15 = a*k_f
+        _c16 = b*k_r
+        _c17 = _c15 - _c16
+        _c20 = _c6*k_f
+        _c21 = _c8*k_r
+        _c22 = _c20 + _c21
+        _c24 = k_f + k_tf
+        _c25 = k_r + k_tr
+        _c26 = 1/m
+        _c27 = -_c14*_c26
+        _c28 = -_c17*_c26
+        _c29 = _c26*k_f
+        _c30 = _c26*k_r
+        _c31 = -_c0*_c26
+        _c32 = -_c26*_c3
+        _c33 = _c26*c_f
+        _c34 = _c26*c_r
+        _c35 = 1/J_y
+        _c36 = -_c17*_c35
+        _c37 = -_c22*_c35
+        _c38 = _c15*_c35
+        _c39 = -_c16*_c35
+        _c40 = -_c3*_c35
+        _c41 = -_c10*_c35
+        _c42 = _c1*_c35
+        _c43 = _c2*_c35
+        _c44 = -_c43
+        _c45 = 1/m_uf
+        _c46 = _c45*k_f
+        _c47 = _c15*_c45
+        _c48 = -_c24*_c45
+        _c49 = _c45*c_f
+        _c50 = _c1*_c45
+        _c51 = -_c12*_c45
+        _c52 = 1/m_ur
+        _c53 = _c52*k_r
+        _c54 = -_c16*_c52
+        _c55 = -_c25*_c52
+        _c56 = _c52*c_r
+        _c57 = -_c2*_c52
+        _c58 = -_c13*_c52
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 0, 4] = 1
+        out[_i, 0, 5] = 0
+        out[_i, 0, 6] = 0
+        out[_i, 0, 7] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 1, 4] = 0
+        out[_i, 1, 5] = 1
+        out[_i, 1, 6] = 0
+        out[_i, 1, 7] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 2, 2] = 0
+        out[_i, 2, 3] = 0
+        out[_i, 2, 4] = 0
+        out[_i, 2, 5] = 0
+        out[_i, 2, 6] = 1
+        out[_i, 2, 7] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 0
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = 0
+        out[_i, 3, 4] = 0
+        out[_i, 3, 5] = 0
+        out[_i, 3, 6] = 0
+        out[_i, 3, 7] = 1
+        out[_i, 4, 0] = _c27
+        out[_i, 4, 1] = _c28
+        out[_i, 4, 2] = _c29
+        out[_i, 4, 3] = _c30
+        out[_i, 4, 4] = _c31
+        out[_i, 4, 5] = _c32
+        out[_i, 4, 6] = _c33
+        out[_i, 4, 7] = _c34
+        out[_i, 5, 0] = _c36
+        out[_i, 5, 1] = _c37
+        out[_i, 5, 2] = _c38
+        out[_i, 5, 3] = _c39
+        out[_i, 5, 4] = _c40
+        out[_i, 5, 5] = _c41
+        out[_i, 5, 6] = _c42
+        out[_i, 5, 7] = _c44
+        out[_i, 6, 0] = _c46
+        out[_i, 6, 1] = _c47
+        out[_i, 6, 2] = _c48
+        out[_i, 6, 3] = 0
+        out[_i, 6, 4] = _c49
+        out[_i, 6, 5] = _c50
+        out[_i, 6, 6] = _c51
+        out[_i, 6, 7] = 0
+        out[_i, 7, 0] = _c53
+        out[_i, 7, 1] = _c54
+        out[_i, 7, 2] = 0
+        out[_i, 7, 3] = _c55
+        out[_i, 7, 4] = _c56
+        out[_i, 7, 5] = _c57
+        out[_i, 7, 6] = 0
+        out[_i, 7, 7] = _c58
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        a = params[6, _i]
+        b = params[7, _i]
+        m_uf = params[8, _i]
+        m_ur = params[9, _i]
+        k_tf = params[10, _i]
+        k_tr = params[11, _i]
+        c_tf = params[12, _i]
+        c_tr = params[13, _i]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c26 = 1/m
+        _c33 = _c26*c_f
+        _c34 = _c26*c_r
+        _c35 = 1/J_y
+        _c42 = _c1*_c35
+        _c43 = _c2*_c35
+        _c45 = 1/m_uf
+        _c52 = 1/m_ur
+        _c59 = _c45*c_tf
+        _c60 = _c52*c_tr
+        _c61 = _c33*_c59
+        _c62 = _c34*_c60
+        _c63 = _c42*_c59
+        _c64 = -_c43*_c60
+        _c65 = c_f*c_tf
+        _c66 = (-_c65 - c_tf**2 + k_tf*m_uf)/m_uf**2
+        _c67 = c_r*c_tr
+        _c68 = (-_c67 - c_tr**2 + k_tr*m_ur)/m_ur**2
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = _c59
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = _c60
+        out[_i, 4, 0] = _c61
+        out[_i, 4, 1] = _c62
+        out[_i, 5, 0] = _c63
+        out[_i, 5, 1] = _c64
+        out[_i, 6, 0] = _c66
+        out[_i, 6, 1] = 0
+        out[_i, 7, 0] = 0
+        out[_i, 7, 1] = _c68
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        k_f = params[2, _i]
+        k_r = params[3, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        a = params[6, _i]
+        b = params[7, _i]
+        _c0 = c_f + c_r
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c3 = _c1 - _c2
+        _c6 = a**2
+        _c7 = _c6*c_f
+        _c8 = b**2
+        _c9 = _c8*c_r
+        _c10 = _c7 + _c9
+        _c14 = k_f + k_r
+        _c15 = a*k_f
+        _c16 = b*k_r
+        _c17 = _c15 - _c16
+        _c20 = _c6*k_f
+        _c21 = _c8*k_r
+        _c22 = _c20 + _c21
+        _c26 = 1/m
+        _c29 = _c26*k_f
+        _c30 = _c26*k_r
+        _c33 = _c26*c_f
+        _c34 = _c26*c_r
+        _c35 = 1/J_y
+        _c38 = _c15*_c35
+        _c39 = -_c16*_c35
+        _c42 = _c1*_c35
+        _c43 = _c2*_c35
+        _c44 = -_c43
+        _c69 = -b
+        _c70 = -_c14*_c26
+        _c71 = -_c17
+        _c72 = _c26*_c71
+        _c73 = -_c0*_c26
+        _c74 = -_c3
+        _c75 = _c26*_c74
+        _c76 = _c35*_c71
+        _c77 = -_c22*_c35
+        _c78 = _c35*_c74
+        _c79 = -_c10*_c35
+        out[_i, 0, 0] = 1
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 0, 4] = 0
+        out[_i, 0, 5] = 0
+        out[_i, 0, 6] = 0
+        out[_i, 0, 7] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 1
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 1, 4] = 0
+        out[_i, 1, 5] = 0
+        out[_i, 1, 6] = 0
+        out[_i, 1, 7] = 0
+        out[_i, 2, 0] = 1
+        out[_i, 2, 1] = a
+        out[_i, 2, 2] = -1
+        out[_i, 2, 3] = 0
+        out[_i, 2, 4] = 0
+        out[_i, 2, 5] = 0
+        out[_i, 2, 6] = 0
+        out[_i, 2, 7] = 0
+        out[_i, 3, 0] = 1
+        out[_i, 3, 1] = _c69
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = -1
+        out[_i, 3, 4] = 0
+        out[_i, 3, 5] = 0
+        out[_i, 3, 6] = 0
+        out[_i, 3, 7] = 0
+        out[_i, 4, 0] = 0
+        out[_i, 4, 1] = 0
+        out[_i, 4, 2] = 1
+        out[_i, 4, 3] = 0
+        out[_i, 4, 4] = 0
+        out[_i, 4, 5] = 0
+        out[_i, 4, 6] = 0
+        out[_i, 4, 7] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = 0
+        out[_i, 5, 2] = 0
+        out[_i, 5, 3] = 1
+        out[_i, 5, 4] = 0
+        out[_i, 5, 5] = 0
+        out[_i, 5, 6] = 0
+        out[_i, 5, 7] = 0
+        out[_i, 6, 0] = _c70
+        out[_i, 6, 1] = _c72
+        out[_i, 6, 2] = _c29
+        out[_i, 6, 3] = _c30
+        out[_i, 6, 4] = _c73
+        out[_i, 6, 5] = _c75
+        out[_i, 6, 6] = _c33
+        out[_i, 6, 7] = _c34
+        out[_i, 7, 0] = _c76
+        out[_i, 7, 1] = _c77
+        out[_i, 7, 2] = _c38
+        out[_i, 7, 3] = _c39
+        out[_i, 7, 4] = _c78
+        out[_i, 7, 5] = _c79
+        out[_i, 7, 6] = _c42
+        out[_i, 7, 7] = _c44
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        a = params[6, _i]
+        b = params[7, _i]
+        m_uf = params[8, _i]
+        m_ur = params[9, _i]
+        c_tf = params[12, _i]
+        c_tr = params[13, _i]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c26 = 1/m
+        _c33 = _c26*c_f
+        _c34 = _c26*c_r
+        _c35 = 1/J_y
+        _c42 = _c1*_c35
+        _c43 = _c2*_c35
+        _c45 = 1/m_uf
+        _c52 = 1/m_ur
+        _c59 = _c45*c_tf
+        _c60 = _c52*c_tr
+        _c61 = _c33*_c59
+        _c62 = _c34*_c60
+        _c63 = _c42*_c59
+        _c64 = -_c43*_c60
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 0
+        out[_i, 4, 0] = -1
+        out[_i, 4, 1] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = -1
+        out[_i, 6, 0] = _c61
+        out[_i, 6, 1] = _c62
+        out[_i, 7, 0] = _c63
+        out[_i, 7, 1] = _c64
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):

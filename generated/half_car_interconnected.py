@@ -2,7 +2,7 @@
 # model-sha256: 6f57590520267952a6e59a99ce6ac9fd9da6f29d916b442f3d951915ad4b59f1
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: fe5d36ce8446fd2944287d39d7641d148ea01cce31c356bd1b8bdbaec75666ae
+# body-sha256: b128b7e416059c3e3f0e3a0a607bc5b64543a0ec7c2b8d4cb631c27eabf0db1c
 """Generated numeric code for the model 'half_car_interconnected': Half car with unsprung masses and a front-rear (Hydrolastic) interconnection.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -4813,6 +4813,511 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 5] = -y_r + z_ur
         out[_i, 6] = _c199
         out[_i, 7] = _c201
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        k_f = params[2, _i]
+        k_r = params[3, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        k_ic_sum = params[6, _i]
+        k_ic_diff = params[7, _i]
+        c_ic_sum = params[8, _i]
+        c_ic_diff = params[9, _i]
+        a = params[10, _i]
+        b = params[11, _i]
+        m_uf = params[12, _i]
+        m_ur = params[13, _i]
+        k_tf = params[14, _i]
+        k_tr = params[15, _i]
+        c_tf = params[16, _i]
+        c_tr = params[17, _i]
+        _c0 = 2*c_ic_sum
+        _c1 = _c0 + c_f + c_r
+        _c2 = a*c_f
+        _c3 = b*c_r
+        _c4 = a*c_ic_sum
+        _c5 = b*c_ic_sum
+        _c6 = _c4 - _c5
+        _c7 = _c2 - _c3 + _c6
+        _c8 = c_f + c_ic_sum
+        _c9 = -_c8
+        _c10 = c_ic_sum + c_r
+        _c11 = -_c10
+        _c12 = a*c_ic_diff
+        _c13 = _c12*b
+        _c14 = a**2
+        _c15 = _c14*c_f
+        _c16 = b**2
+        _c17 = _c16*c_r
+        _c39 = 2*k_ic_sum
+        _c40 = _c39 + k_f + k_r
+        _c41 = a*k_f
+        _c42 = b*k_r
+        _c43 = a*k_ic_sum
+        _c44 = b*k_ic_sum
+        _c45 = _c43 - _c44
+        _c46 = _c41 - _c42 + _c45
+        _c47 = k_f + k_ic_sum
+        _c48 = -_c47
+        _c49 = k_ic_sum + k_r
+        _c50 = -_c49
+        _c51 = a*k_ic_diff
+        _c52 = _c51*b
+        _c53 = _c14*k_f
+        _c54 = _c16*k_r
+        _c76 = 1/m
+        _c77 = -_c40*_c76
+        _c78 = -_c46*_c76
+        _c79 = -_c48*_c76
+        _c80 = -_c50*_c76
+        _c81 = -_c1*_c76
+        _c82 = -_c7*_c76
+        _c83 = -_c76*_c9
+        _c84 = -_c11*_c76
+        _c85 = 1/J_y
+        _c86 = -_c46*_c85
+        _c87 = _c14*k_ic_diff
+        _c88 = _c14*k_ic_sum
+        _c89 = _c16*k_ic_diff
+        _c90 = _c16*k_ic_sum
+        _c91 = a*b
+        _c92 = -_c39*_c91 + 2*_c52 + 2*_c53 + 2*_c54 + _c87 + _c88 + _c89 + _c90
+        _c93 = (1/2)*_c85
+        _c94 = -_c92*_c93
+        _c95 = 2*_c41
+        _c96 = b*k_ic_diff
+        _c97 = _c51 + _c96
+        _c98 = _c45 + _c95 + _c97
+        _c99 = -_c98
+        _c100 = -_c93*_c99
+        _c101 = 2*_c42
+        _c102 = _c101 - _c43 + _c44 + _c97
+        _c103 = -_c102*_c93
+        _c104 = -_c7*_c85
+        _c105 = _c14*c_ic_diff
+        _c106 = _c16*c_ic_diff
+        _c107 = -_c0*_c91 + _c105 + _c106 + 2*_c13 + _c14*c_ic_sum + 2*_c15 + _c16*c_ic_sum + 2*_c17
+        _c108 = -_c107*_c93
+        _c109 = 2*_c2
+        _c110 = b*c_ic_diff
+        _c111 = _c110 + _c12
+        _c112 = _c109 + _c111 + _c6
+        _c113 = -_c112
+        _c114 = -_c113*_c93
+        _c115 = _c111 + 2*_c3 - _c4 + _c5
+        _c116 = -_c115*_c93
+        _c117 = 1/m_uf
+        _c118 = -_c117*_c48
+        _c119 = (1/2)*_c117
+        _c120 = -_c119*_c99
+        _c121 = 2*k_tf
+        _c122 = k_ic_diff + k_ic_sum
+        _c123 = -_c119*(_c121 + _c122 + 2*k_f)
+        _c124 = -k_ic_diff + k_ic_sum
+        _c125 = -_c119*_c124
+        _c126 = -_c117*_c9
+        _c127 = -_c113*_c119
+        _c128 = 2*c_f
+        _c129 = 2*c_tf
+        _c130 = c_ic_diff + c_ic_sum
+        _c131 = -_c119*(_c128 + _c129 + _c130)
+        _c132 = -c_ic_diff + c_ic_sum
+        _c133 = -_c119*_c132
+        _c134 = 1/m_ur
+        _c135 = -_c134*_c50
+        _c136 = (1/2)*_c134
+        _c137 = -_c102*_c136
+        _c138 = -_c124*_c136
+        _c139 = 2*k_tr
+        _c140 = -_c136*(_c122 + _c139 + 2*k_r)
+        _c141 = -_c11*_c134
+        _c142 = -_c115*_c136
+        _c143 = -_c132*_c136
+        _c144 = 2*c_r
+        _c145 = 2*c_tr
+        _c146 = -_c136*(_c130 + _c144 + _c145)
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 0, 4] = 1
+        out[_i, 0, 5] = 0
+        out[_i, 0, 6] = 0
+        out[_i, 0, 7] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 1, 4] = 0
+        out[_i, 1, 5] = 1
+        out[_i, 1, 6] = 0
+        out[_i, 1, 7] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 2, 2] = 0
+        out[_i, 2, 3] = 0
+        out[_i, 2, 4] = 0
+        out[_i, 2, 5] = 0
+        out[_i, 2, 6] = 1
+        out[_i, 2, 7] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 0
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = 0
+        out[_i, 3, 4] = 0
+        out[_i, 3, 5] = 0
+        out[_i, 3, 6] = 0
+        out[_i, 3, 7] = 1
+        out[_i, 4, 0] = _c77
+        out[_i, 4, 1] = _c78
+        out[_i, 4, 2] = _c79
+        out[_i, 4, 3] = _c80
+        out[_i, 4, 4] = _c81
+        out[_i, 4, 5] = _c82
+        out[_i, 4, 6] = _c83
+        out[_i, 4, 7] = _c84
+        out[_i, 5, 0] = _c86
+        out[_i, 5, 1] = _c94
+        out[_i, 5, 2] = _c100
+        out[_i, 5, 3] = _c103
+        out[_i, 5, 4] = _c104
+        out[_i, 5, 5] = _c108
+        out[_i, 5, 6] = _c114
+        out[_i, 5, 7] = _c116
+        out[_i, 6, 0] = _c118
+        out[_i, 6, 1] = _c120
+        out[_i, 6, 2] = _c123
+        out[_i, 6, 3] = _c125
+        out[_i, 6, 4] = _c126
+        out[_i, 6, 5] = _c127
+        out[_i, 6, 6] = _c131
+        out[_i, 6, 7] = _c133
+        out[_i, 7, 0] = _c135
+        out[_i, 7, 1] = _c137
+        out[_i, 7, 2] = _c138
+        out[_i, 7, 3] = _c140
+        out[_i, 7, 4] = _c141
+        out[_i, 7, 5] = _c142
+        out[_i, 7, 6] = _c143
+        out[_i, 7, 7] = _c146
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        c_ic_sum = params[8, _i]
+        c_ic_diff = params[9, _i]
+        a = params[10, _i]
+        b = params[11, _i]
+        m_uf = params[12, _i]
+        m_ur = params[13, _i]
+        k_tf = params[14, _i]
+        k_tr = params[15, _i]
+        c_tf = params[16, _i]
+        c_tr = params[17, _i]
+        _c2 = a*c_f
+        _c3 = b*c_r
+        _c4 = a*c_ic_sum
+        _c5 = b*c_ic_sum
+        _c12 = a*c_ic_diff
+        _c76 = 1/m
+        _c85 = 1/J_y
+        _c93 = (1/2)*_c85
+        _c110 = b*c_ic_diff
+        _c117 = 1/m_uf
+        _c119 = (1/2)*_c117
+        _c128 = 2*c_f
+        _c129 = 2*c_tf
+        _c134 = 1/m_ur
+        _c144 = 2*c_r
+        _c145 = 2*c_tr
+        _c147 = _c117*c_tf
+        _c148 = _c134*c_tr
+        _c149 = c_f*c_tf
+        _c150 = c_ic_sum*c_tf
+        _c151 = _c117*_c76*(_c149 + _c150)
+        _c152 = c_ic_sum*c_tr
+        _c153 = c_r*c_tr
+        _c154 = _c134*_c76*(_c152 + _c153)
+        _c155 = _c12*c_tf
+        _c156 = _c4*c_tf
+        _c157 = _c110*c_tf
+        _c158 = _c129*_c2
+        _c159 = _c5*c_tf
+        _c160 = _c117*_c93*(_c155 + _c156 + _c157 + _c158 - _c159)
+        _c161 = _c12*c_tr
+        _c162 = _c110*c_tr
+        _c163 = _c5*c_tr
+        _c164 = _c145*_c3
+        _c165 = _c134*_c93*(-_c161 - _c162 - _c163 - _c164 + a*c_ic_sum*c_tr)
+        _c166 = c_ic_diff*c_tf
+        _c167 = (1/2)*(-_c128*c_tf - _c150 - _c166 - 2*c_tf**2 + 2*k_tf*m_uf)/m_uf**2
+        _c168 = c_ic_diff*c_tr
+        _c169 = _c119*_c134
+        _c170 = _c169*(-_c152 + _c168)
+        _c171 = _c169*(-_c150 + _c166)
+        _c172 = (1/2)*(-_c144*c_tr - _c152 - _c168 - 2*c_tr**2 + 2*k_tr*m_ur)/m_ur**2
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = _c147
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = _c148
+        out[_i, 4, 0] = _c151
+        out[_i, 4, 1] = _c154
+        out[_i, 5, 0] = _c160
+        out[_i, 5, 1] = _c165
+        out[_i, 6, 0] = _c167
+        out[_i, 6, 1] = _c170
+        out[_i, 7, 0] = _c171
+        out[_i, 7, 1] = _c172
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        k_f = params[2, _i]
+        k_r = params[3, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        k_ic_sum = params[6, _i]
+        k_ic_diff = params[7, _i]
+        c_ic_sum = params[8, _i]
+        c_ic_diff = params[9, _i]
+        a = params[10, _i]
+        b = params[11, _i]
+        _c0 = 2*c_ic_sum
+        _c1 = _c0 + c_f + c_r
+        _c2 = a*c_f
+        _c3 = b*c_r
+        _c4 = a*c_ic_sum
+        _c5 = b*c_ic_sum
+        _c6 = _c4 - _c5
+        _c7 = _c2 - _c3 + _c6
+        _c8 = c_f + c_ic_sum
+        _c10 = c_ic_sum + c_r
+        _c12 = a*c_ic_diff
+        _c13 = _c12*b
+        _c14 = a**2
+        _c15 = _c14*c_f
+        _c16 = b**2
+        _c17 = _c16*c_r
+        _c39 = 2*k_ic_sum
+        _c40 = _c39 + k_f + k_r
+        _c41 = a*k_f
+        _c42 = b*k_r
+        _c43 = a*k_ic_sum
+        _c44 = b*k_ic_sum
+        _c45 = _c43 - _c44
+        _c46 = _c41 - _c42 + _c45
+        _c47 = k_f + k_ic_sum
+        _c49 = k_ic_sum + k_r
+        _c51 = a*k_ic_diff
+        _c52 = _c51*b
+        _c53 = _c14*k_f
+        _c54 = _c16*k_r
+        _c76 = 1/m
+        _c85 = 1/J_y
+        _c87 = _c14*k_ic_diff
+        _c88 = _c14*k_ic_sum
+        _c89 = _c16*k_ic_diff
+        _c90 = _c16*k_ic_sum
+        _c91 = a*b
+        _c92 = -_c39*_c91 + 2*_c52 + 2*_c53 + 2*_c54 + _c87 + _c88 + _c89 + _c90
+        _c93 = (1/2)*_c85
+        _c95 = 2*_c41
+        _c96 = b*k_ic_diff
+        _c97 = _c51 + _c96
+        _c98 = _c45 + _c95 + _c97
+        _c101 = 2*_c42
+        _c102 = _c101 - _c43 + _c44 + _c97
+        _c105 = _c14*c_ic_diff
+        _c106 = _c16*c_ic_diff
+        _c107 = -_c0*_c91 + _c105 + _c106 + 2*_c13 + _c14*c_ic_sum + 2*_c15 + _c16*c_ic_sum + 2*_c17
+        _c109 = 2*_c2
+        _c110 = b*c_ic_diff
+        _c111 = _c110 + _c12
+        _c112 = _c109 + _c111 + _c6
+        _c115 = _c111 + 2*_c3 - _c4 + _c5
+        _c173 = -b
+        _c174 = -_c40*_c76
+        _c175 = -_c46
+        _c176 = _c175*_c76
+        _c177 = _c47*_c76
+        _c178 = _c49*_c76
+        _c179 = -_c1*_c76
+        _c180 = -_c7
+        _c181 = _c180*_c76
+        _c182 = _c76*_c8
+        _c183 = _c10*_c76
+        _c184 = _c175*_c85
+        _c185 = -_c92*_c93
+        _c186 = _c93*_c98
+        _c187 = -_c102*_c93
+        _c188 = _c180*_c85
+        _c189 = -_c107*_c93
+        _c190 = _c112*_c93
+        _c191 = -_c115*_c93
+        out[_i, 0, 0] = 1
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 0, 4] = 0
+        out[_i, 0, 5] = 0
+        out[_i, 0, 6] = 0
+        out[_i, 0, 7] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 1
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 1, 4] = 0
+        out[_i, 1, 5] = 0
+        out[_i, 1, 6] = 0
+        out[_i, 1, 7] = 0
+        out[_i, 2, 0] = 1
+        out[_i, 2, 1] = a
+        out[_i, 2, 2] = -1
+        out[_i, 2, 3] = 0
+        out[_i, 2, 4] = 0
+        out[_i, 2, 5] = 0
+        out[_i, 2, 6] = 0
+        out[_i, 2, 7] = 0
+        out[_i, 3, 0] = 1
+        out[_i, 3, 1] = _c173
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = -1
+        out[_i, 3, 4] = 0
+        out[_i, 3, 5] = 0
+        out[_i, 3, 6] = 0
+        out[_i, 3, 7] = 0
+        out[_i, 4, 0] = 0
+        out[_i, 4, 1] = 0
+        out[_i, 4, 2] = 1
+        out[_i, 4, 3] = 0
+        out[_i, 4, 4] = 0
+        out[_i, 4, 5] = 0
+        out[_i, 4, 6] = 0
+        out[_i, 4, 7] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = 0
+        out[_i, 5, 2] = 0
+        out[_i, 5, 3] = 1
+        out[_i, 5, 4] = 0
+        out[_i, 5, 5] = 0
+        out[_i, 5, 6] = 0
+        out[_i, 5, 7] = 0
+        out[_i, 6, 0] = _c174
+        out[_i, 6, 1] = _c176
+        out[_i, 6, 2] = _c177
+        out[_i, 6, 3] = _c178
+        out[_i, 6, 4] = _c179
+        out[_i, 6, 5] = _c181
+        out[_i, 6, 6] = _c182
+        out[_i, 6, 7] = _c183
+        out[_i, 7, 0] = _c184
+        out[_i, 7, 1] = _c185
+        out[_i, 7, 2] = _c186
+        out[_i, 7, 3] = _c187
+        out[_i, 7, 4] = _c188
+        out[_i, 7, 5] = _c189
+        out[_i, 7, 6] = _c190
+        out[_i, 7, 7] = _c191
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        J_y = params[1, _i]
+        c_f = params[4, _i]
+        c_r = params[5, _i]
+        c_ic_sum = params[8, _i]
+        c_ic_diff = params[9, _i]
+        a = params[10, _i]
+        b = params[11, _i]
+        m_uf = params[12, _i]
+        m_ur = params[13, _i]
+        c_tf = params[16, _i]
+        c_tr = params[17, _i]
+        _c2 = a*c_f
+        _c3 = b*c_r
+        _c4 = a*c_ic_sum
+        _c5 = b*c_ic_sum
+        _c12 = a*c_ic_diff
+        _c76 = 1/m
+        _c85 = 1/J_y
+        _c93 = (1/2)*_c85
+        _c110 = b*c_ic_diff
+        _c117 = 1/m_uf
+        _c129 = 2*c_tf
+        _c134 = 1/m_ur
+        _c145 = 2*c_tr
+        _c149 = c_f*c_tf
+        _c150 = c_ic_sum*c_tf
+        _c151 = _c117*_c76*(_c149 + _c150)
+        _c152 = c_ic_sum*c_tr
+        _c153 = c_r*c_tr
+        _c154 = _c134*_c76*(_c152 + _c153)
+        _c155 = _c12*c_tf
+        _c156 = _c4*c_tf
+        _c157 = _c110*c_tf
+        _c158 = _c129*_c2
+        _c159 = _c5*c_tf
+        _c160 = _c117*_c93*(_c155 + _c156 + _c157 + _c158 - _c159)
+        _c161 = _c12*c_tr
+        _c162 = _c110*c_tr
+        _c163 = _c5*c_tr
+        _c164 = _c145*_c3
+        _c165 = _c134*_c93*(-_c161 - _c162 - _c163 - _c164 + a*c_ic_sum*c_tr)
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 0
+        out[_i, 4, 0] = -1
+        out[_i, 4, 1] = 0
+        out[_i, 5, 0] = 0
+        out[_i, 5, 1] = -1
+        out[_i, 6, 0] = _c151
+        out[_i, 6, 1] = _c154
+        out[_i, 7, 0] = _c160
+        out[_i, 7, 1] = _c165
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=20000.0, k_r=20000.0, c_f=3000.0, c_r=3000.0, k_ic_sum=10000.0, k_ic_diff=0.0, c_ic_sum=0.0, c_ic_diff=0.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):

@@ -2,7 +2,7 @@
 # model-sha256: 50f9e6979a381962e0ca7840b1ab40a450a9d34c0f97d9d104986ecb8f0f24cd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 5b18a023b4557bce292484d86986f5e122c7a6c953ac4b24fdb184e82895c865
+# body-sha256: 63bdc0dfc2690ea1b34033f8c90e7400f0f1d3bf9ebcef86eb52c3520e0f119b
 """Generated numeric code for the model 'heave_pitch': Heave and pitch of the bicycle model, with a front-rear interconnection.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -2104,6 +2104,188 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 1] = theta
         out[_i, 2] = _c75 - y_f + z
         out[_i, 3] = -b*theta - y_r + z
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        I_y = params[1, _i]
+        a = params[2, _i]
+        b = params[3, _i]
+        k_f = params[4, _i]
+        k_r = params[5, _i]
+        c_f = params[6, _i]
+        c_r = params[7, _i]
+        k_ic_sum = params[8, _i]
+        k_ic_diff = params[9, _i]
+        _c0 = c_f + c_r
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c3 = -_c2
+        _c4 = _c1 + _c3
+        _c5 = a**2
+        _c6 = _c5*c_f
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c9 = _c6 + _c8
+        _c10 = 2*k_ic_sum
+        _c11 = _c10 + k_f + k_r
+        _c12 = a*k_f
+        _c13 = a*k_ic_sum
+        _c14 = b*k_ic_sum
+        _c15 = b*k_r
+        _c16 = _c12 + _c13 - _c14 - _c15
+        _c17 = a*k_ic_diff
+        _c18 = _c17*b
+        _c19 = _c5*k_f
+        _c20 = _c7*k_r
+        _c22 = _c5*k_ic_diff
+        _c24 = _c5*k_ic_sum
+        _c26 = _c7*k_ic_diff
+        _c28 = _c7*k_ic_sum
+        _c41 = 1/m
+        _c42 = -_c11*_c41
+        _c43 = -_c16*_c41
+        _c44 = -_c0*_c41
+        _c45 = -_c4*_c41
+        _c46 = 1/I_y
+        _c47 = -_c16*_c46
+        _c48 = -1/2*_c46*(-_c10*a*b + 2*_c18 + 2*_c19 + 2*_c20 + _c22 + _c24 + _c26 + _c28)
+        _c49 = -_c4*_c46
+        _c50 = -_c46*_c9
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 1
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = _c42
+        out[_i, 2, 1] = _c43
+        out[_i, 2, 2] = _c44
+        out[_i, 2, 3] = _c45
+        out[_i, 3, 0] = _c47
+        out[_i, 3, 1] = _c48
+        out[_i, 3, 2] = _c49
+        out[_i, 3, 3] = _c50
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m = params[0, _i]
+        I_y = params[1, _i]
+        a = params[2, _i]
+        b = params[3, _i]
+        k_f = params[4, _i]
+        k_r = params[5, _i]
+        c_f = params[6, _i]
+        c_r = params[7, _i]
+        k_ic_sum = params[8, _i]
+        k_ic_diff = params[9, _i]
+        _c1 = a*c_f
+        _c2 = b*c_r
+        _c5 = a**2
+        _c7 = b**2
+        _c8 = _c7*c_r
+        _c12 = a*k_f
+        _c13 = a*k_ic_sum
+        _c14 = b*k_ic_sum
+        _c15 = b*k_r
+        _c17 = a*k_ic_diff
+        _c36 = b*k_ic_diff
+        _c41 = 1/m
+        _c46 = 1/I_y
+        _c51 = _c41*c_f
+        _c52 = _c41*c_r
+        _c53 = _c1*_c46
+        _c54 = -_c2*_c46
+        _c55 = c_f**2
+        _c56 = I_y*_c55
+        _c57 = _c55*m
+        _c58 = I_y*c_f
+        _c59 = -I_y*k_ic_sum*m + _c58*c_r - a*b*c_f*c_r*m
+        _c60 = _c46/m**2
+        _c61 = _c60*(I_y*k_f*m - _c5*_c57 - _c56 - _c59)
+        _c62 = c_r**2
+        _c63 = _c60*(-I_y*_c62 + I_y*k_r*m - _c59 - _c62*_c7*m)
+        _c64 = I_y*m
+        _c65 = _c14*_c64
+        _c66 = 2*_c64
+        _c67 = _c8*m
+        _c68 = 2*_c1
+        _c69 = _c17*_c64 + _c36*_c64
+        _c70 = (1/2)*_c41/I_y**2
+        _c71 = _c70*(_c12*_c66 + _c13*_c64 + 2*_c2*_c58 - 2*_c56*a - 2*_c57*a**3 - _c65 - _c67*_c68 + _c69)
+        _c72 = I_y*c_r
+        _c73 = _c70*(2*I_y*_c62*b + I_y*a*k_ic_sum*m - _c15*_c66 + 2*_c5*b*c_f*c_r*m + 2*_c62*b**3*m - _c65 - _c68*_c72 - _c69)
+        out[_i, 0, 0] = _c51
+        out[_i, 0, 1] = _c52
+        out[_i, 1, 0] = _c53
+        out[_i, 1, 1] = _c54
+        out[_i, 2, 0] = _c61
+        out[_i, 2, 1] = _c63
+        out[_i, 3, 0] = _c71
+        out[_i, 3, 1] = _c73
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        a = params[2, _i]
+        b = params[3, _i]
+        _c74 = -b
+        out[_i, 0, 0] = 1
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 1
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 2, 0] = 1
+        out[_i, 2, 1] = a
+        out[_i, 2, 2] = 0
+        out[_i, 2, 3] = 0
+        out[_i, 3, 0] = 1
+        out[_i, 3, 1] = _c74
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = 0
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = -1
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = -1
 
 
 def tf_pair(output, input, *, m=2000.0, I_y=2500.0, a=1.25, b=1.25, k_f=30000.0, k_r=30000.0, c_f=2000.0, c_r=2000.0, k_ic_sum=0.0, k_ic_diff=0.0, equilibrium=None):

@@ -2,7 +2,7 @@
 # model-sha256: 6f60a0d3c9197dbf846c6a9af7c05f4a5feda71ea692bd6d25308c528d89f529
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: e2bc88173dde0437ba5afe4b15e80e566bf73f33f3202183377964065e15102b
+# body-sha256: e8cefc858752dc27058f04635f164c48595a6e9474f05ea4dfa2b54ec58c0f58
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1406,6 +1406,148 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 2] = X1 + _c21
         out[_i, 3] = -W - _c21
         out[_i, 4] = _c20
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        M1 = params[0, _i]
+        M2 = params[1, _i]
+        K1 = params[2, _i]
+        K2 = params[3, _i]
+        B1 = params[4, _i]
+        B2 = params[5, _i]
+        _c1 = B1 + B2
+        _c3 = K1 + K2
+        _c4 = 1/M1
+        _c5 = K1*_c4
+        _c6 = -_c5
+        _c7 = B1*_c4
+        _c8 = -_c7
+        _c9 = 1/M2
+        _c10 = K1*_c9
+        _c11 = -_c3*_c9
+        _c12 = B1*_c9
+        _c13 = -_c1*_c9
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 1
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = _c6
+        out[_i, 2, 1] = _c5
+        out[_i, 2, 2] = _c8
+        out[_i, 2, 3] = _c7
+        out[_i, 3, 0] = _c10
+        out[_i, 3, 1] = _c11
+        out[_i, 3, 2] = _c12
+        out[_i, 3, 3] = _c13
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        M1 = params[0, _i]
+        M2 = params[1, _i]
+        K2 = params[3, _i]
+        B1 = params[4, _i]
+        B2 = params[5, _i]
+        _c4 = 1/M1
+        _c7 = B1*_c4
+        _c9 = 1/M2
+        _c14 = B2*_c9
+        _c15 = _c14*_c7
+        _c16 = -_c9
+        _c17 = B1*B2
+        _c18 = (-B2**2 + K2*M2 - _c17)/M2**2
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = _c14
+        out[_i, 2, 0] = _c4
+        out[_i, 2, 1] = _c15
+        out[_i, 3, 0] = _c16
+        out[_i, 3, 1] = _c18
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        M1 = params[0, _i]
+        K1 = params[2, _i]
+        B1 = params[4, _i]
+        _c4 = 1/M1
+        _c5 = K1*_c4
+        _c6 = -_c5
+        _c7 = B1*_c4
+        _c8 = -_c7
+        out[_i, 0, 0] = 1
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 1
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 2, 0] = 1
+        out[_i, 2, 1] = -1
+        out[_i, 2, 2] = 0
+        out[_i, 2, 3] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 1
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = 0
+        out[_i, 4, 0] = _c6
+        out[_i, 4, 1] = _c5
+        out[_i, 4, 2] = _c8
+        out[_i, 4, 3] = _c7
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        M1 = params[0, _i]
+        M2 = params[1, _i]
+        B1 = params[4, _i]
+        B2 = params[5, _i]
+        _c4 = 1/M1
+        _c7 = B1*_c4
+        _c9 = 1/M2
+        _c14 = B2*_c9
+        _c15 = _c14*_c7
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = -1
+        out[_i, 4, 0] = _c4
+        out[_i, 4, 1] = _c15
 
 
 def tf_pair(output, input, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):

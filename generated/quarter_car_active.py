@@ -2,7 +2,7 @@
 # model-sha256: 3dcbb12c81771f097786e8b84d858022245d4dedc3a2ee2347a6133bfa3da856
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 8661e4a7375149775447326dbf804ac381b16004a8b77f91c0b55018760da886
+# body-sha256: 9fe2b3f67aeebfcf3833651d9907cf31b74fcba565be3ce476897bd006b6d30b
 """Generated numeric code for the model 'quarter_car_active': Quarter car with an active suspension force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1406,6 +1406,148 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 2] = _c21 + z_s
         out[_i, 3] = -_c21 - z_r
         out[_i, 4] = _c20
+
+
+def state_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m_s = params[0, _i]
+        m_u = params[1, _i]
+        k_s = params[2, _i]
+        c_s = params[3, _i]
+        k_t = params[4, _i]
+        c_t = params[5, _i]
+        _c1 = c_s + c_t
+        _c3 = k_s + k_t
+        _c4 = 1/m_s
+        _c5 = _c4*k_s
+        _c6 = -_c5
+        _c7 = _c4*c_s
+        _c8 = -_c7
+        _c9 = 1/m_u
+        _c10 = _c9*k_s
+        _c11 = -_c3*_c9
+        _c12 = _c9*c_s
+        _c13 = -_c1*_c9
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 1
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 1
+        out[_i, 2, 0] = _c6
+        out[_i, 2, 1] = _c5
+        out[_i, 2, 2] = _c8
+        out[_i, 2, 3] = _c7
+        out[_i, 3, 0] = _c10
+        out[_i, 3, 1] = _c11
+        out[_i, 3, 2] = _c12
+        out[_i, 3, 3] = _c13
+
+
+def state_input_matrix_kernel(params, equilibrium, out):
+    """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m_s = params[0, _i]
+        m_u = params[1, _i]
+        c_s = params[3, _i]
+        k_t = params[4, _i]
+        c_t = params[5, _i]
+        _c4 = 1/m_s
+        _c7 = _c4*c_s
+        _c9 = 1/m_u
+        _c14 = _c9*c_t
+        _c15 = _c14*_c7
+        _c16 = c_s*c_t
+        _c17 = (-_c16 - c_t**2 + k_t*m_u)/m_u**2
+        _c18 = -_c9
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = _c14
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = _c15
+        out[_i, 2, 1] = _c4
+        out[_i, 3, 0] = _c17
+        out[_i, 3, 1] = _c18
+
+
+def output_matrix_kernel(params, equilibrium, out):
+    """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m_s = params[0, _i]
+        k_s = params[2, _i]
+        c_s = params[3, _i]
+        _c4 = 1/m_s
+        _c5 = _c4*k_s
+        _c6 = -_c5
+        _c7 = _c4*c_s
+        _c8 = -_c7
+        out[_i, 0, 0] = 1
+        out[_i, 0, 1] = 0
+        out[_i, 0, 2] = 0
+        out[_i, 0, 3] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 1
+        out[_i, 1, 2] = 0
+        out[_i, 1, 3] = 0
+        out[_i, 2, 0] = 1
+        out[_i, 2, 1] = -1
+        out[_i, 2, 2] = 0
+        out[_i, 2, 3] = 0
+        out[_i, 3, 0] = 0
+        out[_i, 3, 1] = 1
+        out[_i, 3, 2] = 0
+        out[_i, 3, 3] = 0
+        out[_i, 4, 0] = _c6
+        out[_i, 4, 1] = _c5
+        out[_i, 4, 2] = _c8
+        out[_i, 4, 3] = _c7
+
+
+def feedthrough_matrix_kernel(params, equilibrium, out):
+    """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
+
+    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
+    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
+    (none where the operating point is in closed form); every entry of out is written.
+    """
+    for _i in range(params.shape[1]):
+        m_s = params[0, _i]
+        m_u = params[1, _i]
+        c_s = params[3, _i]
+        c_t = params[5, _i]
+        _c4 = 1/m_s
+        _c7 = _c4*c_s
+        _c9 = 1/m_u
+        _c14 = _c9*c_t
+        _c15 = _c14*_c7
+        out[_i, 0, 0] = 0
+        out[_i, 0, 1] = 0
+        out[_i, 1, 0] = 0
+        out[_i, 1, 1] = 0
+        out[_i, 2, 0] = 0
+        out[_i, 2, 1] = 0
+        out[_i, 3, 0] = -1
+        out[_i, 3, 1] = 0
+        out[_i, 4, 0] = _c15
+        out[_i, 4, 1] = _c4
 
 
 def tf_pair(output, input, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):

@@ -64,7 +64,8 @@ RESERVED = frozenset({
     "state_rate_matrix", "state_coordinate_matrix", "state_velocity_matrix", "state_self_matrix",
     "state_equation_input_matrix", "state_equation_input_rate_matrix",
     # the scalar kernels (symveh.codegen.scalar_kernels): their names, their output argument, their module
-    "rhs_kernel", "rhs_jacobian_kernel", "outputs_kernel", "out", "math",
+    "rhs_kernel", "rhs_jacobian_kernel", "outputs_kernel", "state_matrix_kernel", "state_input_matrix_kernel",
+    "output_matrix_kernel", "feedthrough_matrix_kernel", "out", "math",
     # builtins the generated code calls
     "dict", "float", "range", "str", "len", "int", "tuple", "list", "min", "max", "abs", "ValueError", "RuntimeError",
 })

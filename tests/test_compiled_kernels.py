@@ -1,4 +1,4 @@
-"""The generated scalar kernels and their numba compilation against the vectorized numpy functions."""
+"""The generated scalar kernels (nonlinear functions, state space) and their numba compilation against numpy."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ from symveh.loader import load_model
 from symveh.numeric import compiled
 from symveh.numeric.compiled import nonlinear_kernels, pack_parameters
 from symveh.numeric.loader import load_generated
+from symveh.numeric.state_space_kernels import choose_state_space_backend, state_space_arrays
 from tests.conftest import MODEL_NAMES, ROOT
 
 
@@ -73,3 +74,51 @@ def test_backend_choice(monkeypatch):
     assert compiled.choose_backend(mod, "auto") == "numpy"
     monkeypatch.setattr(compiled, "numba_available", lambda: True)
     assert compiled.choose_backend(mod, "auto") == "numba"
+
+
+# --------------------------------------------------------------------------- state-space kernels
+
+
+def _batch(mod):
+    """Two designs with every parameter moved by its own factor (a batch of shape (2,))."""
+    rng = np.random.default_rng(5)
+    return {p: mod.DEFAULTS[p] * rng.uniform(0.8, 1.25, size=2) if mod.DEFAULTS[p] else mod.DEFAULTS[p]
+            for p in mod.PARAMETERS}
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_state_space_kernels_equal_the_numpy_functions(name):
+    # The kernels run as plain Python (the source numba compiles), for one design and for a batch.
+    mod = load_generated(load_model(name, ROOT))
+    for values in ({}, _batch(mod)):
+        expected = state_space_arrays(mod, values, backend="numpy")
+        got = state_space_arrays(mod, values, backend="python")
+        for letter, e, g in zip("ABCD", expected, got):
+            assert g.shape == e.shape, f"{name}.{letter}"
+            np.testing.assert_allclose(g, e, rtol=1e-12, atol=1e-13 * max(1.0, np.max(np.abs(e), initial=0.0)),
+                                       err_msg=f"{name}.{letter}")
+
+
+def test_numba_state_space_kernels_equal_the_numpy_path():
+    pytest.importorskip("numba")
+    mod = load_generated(load_model("smd", ROOT))
+    values = {"k": np.array([[400.0], [800.0]]), "c": np.array([2.0, 4.0, 8.0])}  # a (2, 3) batch
+    A, B = state_space_arrays(mod, values, "AB", backend="numba")
+    A0, B0 = mod.state_matrix(**values), mod.state_input_matrix(**values)
+    assert A.shape == (2, 3, 2, 2) and B.shape == (2, 3, 2, 1)
+    np.testing.assert_allclose(A, A0, rtol=1e-14)
+    np.testing.assert_allclose(B, B0, rtol=1e-14)
+
+
+def test_state_space_backend_choice(monkeypatch):
+    mod = load_generated(load_model("smd", ROOT))
+    with pytest.raises(SymvehError, match="unknown state-space backend 'gpu'"):
+        state_space_arrays(mod, {}, backend="gpu")
+    monkeypatch.setenv(compiled.BACKEND_ENV, "auto")
+    assert choose_state_space_backend(mod, 1) == "python"
+    monkeypatch.setattr(compiled, "numba_available", lambda: False)
+    assert choose_state_space_backend(mod, 1000) == "numpy"
+    monkeypatch.setattr(compiled, "numba_available", lambda: True)
+    assert choose_state_space_backend(mod, 1000) == "numba"
+    monkeypatch.setenv(compiled.BACKEND_ENV, "numpy")  # the reference path for every batch size
+    assert choose_state_space_backend(mod, 1) == choose_state_space_backend(mod, 1000) == "numpy"

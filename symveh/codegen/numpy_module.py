@@ -249,6 +249,11 @@ def render_module(d: Derivation, expanded_tf: bool | None = None) -> str:
             lines += scalar_kernels.render_kernel(fn, sym, params, reduced, replacements, needed, used)
     if not model.outputs:
         lines += scalar_kernels.no_outputs_kernel()
+    for fn in functions:
+        if fn.name in scalar_kernels.LINEAR_KERNELS:
+            needed, used = _needed(fn, reduced, replacements, depends)
+            lines += scalar_kernels.render_linear_kernel(fn, params, list(eq_symbols), reduced, replacements, needed,
+                                                         used)
     if not expanded:
         lines += numeric_tf.template(bool(model.states)).splitlines()
         lines += numeric_tf.wrappers(model, signature, _param_doc(model), bool(eq_symbols))

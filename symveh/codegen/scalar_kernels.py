@@ -1,4 +1,4 @@
-"""Scalar loop kernels of the nonlinear functions, written into every generated module.
+"""Scalar loop kernels of the nonlinear functions and the state space, written into every generated module.
 
 ``rhs``, ``rhs_jacobian`` and ``outputs`` are vectorized numpy; each also gets
 a kernel (``rhs_kernel``, ``rhs_jacobian_kernel``, ``outputs_kernel``) that
@@ -10,9 +10,23 @@ loops over rows and computes one row with plain scalar arithmetic from
 ``state`` is ``(N, nx)``, ``inputs`` and ``input_rates`` ``(N, nu)``,
 ``params`` ``(N, len(PARAMETERS))`` (SI, declared order) and ``out`` a
 zero-filled ``(N, ...)`` array the kernel writes (only the entries that are
-not identically zero).  Plain Python runs them (slowly); numba compiles them
-to machine code without a C compiler (:mod:`symveh.numeric.compiled`).  They
-reuse the module's one CSE, so they cost no extra symbolic work.
+not identically zero).  The four state-space matrices get kernels too
+(``state_matrix_kernel``, ``state_input_matrix_kernel``,
+``output_matrix_kernel``, ``feedthrough_matrix_kernel``), laid out for
+batches of designs::
+
+    state_matrix_kernel(params, equilibrium, out)
+
+with ``params`` parameter-major, ``(len(PARAMETERS), N)`` (packing N designs
+this way is row copies: 55 us against 340 us design-major at N = 10,000 for
+the full car), ``equilibrium`` the ``(n_eq, N)`` coordinates solved at rest
+(no rows where the operating point is in closed form) and ``out`` an
+``(N, rows, cols)`` array of which every entry is written, zeros too, so it
+can come from ``numpy.empty`` (a zero-filled 25 MB array costs a pass over
+memory of its own: A and B at N = 10,000).  Plain Python runs the kernels
+(slowly, but for one design faster than numpy on 0-d arrays); numba compiles
+them to machine code without a C compiler (:mod:`symveh.numeric.compiled`).
+They reuse the module's one CSE, so they cost no extra symbolic work.
 """
 
 from __future__ import annotations
@@ -22,6 +36,9 @@ from sympy.printing.pycode import PythonCodePrinter
 
 #: The nonlinear functions that get a kernel, and the kernels' names.
 KERNELS = {"rhs": "rhs_kernel", "rhs_jacobian": "rhs_jacobian_kernel", "outputs": "outputs_kernel"}
+#: The state-space matrices that get a kernel, and the kernels' names.
+LINEAR_KERNELS = {"state_matrix": "state_matrix_kernel", "state_input_matrix": "state_input_matrix_kernel",
+                  "output_matrix": "output_matrix_kernel", "feedthrough_matrix": "feedthrough_matrix_kernel"}
 
 
 class ScalarPrinter(PythonCodePrinter):
@@ -91,14 +108,50 @@ def render_kernel(fn, sym, params: list[str], reduced, replacements, needed: set
         lines += [f"        {s.name} = {array}[_i, {k}]" for k, s in enumerate(symbols) if s in used]
     lines += [f"        {lhs.name} = {_PRINTER.doprint(rhs)}" for lhs, rhs in replacements if lhs in needed]
     shape = fn.returns[0][2]
-    for k, e in enumerate(reduced[start:start + size]):
-        if e == 0:
+    return lines + _writes(reduced[start:start + size], shape)
+
+
+def render_linear_kernel(fn, params: list[str], point: list, reduced, replacements, needed: set,
+                         used: set) -> list[str]:
+    """Source lines of the kernel of one state-space matrix function (see the module notes).
+
+    Parameters
+    ----------
+    fn : symveh.codegen.numpy_module.Function
+        ``state_matrix``, ``state_input_matrix``, ``output_matrix`` or ``feedthrough_matrix``.
+    params : list of str
+        Parameter names in declared order.
+    point : list of sympy.Symbol
+        The coordinates solved at rest (the rows of ``equilibrium``); empty where the operating point
+        is in closed form.
+    reduced, replacements, needed, used
+        As for :func:`render_kernel`.
+    """
+    (label, start, size), = fn.flat
+    lines = ["", "", f"def {LINEAR_KERNELS[fn.name]}(params, equilibrium, out):",
+             f'    """Design by design, {fn.name} of params[:, i] (and equilibrium[:, i]) into out[i].',
+             "",
+             "    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row",
+             "    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest",
+             "    (none where the operating point is in closed form); every entry of out is written.",
+             '    """',
+             "    for _i in range(params.shape[1]):"]
+    names = {s.name for s in used}
+    lines += [f"        {p} = params[{k}, _i]" for k, p in enumerate(params) if p in names]
+    lines += [f"        {q.name} = equilibrium[{k}, _i]" for k, q in enumerate(point) if q in used]
+    lines += [f"        {lhs.name} = {_PRINTER.doprint(rhs)}" for lhs, rhs in replacements if lhs in needed]
+    return lines + _writes(reduced[start:start + size], fn.returns[0][2], zeros=True)
+
+
+def _writes(entries, shape: tuple[int, ...], zeros: bool = False) -> list[str]:
+    """The loop body's writes of the entries that are not identically zero (and of the zeros with ``zeros``)."""
+    lines = []
+    for k, e in enumerate(entries):
+        if e == 0 and not zeros:
             continue
         index = ", ".join(str(i) for i in _unravel(k, shape))
         lines.append(f"        out[_i, {index}] = {_PRINTER.doprint(sp.sympify(e))}")
-    if size == 0 or all(e == 0 for e in reduced[start:start + size]):
-        lines.append("        pass")
-    return lines
+    return lines or ["        pass"]
 
 
 def _unravel(flat: int, shape: tuple[int, ...]) -> tuple[int, ...]:

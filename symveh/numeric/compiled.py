@@ -44,6 +44,9 @@ _SIGNATURES = {
     "rhs_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1])",
     "rhs_jacobian_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, :, ::1])",
     "outputs_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1])",
+    # The state-space kernels (symveh.numeric.state_space_kernels): params and equilibrium parameter-major.
+    **{name: "void(f8[:, ::1], f8[:, ::1], f8[:, :, ::1])" for name in (
+        "state_matrix_kernel", "state_input_matrix_kernel", "output_matrix_kernel", "feedthrough_matrix_kernel")},
 }
 _COMPILED: dict[tuple[int, str], object] = {}
 
@@ -78,7 +81,8 @@ def choose_backend(mod: GeneratedModule, backend: str = "auto") -> str:
     return backend
 
 
-def _compile(mod: GeneratedModule, name: str):
+def compiled_kernel(mod: GeneratedModule, name: str):
+    """The kernel ``name`` of ``mod`` compiled by numba (once per process; loaded from numba's disk cache)."""
     key = (id(mod), name)
     if key not in _COMPILED:
         import numba
@@ -156,7 +160,7 @@ class NonlinearKernels:
         p = np.ascontiguousarray(np.asarray(params, dtype=float).reshape(1, -1))
 
         def bind(name, tail):
-            kernel = _compile(self.module, name)
+            kernel = compiled_kernel(self.module, name)
 
             def call(x, u, ud):
                 out = np.zeros((1,) + tail)
@@ -176,7 +180,7 @@ class NonlinearKernels:
         numpy_name, kernel_name = {"rhs": ("rhs", "rhs_kernel"), "jacobian": ("rhs_jacobian", "rhs_jacobian_kernel"),
                                    "outputs": ("outputs", "outputs_kernel")}[name]
         if self.backend == "numba":
-            return _compile(self.module, kernel_name)
+            return compiled_kernel(self.module, kernel_name)
         function, names = getattr(self.module, numpy_name), self.module.PARAMETERS
 
         def write(state, inputs, input_rates, params, out):
@@ -196,7 +200,7 @@ class NonlinearKernels:
         rows = int(np.prod(batch))
         flat = [_rows(a, batch, w, rows) for a, w in zip(arrays, widths)]
         out = np.zeros((rows,) + tail)
-        _compile(mod, kernel_name)(*flat, out)
+        compiled_kernel(mod, kernel_name)(*flat, out)
         return out.reshape(batch + tail)
 
 

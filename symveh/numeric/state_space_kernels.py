@@ -1,0 +1,150 @@
+"""The state-space matrices A, B, C, D from the generated scalar kernels, numpy the reference.
+
+Every generated module carries, beside its vectorized numpy ``state_matrix``,
+``state_input_matrix``, ``output_matrix`` and ``feedthrough_matrix``, scalar
+kernels of the same expressions that loop over designs
+(:mod:`symveh.codegen.scalar_kernels`).  :func:`state_space_arrays` evaluates
+the matrices by one of three backends:
+
+- ``"numba"``: the kernels compiled by numba (``pip install 'symveh[fast]'``),
+  cached on disk like the nonlinear ones (:mod:`symveh.numeric.compiled`).
+  Measured on the full car's A and B (``benchmarks/bench_state_space_small_n.py``):
+  within 1.2x of symengine's LLVM ``Lambdify`` from N = 100 to 10,000
+  designs, where the numpy functions are 4 to 10x slower (each of their
+  ~250 array operations has a fixed cost).  The first use in a process
+  imports numba and loads the cached kernels (about 0.6 s); a cold cache
+  compiles the four kernels of the full car in about 2.6 s.
+- ``"python"``: the same kernels run by the interpreter, on memoryviews (plain
+  Python floats).  For one design this beats numpy on 0-d arrays: the full
+  car's A, B, C and D in about 70 us against 170 us, with nothing to import or
+  compile.
+- ``"numpy"``: the vectorized generated functions, the reference.
+
+``"auto"`` (the default) takes ``"python"`` for one design and, for a batch,
+numba where :func:`symveh.numeric.compiled.choose_backend` would (installed,
+the module a file), numpy otherwise.  The environment variable
+``SYMVEH_KERNELS`` (``numba`` or ``numpy``) overrides ``"auto"`` for every
+batch size; ``numpy`` keeps the reference path everywhere (the test suite's
+setting).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+
+import numpy as np
+
+from symveh.errors import SymvehError
+from symveh.numeric import compiled
+from symveh.numeric.protocol import GeneratedModule
+
+BACKENDS = ("auto", "numba", "python", "numpy")
+#: Matrix letter -> (numpy function, kernel) of the generated module.
+FUNCTIONS = {
+    "A": ("state_matrix", "state_matrix_kernel"),
+    "B": ("state_input_matrix", "state_input_matrix_kernel"),
+    "C": ("output_matrix", "output_matrix_kernel"),
+    "D": ("feedthrough_matrix", "feedthrough_matrix_kernel"),
+}
+
+
+def choose_state_space_backend(mod: GeneratedModule, designs: int, backend: str = "auto") -> str:
+    """The backend (``"numba"``, ``"python"`` or ``"numpy"``) that ``backend`` means for ``designs`` designs.
+
+    See the module notes for the rule of ``"auto"``: the one place it lives.
+
+    Raises
+    ------
+    SymvehError
+        An unknown backend, or ``"numba"`` without numba installed.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> from symveh.numeric.loader import load_generated
+    >>> choose_state_space_backend(load_generated(load_model("smd")), 1, "python")
+    'python'
+    """
+    if backend not in BACKENDS:
+        raise SymvehError(f"unknown state-space backend {backend!r}; give one of {', '.join(BACKENDS)}.")
+    if backend == "python":
+        return backend
+    if backend == "auto":
+        forced = os.environ.get(compiled.BACKEND_ENV, "auto") or "auto"
+        if forced != "auto":
+            return compiled.choose_backend(mod, forced)
+        if designs <= 1:
+            return "python"
+    return compiled.choose_backend(mod, backend)
+
+
+def state_space_arrays(mod: GeneratedModule, values: Mapping[str, object], which: str = "ABCD",
+                       backend: str = "auto", equilibrium: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """The matrices ``which`` (letters of ``"ABCD"``, in that order) of ``mod`` at parameter values ``values``.
+
+    Parameters
+    ----------
+    mod : GeneratedModule
+    values : mapping
+        Parameter name -> SI value (a float, or an array: a batch of designs);
+        missing names take the module's defaults.
+    which : str
+        The matrices wanted, e.g. ``"AB"``.
+    backend : str
+        ``"auto"``, ``"numba"``, ``"python"`` or ``"numpy"`` (see the module notes).
+    equilibrium : array_like, optional
+        The operating point where it is solved numerically (as the generated
+        functions' ``equilibrium=``); solved when omitted.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Each of shape ``batch + (rows, cols)``.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> from symveh.numeric.loader import load_generated
+    >>> A, = state_space_arrays(load_generated(load_model("smd")), {"k": 800.0}, "A", backend="python")
+    >>> A.tolist()
+    [[0.0, 1.0], [-800.0, -4.0]]
+    """
+    names = mod.PARAMETERS
+    arrays = [values[p] if p in values else mod.DEFAULTS[p] for p in names]
+    shape = np.broadcast_shapes(*(np.shape(a) for a in arrays))
+    designs = int(np.prod(shape, dtype=int))
+    route = choose_state_space_backend(mod, designs, backend)
+    if route == "numpy":
+        kw = dict(zip(names, arrays))
+        if equilibrium is not None:
+            kw["equilibrium"] = equilibrium
+        if which == "ABCD":
+            return tuple(mod.state_space(**kw))
+        return tuple(getattr(mod, FUNCTIONS[key][0])(**kw) for key in which)
+    params = np.empty((len(names), designs))
+    rows = params.reshape((len(names),) + shape)
+    for k, a in enumerate(arrays):
+        rows[k] = a
+    point = _point(mod, dict(zip(names, arrays)), equilibrium, shape, designs)
+    sizes = {"A": (len(mod.STATES),) * 2, "B": (len(mod.STATES), len(mod.INPUTS)),
+             "C": (len(mod.OUTPUTS), len(mod.STATES)), "D": (len(mod.OUTPUTS), len(mod.INPUTS))}
+    out = []
+    for key in which:
+        result = np.empty((designs,) + sizes[key])
+        kernel = FUNCTIONS[key][1]
+        if route == "numba":
+            compiled.compiled_kernel(mod, kernel)(params, point, result)
+        else:  # memoryviews index to plain Python floats, several times faster than numpy scalars
+            getattr(mod, kernel)(memoryview(params), memoryview(point), memoryview(result))
+        out.append(result.reshape(shape + sizes[key]))
+    return tuple(out)
+
+
+def _point(mod: GeneratedModule, values: dict, equilibrium, shape: tuple, designs: int) -> np.ndarray:
+    """The operating point as the kernels read it: one row per coordinate solved at rest, ``(n_eq, designs)``."""
+    if mod.OPERATING_POINT == "closed form":
+        return np.empty((0, designs))
+    q = np.asarray(mod.static_equilibrium(**values) if equilibrium is None else equilibrium, dtype=float)
+    q = np.broadcast_to(q, shape + q.shape[-1:]).reshape(designs, q.shape[-1])
+    return np.ascontiguousarray(q.T)
