@@ -27,6 +27,7 @@ from __future__ import annotations
 import importlib.util
 import os
 import sys
+import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -48,17 +49,24 @@ _SIGNATURES = {
     **{name: "void(f8[:, ::1], f8[:, ::1], f8[:, :, ::1])" for name in (
         "state_matrix_kernel", "state_input_matrix_kernel", "output_matrix_kernel", "feedthrough_matrix_kernel")},
 }
+#: Extra numba options by kernel.  The state-space kernels may fuse a multiply and an add into one FMA
+#: (fewer roundings, not more): 25 % off the full car's A and B at N = 1,000 (bench_state_space_small_n.py).
+_OPTIONS = {name: {"fastmath": {"contract"}} for name in _SIGNATURES if "matrix" in name}
 _COMPILED: dict[tuple[int, str], object] = {}
+_FILES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # module -> whether it is a file
 
 
 def numba_available() -> bool:
     """Whether numba can be imported (the ``fast`` extra)."""
-    return importlib.util.find_spec("numba") is not None
+    return "numba" in sys.modules or importlib.util.find_spec("numba") is not None
 
 
 def _on_disk(mod: GeneratedModule) -> bool:
-    path = getattr(mod, "__file__", None)
-    return bool(path) and Path(path).is_file()
+    known = _FILES.get(mod)
+    if known is None:  # asked on every call of a kernel route: the file system once per module
+        path = getattr(mod, "__file__", None)
+        known = _FILES[mod] = bool(path) and Path(path).is_file()
+    return known
 
 
 def choose_backend(mod: GeneratedModule, backend: str = "auto") -> str:
@@ -90,8 +98,8 @@ def compiled_kernel(mod: GeneratedModule, name: str):
         # numba's disk cache re-imports the kernel's module by name when it loads a compiled kernel.
         sys.modules.setdefault(mod.__name__, mod)
         # error_model="numpy": a division by zero gives inf or nan as in the numpy functions, not an exception.
-        _COMPILED[key] = numba.njit(_SIGNATURES[name], cache=_on_disk(mod), error_model="numpy",
-                                    nogil=True)(getattr(mod, name))
+        _COMPILED[key] = numba.njit(_SIGNATURES[name], cache=_on_disk(mod), error_model="numpy", nogil=True,
+                                    **_OPTIONS.get(name, {}))(getattr(mod, name))
     return _COMPILED[key]
 
 

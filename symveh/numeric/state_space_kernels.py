@@ -30,6 +30,7 @@ setting).
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Mapping
 
@@ -112,8 +113,8 @@ def state_space_arrays(mod: GeneratedModule, values: Mapping[str, object], which
     """
     names = mod.PARAMETERS
     arrays = [values[p] if p in values else mod.DEFAULTS[p] for p in names]
-    shape = np.broadcast_shapes(*(np.shape(a) for a in arrays))
-    designs = int(np.prod(shape, dtype=int))
+    shape = _batch_shape(arrays)
+    designs = math.prod(shape)
     route = choose_state_space_backend(mod, designs, backend)
     if route == "numpy":
         kw = dict(zip(names, arrays))
@@ -122,23 +123,83 @@ def state_space_arrays(mod: GeneratedModule, values: Mapping[str, object], which
         if which == "ABCD":
             return tuple(mod.state_space(**kw))
         return tuple(getattr(mod, FUNCTIONS[key][0])(**kw) for key in which)
-    params = np.empty((len(names), designs))
-    rows = params.reshape((len(names),) + shape)
+    point = _point(mod, values, equilibrium, shape, designs)
+    out = packed_state_space(mod, _pack(arrays, shape), which, route, point)
+    return out if len(shape) == 1 else tuple(a.reshape(shape + a.shape[1:]) for a in out)
+
+
+def pack_parameters(mod: GeneratedModule, values: Mapping[str, object]) -> tuple[np.ndarray, tuple[int, ...]]:
+    """Parameter values (name -> SI float or array; defaults for the missing) as the kernels read them.
+
+    Returns
+    -------
+    params : numpy.ndarray, shape (len(PARAMETERS), N)
+        One row per parameter in ``PARAMETERS`` order, one column per design.
+    shape : tuple of int
+        The batch shape the N designs came from.
+    """
+    arrays = [values[p] if p in values else mod.DEFAULTS[p] for p in mod.PARAMETERS]
+    shape = _batch_shape(arrays)
+    return _pack(arrays, shape), shape
+
+
+def _pack(arrays: list, shape: tuple[int, ...]) -> np.ndarray:
+    designs = math.prod(shape)
+    if shape and all(isinstance(a, np.ndarray) and a.shape == shape for a in arrays):  # stacked in C
+        return np.array(arrays, dtype=float).reshape(len(arrays), designs)
+    params = np.empty((len(arrays), designs))
+    rows = params.reshape((len(arrays),) + shape)
     for k, a in enumerate(arrays):
         rows[k] = a
-    point = _point(mod, dict(zip(names, arrays)), equilibrium, shape, designs)
-    sizes = {"A": (len(mod.STATES),) * 2, "B": (len(mod.STATES), len(mod.INPUTS)),
-             "C": (len(mod.OUTPUTS), len(mod.STATES)), "D": (len(mod.OUTPUTS), len(mod.INPUTS))}
+    return params
+
+
+def packed_state_space(mod: GeneratedModule, params: np.ndarray, which: str = "ABCD", backend: str = "auto",
+                       point: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """The matrices ``which`` at packed parameters (:func:`pack_parameters`), each of shape ``(N, rows, cols)``.
+
+    The call :func:`state_space_arrays` makes after packing, for callers that
+    evaluate many times at the same packed designs.
+
+    ``backend`` is ``"numba"`` or ``"python"`` (or ``"auto"`` to choose between
+    them by :func:`choose_state_space_backend`, numpy then meaning ``"python"``);
+    ``point`` is the operating point, ``(n_eq, N)``, where it is solved
+    numerically (none is needed where it is in closed form).
+    """
+    designs = params.shape[1]
+    if backend not in ("numba", "python"):
+        backend = choose_state_space_backend(mod, designs, backend)
+        backend = "python" if backend == "numpy" else backend
+    if point is None:
+        if mod.OPERATING_POINT != "closed form":
+            raise SymvehError(f"model {mod.MODEL!r} is linearized at a numerically solved equilibrium; give its "
+                              "point (state_space_arrays solves it).")
+        point = np.empty((0, designs))
+    n, m, p = len(mod.STATES), len(mod.INPUTS), len(mod.OUTPUTS)
+    sizes = {"A": (n, n), "B": (n, m), "C": (p, n), "D": (p, m)}
     out = []
     for key in which:
         result = np.empty((designs,) + sizes[key])
         kernel = FUNCTIONS[key][1]
-        if route == "numba":
+        if backend == "numba":
             compiled.compiled_kernel(mod, kernel)(params, point, result)
         else:  # memoryviews index to plain Python floats, several times faster than numpy scalars
             getattr(mod, kernel)(memoryview(params), memoryview(point), memoryview(result))
-        out.append(result.reshape(shape + sizes[key]))
+        out.append(result)
     return tuple(out)
+
+
+def _batch_shape(arrays: list) -> tuple[int, ...]:
+    """The broadcast shape of the parameter values (the common case, equal shapes, without numpy's helper)."""
+    shapes, other = set(), False
+    for a in arrays:
+        if isinstance(a, np.ndarray):
+            shapes.add(a.shape)
+        elif not isinstance(a, (float, int)):
+            other = True
+    if not other and len(shapes) <= 1:
+        return shapes.pop() if shapes else ()
+    return np.broadcast_shapes(*map(np.shape, arrays))
 
 
 def _point(mod: GeneratedModule, values: dict, equilibrium, shape: tuple, designs: int) -> np.ndarray:
