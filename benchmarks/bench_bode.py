@@ -1,7 +1,9 @@
 """Benchmark the frequency-response routes of symveh.analysis.frequency on the full car.
 
-Measured (all in one run, best of ``--repeat`` wall times with ``time.perf_counter``)
--------------------------------------------------------------------------------------
+Measured (all in one run, best of ``--repeat`` wall times with ``time.perf_counter``; symveh and
+its anchor called alternately, so that a change in the machine's load hits both; the one pair
+four times as often, being short)
+----------------------------------------------------------------------------------------------
 1. **all pairs** -- every one of full_car's 13 x 8 = 104 output/input pairs at
    ``--points`` (default 10,000) log-spaced frequencies from 0.1 to 1000 rad/s:
    ``frequency_response_data(model, w=w)`` (the automatic route: the state
@@ -12,8 +14,11 @@ Measured (all in one run, best of ``--repeat`` wall times with ``time.perf_count
    on A..D given beforehand.
 2. **one pair** -- ``seat_acceleration / r_fl`` at the same frequencies:
    ``frequency_response(model, "r_fl", "seat_acceleration", w)`` (automatic
-   route) against ``control.frequency_response`` of ``control.tf(num, den)``
-   built beforehand from the coefficients (so the anchor is given them).
+   route: the state space, A..D by the generated kernels run by the
+   interpreter for one design, one eigendecomposition, the pair's residues
+   recombined into its rational function, evaluated in ``w^2``) against
+   ``control.frequency_response`` of ``control.tf(num, den)`` built beforehand
+   from the coefficients (so the anchor is given them).
 
 For orientation the script also times the coefficient route (``method="coefficients"``)
 of both and the generated coefficients alone (``tf_pair``): that is where the
@@ -57,6 +62,19 @@ def best(fn, repeat: int) -> float:
     return min(times)
 
 
+def best_pair(f, g, repeat: int) -> tuple[float, float]:
+    """Best wall times [s] of ``f`` and ``g`` over ``repeat`` alternating calls (a load change hits both)."""
+    tf = tg = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        f()
+        t1 = time.perf_counter()
+        g()
+        t2 = time.perf_counter()
+        tf, tg = min(tf, t1 - t0), min(tg, t2 - t1)
+    return tf, tg
+
+
 def eig_einsum(A, B, C, D, w):
     """The anchor: one eigendecomposition and one einsum, every pair."""
     lam, V = np.linalg.eig(A)
@@ -89,15 +107,14 @@ def main() -> None:
         assert close(frequency_response(model, *PAIR, w, method=method).H, anchor[k, j]), f"{method} pair disagrees"
     assert close(np.squeeze(control.frequency_response(tf, w).complex), anchor[k, j]), "control disagrees"
 
-    t = {
-        "all_auto": best(lambda: frequency_response_data(model, w=w), args.repeat),
-        "all_anchor": best(lambda: eig_einsum(A, B, C, D, w), args.repeat),
-        "all_coefficients": best(lambda: frequency_response_data(model, w=w, method="coefficients"), 1),
-        "pair_auto": best(lambda: frequency_response(model, *PAIR, w), args.repeat),
-        "pair_anchor": best(lambda: control.frequency_response(tf, w), args.repeat),
-        "pair_coefficients": best(lambda: frequency_response(model, *PAIR, w, method="coefficients"), args.repeat),
-        "pair_tf_pair": best(lambda: coefficients(model, *PAIR), args.repeat),
-    }
+    t = {}
+    t["all_auto"], t["all_anchor"] = best_pair(lambda: frequency_response_data(model, w=w),
+                                               lambda: eig_einsum(A, B, C, D, w), args.repeat)
+    t["pair_auto"], t["pair_anchor"] = best_pair(lambda: frequency_response(model, *PAIR, w),
+                                                 lambda: control.frequency_response(tf, w), 4 * args.repeat)
+    t["all_coefficients"] = best(lambda: frequency_response_data(model, w=w, method="coefficients"), 1)
+    t["pair_coefficients"] = best(lambda: frequency_response(model, *PAIR, w, method="coefficients"), args.repeat)
+    t["pair_tf_pair"] = best(lambda: coefficients(model, *PAIR), args.repeat)
     print(f"full_car, {args.points} frequencies, best of {args.repeat}")
     print("| case | symveh (auto) ms | anchor ms | ratio | coefficient route ms |")
     print("| --- | ---: | ---: | ---: | ---: |")

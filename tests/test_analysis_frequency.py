@@ -102,3 +102,26 @@ def test_resonances_of_a_pure_denominator():
     (p,) = resonances([1.0], [1.0, 0.2, 1.0])
     assert p.w == pytest.approx(np.sqrt(0.98))
     assert p.gain == pytest.approx(1 / (0.2 * np.sqrt(0.99)))
+
+
+def test_rational_evaluation_equals_powers_of_jw():
+    """``evaluate`` (even and odd parts in w^2, one matrix product) against the plain sum of c_k (jw)^k.
+
+    Random real coefficients, a batch of numerators over one of denominators, degrees 0 to 14, at zero,
+    negative and high frequencies; and the split into 1/s above 1 rad/s where a power could overflow.
+    """
+    from symveh.analysis.rational import evaluate
+
+    rng = np.random.default_rng(7)
+    w = np.concatenate([[0.0, -3.0], np.geomspace(1e-3, 1e4, 60)])
+    s = 1j * w
+    for n_num, n_den in ((1, 3), (3, 3), (13, 15), (2, 1)):
+        num, den = rng.normal(size=(2, 3, n_num)), rng.normal(size=(3, n_den)) + 3.0
+        expected = (sum(num[..., i, None] * s ** (n_num - 1 - i) for i in range(n_num))
+                    / sum(den[..., i, None] * s ** (n_den - 1 - i) for i in range(n_den)))
+        np.testing.assert_allclose(evaluate(num, den, w), expected, rtol=1e-12)
+    high = np.array([0.5, 2.0, 1e60])  # 1e60 ** 14 overflows: the 1/s form
+    assert np.allclose(evaluate([1.0, 0.0], [1.0, 2.0, 400.0], high), 1j * high / (400.0 - high**2 + 2j * high),
+                       rtol=1e-12)
+    assert np.isinf(evaluate([1.0], [1.0, 0.0, 400.0], [20.0])[0])  # exactly on an undamped pole
+

@@ -10,6 +10,7 @@ import pytest
 from symveh.analysis.frequency import choose_method, frequency_response, frequency_response_data
 from symveh.analysis.state_space_frequency import state_space_response
 from symveh.errors import SymvehError
+from symveh.numeric.systems import state_space_matrices
 
 W = np.geomspace(0.3, 600.0, 9)
 
@@ -22,10 +23,16 @@ def test_state_space_route_equals_coefficient_route(model):
     four_wheel have defective A (the heading's Jordan block) and take the solves.
     """
     inputs = [model.inputs[0].name] if len(model.inputs) * len(model.outputs) > 40 else None
-    exact = frequency_response_data(model, inputs=inputs, w=W, method="coefficients").complex
-    fast = frequency_response_data(model, inputs=inputs, w=W, method="state-space").complex
+    G = frequency_response_data(model, inputs=inputs, w=W, method="coefficients")
+    exact = G.frdata
+    fast = frequency_response_data(model, inputs=inputs, w=W, method="state-space").frdata
     assert np.all(np.isfinite(fast))
     np.testing.assert_allclose(fast, exact, rtol=1e-7, atol=1e-12 * np.max(np.abs(exact)))
+    # One pair alone takes the pair's rational form (its residues recombined), not the per-pole basis.
+    for k, y in enumerate(G.output_labels):
+        one = frequency_response(model, G.input_labels[0], y, W, method="state-space")
+        assert one.method == "state-space" and one.num is None
+        np.testing.assert_allclose(one.H, exact[k, 0], rtol=1e-7, atol=1e-12 * np.max(np.abs(exact)), err_msg=y)
 
 
 def test_batch_of_designs_state_space_equals_coefficients(cli):
@@ -33,11 +40,29 @@ def test_batch_of_designs_state_space_equals_coefficients(cli):
     from symveh import load_model
 
     qc = load_model("quarter_car")
-    params = {"k_s": np.array([1.0e4, 2.0e4, 4.0e4]), "c_s": np.array([[500.0], [3000.0]])}
+    # c_s = 40,000 N s/m overdamps the body: real eigenvalues where the other designs have complex pairs.
+    params = {"k_s": np.array([1.0e4, 2.0e4, 4.0e4]), "c_s": np.array([[500.0], [3000.0], [40000.0]])}
     exact = frequency_response(qc, "z_r", "body_acceleration", W, params, method="coefficients")
     fast = frequency_response(qc, "z_r", "body_acceleration", W, params, method="state-space")
-    assert fast.H.shape == exact.H.shape == (2, 3, W.size) and fast.num is None
+    assert fast.H.shape == exact.H.shape == (3, 3, W.size) and fast.num is None
     np.testing.assert_allclose(fast.H, exact.H, rtol=1e-9)
+    # Several pairs at once (the per-pole basis, here with patterns of eigenvalues that differ across designs).
+    A, B, C, D = state_space_matrices(qc, params)
+    many = state_space_response(A, B, C, D, W)
+    k = qc.output_index("body_acceleration")
+    np.testing.assert_allclose(many[..., k, 0, :], exact.H, rtol=1e-9)
+
+
+def test_frequency_response_data_holds_the_computed_array():
+    """The FRD is built around the response itself (python-control's constructor would copy it)."""
+    from symveh import load_model
+
+    G = frequency_response_data(load_model("quarter_car"), w=W)
+    assert G.frdata.shape == (len(G.output_labels), 1, W.size) and np.array_equal(G.omega, W)
+    reference = frequency_response_data(load_model("quarter_car"), w=W, method="coefficients")
+    np.testing.assert_allclose(G.frdata, reference.frdata, rtol=1e-9)
+    r = frequency_response(load_model("quarter_car"), "z_r", "z_s", W)
+    assert not np.shares_memory(r.to_control().frdata, r.H)  # a result's own array stays its own
 
 
 def test_critically_damped_smd_takes_the_solves_and_equals_the_closed_form():

@@ -1,10 +1,9 @@
 """Frequency responses by two routes: the exact transfer-function coefficients, or the state space.
 
-The coefficient route evaluates ``H(jw) = num(jw) / den(jw)`` by Horner's
-rule on the generated coefficients (:func:`symveh.numeric.coefficients`),
-vectorized over frequencies and over a batch of designs (written here for
-speed, measured in ``benchmarks/bench_analysis.py`` against
-``control.frequency_response``).  The state-space route
+The coefficient route evaluates ``H(jw) = num(jw) / den(jw)`` on the
+generated coefficients (:func:`symveh.numeric.coefficients`) by
+:func:`symveh.analysis.rational.evaluate` (even and odd parts in ``w^2``, one
+matrix product), vectorized over frequencies and over a batch of designs.  The state-space route
 (:mod:`symveh.analysis.state_space_frequency`) takes one eigendecomposition
 of A per design and gives every pair at once (measured in
 ``benchmarks/bench_bode.py``).  :func:`choose_method` holds the rule that picks
@@ -14,6 +13,7 @@ ratio of polynomials in ``w^2``: the positive real roots of ``P' Q - P Q'``.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from symveh.analysis import budget
+from symveh.analysis.rational import evaluate
 from symveh.analysis.results import frd
 from symveh.analysis.state_space_frequency import state_space_response
 from symveh.errors import SymvehError
@@ -53,8 +54,11 @@ def choose_method(model: Model, pairs: int = 1, method: str = "auto") -> str:
       state-space evaluation);
 
     and otherwise the exact coefficients (small models' expanded polynomials,
-    evaluated by Horner's rule: faster for one pair, and exact to the last
-    coefficient, which is what the resonances are computed from).
+    evaluated by :func:`symveh.analysis.rational.evaluate`: faster for one
+    pair, and exact to the last coefficient, which is what the resonances are
+    computed from).  One pair from the state space is evaluated as the
+    rational function of its residues (one eigendecomposition, no per-pole
+    basis: :func:`symveh.analysis.state_space_frequency.state_space_response`).
 
     Parameters
     ----------
@@ -189,10 +193,11 @@ class FrequencyResponse:
         (['F'], ['x'])
         """
         name = f"{self.model}:{self.input}->{self.output}"
-        if self.H.ndim == 1:
-            return frd(self.H[None, None], self.w, [self.input], [self.output], name)
+        if self.H.ndim == 1:  # copies: the FRD holds what it is given (symveh.analysis.results.frd)
+            return frd(self.H[None, None].copy(), self.w.copy(), [self.input], [self.output], name)
         rows = self.H.reshape(-1, self.H.shape[-1])
-        return [frd(h[None, None], self.w, [self.input], [self.output], f"{name}[{i}]") for i, h in enumerate(rows)]
+        return [frd(h[None, None].copy(), self.w.copy(), [self.input], [self.output], f"{name}[{i}]")
+                for i, h in enumerate(rows)]
 
     def to_json(self) -> dict:
         """The JSON contract of ``symveh bode`` (one design).
@@ -216,56 +221,6 @@ class FrequencyResponse:
         why += ["a resonance on an undamped pole has an unbounded gain"] if any(
             not np.isfinite(r.gain) for r in self.resonances()) else []
         return finite_json(data, "not finite numbers, null here: " + "; ".join(why) if why else None)
-
-
-def polyval_jw(coeffs: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """``sum_k c_k (jw)^(N-k)`` by Horner's rule; ``coeffs`` shape (..., N + 1) -> (..., len(w)).
-
-    The real and imaginary parts are carried as real arrays: multiplying by
-    the imaginary ``jw`` is ``(a + jb) jw = -b w + j a w``, the very numbers of
-    the complex product (so an exact zero on a pole stays exact) at a third of
-    its arithmetic and with no complex temporaries (measured 2x on a batch of
-    quarter cars).
-    """
-    coeffs = np.asarray(coeffs, dtype=float)
-    w = np.asarray(w, dtype=float)
-    re = np.zeros(coeffs.shape[:-1] + w.shape)
-    im = np.zeros_like(re)
-    for k in range(coeffs.shape[-1]):
-        re, im = -im * w, re * w
-        re += coeffs[..., k, None]
-    out = re.astype(complex)
-    out.imag = im
-    return out
-
-
-def evaluate(num: np.ndarray, den: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """``num(jw) / den(jw)``, batched over leading axes of the coefficients.
-
-    Above 1 rad/s both polynomials are evaluated in ``1/(jw)`` (coefficients
-    reversed) and the ratio multiplied by ``(jw)^(deg num - deg den)``, so the
-    powers of a high frequency never overflow.  Each polynomial is evaluated
-    once per frequency (on the part of the grid each form is for).
-    """
-    num, den = np.asarray(num, dtype=float), np.asarray(den, dtype=float)
-    w = np.asarray(w, dtype=float)
-    if w.ndim == 0:
-        return evaluate(num, den, w[None])[..., 0]
-    lead = np.broadcast_shapes(num.shape[:-1], den.shape[:-1])
-    out = np.empty(lead + w.shape, dtype=complex)
-    high = np.abs(w) > 1.0
-    excess = num.shape[-1] - den.shape[-1]
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
-        if not high.all():
-            d = polyval_jw(den, w[~high])
-            # Exactly on an undamped pole the gain is unbounded: say so (inf), not 0/0 (nan).
-            out[..., ~high] = np.where(d == 0, np.inf + 0j, polyval_jw(num, w[~high]) / d)
-        if high.any():
-            wh = w[high]
-            d = polyval_jw(den[..., ::-1], -1.0 / wh)      # den(1/s) s^-N with s = jw: (jw)^-1 = -j/w
-            ratio = polyval_jw(num[..., ::-1], -1.0 / wh) / d * (1j ** excess * wh ** float(excess))
-            out[..., high] = np.where(d == 0, np.inf + 0j, ratio)
-    return out
 
 
 def frequency_grid(w_min: float, w_max: float, points: int) -> np.ndarray:
@@ -376,7 +331,7 @@ def _frequencies(w: np.ndarray | None, hz: bool) -> np.ndarray:
     w = np.logspace(-1, 3, 1000) if w is None else np.asarray(w, dtype=float)
     if hz:
         w = 2 * np.pi * w
-    if not np.all(np.isfinite(w)) or np.any(w < 0):
+    if w.size and not (w.min() >= 0 and np.isfinite(w.max())):  # a nan fails both: two reductions, no temporaries
         raise SymvehError("frequencies must be finite and not negative; give 0 <= w < inf.")
     return w
 
@@ -385,9 +340,12 @@ def _state_space_pairs(model: Model, inputs: Sequence[int], outputs: Sequence[in
                        params: Mapping[str, object] | ParameterSet | None) -> np.ndarray:
     """``H`` of the chosen input and output indices from the generated state space, (..., p, m, len(w))."""
     pset = ParameterSet.of(model, params)
-    designs = int(np.prod(pset.shape, dtype=float))
+    designs = math.prod(pset.shape)
     budget.frequency_points(w.size, designs * len(inputs) * len(outputs))
     A, B, C, D = state_space_matrices(model, pset)
+    if len(inputs) == len(outputs) == 1:  # one pair: slices, not fancy indexing
+        (j,), (k,) = inputs, outputs
+        return state_space_response(A, B[..., :, j:j + 1], C[..., k:k + 1, :], D[..., k:k + 1, j:j + 1], np.ravel(w))
     ins, outs = np.asarray(inputs), np.asarray(outputs)
     return state_space_response(A, B[..., :, ins], C[..., outs, :], D[..., outs[:, None], ins], np.ravel(w))
 

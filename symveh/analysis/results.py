@@ -343,8 +343,21 @@ def time_traces(results: Sequence[TimeResultMixin], trace_labels: Sequence[str] 
 
 def frd(H: np.ndarray, w: np.ndarray, inputs: Sequence[str], outputs: Sequence[str],
         name: str) -> control.FrequencyResponseData:
-    """``control.frd`` of ``H`` (shape ``(p, m, len(w))``) at ``w`` [rad/s] with named signals."""
+    """``control.frd`` of ``H`` (shape ``(p, m, len(w))``) at ``w`` [rad/s] with named signals, holding ``H`` itself.
+
+    python-control's constructor copies the response (``numpy.array``): 1.5 ms
+    for the full car's 104 pairs at 10,000 frequencies, a sixth of computing
+    them.  So the system is built on a one-frequency placeholder of the same
+    shape, and its attributes ``frdata`` and ``omega`` (the constructor's two
+    arguments, stored as given) are then set to ``H`` and ``w``: the caller
+    hands them over and does not write to them afterwards.
+    """
     import control
 
-    return control.frd(np.asarray(H, dtype=complex), np.asarray(w, dtype=float), inputs=list(inputs),
-                       outputs=list(outputs), name=name)
+    H, w = np.asarray(H, dtype=complex), np.asarray(w, dtype=float)
+    if H.ndim != 3 or w.ndim != 1 or H.shape[-1] != w.size or w.size == 0:
+        return control.frd(H, w, inputs=list(inputs), outputs=list(outputs), name=name)
+    G = control.frd(np.zeros(H.shape[:2] + (1,), dtype=complex), w[:1], inputs=list(inputs), outputs=list(outputs),
+                    name=name)
+    G.frdata, G.omega = H, w
+    return G

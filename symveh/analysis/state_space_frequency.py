@@ -26,6 +26,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from symveh.analysis.rational import evaluate
+
 #: 1-norm condition number of the eigenvector matrix above which a design is solved instead.
 #: The residue route loses about ``log10(cond)`` digits: 1e6 keeps 10 of 16.
 EIGENVECTOR_CONDITION_LIMIT = 1e6
@@ -57,15 +59,75 @@ def _residue_response(lam: np.ndarray, V: np.ndarray, Vi: np.ndarray, B: np.ndar
     L = lam[..., None, None, :]
     coef = np.where(upper[..., None, None, :], -2 * (R * L.conj()).real,
                     np.where(lower[..., None, None, :], 2 * R.real, R.real))
+    coef = np.concatenate([coef.reshape(lead + (o * j, n)), np.broadcast_to(D, lead + (o, j)).reshape(lead + (o * j, 1))],
+                          axis=-1)
+    order = _uniform_order(upper, lower)
+    if order is None:  # designs of a batch with different patterns of real and complex eigenvalues
+        basis = _complex_basis(lam, upper, lower, s)
+    else:
+        basis, rows = _real_basis(lam, order, s.imag)
+        coef = coef[..., rows]
+    H = coef @ basis.reshape(basis.shape[:-2] + (-1,))                          # (..., o*j, 2 len(s))
+    return H.view(complex).reshape(lead + (o, j, s.size))
+
+
+def _uniform_order(upper: np.ndarray, lower: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Indices of the first and second halves of the complex pairs and of the real eigenvalues, the same in
+    every design of the batch (each pair's second half right after its first, as LAPACK lists them), or None."""
+    u, lo = upper.reshape(-1, upper.shape[-1]), lower.reshape(-1, lower.shape[-1])
+    if not ((u == u[0]).all() and (lo == lo[0]).all()):
+        return None
+    first = np.flatnonzero(u[0])
+    if not (first + 1 < u.shape[-1]).all() or not lo[0][first + 1].all():
+        return None
+    return first, first + 1, np.flatnonzero(~(u[0] | lo[0]))
+
+
+def _real_basis(lam: np.ndarray, order, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The basis functions in real arithmetic, shape (..., n + 1, len(w), 2) (real and imaginary parts).
+
+    With ``q(jw) = a + j b``, ``a = |lam|^2 - w^2``, ``b = -2 Re(lam) w``:
+    ``1/q = (a - j b) / (a^2 + b^2)`` and ``s/q = (w b + j w a) / (a^2 + b^2)``;
+    a real eigenvalue's ``1/(jw - lam) = (-lam - j w) / (lam^2 + w^2)``.  Rows:
+    the pairs' ``1/q``, their ``s/q``, the real eigenvalues, the constant 1;
+    ``rows`` orders the coefficients' columns to match.  A third of the
+    arithmetic of the complex basis and no complex temporaries (the full
+    car's 14 states at 10,000 frequencies: 0.4 ms against 1.1 ms).
+    """
+    first, second, real = order
+    lead, n, f = lam.shape[:-1], lam.shape[-1], w.size
+    k, r = first.size, real.size
+    basis = np.empty(lead + (n + 1, f, 2))
+    x = w * w
+    lp = lam[..., first]
+    a = (lp.real ** 2 + lp.imag ** 2)[..., :, None] - x
+    b = (-2.0 * lp.real)[..., :, None] * w
+    inv = a * a
+    inv += b * b
+    np.reciprocal(inv, out=inv)
+    np.multiply(a, inv, out=basis[..., :k, :, 0])                            # 1/q
+    np.multiply(b, inv, out=b)
+    np.negative(b, out=basis[..., :k, :, 1])
+    np.multiply(b, w, out=basis[..., k:2 * k, :, 0])                         # s/q
+    np.multiply(basis[..., :k, :, 0], w, out=basis[..., k:2 * k, :, 1])
+    if r:
+        lr = lam[..., real].real[..., :, None]
+        inv = np.reciprocal(lr * lr + x)
+        np.multiply(-lr, inv, out=basis[..., 2 * k:n, :, 0])
+        np.multiply(inv, -w, out=basis[..., 2 * k:n, :, 1])
+    basis[..., n, :, 0] = 1.0
+    basis[..., n, :, 1] = 0.0
+    return basis, np.concatenate([first, second, real, [n]])
+
+
+def _complex_basis(lam: np.ndarray, upper: np.ndarray, lower: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """The basis functions in complex arithmetic, any pattern per design, as (..., n + 1, len(s), 2) reals."""
     pole = s - lam[..., :, None]                                                # (..., i, f)
     pair = pole * (s - lam[..., :, None].conj())                                # q(s) of a complex pair
     basis = np.reciprocal(np.where((upper | lower)[..., :, None], pair, pole))
     basis = np.where(lower[..., :, None], basis * s, basis)
-    basis = np.concatenate([basis, np.ones(lead + (1, s.size), dtype=complex)], axis=-2)
-    coef = np.concatenate([coef.reshape(lead + (o * j, n)), np.broadcast_to(D, lead + (o, j)).reshape(lead + (o * j, 1))],
-                          axis=-1)
-    H = coef @ basis.view(float)                                                # (..., o*j, 2 len(s))
-    return H.view(complex).reshape(lead + (o, j, s.size))
+    basis = np.concatenate([basis, np.ones(lam.shape[:-1] + (1, s.size), dtype=complex)], axis=-2)
+    return basis.view(float).reshape(basis.shape + (2,))
 
 
 def _solved_response(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -131,28 +193,92 @@ def state_space_response(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndar
     0.0025
     """
     A, B, C, D = (np.asarray(x, dtype=float) for x in (A, B, C, D))
-    lead = np.broadcast_shapes(A.shape[:-2], B.shape[:-2], C.shape[:-2], D.shape[:-2])
-    A, B, C = (np.broadcast_to(x, lead + x.shape[-2:]) for x in (A, B, C))
-    s = 1j * np.asarray(w, dtype=float).reshape(-1)
+    lead = A.shape[:-2]
+    if not lead == B.shape[:-2] == C.shape[:-2] == D.shape[:-2]:  # numpy's broadcasting helpers cost 25 us
+        lead = np.broadcast_shapes(A.shape[:-2], B.shape[:-2], C.shape[:-2], D.shape[:-2])
+        A, B, C, D = (np.broadcast_to(x, lead + x.shape[-2:]) for x in (A, B, C, D))
+    w = np.asarray(w, dtype=float).reshape(-1)
+    s = 1j * w
     n = A.shape[-1]
-    D = np.broadcast_to(D, lead + D.shape[-2:])
     if n == 0:
         return np.broadcast_to(D[..., None], lead + D.shape[-2:] + s.shape).astype(complex)
     lam, V = np.linalg.eig(A)
     with np.errstate(all="ignore"):
         try:
             Vi = np.linalg.inv(V)
-            cond = np.linalg.norm(V, 1, axis=(-2, -1)) * np.linalg.norm(Vi, 1, axis=(-2, -1))
+            cond = np.abs(V).sum(axis=-2).max(axis=-1) * np.abs(Vi).sum(axis=-2).max(axis=-1)  # 1-norms
         except np.linalg.LinAlgError:  # an exactly singular V somewhere in the batch
             Vi, cond = np.zeros_like(V), np.full(lead, np.inf)
     # A frequency exactly on an eigenvalue (an undamped pole) is left to the solves, which say inf there.
-    bad = ~(cond <= condition_limit) | np.any(lam[..., :, None] == s, axis=(-2, -1))
+    bad = ~(cond <= condition_limit) | _on_a_pole(lam, w)
+    one = C.shape[-2] == B.shape[-1] == 1
+
+    def residues(good):
+        if one:  # one pair: its rational form, evaluated like exact coefficients (see _pair_rational)
+            R = (C[good] @ V[good])[..., 0, :] * (Vi[good] @ B[good])[..., :, 0]
+            num, den = _pair_rational(lam[good], R, D[good][..., 0, 0])
+            return evaluate(num, den, w)[..., None, None, :]
+        return _residue_response(lam[good], V[good], Vi[good], B[good], C[good], D[good], s)
+
     if not bad.any():
-        return _residue_response(lam, V, Vi, B, C, D, s)
+        return residues(...)
     if bad.all():
         return _solved_response(A, B, C, D, s)
     H = np.empty(lead + (C.shape[-2], B.shape[-1], s.size), dtype=complex)
     good = ~bad
-    H[good] = _residue_response(lam[good], V[good], Vi[good], B[good], C[good], D[good], s)
+    H[good] = residues(good)
     H[bad] = _solved_response(A[bad], B[bad], C[bad], D[bad], s)
     return H
+
+
+def _on_a_pole(lam: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Per design: whether some frequency ``jw`` is exactly an eigenvalue (only one on the imaginary axis can be)."""
+    axis = lam.real == 0
+    if not axis.any():
+        return np.zeros(lam.shape[:-1], dtype=bool)
+    return np.any(axis[..., :, None] & (lam.imag[..., :, None] == w), axis=(-2, -1))
+
+
+def _pair_rational(lam: np.ndarray, R: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``d + sum_i R_i / (s - lam_i)`` as ``num / den``, real coefficients highest first, batched.
+
+    ``den = prod_i (s - lam_i)`` and ``num = d den + sum_i R_i prod_(k != i) (s - lam_k)``,
+    built factor by factor (``N <- N (s - lam_k) + R_k P``, ``P <- P (s - lam_k)``):
+    products only, no division by a factor, so no root's size amplifies the
+    others' rounding.  Evaluating this rational form costs a fraction of the
+    per-pole basis (one pair of the full car at 10,000 frequencies: 0.3 ms
+    against 1.5 ms) and agrees with it to rounding: 4e-13 of the peak there,
+    and within 1.5e-10 of the exact coefficients' value at every frequency,
+    where the per-pole sum is within 1.6e-9.
+    """
+    if lam.ndim == 1:  # one design: the same products on Python complex numbers, without numpy's per-call cost
+        return _pair_rational_one(lam.tolist(), R.tolist(), float(d))
+    n = lam.shape[-1]
+    S = np.zeros(lam.shape[:-1] + (2, n + 1), dtype=complex)                 # [N; P], highest first
+    S[..., 1, n] = 1.0
+    T = np.empty_like(S)
+    for k in range(n):
+        T[..., :n] = S[..., 1:]                                              # times s
+        T[..., n] = 0.0
+        T -= lam[..., k, None, None] * S
+        T[..., 0, :] += R[..., k, None] * S[..., 1, :]
+        S, T = T, S
+    den = S[..., 1, :].real  # conjugate eigenvalues in pairs: the imaginary parts are rounding
+    return S[..., 0, :].real + np.asarray(d)[..., None] * den, den
+
+
+def _pair_rational_one(lam: list, R: list, d: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_pair_rational` of one design (48 us against 76 us in numpy for the full car's 14 poles)."""
+    N, P = [0j], [1 + 0j]                                                      # highest first, growing
+    for lk, rk in zip(lam, R):
+        N2, P2 = [*N, 0j], [*P, 0j]
+        for i, v in enumerate(N):
+            N2[i + 1] -= lk * v
+        for i, v in enumerate(P):
+            P2[i + 1] -= lk * v
+            N2[i + 1] += rk * v  # N2 has one entry more than P: P's terms sit one place lower
+        N, P = N2, P2
+    den = np.array(P).real
+    num = np.zeros(den.size)
+    num[den.size - len(N):] = np.array(N).real
+    return num + d * den, den
