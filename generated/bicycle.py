@@ -2,7 +2,7 @@
 # model-sha256: b34a10d1943ac4f8dd842877731402fff737ddf7582c595982b21f6cce417140
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: f2d542e0d3b6b93c888c0db76c3de65b245f8ab173f44974b4e40a54a991ff9e
+# body-sha256: 68c8cb8cbfa036b32f7f14780b9c7babac825706af79944646ad66befd3b9fd4
 """Generated numeric code for the model 'bicycle': Bicycle (single-track) handling model: sideslip and yaw at constant speed.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1711,12 +1711,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 7] = C_R*_c51
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -1750,30 +1751,32 @@ def state_matrix_kernel(params, equilibrium, out):
         _c36 = -_c34 - _c35
         _c37 = _c0*_c36
         _c38 = -_c30*_c37
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 0, 2] = 1
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
-        out[_i, 2, 0] = 0
         out[_i, 2, 1] = _c24
         out[_i, 2, 2] = _c27
         out[_i, 2, 3] = _c29
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = _c31
         out[_i, 3, 2] = _c33
         out[_i, 3, 3] = _c38
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 3, 0] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -1785,26 +1788,28 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c30 = 1/I_z
         _c39 = -C_F*_c22
         _c40 = -_c17*_c30
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 2, 0] = _c39
         out[_i, 2, 1] = _c22
-        out[_i, 2, 2] = 0
         out[_i, 3, 0] = _c40
-        out[_i, 3, 1] = 0
         out[_i, 3, 2] = _c30
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 3, 1] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -1835,46 +1840,48 @@ def output_matrix_kernel(params, equilibrium, out):
         _c45 = _c0*b
         _c46 = -_c45
         _c47 = -C_R
-        out[_i, 0, 0] = 0
         out[_i, 0, 1] = -1
         out[_i, 0, 2] = _c0
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
-        out[_i, 2, 0] = 0
         out[_i, 2, 1] = _c26
         out[_i, 2, 2] = _c41
         out[_i, 2, 3] = _c43
-        out[_i, 3, 0] = 0
-        out[_i, 3, 1] = 0
-        out[_i, 3, 2] = 0
         out[_i, 3, 3] = _c0
-        out[_i, 4, 0] = 0
         out[_i, 4, 1] = -1
         out[_i, 4, 2] = _c0
         out[_i, 4, 3] = _c44
-        out[_i, 5, 0] = 0
         out[_i, 5, 1] = -1
         out[_i, 5, 2] = _c0
         out[_i, 5, 3] = _c46
-        out[_i, 6, 0] = 0
         out[_i, 6, 1] = _c20
         out[_i, 6, 2] = _c1
         out[_i, 6, 3] = _c5
-        out[_i, 7, 0] = 0
         out[_i, 7, 1] = _c47
         out[_i, 7, 2] = _c2
         out[_i, 7, 3] = _c7
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 1] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 4, 0] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 6, 0] = 0.0
+            out[_i, 7, 0] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -1882,30 +1889,31 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c20 = -C_F
         _c22 = 1/m
         _c39 = -C_F*_c22
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 2, 0] = _c39
         out[_i, 2, 1] = _c22
-        out[_i, 2, 2] = 0
-        out[_i, 3, 0] = 0
-        out[_i, 3, 1] = 0
-        out[_i, 3, 2] = 0
         out[_i, 4, 0] = -1
-        out[_i, 4, 1] = 0
-        out[_i, 4, 2] = 0
-        out[_i, 5, 0] = 0
-        out[_i, 5, 1] = 0
-        out[_i, 5, 2] = 0
         out[_i, 6, 0] = _c20
-        out[_i, 6, 1] = 0
-        out[_i, 6, 2] = 0
-        out[_i, 7, 0] = 0
-        out[_i, 7, 1] = 0
-        out[_i, 7, 2] = 0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 1] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 4, 2] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 1] = 0.0
+            out[_i, 5, 2] = 0.0
+            out[_i, 6, 1] = 0.0
+            out[_i, 6, 2] = 0.0
+            out[_i, 7, 0] = 0.0
+            out[_i, 7, 1] = 0.0
+            out[_i, 7, 2] = 0.0
 
 
 def tf_pair(output, input, *, m=1528.68, I_z=6022.36, a=1.482, b=1.078, C_F=-34377.46770784939, C_R=-34377.46770784939, V=20.0, equilibrium=None):

@@ -2,7 +2,7 @@
 # model-sha256: 0ebc8485ae47802aab995e2b0cd2de3155731688f25f9c43165cf0caf61d96e1
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 45519b984814969821fe3ce67bfcd5d214a55a8c45884124a41ab264bb46f59d
+# body-sha256: 7cc3454ffcc84d4645066469a481ed71ebf414082b3613ef0565a3c90d6eb44b
 """Generated numeric code for the model 'four_wheel': Four-wheel handling model: sideslip, yaw and roll on Fiala tyres with load transfer.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -4084,12 +4084,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 11] = _c156
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -4143,50 +4144,52 @@ def state_matrix_kernel(params, equilibrium, out):
         _c46 = -1/20000*_c43*(_c44 - _c45)
         _c47 = _c15*_c43
         _c48 = -_c43*c_phi
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
         out[_i, 0, 3] = 1
-        out[_i, 0, 4] = 0
-        out[_i, 0, 5] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
         out[_i, 1, 4] = 1
-        out[_i, 1, 5] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
-        out[_i, 2, 4] = 0
         out[_i, 2, 5] = 1
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = _c30
         out[_i, 3, 2] = _c31
         out[_i, 3, 3] = _c33
         out[_i, 3, 4] = _c35
-        out[_i, 3, 5] = 0
-        out[_i, 4, 0] = 0
         out[_i, 4, 1] = _c37
         out[_i, 4, 2] = _c38
         out[_i, 4, 3] = _c39
         out[_i, 4, 4] = _c42
-        out[_i, 4, 5] = 0
-        out[_i, 5, 0] = 0
-        out[_i, 5, 1] = 0
         out[_i, 5, 2] = _c46
-        out[_i, 5, 3] = 0
         out[_i, 5, 4] = _c47
         out[_i, 5, 5] = _c48
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 4] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 1, 5] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 2, 4] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 5] = 0.0
+            out[_i, 4, 0] = 0.0
+            out[_i, 4, 5] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 1] = 0.0
+            out[_i, 5, 3] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -4199,32 +4202,34 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c36 = 1/I_z
         _c49 = _c1*_c28
         _c50 = _c23*_c36
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 2, 2] = 0
         out[_i, 3, 0] = _c49
         out[_i, 3, 1] = _c28
-        out[_i, 3, 2] = 0
         out[_i, 4, 0] = _c50
-        out[_i, 4, 1] = 0
         out[_i, 4, 2] = _c36
-        out[_i, 5, 0] = 0
-        out[_i, 5, 1] = 0
-        out[_i, 5, 2] = 0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 1] = 0.0
+            out[_i, 5, 2] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -4294,86 +4299,88 @@ def output_matrix_kernel(params, equilibrium, out):
         _c81 = _c76*_c80
         _c82 = -_c81
         _c83 = -_c72*_c73
-        out[_i, 0, 0] = 0
         out[_i, 0, 1] = -1
-        out[_i, 0, 2] = 0
         out[_i, 0, 3] = _c0
-        out[_i, 0, 4] = 0
-        out[_i, 0, 5] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
         out[_i, 1, 4] = 1
-        out[_i, 1, 5] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
         out[_i, 2, 2] = 1
-        out[_i, 2, 3] = 0
-        out[_i, 2, 4] = 0
-        out[_i, 2, 5] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = _c32
         out[_i, 3, 2] = _c51
         out[_i, 3, 3] = _c52
         out[_i, 3, 4] = _c53
-        out[_i, 3, 5] = 0
-        out[_i, 4, 0] = 0
         out[_i, 4, 1] = -1
         out[_i, 4, 2] = _c54
         out[_i, 4, 3] = _c0
         out[_i, 4, 4] = _c6
-        out[_i, 4, 5] = 0
-        out[_i, 5, 0] = 0
         out[_i, 5, 1] = -1
         out[_i, 5, 2] = _c55
         out[_i, 5, 3] = _c0
         out[_i, 5, 4] = _c56
-        out[_i, 5, 5] = 0
-        out[_i, 6, 0] = 0
         out[_i, 6, 1] = _c1
         out[_i, 6, 2] = _c19
         out[_i, 6, 3] = _c57
         out[_i, 6, 4] = _c58
-        out[_i, 6, 5] = 0
-        out[_i, 7, 0] = 0
         out[_i, 7, 1] = _c3
         out[_i, 7, 2] = _c20
         out[_i, 7, 3] = _c59
         out[_i, 7, 4] = _c9
-        out[_i, 7, 5] = 0
-        out[_i, 8, 0] = 0
-        out[_i, 8, 1] = 0
         out[_i, 8, 2] = _c63
-        out[_i, 8, 3] = 0
         out[_i, 8, 4] = _c71
-        out[_i, 8, 5] = 0
-        out[_i, 9, 0] = 0
-        out[_i, 9, 1] = 0
         out[_i, 9, 2] = _c62
-        out[_i, 9, 3] = 0
         out[_i, 9, 4] = _c70
-        out[_i, 9, 5] = 0
-        out[_i, 10, 0] = 0
-        out[_i, 10, 1] = 0
         out[_i, 10, 2] = _c74
-        out[_i, 10, 3] = 0
         out[_i, 10, 4] = _c82
-        out[_i, 10, 5] = 0
-        out[_i, 11, 0] = 0
-        out[_i, 11, 1] = 0
         out[_i, 11, 2] = _c83
-        out[_i, 11, 3] = 0
         out[_i, 11, 4] = _c81
-        out[_i, 11, 5] = 0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 4] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 1, 5] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 2, 4] = 0.0
+            out[_i, 2, 5] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 5] = 0.0
+            out[_i, 4, 0] = 0.0
+            out[_i, 4, 5] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 5] = 0.0
+            out[_i, 6, 0] = 0.0
+            out[_i, 6, 5] = 0.0
+            out[_i, 7, 0] = 0.0
+            out[_i, 7, 5] = 0.0
+            out[_i, 8, 0] = 0.0
+            out[_i, 8, 1] = 0.0
+            out[_i, 8, 3] = 0.0
+            out[_i, 8, 5] = 0.0
+            out[_i, 9, 0] = 0.0
+            out[_i, 9, 1] = 0.0
+            out[_i, 9, 3] = 0.0
+            out[_i, 9, 5] = 0.0
+            out[_i, 10, 0] = 0.0
+            out[_i, 10, 1] = 0.0
+            out[_i, 10, 3] = 0.0
+            out[_i, 10, 5] = 0.0
+            out[_i, 11, 0] = 0.0
+            out[_i, 11, 1] = 0.0
+            out[_i, 11, 3] = 0.0
+            out[_i, 11, 5] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -4381,42 +4388,43 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c1 = 2*CALPHA_f
         _c28 = 1/m
         _c49 = _c1*_c28
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 2, 2] = 0
         out[_i, 3, 0] = _c49
         out[_i, 3, 1] = _c28
-        out[_i, 3, 2] = 0
         out[_i, 4, 0] = -1
-        out[_i, 4, 1] = 0
-        out[_i, 4, 2] = 0
-        out[_i, 5, 0] = 0
-        out[_i, 5, 1] = 0
-        out[_i, 5, 2] = 0
         out[_i, 6, 0] = _c1
-        out[_i, 6, 1] = 0
-        out[_i, 6, 2] = 0
-        out[_i, 7, 0] = 0
-        out[_i, 7, 1] = 0
-        out[_i, 7, 2] = 0
-        out[_i, 8, 0] = 0
-        out[_i, 8, 1] = 0
-        out[_i, 8, 2] = 0
-        out[_i, 9, 0] = 0
-        out[_i, 9, 1] = 0
-        out[_i, 9, 2] = 0
-        out[_i, 10, 0] = 0
-        out[_i, 10, 1] = 0
-        out[_i, 10, 2] = 0
-        out[_i, 11, 0] = 0
-        out[_i, 11, 1] = 0
-        out[_i, 11, 2] = 0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 4, 2] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 1] = 0.0
+            out[_i, 5, 2] = 0.0
+            out[_i, 6, 1] = 0.0
+            out[_i, 6, 2] = 0.0
+            out[_i, 7, 0] = 0.0
+            out[_i, 7, 1] = 0.0
+            out[_i, 7, 2] = 0.0
+            out[_i, 8, 0] = 0.0
+            out[_i, 8, 1] = 0.0
+            out[_i, 8, 2] = 0.0
+            out[_i, 9, 0] = 0.0
+            out[_i, 9, 1] = 0.0
+            out[_i, 9, 2] = 0.0
+            out[_i, 10, 0] = 0.0
+            out[_i, 10, 1] = 0.0
+            out[_i, 10, 2] = 0.0
+            out[_i, 11, 0] = 0.0
+            out[_i, 11, 1] = 0.0
+            out[_i, 11, 2] = 0.0
 
 
 def tf_pair(output, input, *, m=1528.68, I_z=6022.36, I_x=600.0, a=1.482, b=1.078, track_f=1.52, track_r=1.52, h_rf=0.05, h_rr=0.1, h_roll=0.4711, K_phi=90000.0, roll_share_f=0.6, c_phi=6000.0, eps_f=0.0, eps_r=0.0, a_x=0.0, q_aero=0.0, CALPHA_f=45836.62361046586, CALPHA_r=45836.62361046586, UMAX_f=1.0, UMIN_f=0.9, UMAX_r=1.0, UMIN_r=0.9, V=20.0, equilibrium=None):

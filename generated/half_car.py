@@ -2,7 +2,7 @@
 # model-sha256: 8e5f7319251c26572645977b67161f38e63f946fb953e52056c1e90292cd895f
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 8d26098ae1394b85aa69d26bb37d941aa49112d795af23d8288c94f6ee3e0c54
+# body-sha256: 0c0bf59fbb2eeafa2ae3584160894429bc39f24cb6142ff1bcebeefddeffb77a
 """Generated numeric code for the model 'half_car': Half car in heave and pitch on front and rear road inputs.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1792,12 +1792,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 5] = -_c54
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -1836,13 +1837,7 @@ def state_matrix_kernel(params, equilibrium, out):
         _c25 = -_c17*_c23
         _c26 = -_c23*_c4
         _c27 = -_c23*_c9
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 0, 2] = 1
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
         out[_i, 2, 0] = _c19
         out[_i, 2, 1] = _c20
@@ -1852,14 +1847,22 @@ def state_matrix_kernel(params, equilibrium, out):
         out[_i, 3, 1] = _c25
         out[_i, 3, 2] = _c26
         out[_i, 3, 3] = _c27
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -1911,63 +1914,67 @@ def state_input_matrix_kernel(params, equilibrium, out):
         out[_i, 3, 1] = _c49
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         a = params[6, _i]
         b = params[7, _i]
         _c50 = -b
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = a
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
         out[_i, 3, 0] = 1
         out[_i, 3, 1] = _c50
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
         out[_i, 4, 0] = 1
         out[_i, 4, 1] = a
-        out[_i, 4, 2] = 0
-        out[_i, 4, 3] = 0
         out[_i, 5, 0] = 1
         out[_i, 5, 1] = _c50
-        out[_i, 5, 2] = 0
-        out[_i, 5, 3] = 0
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
+            out[_i, 4, 2] = 0.0
+            out[_i, 4, 3] = 0.0
+            out[_i, 5, 2] = 0.0
+            out[_i, 5, 3] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
         out[_i, 2, 0] = -1
-        out[_i, 2, 1] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = -1
-        out[_i, 4, 0] = 0
-        out[_i, 4, 1] = 0
-        out[_i, 5, 0] = 0
-        out[_i, 5, 1] = 0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 4, 0] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 1] = 0.0
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, equilibrium=None):

@@ -2,7 +2,7 @@
 # model-sha256: f10db07c3327620c6b1a2d4ed24e821ec2226a52e61a955fcc5fb0a676b3502d
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: c4213b4081b1d5e62b731a9363908a58755482bd0e785b1644635fca70172162
+# body-sha256: b433455792720a29db51047fd6ce1f9dcd5ba71645afddbd09f3be76521301a7
 """Generated numeric code for the model 'half_car_4dof': Half car in heave and pitch with unsprung masses and tyres at front and rear axles.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -3167,12 +3167,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 7] = _c88
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -3242,37 +3243,9 @@ def state_matrix_kernel(params, equilibrium, out):
         _c56 = _c52*c_r
         _c57 = -_c2*_c52
         _c58 = -_c13*_c52
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
         out[_i, 0, 4] = 1
-        out[_i, 0, 5] = 0
-        out[_i, 0, 6] = 0
-        out[_i, 0, 7] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
-        out[_i, 1, 4] = 0
         out[_i, 1, 5] = 1
-        out[_i, 1, 6] = 0
-        out[_i, 1, 7] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
-        out[_i, 2, 4] = 0
-        out[_i, 2, 5] = 0
         out[_i, 2, 6] = 1
-        out[_i, 2, 7] = 0
-        out[_i, 3, 0] = 0
-        out[_i, 3, 1] = 0
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
-        out[_i, 3, 4] = 0
-        out[_i, 3, 5] = 0
-        out[_i, 3, 6] = 0
         out[_i, 3, 7] = 1
         out[_i, 4, 0] = _c27
         out[_i, 4, 1] = _c28
@@ -3293,27 +3266,57 @@ def state_matrix_kernel(params, equilibrium, out):
         out[_i, 6, 0] = _c46
         out[_i, 6, 1] = _c47
         out[_i, 6, 2] = _c48
-        out[_i, 6, 3] = 0
         out[_i, 6, 4] = _c49
         out[_i, 6, 5] = _c50
         out[_i, 6, 6] = _c51
-        out[_i, 6, 7] = 0
         out[_i, 7, 0] = _c53
         out[_i, 7, 1] = _c54
-        out[_i, 7, 2] = 0
         out[_i, 7, 3] = _c55
         out[_i, 7, 4] = _c56
         out[_i, 7, 5] = _c57
-        out[_i, 7, 6] = 0
         out[_i, 7, 7] = _c58
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 0, 6] = 0.0
+            out[_i, 0, 7] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 1, 4] = 0.0
+            out[_i, 1, 6] = 0.0
+            out[_i, 1, 7] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 2, 4] = 0.0
+            out[_i, 2, 5] = 0.0
+            out[_i, 2, 7] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 1] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
+            out[_i, 3, 4] = 0.0
+            out[_i, 3, 5] = 0.0
+            out[_i, 3, 6] = 0.0
+            out[_i, 6, 3] = 0.0
+            out[_i, 6, 7] = 0.0
+            out[_i, 7, 2] = 0.0
+            out[_i, 7, 6] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -3348,30 +3351,32 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c66 = (-_c65 - c_tf**2 + k_tf*m_uf)/m_uf**2
         _c67 = c_r*c_tr
         _c68 = (-_c67 - c_tr**2 + k_tr*m_ur)/m_ur**2
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
         out[_i, 2, 0] = _c59
-        out[_i, 2, 1] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = _c60
         out[_i, 4, 0] = _c61
         out[_i, 4, 1] = _c62
         out[_i, 5, 0] = _c63
         out[_i, 5, 1] = _c64
         out[_i, 6, 0] = _c66
-        out[_i, 6, 1] = 0
-        out[_i, 7, 0] = 0
         out[_i, 7, 1] = _c68
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 6, 1] = 0.0
+            out[_i, 7, 0] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -3421,53 +3426,15 @@ def output_matrix_kernel(params, equilibrium, out):
         _c78 = _c35*_c74
         _c79 = -_c10*_c35
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 0, 4] = 0
-        out[_i, 0, 5] = 0
-        out[_i, 0, 6] = 0
-        out[_i, 0, 7] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
-        out[_i, 1, 4] = 0
-        out[_i, 1, 5] = 0
-        out[_i, 1, 6] = 0
-        out[_i, 1, 7] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = a
         out[_i, 2, 2] = -1
-        out[_i, 2, 3] = 0
-        out[_i, 2, 4] = 0
-        out[_i, 2, 5] = 0
-        out[_i, 2, 6] = 0
-        out[_i, 2, 7] = 0
         out[_i, 3, 0] = 1
         out[_i, 3, 1] = _c69
-        out[_i, 3, 2] = 0
         out[_i, 3, 3] = -1
-        out[_i, 3, 4] = 0
-        out[_i, 3, 5] = 0
-        out[_i, 3, 6] = 0
-        out[_i, 3, 7] = 0
-        out[_i, 4, 0] = 0
-        out[_i, 4, 1] = 0
         out[_i, 4, 2] = 1
-        out[_i, 4, 3] = 0
-        out[_i, 4, 4] = 0
-        out[_i, 4, 5] = 0
-        out[_i, 4, 6] = 0
-        out[_i, 4, 7] = 0
-        out[_i, 5, 0] = 0
-        out[_i, 5, 1] = 0
-        out[_i, 5, 2] = 0
         out[_i, 5, 3] = 1
-        out[_i, 5, 4] = 0
-        out[_i, 5, 5] = 0
-        out[_i, 5, 6] = 0
-        out[_i, 5, 7] = 0
         out[_i, 6, 0] = _c70
         out[_i, 6, 1] = _c72
         out[_i, 6, 2] = _c29
@@ -3484,14 +3451,54 @@ def output_matrix_kernel(params, equilibrium, out):
         out[_i, 7, 5] = _c79
         out[_i, 7, 6] = _c42
         out[_i, 7, 7] = _c44
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 0, 4] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 0, 6] = 0.0
+            out[_i, 0, 7] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 1, 4] = 0.0
+            out[_i, 1, 5] = 0.0
+            out[_i, 1, 6] = 0.0
+            out[_i, 1, 7] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 2, 4] = 0.0
+            out[_i, 2, 5] = 0.0
+            out[_i, 2, 6] = 0.0
+            out[_i, 2, 7] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 4] = 0.0
+            out[_i, 3, 5] = 0.0
+            out[_i, 3, 6] = 0.0
+            out[_i, 3, 7] = 0.0
+            out[_i, 4, 0] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 4, 3] = 0.0
+            out[_i, 4, 4] = 0.0
+            out[_i, 4, 5] = 0.0
+            out[_i, 4, 6] = 0.0
+            out[_i, 4, 7] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 1] = 0.0
+            out[_i, 5, 2] = 0.0
+            out[_i, 5, 4] = 0.0
+            out[_i, 5, 5] = 0.0
+            out[_i, 5, 6] = 0.0
+            out[_i, 5, 7] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -3520,22 +3527,23 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c62 = _c34*_c60
         _c63 = _c42*_c59
         _c64 = -_c43*_c60
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 3, 0] = 0
-        out[_i, 3, 1] = 0
         out[_i, 4, 0] = -1
-        out[_i, 4, 1] = 0
-        out[_i, 5, 0] = 0
         out[_i, 5, 1] = -1
         out[_i, 6, 0] = _c61
         out[_i, 6, 1] = _c62
         out[_i, 7, 0] = _c63
         out[_i, 7, 1] = _c64
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 1] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 5, 0] = 0.0
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=30000.0, k_r=30000.0, c_f=3000.0, c_r=3000.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):

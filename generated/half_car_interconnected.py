@@ -2,7 +2,7 @@
 # model-sha256: 6f57590520267952a6e59a99ce6ac9fd9da6f29d916b442f3d951915ad4b59f1
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: b128b7e416059c3e3f0e3a0a607bc5b64543a0ec7c2b8d4cb631c27eabf0db1c
+# body-sha256: 5df542079eb9a6367477314d83096ec137c9bc4322060e4eb4e1e5de1bba7066
 """Generated numeric code for the model 'half_car_interconnected': Half car with unsprung masses and a front-rear (Hydrolastic) interconnection.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -4815,12 +4815,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 7] = _c201
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -4946,37 +4947,9 @@ def state_matrix_kernel(params, equilibrium, out):
         _c144 = 2*c_r
         _c145 = 2*c_tr
         _c146 = -_c136*(_c130 + _c144 + _c145)
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
         out[_i, 0, 4] = 1
-        out[_i, 0, 5] = 0
-        out[_i, 0, 6] = 0
-        out[_i, 0, 7] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
-        out[_i, 1, 4] = 0
         out[_i, 1, 5] = 1
-        out[_i, 1, 6] = 0
-        out[_i, 1, 7] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
-        out[_i, 2, 4] = 0
-        out[_i, 2, 5] = 0
         out[_i, 2, 6] = 1
-        out[_i, 2, 7] = 0
-        out[_i, 3, 0] = 0
-        out[_i, 3, 1] = 0
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
-        out[_i, 3, 4] = 0
-        out[_i, 3, 5] = 0
-        out[_i, 3, 6] = 0
         out[_i, 3, 7] = 1
         out[_i, 4, 0] = _c77
         out[_i, 4, 1] = _c78
@@ -5010,14 +4983,44 @@ def state_matrix_kernel(params, equilibrium, out):
         out[_i, 7, 5] = _c142
         out[_i, 7, 6] = _c143
         out[_i, 7, 7] = _c146
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 0, 6] = 0.0
+            out[_i, 0, 7] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 1, 4] = 0.0
+            out[_i, 1, 6] = 0.0
+            out[_i, 1, 7] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 2, 4] = 0.0
+            out[_i, 2, 5] = 0.0
+            out[_i, 2, 7] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 1] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
+            out[_i, 3, 4] = 0.0
+            out[_i, 3, 5] = 0.0
+            out[_i, 3, 6] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -5076,13 +5079,7 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c170 = _c169*(-_c152 + _c168)
         _c171 = _c169*(-_c150 + _c166)
         _c172 = (1/2)*(-_c144*c_tr - _c152 - _c168 - 2*c_tr**2 + 2*k_tr*m_ur)/m_ur**2
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
         out[_i, 2, 0] = _c147
-        out[_i, 2, 1] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = _c148
         out[_i, 4, 0] = _c151
         out[_i, 4, 1] = _c154
@@ -5092,14 +5089,22 @@ def state_input_matrix_kernel(params, equilibrium, out):
         out[_i, 6, 1] = _c170
         out[_i, 7, 0] = _c171
         out[_i, 7, 1] = _c172
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 0] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -5187,53 +5192,15 @@ def output_matrix_kernel(params, equilibrium, out):
         _c190 = _c112*_c93
         _c191 = -_c115*_c93
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 0, 4] = 0
-        out[_i, 0, 5] = 0
-        out[_i, 0, 6] = 0
-        out[_i, 0, 7] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
-        out[_i, 1, 4] = 0
-        out[_i, 1, 5] = 0
-        out[_i, 1, 6] = 0
-        out[_i, 1, 7] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = a
         out[_i, 2, 2] = -1
-        out[_i, 2, 3] = 0
-        out[_i, 2, 4] = 0
-        out[_i, 2, 5] = 0
-        out[_i, 2, 6] = 0
-        out[_i, 2, 7] = 0
         out[_i, 3, 0] = 1
         out[_i, 3, 1] = _c173
-        out[_i, 3, 2] = 0
         out[_i, 3, 3] = -1
-        out[_i, 3, 4] = 0
-        out[_i, 3, 5] = 0
-        out[_i, 3, 6] = 0
-        out[_i, 3, 7] = 0
-        out[_i, 4, 0] = 0
-        out[_i, 4, 1] = 0
         out[_i, 4, 2] = 1
-        out[_i, 4, 3] = 0
-        out[_i, 4, 4] = 0
-        out[_i, 4, 5] = 0
-        out[_i, 4, 6] = 0
-        out[_i, 4, 7] = 0
-        out[_i, 5, 0] = 0
-        out[_i, 5, 1] = 0
-        out[_i, 5, 2] = 0
         out[_i, 5, 3] = 1
-        out[_i, 5, 4] = 0
-        out[_i, 5, 5] = 0
-        out[_i, 5, 6] = 0
-        out[_i, 5, 7] = 0
         out[_i, 6, 0] = _c174
         out[_i, 6, 1] = _c176
         out[_i, 6, 2] = _c177
@@ -5250,14 +5217,54 @@ def output_matrix_kernel(params, equilibrium, out):
         out[_i, 7, 5] = _c189
         out[_i, 7, 6] = _c190
         out[_i, 7, 7] = _c191
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 0, 4] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 0, 6] = 0.0
+            out[_i, 0, 7] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 1, 4] = 0.0
+            out[_i, 1, 5] = 0.0
+            out[_i, 1, 6] = 0.0
+            out[_i, 1, 7] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 2, 4] = 0.0
+            out[_i, 2, 5] = 0.0
+            out[_i, 2, 6] = 0.0
+            out[_i, 2, 7] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 4] = 0.0
+            out[_i, 3, 5] = 0.0
+            out[_i, 3, 6] = 0.0
+            out[_i, 3, 7] = 0.0
+            out[_i, 4, 0] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 4, 3] = 0.0
+            out[_i, 4, 4] = 0.0
+            out[_i, 4, 5] = 0.0
+            out[_i, 4, 6] = 0.0
+            out[_i, 4, 7] = 0.0
+            out[_i, 5, 0] = 0.0
+            out[_i, 5, 1] = 0.0
+            out[_i, 5, 2] = 0.0
+            out[_i, 5, 4] = 0.0
+            out[_i, 5, 5] = 0.0
+            out[_i, 5, 6] = 0.0
+            out[_i, 5, 7] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -5302,22 +5309,23 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c163 = _c5*c_tr
         _c164 = _c145*_c3
         _c165 = _c134*_c93*(-_c161 - _c162 - _c163 - _c164 + a*c_ic_sum*c_tr)
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 3, 0] = 0
-        out[_i, 3, 1] = 0
         out[_i, 4, 0] = -1
-        out[_i, 4, 1] = 0
-        out[_i, 5, 0] = 0
         out[_i, 5, 1] = -1
         out[_i, 6, 0] = _c151
         out[_i, 6, 1] = _c154
         out[_i, 7, 0] = _c160
         out[_i, 7, 1] = _c165
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 1] = 0.0
+            out[_i, 4, 1] = 0.0
+            out[_i, 5, 0] = 0.0
 
 
 def tf_pair(output, input, *, m=2000.0, J_y=2500.0, k_f=20000.0, k_r=20000.0, c_f=3000.0, c_r=3000.0, k_ic_sum=10000.0, k_ic_diff=0.0, c_ic_sum=0.0, c_ic_diff=0.0, a=1.5, b=1.0, m_uf=80.0, m_ur=80.0, k_tf=380000.0, k_tr=380000.0, c_tf=0.0, c_tr=0.0, equilibrium=None):

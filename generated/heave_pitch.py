@@ -2,7 +2,7 @@
 # model-sha256: 50f9e6979a381962e0ca7840b1ab40a450a9d34c0f97d9d104986ecb8f0f24cd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 63bdc0dfc2690ea1b34033f8c90e7400f0f1d3bf9ebcef86eb52c3520e0f119b
+# body-sha256: 4324a5bf7f616db4789c6bd831ebed6dfa8266e79fff8da7f3dd0580e02c75c3
 """Generated numeric code for the model 'heave_pitch': Heave and pitch of the bicycle model, with a front-rear interconnection.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -2106,12 +2106,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 3] = -b*theta - y_r + z
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -2159,13 +2160,7 @@ def state_matrix_kernel(params, equilibrium, out):
         _c48 = -1/2*_c46*(-_c10*a*b + 2*_c18 + 2*_c19 + 2*_c20 + _c22 + _c24 + _c26 + _c28)
         _c49 = -_c4*_c46
         _c50 = -_c46*_c9
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 0, 2] = 1
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
         out[_i, 2, 0] = _c42
         out[_i, 2, 1] = _c43
@@ -2175,14 +2170,22 @@ def state_matrix_kernel(params, equilibrium, out):
         out[_i, 3, 1] = _c48
         out[_i, 3, 2] = _c49
         out[_i, 3, 3] = _c50
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -2241,51 +2244,55 @@ def state_input_matrix_kernel(params, equilibrium, out):
         out[_i, 3, 1] = _c73
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         a = params[2, _i]
         b = params[3, _i]
         _c74 = -b
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = a
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
         out[_i, 3, 0] = 1
         out[_i, 3, 1] = _c74
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
         out[_i, 2, 0] = -1
-        out[_i, 2, 1] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = -1
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 0] = 0.0
 
 
 def tf_pair(output, input, *, m=2000.0, I_y=2500.0, a=1.25, b=1.25, k_f=30000.0, k_r=30000.0, c_f=2000.0, c_r=2000.0, k_ic_sum=0.0, k_ic_diff=0.0, equilibrium=None):

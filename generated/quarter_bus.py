@@ -2,7 +2,7 @@
 # model-sha256: 6f60a0d3c9197dbf846c6a9af7c05f4a5feda71ea692bd6d25308c528d89f529
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: e8cefc858752dc27058f04635f164c48595a6e9474f05ea4dfa2b54ec58c0f58
+# body-sha256: d81b4e778ed85edee69c087529135e8afd628c26033c33385831ef527824df51
 """Generated numeric code for the model 'quarter_bus': Quarter bus with an active suspension force between body and axle.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1408,12 +1408,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 4] = _c20
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         M1 = params[0, _i]
@@ -1434,13 +1435,7 @@ def state_matrix_kernel(params, equilibrium, out):
         _c11 = -_c3*_c9
         _c12 = B1*_c9
         _c13 = -_c1*_c9
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 0, 2] = 1
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
         out[_i, 2, 0] = _c6
         out[_i, 2, 1] = _c5
@@ -1450,14 +1445,22 @@ def state_matrix_kernel(params, equilibrium, out):
         out[_i, 3, 1] = _c11
         out[_i, 3, 2] = _c12
         out[_i, 3, 3] = _c13
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         M1 = params[0, _i]
@@ -1473,22 +1476,24 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c16 = -_c9
         _c17 = B1*B2
         _c18 = (-B2**2 + K2*M2 - _c17)/M2**2
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = _c14
         out[_i, 2, 0] = _c4
         out[_i, 2, 1] = _c15
         out[_i, 3, 0] = _c16
         out[_i, 3, 1] = _c18
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         M1 = params[0, _i]
@@ -1500,33 +1505,35 @@ def output_matrix_kernel(params, equilibrium, out):
         _c7 = B1*_c4
         _c8 = -_c7
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = -1
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = 1
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
         out[_i, 4, 0] = _c6
         out[_i, 4, 1] = _c5
         out[_i, 4, 2] = _c8
         out[_i, 4, 3] = _c7
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         M1 = params[0, _i]
@@ -1538,16 +1545,17 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c9 = 1/M2
         _c14 = B2*_c9
         _c15 = _c14*_c7
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = -1
         out[_i, 4, 0] = _c4
         out[_i, 4, 1] = _c15
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 0] = 0.0
 
 
 def tf_pair(output, input, *, M1=2500.0, M2=320.0, K1=80000.0, K2=500000.0, B1=350.0, B2=15020.0, equilibrium=None):

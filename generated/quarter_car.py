@@ -2,7 +2,7 @@
 # model-sha256: 81744f72649845cfc99f5afc4596d136109f3aa70c5b58349be77a2a020fa578
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: f95cba095d650e5fa56009f364600c136ca6dfb117f857f1ab9ee7cc90b21639
+# body-sha256: 129af51868e271174c237711ecb7b209a690b9d7b93b5b532584a4e7497a7c7a
 """Generated numeric code for the model 'quarter_car': Quarter car (dual spring-mass-damper) on a road input.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1378,12 +1378,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 4] = _c19
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1404,13 +1405,7 @@ def state_matrix_kernel(params, equilibrium, out):
         _c11 = -_c3*_c9
         _c12 = _c9*c_s
         _c13 = -_c1*_c9
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 0, 2] = 1
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
         out[_i, 2, 0] = _c6
         out[_i, 2, 1] = _c5
@@ -1420,14 +1415,22 @@ def state_matrix_kernel(params, equilibrium, out):
         out[_i, 3, 1] = _c11
         out[_i, 3, 2] = _c12
         out[_i, 3, 3] = _c13
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1442,18 +1445,20 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c15 = _c14*_c7
         _c16 = c_s*c_t
         _c17 = (-_c16 - c_t**2 + k_t*m_u)/m_u**2
-        out[_i, 0, 0] = 0
         out[_i, 1, 0] = _c14
         out[_i, 2, 0] = _c15
         out[_i, 3, 0] = _c17
+        if fill:
+            out[_i, 0, 0] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1465,33 +1470,35 @@ def output_matrix_kernel(params, equilibrium, out):
         _c7 = _c4*c_s
         _c8 = -_c7
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = -1
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = 1
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
         out[_i, 4, 0] = _c6
         out[_i, 4, 1] = _c5
         out[_i, 4, 2] = _c8
         out[_i, 4, 3] = _c7
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1503,11 +1510,12 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c9 = 1/m_u
         _c14 = _c9*c_t
         _c15 = _c14*_c7
-        out[_i, 0, 0] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 2, 0] = 0
         out[_i, 3, 0] = -1
         out[_i, 4, 0] = _c15
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 2, 0] = 0.0
 
 
 def tf_pair(output, input, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):

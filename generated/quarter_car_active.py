@@ -2,7 +2,7 @@
 # model-sha256: 3dcbb12c81771f097786e8b84d858022245d4dedc3a2ee2347a6133bfa3da856
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 9fe2b3f67aeebfcf3833651d9907cf31b74fcba565be3ce476897bd006b6d30b
+# body-sha256: 95d478470bec729cf6e24a132206009b5ee50ef6ccfed3530953d465b1256903
 """Generated numeric code for the model 'quarter_car_active': Quarter car with an active suspension force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -1408,12 +1408,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 4] = _c20
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1434,13 +1435,7 @@ def state_matrix_kernel(params, equilibrium, out):
         _c11 = -_c3*_c9
         _c12 = _c9*c_s
         _c13 = -_c1*_c9
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 0, 2] = 1
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
         out[_i, 2, 0] = _c6
         out[_i, 2, 1] = _c5
@@ -1450,14 +1445,22 @@ def state_matrix_kernel(params, equilibrium, out):
         out[_i, 3, 1] = _c11
         out[_i, 3, 2] = _c12
         out[_i, 3, 3] = _c13
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1473,22 +1476,24 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c16 = c_s*c_t
         _c17 = (-_c16 - c_t**2 + k_t*m_u)/m_u**2
         _c18 = -_c9
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 1, 0] = _c14
-        out[_i, 1, 1] = 0
         out[_i, 2, 0] = _c15
         out[_i, 2, 1] = _c4
         out[_i, 3, 0] = _c17
         out[_i, 3, 1] = _c18
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 1] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1500,33 +1505,35 @@ def output_matrix_kernel(params, equilibrium, out):
         _c7 = _c4*c_s
         _c8 = -_c7
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = -1
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = 1
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
         out[_i, 4, 0] = _c6
         out[_i, 4, 1] = _c5
         out[_i, 4, 2] = _c8
         out[_i, 4, 3] = _c7
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -1538,16 +1545,17 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c9 = 1/m_u
         _c14 = _c9*c_t
         _c15 = _c14*_c7
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 2, 0] = 0
-        out[_i, 2, 1] = 0
         out[_i, 3, 0] = -1
-        out[_i, 3, 1] = 0
         out[_i, 4, 0] = _c15
         out[_i, 4, 1] = _c4
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 2, 1] = 0.0
+            out[_i, 3, 1] = 0.0
 
 
 def tf_pair(output, input, *, m_s=227.0, m_u=22.7, k_s=81000.0, c_s=7710.0, k_t=350000.0, c_t=0.0, equilibrium=None):

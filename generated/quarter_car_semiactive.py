@@ -2,7 +2,7 @@
 # model-sha256: 325cd7ecbe85951ba16a8b186febf3e1703f2e749127c13b2ecb935430ad77df
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 6bd62b7ca6fb58ddc6214211ea04b67519b061a9705899356d9a9e6bff0a2a7d
+# body-sha256: f90451e4a5c2b76b1d8d4d6bcc8fbce66ec469154622133f821fd5befd4e920a
 """Generated numeric code for the model 'quarter_car_semiactive': Quarter car with an MR damper under on/off skyhook control.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -2897,12 +2897,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 7] = V_max*((1) if (_c150*z_s__dot > 0) else (0))
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -2957,63 +2958,65 @@ def state_matrix_kernel(params, equilibrium, out):
         _c53 = -_c22
         _c54 = _c1*mr_A*mr_c1a
         _c55 = -_c54
-        out[_i, 0, 0] = 0
-        out[_i, 0, 1] = 0
         out[_i, 0, 2] = 1
-        out[_i, 0, 3] = 0
-        out[_i, 0, 4] = 0
-        out[_i, 0, 5] = 0
-        out[_i, 0, 6] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 1, 1] = 0
-        out[_i, 1, 2] = 0
         out[_i, 1, 3] = 1
-        out[_i, 1, 4] = 0
-        out[_i, 1, 5] = 0
-        out[_i, 1, 6] = 0
         out[_i, 2, 0] = _c34
         out[_i, 2, 1] = _c37
         out[_i, 2, 2] = _c39
         out[_i, 2, 3] = _c38
         out[_i, 2, 4] = _c40
         out[_i, 2, 5] = _c42
-        out[_i, 2, 6] = 0
         out[_i, 3, 0] = _c44
         out[_i, 3, 1] = _c45
         out[_i, 3, 2] = _c46
         out[_i, 3, 3] = _c49
         out[_i, 3, 4] = _c50
         out[_i, 3, 5] = _c51
-        out[_i, 3, 6] = 0
         out[_i, 4, 0] = _c17
         out[_i, 4, 1] = _c52
         out[_i, 4, 2] = _c22
         out[_i, 4, 3] = _c53
         out[_i, 4, 4] = _c52
         out[_i, 4, 5] = _c13
-        out[_i, 4, 6] = 0
         out[_i, 5, 0] = _c19
         out[_i, 5, 1] = _c18
         out[_i, 5, 2] = _c54
         out[_i, 5, 3] = _c55
         out[_i, 5, 4] = _c18
         out[_i, 5, 5] = _c26
-        out[_i, 5, 6] = 0
-        out[_i, 6, 0] = 0
-        out[_i, 6, 1] = 0
-        out[_i, 6, 2] = 0
-        out[_i, 6, 3] = 0
-        out[_i, 6, 4] = 0
-        out[_i, 6, 5] = 0
         out[_i, 6, 6] = _c27
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 0, 4] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 0, 6] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 1] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 4] = 0.0
+            out[_i, 1, 5] = 0.0
+            out[_i, 1, 6] = 0.0
+            out[_i, 2, 6] = 0.0
+            out[_i, 3, 6] = 0.0
+            out[_i, 4, 6] = 0.0
+            out[_i, 5, 6] = 0.0
+            out[_i, 6, 0] = 0.0
+            out[_i, 6, 1] = 0.0
+            out[_i, 6, 2] = 0.0
+            out[_i, 6, 3] = 0.0
+            out[_i, 6, 4] = 0.0
+            out[_i, 6, 5] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -3037,21 +3040,23 @@ def state_input_matrix_kernel(params, equilibrium, out):
         _c62 = (-_c58 - _c61*mr_c0a - _c61*mr_c1a + k_t*m_u*mr_c0a + k_t*m_u*mr_c1a)/(_c60*mr_c0a + _c60*mr_c1a)
         _c63 = -_c43*_c47
         _c64 = -_c43*_c48*mr_A
-        out[_i, 0, 0] = 0
         out[_i, 1, 0] = _c57
         out[_i, 2, 0] = _c59
         out[_i, 3, 0] = _c62
         out[_i, 4, 0] = _c63
         out[_i, 5, 0] = _c64
-        out[_i, 6, 0] = 0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 6, 0] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -3087,69 +3092,71 @@ def output_matrix_kernel(params, equilibrium, out):
         _c65 = _c1*_c31
         _c66 = -_c1*_c31
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 0, 2] = 0
-        out[_i, 0, 3] = 0
-        out[_i, 0, 4] = 0
-        out[_i, 0, 5] = 0
-        out[_i, 0, 6] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
-        out[_i, 1, 2] = 0
-        out[_i, 1, 3] = 0
-        out[_i, 1, 4] = 0
-        out[_i, 1, 5] = 0
-        out[_i, 1, 6] = 0
         out[_i, 2, 0] = 1
         out[_i, 2, 1] = -1
-        out[_i, 2, 2] = 0
-        out[_i, 2, 3] = 0
-        out[_i, 2, 4] = 0
-        out[_i, 2, 5] = 0
-        out[_i, 2, 6] = 0
-        out[_i, 3, 0] = 0
         out[_i, 3, 1] = 1
-        out[_i, 3, 2] = 0
-        out[_i, 3, 3] = 0
-        out[_i, 3, 4] = 0
-        out[_i, 3, 5] = 0
-        out[_i, 3, 6] = 0
         out[_i, 4, 0] = _c36
         out[_i, 4, 1] = _c33
         out[_i, 4, 2] = _c39
         out[_i, 4, 3] = _c38
         out[_i, 4, 4] = _c40
         out[_i, 4, 5] = _c42
-        out[_i, 4, 6] = 0
         out[_i, 5, 0] = _c65
         out[_i, 5, 1] = _c66
         out[_i, 5, 2] = _c3
         out[_i, 5, 3] = _c4
         out[_i, 5, 4] = _c12
         out[_i, 5, 5] = _c14
-        out[_i, 5, 6] = 0
-        out[_i, 6, 0] = 0
-        out[_i, 6, 1] = 0
-        out[_i, 6, 2] = 0
-        out[_i, 6, 3] = 0
-        out[_i, 6, 4] = 0
-        out[_i, 6, 5] = 0
-        out[_i, 6, 6] = 0
-        out[_i, 7, 0] = 0
-        out[_i, 7, 1] = 0
-        out[_i, 7, 2] = 0
-        out[_i, 7, 3] = 0
-        out[_i, 7, 4] = 0
-        out[_i, 7, 5] = 0
-        out[_i, 7, 6] = 0
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 0, 2] = 0.0
+            out[_i, 0, 3] = 0.0
+            out[_i, 0, 4] = 0.0
+            out[_i, 0, 5] = 0.0
+            out[_i, 0, 6] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 1, 2] = 0.0
+            out[_i, 1, 3] = 0.0
+            out[_i, 1, 4] = 0.0
+            out[_i, 1, 5] = 0.0
+            out[_i, 1, 6] = 0.0
+            out[_i, 2, 2] = 0.0
+            out[_i, 2, 3] = 0.0
+            out[_i, 2, 4] = 0.0
+            out[_i, 2, 5] = 0.0
+            out[_i, 2, 6] = 0.0
+            out[_i, 3, 0] = 0.0
+            out[_i, 3, 2] = 0.0
+            out[_i, 3, 3] = 0.0
+            out[_i, 3, 4] = 0.0
+            out[_i, 3, 5] = 0.0
+            out[_i, 3, 6] = 0.0
+            out[_i, 4, 6] = 0.0
+            out[_i, 5, 6] = 0.0
+            out[_i, 6, 0] = 0.0
+            out[_i, 6, 1] = 0.0
+            out[_i, 6, 2] = 0.0
+            out[_i, 6, 3] = 0.0
+            out[_i, 6, 4] = 0.0
+            out[_i, 6, 5] = 0.0
+            out[_i, 6, 6] = 0.0
+            out[_i, 7, 0] = 0.0
+            out[_i, 7, 1] = 0.0
+            out[_i, 7, 2] = 0.0
+            out[_i, 7, 3] = 0.0
+            out[_i, 7, 4] = 0.0
+            out[_i, 7, 5] = 0.0
+            out[_i, 7, 6] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m_s = params[0, _i]
@@ -3164,14 +3171,15 @@ def feedthrough_matrix_kernel(params, equilibrium, out):
         _c58 = _c47*mr_c1a
         _c59 = _c58/(_c28*m_u + _c29*m_u)
         _c67 = -_c43*_c58
-        out[_i, 0, 0] = 0
-        out[_i, 1, 0] = 0
-        out[_i, 2, 0] = 0
         out[_i, 3, 0] = -1
         out[_i, 4, 0] = _c59
         out[_i, 5, 0] = _c67
-        out[_i, 6, 0] = 0
-        out[_i, 7, 0] = 0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 1, 0] = 0.0
+            out[_i, 2, 0] = 0.0
+            out[_i, 6, 0] = 0.0
+            out[_i, 7, 0] = 0.0
 
 
 def _polymul(a, b):

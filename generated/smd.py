@@ -2,7 +2,7 @@
 # model-sha256: 6f3ee13d29149238acb82400d7e34e92d3f2f8dda08b126f8361ad7acbca8efd
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 0d51953bc569ebd81f082107b393f8a6d82d529719750dd1dd490fde82d09d66
+# body-sha256: af9b3d717a5d2039dbf6c5fedf65df2d9151fa216f5000b7b62135ff124faa64
 """Generated numeric code for the model 'smd': Single spring-mass-damper driven by a force.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -972,12 +972,13 @@ def outputs_kernel(state, inputs, input_rates, params, out):
         out[_i, 2] = _c3
 
 
-def state_matrix_kernel(params, equilibrium, out):
+def state_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -986,32 +987,36 @@ def state_matrix_kernel(params, equilibrium, out):
         _c0 = 1/m
         _c1 = -_c0*k
         _c2 = -_c0*c
-        out[_i, 0, 0] = 0
         out[_i, 0, 1] = 1
         out[_i, 1, 0] = _c1
         out[_i, 1, 1] = _c2
+        if fill:
+            out[_i, 0, 0] = 0.0
 
 
-def state_input_matrix_kernel(params, equilibrium, out):
+def state_input_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, state_input_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
         _c0 = 1/m
-        out[_i, 0, 0] = 0
         out[_i, 1, 0] = _c0
+        if fill:
+            out[_i, 0, 0] = 0.0
 
 
-def output_matrix_kernel(params, equilibrium, out):
+def output_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, output_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
@@ -1021,26 +1026,29 @@ def output_matrix_kernel(params, equilibrium, out):
         _c1 = -_c0*k
         _c2 = -_c0*c
         out[_i, 0, 0] = 1
-        out[_i, 0, 1] = 0
-        out[_i, 1, 0] = 0
         out[_i, 1, 1] = 1
         out[_i, 2, 0] = _c1
         out[_i, 2, 1] = _c2
+        if fill:
+            out[_i, 0, 1] = 0.0
+            out[_i, 1, 0] = 0.0
 
 
-def feedthrough_matrix_kernel(params, equilibrium, out):
+def feedthrough_matrix_kernel(params, equilibrium, out, fill):
     """Design by design, feedthrough_matrix of params[:, i] (and equilibrium[:, i]) into out[i].
 
     Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row
     per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest
-    (none where the operating point is in closed form); every entry of out is written.
+    (none where the operating point is in closed form); with fill every entry of out is
+    written, the zeros too, and without it only the others (out is zero-filled).
     """
     for _i in range(params.shape[1]):
         m = params[0, _i]
         _c0 = 1/m
-        out[_i, 0, 0] = 0
-        out[_i, 1, 0] = 0
         out[_i, 2, 0] = _c0
+        if fill:
+            out[_i, 0, 0] = 0.0
+            out[_i, 1, 0] = 0.0
 
 
 def tf_pair(output, input, *, m=1.0, c=4.0, k=400.0, equilibrium=None):

@@ -65,7 +65,7 @@ RESERVED = frozenset({
     "state_equation_input_matrix", "state_equation_input_rate_matrix",
     # the scalar kernels (symveh.codegen.scalar_kernels): their names, their output argument, their module
     "rhs_kernel", "rhs_jacobian_kernel", "outputs_kernel", "state_matrix_kernel", "state_input_matrix_kernel",
-    "output_matrix_kernel", "feedthrough_matrix_kernel", "out", "math",
+    "output_matrix_kernel", "feedthrough_matrix_kernel", "out", "fill", "math",
     # builtins the generated code calls
     "dict", "float", "range", "str", "len", "int", "tuple", "list", "min", "max", "abs", "ValueError", "RuntimeError",
 })

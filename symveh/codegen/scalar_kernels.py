@@ -15,17 +15,19 @@ not identically zero).  The four state-space matrices get kernels too
 ``output_matrix_kernel``, ``feedthrough_matrix_kernel``), laid out for
 batches of designs::
 
-    state_matrix_kernel(params, equilibrium, out)
+    state_matrix_kernel(params, equilibrium, out, fill)
 
 with ``params`` parameter-major, ``(len(PARAMETERS), N)`` (packing N designs
 this way is row copies: 55 us against 340 us design-major at N = 10,000 for
 the full car), ``equilibrium`` the ``(n_eq, N)`` coordinates solved at rest
 (no rows where the operating point is in closed form) and ``out`` an
-``(N, rows, cols)`` array of which every entry is written, zeros too, so it
-can come from ``numpy.empty`` (a zero-filled 25 MB array costs a pass over
-memory of its own: A and B at N = 10,000).  Plain Python runs the kernels
-(slowly, but for one design faster than numpy on 0-d arrays); numba compiles
-them to machine code without a C compiler (:mod:`symveh.numeric.compiled`).
+``(N, rows, cols)`` array.  With ``fill`` every entry is written, zeros too,
+so ``out`` can come from ``numpy.empty`` (a zero-filled 25 MB array costs a
+pass over memory of its own: A and B at N = 10,000); without it only the
+entries that are not identically zero (into zeros: the interpreter's case,
+where every store costs).  Plain Python runs the kernels (slowly, but for one
+design faster than numpy on 0-d arrays); numba compiles them to machine code
+without a C compiler (:mod:`symveh.numeric.compiled`).
 They reuse the module's one CSE, so they cost no extra symbolic work.
 """
 
@@ -128,26 +130,31 @@ def render_linear_kernel(fn, params: list[str], point: list, reduced, replacemen
         As for :func:`render_kernel`.
     """
     (label, start, size), = fn.flat
-    lines = ["", "", f"def {LINEAR_KERNELS[fn.name]}(params, equilibrium, out):",
+    lines = ["", "", f"def {LINEAR_KERNELS[fn.name]}(params, equilibrium, out, fill):",
              f'    """Design by design, {fn.name} of params[:, i] (and equilibrium[:, i]) into out[i].',
              "",
              "    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row",
              "    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest",
-             "    (none where the operating point is in closed form); every entry of out is written.",
+             "    (none where the operating point is in closed form); with fill every entry of out is",
+             "    written, the zeros too, and without it only the others (out is zero-filled).",
              '    """',
              "    for _i in range(params.shape[1]):"]
     names = {s.name for s in used}
     lines += [f"        {p} = params[{k}, _i]" for k, p in enumerate(params) if p in names]
     lines += [f"        {q.name} = equilibrium[{k}, _i]" for k, q in enumerate(point) if q in used]
     lines += [f"        {lhs.name} = {_PRINTER.doprint(rhs)}" for lhs, rhs in replacements if lhs in needed]
-    return lines + _writes(reduced[start:start + size], fn.returns[0][2], zeros=True)
+    entries, shape = reduced[start:start + size], fn.returns[0][2]
+    zeros = [f"        out[_i, {', '.join(map(str, _unravel(k, shape)))}] = 0.0" for k, e in enumerate(entries) if e == 0]
+    body = [line for line in _writes(entries, shape) if line.strip() != "pass"]
+    body += ["        if fill:", *("    " + z for z in zeros)] if zeros else []
+    return lines + (body or ["        pass"])
 
 
-def _writes(entries, shape: tuple[int, ...], zeros: bool = False) -> list[str]:
-    """The loop body's writes of the entries that are not identically zero (and of the zeros with ``zeros``)."""
+def _writes(entries, shape: tuple[int, ...]) -> list[str]:
+    """The loop body's writes of the entries that are not identically zero (``pass`` when all are)."""
     lines = []
     for k, e in enumerate(entries):
-        if e == 0 and not zeros:
+        if e == 0:
             continue
         index = ", ".join(str(i) for i in _unravel(k, shape))
         lines.append(f"        out[_i, {index}] = {_PRINTER.doprint(sp.sympify(e))}")

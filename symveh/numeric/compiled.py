@@ -46,7 +46,7 @@ _SIGNATURES = {
     "rhs_jacobian_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, :, ::1])",
     "outputs_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1])",
     # The state-space kernels (symveh.numeric.state_space_kernels): params and equilibrium parameter-major.
-    **{name: "void(f8[:, ::1], f8[:, ::1], f8[:, :, ::1])" for name in (
+    **{name: "void(f8[:, ::1], f8[:, ::1], f8[:, :, ::1], b1)" for name in (
         "state_matrix_kernel", "state_input_matrix_kernel", "output_matrix_kernel", "feedthrough_matrix_kernel")},
 }
 #: Extra numba options by kernel.  The state-space kernels may fuse a multiply and an add into one FMA

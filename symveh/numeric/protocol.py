@@ -157,16 +157,16 @@ class GeneratedModule(Protocol):
     def outputs_kernel(self, state, inputs, input_rates, params, out) -> None:
         """``outputs`` row by row in scalar code, into ``out``."""
 
-    def state_matrix_kernel(self, params, equilibrium, out) -> None:
+    def state_matrix_kernel(self, params, equilibrium, out, fill) -> None:
         """``state_matrix`` design by design in scalar code, into ``out`` (:mod:`symveh.numeric.state_space_kernels`)."""
 
-    def state_input_matrix_kernel(self, params, equilibrium, out) -> None:
+    def state_input_matrix_kernel(self, params, equilibrium, out, fill) -> None:
         """``state_input_matrix`` design by design in scalar code, into ``out``."""
 
-    def output_matrix_kernel(self, params, equilibrium, out) -> None:
+    def output_matrix_kernel(self, params, equilibrium, out, fill) -> None:
         """``output_matrix`` design by design in scalar code, into ``out``."""
 
-    def feedthrough_matrix_kernel(self, params, equilibrium, out) -> None:
+    def feedthrough_matrix_kernel(self, params, equilibrium, out, fill) -> None:
         """``feedthrough_matrix`` design by design in scalar code, into ``out``."""
 
     def static_equilibrium(self, **params) -> Array:

@@ -179,12 +179,13 @@ def packed_state_space(mod: GeneratedModule, params: np.ndarray, which: str = "A
     sizes = {"A": (n, n), "B": (n, m), "C": (p, n), "D": (p, m)}
     out = []
     for key in which:
-        result = np.empty((designs,) + sizes[key])
         kernel = FUNCTIONS[key][1]
-        if backend == "numba":
-            compiled.compiled_kernel(mod, kernel)(params, point, result)
+        if backend == "numba":  # every entry written: no zero-filling pass over the memory first
+            result = np.empty((designs,) + sizes[key])
+            compiled.compiled_kernel(mod, kernel)(params, point, result, True)
         else:  # memoryviews index to plain Python floats, several times faster than numpy scalars
-            getattr(mod, kernel)(memoryview(params), memoryview(point), memoryview(result))
+            result = np.zeros((designs,) + sizes[key])
+            getattr(mod, kernel)(memoryview(params), memoryview(point), memoryview(result), False)
         out.append(result)
     return tuple(out)
 
