@@ -28,7 +28,7 @@ import importlib.util
 import os
 import sys
 import weakref
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -89,7 +89,7 @@ def choose_backend(mod: GeneratedModule, backend: str = "auto") -> str:
     return backend
 
 
-def compiled_kernel(mod: GeneratedModule, name: str):
+def compiled_kernel(mod: GeneratedModule, name: str) -> Callable[..., None]:
     """The kernel ``name`` of ``mod`` compiled by numba (once per process; loaded from numba's disk cache)."""
     key = (id(mod), name)
     if key not in _COMPILED:
