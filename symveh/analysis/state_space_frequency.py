@@ -6,10 +6,15 @@ With ``A = V diag(lam) V^-1`` every pair at every frequency is
 
 a matrix product of the residues ``(C V)_oi (V^-1 B)_ij`` (all pairs,
 shape (pairs, states)) with ``1 / (jw - lam)`` (states x frequencies), done
-as one real GEMM by combining each complex-conjugate pair of poles.  That
-costs one ``numpy.linalg.eig`` and one GEMM per design, whatever the number
-of pairs; ``benchmarks/bench_bode.py`` measures it against the same
-eig + ``numpy.einsum`` written out by hand.  The D term and inputs through
+as one real GEMM by combining each complex-conjugate pair of poles, the basis
+functions computed in real arithmetic.  That costs one ``numpy.linalg.eig``
+and one GEMM per design, whatever the number of pairs;
+``benchmarks/bench_bode.py`` measures it against the same eig +
+``numpy.einsum`` written out by hand.  One pair alone needs no basis of
+states x frequencies: its residues are multiplied out into the pair's
+rational function, which :func:`symveh.analysis.rational.evaluate` evaluates
+as it does exact coefficients (measured there against python-control on the
+exact transfer function).  The D term and inputs through
 dampers need nothing extra: the generated state space already realizes
 ``B1 u'`` without ``u'`` (states ``p = q' - M^-1 B1 u``, an output of ``q'``
 gets its D term).
