@@ -19,9 +19,9 @@ For quarter_car, half_car_4dof and full_car:
    spread 0.5x to 2x) in one ``simulate_linear`` call against looping each
    baseline over the designs (one system per design, all outputs kept).
 3. **bode** -- one input/output pair at 10,000 log-spaced frequencies:
-   ``symveh.analysis.frequency.frequency_response`` (Horner on the exact
-   transfer-function coefficients, including their evaluation from generated
-   code) against ``control.frequency_response`` of the single-input
+   ``symveh.analysis.frequency.frequency_response`` (the automatic route: the exact
+   transfer-function coefficients of a small model, the state space of the full
+   car, either evaluated from the generated code in the timed call) against ``control.frequency_response`` of the single-input
    single-output ``StateSpace`` (the system built beforehand).
 
 Usage

@@ -76,7 +76,7 @@ def check_memory(what: str, elements: float, how: str, bytes_per_element: int = 
 
 
 def frequency_points(points: float, batch: int = 1, degree: int = 8) -> int:
-    """Check a frequency grid of ``points`` for ``batch`` designs (complex values and Horner temporaries)."""
+    """Check a frequency grid of ``points`` for ``batch`` designs (complex values and the evaluation's temporaries)."""
     finite_count(points, "the number of frequencies")
     check_memory(f"{_count(points)} frequencies x {_count(batch)} designs", 4.0 * points * max(batch, 1),
                  "use fewer points (500 resolve every resonance) or evaluate the range in several pieces",
