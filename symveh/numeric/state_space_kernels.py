@@ -12,8 +12,8 @@ the matrices by one of three backends:
   within 1.2x of symengine's LLVM ``Lambdify`` from N = 100 to 10,000
   designs, where the numpy functions are 4 to 10x slower (each of their
   ~250 array operations has a fixed cost).  The first use in a process
-  imports numba and loads the cached kernels (about 0.6 s); a cold cache
-  compiles the four kernels of the full car in about 2.6 s.
+  imports numba and loads the cached kernels (about 0.5 s); a cold cache
+  compiles the four kernels of the full car in about 6 s.
 - ``"python"``: the same kernels run by the interpreter, on memoryviews (plain
   Python floats).  For one design this beats numpy on 0-d arrays: the full
   car's A, B, C and D in about 70 us against 170 us, with nothing to import or
