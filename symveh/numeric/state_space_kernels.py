@@ -16,7 +16,7 @@ the matrices by one of three backends:
   compiles the four kernels of the full car in about 6 s.
 - ``"python"``: the same kernels run by the interpreter, on memoryviews (plain
   Python floats).  For one design this beats numpy on 0-d arrays: the full
-  car's A, B, C and D in about 70 us against 170 us, with nothing to import or
+  car's A, B, C and D in about 50 us against 170 us, with nothing to import or
   compile.
 - ``"numpy"``: the vectorized generated functions, the reference.
 
