@@ -172,8 +172,9 @@ def packed_state_space(mod: GeneratedModule, params: np.ndarray, which: str = "A
         backend = "python" if backend == "numpy" else backend
     if point is None:
         if mod.OPERATING_POINT != "closed form":
-            raise SymvehError(f"model {mod.MODEL!r} is linearized at a numerically solved equilibrium; give its "
-                              "point (state_space_arrays solves it).")
+            raise SymvehError(f"model {mod.MODEL!r} is linearized at a numerically solved equilibrium; give "
+                              "point= (its coordinates at rest, one row each), or call state_space_arrays, which "
+                              "solves it.")
         point = np.empty((0, designs))
     n, m, p = len(mod.STATES), len(mod.INPUTS), len(mod.OUTPUTS)
     sizes = {"A": (n, n), "B": (n, m), "C": (p, n), "D": (p, m)}
