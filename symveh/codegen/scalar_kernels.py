@@ -1,4 +1,4 @@
-"""Scalar loop kernels of the nonlinear functions, written into every generated module.
+"""Scalar loop kernels of the nonlinear functions and the state space, written into every generated module.
 
 ``rhs``, ``rhs_jacobian`` and ``outputs`` are vectorized numpy; each also gets
 a kernel (``rhs_kernel``, ``rhs_jacobian_kernel``, ``outputs_kernel``) that
@@ -10,9 +10,25 @@ loops over rows and computes one row with plain scalar arithmetic from
 ``state`` is ``(N, nx)``, ``inputs`` and ``input_rates`` ``(N, nu)``,
 ``params`` ``(N, len(PARAMETERS))`` (SI, declared order) and ``out`` a
 zero-filled ``(N, ...)`` array the kernel writes (only the entries that are
-not identically zero).  Plain Python runs them (slowly); numba compiles them
-to machine code without a C compiler (:mod:`symveh.numeric.compiled`).  They
-reuse the module's one CSE, so they cost no extra symbolic work.
+not identically zero).  The four state-space matrices get kernels too
+(``state_matrix_kernel``, ``state_input_matrix_kernel``,
+``output_matrix_kernel``, ``feedthrough_matrix_kernel``), laid out for
+batches of designs::
+
+    state_matrix_kernel(params, equilibrium, out, fill)
+
+with ``params`` parameter-major, ``(len(PARAMETERS), N)`` (packing N designs
+this way is row copies: 55 us against 340 us design-major at N = 10,000 for
+the full car), ``equilibrium`` the ``(n_eq, N)`` coordinates solved at rest
+(no rows where the operating point is in closed form) and ``out`` an
+``(N, rows, cols)`` array.  With ``fill`` every entry is written, zeros too,
+so ``out`` can come from ``numpy.empty`` (a zero-filled 25 MB array costs a
+pass over memory of its own: A and B at N = 10,000); without it only the
+entries that are not identically zero (into zeros: the interpreter's case,
+where every store costs).  Plain Python runs the kernels (slowly, but for one
+design faster than numpy on 0-d arrays); numba compiles them to machine code
+without a C compiler (:mod:`symveh.numeric.compiled`).
+They reuse the module's one CSE, so they cost no extra symbolic work.
 """
 
 from __future__ import annotations
@@ -22,6 +38,9 @@ from sympy.printing.pycode import PythonCodePrinter
 
 #: The nonlinear functions that get a kernel, and the kernels' names.
 KERNELS = {"rhs": "rhs_kernel", "rhs_jacobian": "rhs_jacobian_kernel", "outputs": "outputs_kernel"}
+#: The state-space matrices that get a kernel, and the kernels' names.
+LINEAR_KERNELS = {"state_matrix": "state_matrix_kernel", "state_input_matrix": "state_input_matrix_kernel",
+                  "output_matrix": "output_matrix_kernel", "feedthrough_matrix": "feedthrough_matrix_kernel"}
 
 
 class ScalarPrinter(PythonCodePrinter):
@@ -91,14 +110,55 @@ def render_kernel(fn, sym, params: list[str], reduced, replacements, needed: set
         lines += [f"        {s.name} = {array}[_i, {k}]" for k, s in enumerate(symbols) if s in used]
     lines += [f"        {lhs.name} = {_PRINTER.doprint(rhs)}" for lhs, rhs in replacements if lhs in needed]
     shape = fn.returns[0][2]
-    for k, e in enumerate(reduced[start:start + size]):
+    return lines + _writes(reduced[start:start + size], shape)
+
+
+def render_linear_kernel(fn, params: list[str], point: list, reduced, replacements, needed: set,
+                         used: set) -> list[str]:
+    """Source lines of the kernel of one state-space matrix function (see the module notes).
+
+    Parameters
+    ----------
+    fn : symveh.codegen.numpy_module.Function
+        ``state_matrix``, ``state_input_matrix``, ``output_matrix`` or ``feedthrough_matrix``.
+    params : list of str
+        Parameter names in declared order.
+    point : list of sympy.Symbol
+        The coordinates solved at rest (the rows of ``equilibrium``); empty where the operating point
+        is in closed form.
+    reduced, replacements, needed, used
+        As for :func:`render_kernel`.
+    """
+    (label, start, size), = fn.flat
+    lines = ["", "", f"def {LINEAR_KERNELS[fn.name]}(params, equilibrium, out, fill):",
+             f'    """Design by design, {fn.name} of params[:, i] (and equilibrium[:, i]) into out[i].',
+             "",
+             "    Plain scalar code (numba compiles it: symveh.numeric.compiled); params holds one row",
+             "    per parameter in PARAMETERS order, equilibrium one row per coordinate solved at rest",
+             "    (none where the operating point is in closed form); with fill every entry of out is",
+             "    written, the zeros too, and without it only the others (out is zero-filled).",
+             '    """',
+             "    for _i in range(params.shape[1]):"]
+    names = {s.name for s in used}
+    lines += [f"        {p} = params[{k}, _i]" for k, p in enumerate(params) if p in names]
+    lines += [f"        {q.name} = equilibrium[{k}, _i]" for k, q in enumerate(point) if q in used]
+    lines += [f"        {lhs.name} = {_PRINTER.doprint(rhs)}" for lhs, rhs in replacements if lhs in needed]
+    entries, shape = reduced[start:start + size], fn.returns[0][2]
+    zeros = [f"        out[_i, {', '.join(map(str, _unravel(k, shape)))}] = 0.0" for k, e in enumerate(entries) if e == 0]
+    body = [line for line in _writes(entries, shape) if line.strip() != "pass"]
+    body += ["        if fill:", *("    " + z for z in zeros)] if zeros else []
+    return lines + (body or ["        pass"])
+
+
+def _writes(entries, shape: tuple[int, ...]) -> list[str]:
+    """The loop body's writes of the entries that are not identically zero (``pass`` when all are)."""
+    lines = []
+    for k, e in enumerate(entries):
         if e == 0:
             continue
         index = ", ".join(str(i) for i in _unravel(k, shape))
         lines.append(f"        out[_i, {index}] = {_PRINTER.doprint(sp.sympify(e))}")
-    if size == 0 or all(e == 0 for e in reduced[start:start + size]):
-        lines.append("        pass")
-    return lines
+    return lines or ["        pass"]
 
 
 def _unravel(flat: int, shape: tuple[int, ...]) -> tuple[int, ...]:

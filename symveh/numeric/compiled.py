@@ -33,7 +33,8 @@ from __future__ import annotations
 import importlib.util
 import os
 import sys
-from collections.abc import Mapping
+import weakref
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -50,18 +51,28 @@ _SIGNATURES = {
     "rhs_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1])",
     "rhs_jacobian_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, :, ::1])",
     "outputs_kernel": "void(f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1], f8[:, ::1])",
+    # The state-space kernels (symveh.numeric.state_space_kernels): params and equilibrium parameter-major.
+    **{name: "void(f8[:, ::1], f8[:, ::1], f8[:, :, ::1], b1)" for name in (
+        "state_matrix_kernel", "state_input_matrix_kernel", "output_matrix_kernel", "feedthrough_matrix_kernel")},
 }
+#: Extra numba options by kernel.  The state-space kernels may fuse a multiply and an add into one FMA
+#: (fewer roundings, not more): 25 % off the full car's A and B at N = 1,000 (bench_state_space_small_n.py).
+_OPTIONS = {name: {"fastmath": {"contract"}} for name in _SIGNATURES if "matrix" in name}
 _COMPILED: dict[tuple[int, str], object] = {}
+_FILES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # module -> whether it is a file
 
 
 def numba_available() -> bool:
     """Whether numba can be imported (the ``fast`` extra)."""
-    return importlib.util.find_spec("numba") is not None
+    return "numba" in sys.modules or importlib.util.find_spec("numba") is not None
 
 
 def _on_disk(mod: GeneratedModule) -> bool:
-    path = getattr(mod, "__file__", None)
-    return bool(path) and Path(path).is_file()
+    known = _FILES.get(mod)
+    if known is None:  # asked on every call of a kernel route: the file system once per module
+        path = getattr(mod, "__file__", None)
+        known = _FILES[mod] = bool(path) and Path(path).is_file()
+    return known
 
 
 def choose_backend(mod: GeneratedModule, backend: str = "auto") -> str:
@@ -84,7 +95,8 @@ def choose_backend(mod: GeneratedModule, backend: str = "auto") -> str:
     return backend
 
 
-def _compile(mod: GeneratedModule, name: str):
+def compiled_kernel(mod: GeneratedModule, name: str) -> Callable[..., None]:
+    """The kernel ``name`` of ``mod`` compiled by numba (once per process; loaded from numba's disk cache)."""
     key = (id(mod), name)
     if key not in _COMPILED:
         import numba
@@ -92,8 +104,8 @@ def _compile(mod: GeneratedModule, name: str):
         # numba's disk cache re-imports the kernel's module by name when it loads a compiled kernel.
         sys.modules.setdefault(mod.__name__, mod)
         # error_model="numpy": a division by zero gives inf or nan as in the numpy functions, not an exception.
-        _COMPILED[key] = numba.njit(_SIGNATURES[name], cache=_on_disk(mod), error_model="numpy",
-                                    nogil=True)(getattr(mod, name))
+        _COMPILED[key] = numba.njit(_SIGNATURES[name], cache=_on_disk(mod), error_model="numpy", nogil=True,
+                                    **_OPTIONS.get(name, {}))(getattr(mod, name))
     return _COMPILED[key]
 
 
@@ -162,7 +174,7 @@ class NonlinearKernels:
         p = np.ascontiguousarray(np.asarray(params, dtype=float).reshape(1, -1))
 
         def bind(name, tail, reference):
-            kernel = _compile(self.module, name) if self.backend == "numba" else getattr(self.module, name)
+            kernel = compiled_kernel(self.module, name) if self.backend == "numba" else getattr(self.module, name)
 
             def call(x, u, ud):
                 out = np.zeros((1,) + tail)
@@ -191,7 +203,7 @@ class NonlinearKernels:
         numpy_name, kernel_name = {"rhs": ("rhs", "rhs_kernel"), "jacobian": ("rhs_jacobian", "rhs_jacobian_kernel"),
                                    "outputs": ("outputs", "outputs_kernel")}[name]
         if self.backend == "numba":
-            return _compile(self.module, kernel_name)
+            return compiled_kernel(self.module, kernel_name)
         function, names = getattr(self.module, numpy_name), self.module.PARAMETERS
 
         def write(state, inputs, input_rates, params, out):
@@ -211,7 +223,7 @@ class NonlinearKernels:
         rows = int(np.prod(batch))
         flat = [_rows(a, batch, w, rows) for a, w in zip(arrays, widths)]
         out = np.zeros((rows,) + tail)
-        _compile(mod, kernel_name)(*flat, out)
+        compiled_kernel(mod, kernel_name)(*flat, out)
         return out.reshape(batch + tail)
 
 
