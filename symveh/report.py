@@ -26,6 +26,7 @@ embedded as PNG data.
 
 from __future__ import annotations
 
+import functools
 import html
 import re
 from dataclasses import dataclass
@@ -81,8 +82,17 @@ def _size(poly: sp.Poly) -> int:
 
 def _coefficients(poly: sp.Poly) -> list[tuple[int, sp.Expr]]:
     """``(k, c_k)`` of a polynomial in ``s``, highest power first, each factored when that is cheap."""
-    return [(k, sp.factor(c) if sp.count_ops(c) <= FACTOR_MAX_OPS else sp.factor_terms(c))
-            for (k,), c in poly.terms()]
+    return [(k, _factored(c)) for (k,), c in poly.terms()]
+
+
+@functools.lru_cache(maxsize=4096)
+def _factored(c: sp.Expr) -> sp.Expr:
+    """``c`` factored, or its common terms pulled out where factoring is costly.
+
+    Memoized: a numerator is factored once for the one-line attempt and again when it is set out a
+    power per line, and models repeat coefficients across pairs (four_wheel's HTML report 6.2 s to 4.7 s).
+    """
+    return sp.factor(c) if sp.count_ops(c) <= FACTOR_MAX_OPS else sp.factor_terms(c)
 
 
 def _poly_math(lhs: str, poly: sp.Poly) -> str:

@@ -27,6 +27,9 @@ from symveh.report_breaks import LINE_WIDTH, aligned, poly_rows, rows, width
 from symveh.report_figures import main_pair
 from symveh.typeset import tex_name, tex_unit
 
+# With tests/test_report_browser.py on one worker (-n auto --dist loadgroup): the pages are built once.
+pytestmark = pytest.mark.xdist_group("report")
+
 QC = load_model("quarter_car", ROOT)
 SECTIONS = ["Parameters", "Signals", "Free-body forces", "Newton equations", "Lagrange equations", "Agreement",
             "Linear model", "State space", "Transfer functions", "Modes", "Checks"]

@@ -21,7 +21,7 @@ from symveh.report import report
 
 CHROMIUM = next((p for p in map(shutil.which, ("chromium", "chromium-browser", "google-chrome")) if p), None)
 pytestmark = [pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install chromium)"),
-              pytest.mark.xdist_group("browser")]  # one worker starts the browser pages
+              pytest.mark.xdist_group("report")]  # with test_report.py: one worker builds each page once
 
 #: Marks every fraction whose numerator the browser laid out above its
 #: denominator: MathML a browser cannot lay out stays on one line.
