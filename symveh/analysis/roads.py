@@ -367,9 +367,29 @@ class InputSignals:
     def _each(self, t, method: str) -> np.ndarray:
         t = as_time_array(t)
         u = np.zeros(t.shape + (len(self.input_names),))
+        if t.ndim == 0:
+            # One time (what an ODE solver asks thousands of times): each excitation once, at the times its
+            # inputs see, instead of once per input; the full car's four road inputs cost a quarter.
+            for source, columns, delays in self._by_source():
+                u[columns] = getattr(source, method)(t - delays)
+            return u
         for name, delay in self.delays.items():
             u[..., self.input_names.index(name)] = getattr(self.source(name), method)(t - delay)
         return u
+
+    def _by_source(self) -> list[tuple[Excitation, np.ndarray, np.ndarray]]:
+        """``(excitation, input columns, their delays)`` for each distinct excitation, built once."""
+        groups = self.__dict__.get("_groups")
+        if groups is None:
+            members: dict[int, tuple[Excitation, list, list]] = {}
+            for name, delay in self.delays.items():
+                source = self.source(name)
+                entry = members.setdefault(id(source), (source, [], []))
+                entry[1].append(self.input_names.index(name))
+                entry[2].append(delay)
+            groups = [(src, np.array(cols), np.array(ds, dtype=float)) for src, cols, ds in members.values()]
+            object.__setattr__(self, "_groups", groups)  # frozen: a cache, not part of the value
+        return groups
 
     def value(self, t) -> np.ndarray:
         """Inputs at times ``t``, shape ``t.shape + (inputs,)``."""
