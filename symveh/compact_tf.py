@@ -20,7 +20,8 @@ The numerator of ``y_k / u_j`` is the determinant of the bordered matrix
 ``[[Z, r_j], [-c_k^T, d_kj]]`` (:func:`symveh.transfer.bordered`), so one
 routine gives both.  :class:`CompactTransfer` evaluates the program with numpy
 (:meth:`~CompactTransfer.source` is the code), and
-:meth:`~CompactTransfer.expand` gives the expanded polynomials only when asked.
+:meth:`~CompactTransfer.expand` gives the expanded polynomials only when asked;
+``symveh tf --compact`` prints the programs (:func:`describe`).
 benchmarks/bench_chain_tf.py times chains of 12 and 20 coordinates.
 """
 
@@ -223,3 +224,65 @@ def compact_pair(lin: LinearModel, model: Model, output: str, input: str) -> Com
     B = bordered(lin, model.output_index(output), model.input_index(input))
     n = B.rows - 1
     return compact_transfer(impedance(lin), B[:n, n], -B[n, :n].T, B[n, n])
+
+
+def readable(tf: CompactTransfer) -> CompactTransfer:
+    """``tf`` with its temporaries named ``n1, n2, ...`` and ``d1, d2, ...`` (without the leading underscore).
+
+    The underscore stays where a plain name would be one of the parameters'.
+    """
+    taken = {p.name for p in tf.parameters} | {s.name}
+    renames = {}
+    for line in (tf.num, tf.den):
+        for lhs, _ in line.steps:
+            plain = lhs.name.lstrip("_")
+            renames[lhs] = lhs if plain in taken else sp.Symbol(plain)
+    if len(set(renames.values())) != len(renames):
+        return tf
+
+    def rename(line: StraightLine) -> StraightLine:
+        steps = tuple((renames[lhs], rhs.xreplace(renames)) for lhs, rhs in line.steps)
+        return StraightLine(steps, line.result.xreplace(renames))
+
+    return CompactTransfer(rename(tf.num), rename(tf.den), tf.parameters)
+
+
+def describe(tf: CompactTransfer, model: str, input: str, output: str) -> tuple[list[str], dict]:
+    """Text lines and a JSON-ready dict of the compact form of ``output/input`` (the ``tf --compact`` view).
+
+    Parameters
+    ----------
+    tf : CompactTransfer
+        The form, temporaries already named for print (:func:`readable`).
+    model, input, output : str
+        Names for the heading and the JSON.
+
+    Returns
+    -------
+    lines : list of str
+    data : dict
+        ``numerator`` and ``denominator`` (each ``steps``, a list of ``[name,
+        expression]``, and ``result``), ``parameters`` (every symbol but ``s``)
+        and ``operations``; expressions in sympy syntax.
+    """
+    from symveh import text_layout as tl
+
+    width = tl.line_width()
+    size = tf.size
+    lines = tl.prose(f"{output}/{input} of {model}, compact (exact; det Z and the bordered determinant by sparse "
+                     f"elimination in minimum-degree order, every intermediate a named temporary; {size} operations):",
+                     width)
+    lines.append(f"  {output}/{input} = N(s)/D(s)")
+    for label, line in (("N(s)", tf.num), ("D(s)", tf.den)):
+        lines.append(f"  {label}, {len(line.steps)} steps:")
+        for lhs, rhs in line.steps:
+            lines += tl.equation(lhs.name, rhs, indent="    ", width=width)
+        lines += tl.equation(label, line.result, width=width)
+    lines.append("  (`symveh tf` without --compact gives the expanded polynomials of a small model)")
+
+    def program(line: StraightLine) -> dict:
+        return {"steps": [[lhs.name, str(rhs)] for lhs, rhs in line.steps], "result": str(line.result)}
+
+    data = {"numerator": program(tf.num), "denominator": program(tf.den),
+            "parameters": [p.name for p in tf.parameters], "operations": int(size)}
+    return lines, data

@@ -18,18 +18,30 @@ def cmd_tf(args) -> int:
     """Print one transfer function, symbolic and at a parameter set."""
     from symveh import numeric
     from symveh.derivation import derive
+    from symveh.errors import SymvehError
     from symveh.transfer_policy import tf_policy
 
+    if args.compact and args.nested:
+        raise SymvehError("--compact and --nested are two forms of the same transfer function; give one of them.")
     model = load_model_arg(args)
     model.input_index(args.input)
     model.output_index(args.output)
     values = numeric.parse_settings(model, args.set)
     d = derive(model)
+    if args.compact and d.linear.numeric_equilibrium:
+        raise SymvehError(f"model {model.name!r} is linearized at a numerically solved equilibrium, whose point the "
+                          "compact form would hold only as unknown symbols; drop --compact for the transfer function "
+                          "at the parameter set.")
     num, den = numeric.tf_coefficients(model, args.input, args.output, values)
     data = {"model": model.name, "input": args.input, "output": args.output, "parameters": values,
             "num": num, "den": den}
-    symbolic = nested = None
-    if args.nested:
+    symbolic = nested = compact = None
+    if args.compact:
+        from symveh.compact_tf import compact_pair, describe, readable
+
+        compact = readable(compact_pair(d.linear, model, args.output, args.input))
+        head, data["compact"] = describe(compact, model.name, args.input, args.output)
+    elif args.nested:
         from symveh.nested import describe, nested_form
 
         nested = nested_form(d.linear, model)
@@ -51,7 +63,7 @@ def cmd_tf(args) -> int:
     if args.format == "text":
         emit(data, False, _text(head, values, num, den))
     else:
-        emit(data, False, _typeset(args, model.name, values, num, den, symbolic, nested))
+        emit(data, False, _typeset(args, model.name, values, num, den, symbolic, nested, compact))
     return 0
 
 
@@ -114,8 +126,11 @@ def _tex_numbers(lhs: str, coeffs: list[float]) -> list[str]:
     return [f"{lhs} &= {rows[0]}", *(rf"&\quad {row}" for row in rows[1:])]
 
 
-def _typeset(args, model: str, values: dict, num: list[float], den: list[float], symbolic, nested) -> str:
+def _typeset(args, model: str, values: dict, num: list[float], den: list[float], symbolic, nested,
+             compact=None) -> str:
     """The transfer function as LaTeX (``align*``) or Markdown (``$$`` blocks)."""
+    import sympy as sp
+
     from symveh import text_layout as tl
     from symveh.report_breaks import aligned, poly_rows
     from symveh.report_breaks import rows as broken
@@ -132,6 +147,14 @@ def _typeset(args, model: str, values: dict, num: list[float], den: list[float],
         intro = (f"{args.output}/{args.input} of {model}, nested (exact; the coordinates "
                  f"{', '.join(nested.leaves)} eliminated through their own impedances)")
         blocks.append(broken(lhs, nested.transfer(args.input, args.output)))
+    elif compact is not None:
+        intro = (f"{args.output}/{args.input} of {model}, compact (exact; det Z and the bordered determinant by sparse "
+                 f"elimination, every intermediate a named temporary; {compact.size} operations)")
+        blocks.append([rf"{lhs} &= \frac{{N(s)}}{{\Delta(s)}}"])
+        for label, line in (("N(s)", compact.num), (r"\Delta(s)", compact.den)):
+            for name, expr in line.steps:
+                blocks.append(broken(sp.latex(name), expr))
+            blocks.append(broken(label, line.result))
     else:
         intro = f"{args.output}/{args.input} of {model} at its static equilibrium (solved numerically; no symbolic form)"
     settings = ", ".join(f"{k} = {v:g}" for k, v in values.items())
@@ -157,7 +180,9 @@ def register(sub, parents: Parents) -> None:
     p.add_argument("--input", required=True, help="input name")
     p.add_argument("--output", required=True, help="output name")
     p.add_argument("--nested", action="store_true",
-                   help="the compact exact form: wheels eliminated through a Schur complement (see symveh.nested)")
+                   help="the nested exact form: wheels eliminated through a Schur complement (see symveh.nested)")
+    p.add_argument("--compact", action="store_true",
+                   help="the exact form of any model as numbered steps: sparse elimination (see symveh.compact_tf)")
     p.add_argument("--format", choices=["text", "latex", "markdown"], default="text",
                    help="plain text for a terminal (default), LaTeX or Markdown")
     p.set_defaults(func=cmd_tf)
