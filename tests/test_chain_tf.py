@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -95,3 +97,48 @@ def test_compact_pair_of_a_built_in_model_equals_its_expanded_transfer_function(
     num, den = tf.expand()
     expected = d.transfer.num[("z_s", "z_r")].as_expr() / d.transfer.den.as_expr()
     assert sp.cancel(num.as_expr() / den.as_expr() - expected) == 0
+
+
+def _program_value(program: dict, names: dict, point: dict):
+    """Value of one printed straight-line program at ``point``, parsed step by step with sympy (exact rationals)."""
+    values = dict(point)
+    for name, text in program["steps"]:
+        values[name] = sp.parse_expr(text, local_dict=names).subs(values)
+        names[name] = sp.Symbol(name)
+    return sp.parse_expr(program["result"], local_dict=names).subs(values)
+
+
+@pytest.mark.parametrize(("name", "input", "output"), [
+    ("quarter_car", "z_r", "z_s"),
+    ("half_car", "y_r", "front_deflection"),
+    ("quarter_car_active", "U", "body_acceleration"),                   # an acceleration: feedthrough and s^2 terms
+])
+def test_cli_compact_form_re_evaluated_equals_the_expanded_transfer_function(cli, name, input, output):
+    status, out, err = cli("tf", name, "--input", input, "--output", output, "--compact", "--json")
+    assert status == 0, err
+    data = json.loads(out)["compact"]
+    rng = np.random.default_rng(3)
+    point = {p: sp.Rational(int(rng.integers(1, 900)), int(rng.integers(1, 90))) for p in data["parameters"]}
+    point["s"] = sp.Rational(int(rng.integers(1, 900)), 7) + sp.I * sp.Rational(int(rng.integers(1, 900)), 11)
+    names = {p: sp.Symbol(p) for p in point}
+    got = _program_value(data["numerator"], names, point) / _program_value(data["denominator"], names, point)
+    num, den = derive(load_model(name, ROOT)).transfer.get(input, output)
+    at = {x: point[x.name] for x in num.free_symbols | den.free_symbols}
+    assert data["operations"] > 0
+    assert sp.simplify(got - num.as_expr().subs(at) / den.as_expr().subs(at)) == 0     # exact rational arithmetic
+
+
+def test_cli_compact_text_names_the_temporaries_and_the_pair(cli):
+    status, out, err = cli("tf", "quarter_car", "--input", "z_r", "--output", "z_s", "--compact")
+    assert status == 0, err
+    assert "  z_s/z_r = N(s)/D(s)" in out and "    n1 = c_s*s + k_s + m_s*s**2" in out and "  D(s) = d1*d2" in out
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (("full_car_nl", "--input", "r_fl", "--output", "z", "--compact"), "numerically solved equilibrium"),
+    (("quarter_car", "--input", "z_r", "--output", "z_s", "--compact", "--nested"), "give one of them"),
+])
+def test_cli_compact_refusals_are_one_sentence_and_exit_2(cli, args, message):
+    status, out, err = cli("tf", *args)
+    assert status == 2 and out == ""
+    assert message in err and len(err.strip().splitlines()) == 1 and "Traceback" not in err
