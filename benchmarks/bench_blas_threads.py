@@ -75,7 +75,9 @@ def main() -> None:
         finally:
             simulate.threadpool_limits = original
 
-    assert np.allclose(pinned(), unpinned(), rtol=1e-12, atol=0.0), "pinned and unpinned runs differ"
+    # Two BLAS threads sum in another order: rounding-level differences, relative to the peak where z crosses 0.
+    a, b = pinned(), unpinned()
+    assert np.allclose(a, b, rtol=1e-12, atol=1e-12 * np.max(np.abs(a))), "pinned and unpinned runs differ"
     stop = multiprocessing.Event()
     load = [multiprocessing.Process(target=spin, args=(stop,), daemon=True) for _ in range(args.load)]
     for p in load:
