@@ -8,7 +8,8 @@ For quarter_car, half_car_4dof and full_car:
    bump (front road input; the half car gets the rear one 0.25 s later):
    ``symveh.analysis.simulate.simulate_linear`` (evaluates A..D from the
    generated code, ZOH discretization with ``scipy.linalg.expm``, blocked
-   recurrence) against ``control.forced_response(sys, T, U)`` and
+   recurrence; ``hold="zoh"``, the default being the first-order hold) against
+   ``control.forced_response(sys, T, U)`` and
    ``scipy.signal.lsim(StateSpace(A, B, C, D), U, T)`` on the very same matrices
    and input samples (the baselines get A..D precomputed; their time excludes
    building the system objects).  The baselines interpolate the input linearly
@@ -82,12 +83,12 @@ def run_case(name: str, batch: int, repeat: int) -> dict:
     sys = control.ss(A, B, C, D)
     lti = scipy.signal.StateSpace(A, B, C, D)
 
-    ours = simulate_linear(model, signals, t_end, dt)
+    ours = simulate_linear(model, signals, t_end, dt, hold="zoh")
     zoh = control.forced_response(control.sample_system(sys, dt, "zoh"), T=t, U=U.T).outputs.T
     assert np.max(np.abs(ours.outputs - zoh)) <= 1e-9 * np.max(np.abs(zoh)), "ZOH check failed"
 
     out = {"model": name}
-    out["sim1_symveh_s"] = best(lambda: simulate_linear(model, signals, t_end, dt), repeat)
+    out["sim1_symveh_s"] = best(lambda: simulate_linear(model, signals, t_end, dt, hold="zoh"), repeat)
     out["sim1_forced_response_s"] = best(lambda: control.forced_response(sys, T=t, U=U.T), repeat)
     out["sim1_lsim_s"] = best(lambda: scipy.signal.lsim(lti, U, t), repeat)
 
@@ -96,7 +97,7 @@ def run_case(name: str, batch: int, repeat: int) -> dict:
     params = {case["stiffness"]: ks}
     mats = load_generated(model).state_space(**{**model.defaults, **params})
     out["batch"] = batch
-    out["simB_symveh_s"] = best(lambda: simulate_linear(model, signals, t_end, dt, params=params), repeat)
+    out["simB_symveh_s"] = best(lambda: simulate_linear(model, signals, t_end, dt, params=params, hold="zoh"), repeat)
 
     def loop_forced():
         for i in range(batch):
