@@ -21,6 +21,15 @@ ROOT = Path(__file__).resolve().parent.parent
 os.environ.setdefault("SYMVEH_KERNELS", "python")
 MODEL_NAMES = builtin_names(ROOT)
 
+#: Most workers ``-n auto`` starts: each derives the models its tests need and holds about 0.6 GB.
+MAX_WORKERS = 8
+
+
+def pytest_xdist_auto_num_workers(config) -> int:
+    """``-n auto``: one worker per core this process may run on, at most :data:`MAX_WORKERS`."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(cores, MAX_WORKERS))
+
 
 @pytest.fixture(params=MODEL_NAMES)
 def model(request):
