@@ -147,3 +147,22 @@ def test_state_space_backend_choice(monkeypatch):
     assert choose_state_space_backend(mod, 1) == choose_state_space_backend(mod, 1000) == "numpy"
     monkeypatch.setenv(compiled.BACKEND_ENV, "python")  # the interpreter for one design only
     assert (choose_state_space_backend(mod, 1), choose_state_space_backend(mod, 1000)) == ("python", "numpy")
+
+
+def test_numba_cache_entries_are_keyed_by_the_compile_options(monkeypatch, tmp_path):
+    # numba's cache ignores compile flags: other options must not load kernels cached under these.
+    numba = pytest.importorskip("numba")
+    monkeypatch.setattr(numba.config, "CACHE_DIR", str(tmp_path))
+    mod = load_generated(load_model("smd", ROOT))
+    monkeypatch.setattr(compiled, "_COMPILED", {})
+    compiled.compiled_kernel(mod, "outputs_kernel")
+    first = {p.name for p in tmp_path.rglob("*.nbi")}
+    monkeypatch.setattr(compiled, "_COMPILED", {})
+    monkeypatch.setitem(compiled._OPTIONS, "outputs_kernel", {"fastmath": {"nnan", "ninf"}})
+    kernel = compiled.compiled_kernel(mod, "outputs_kernel")
+    second = {p.name for p in tmp_path.rglob("*.nbi")}
+    assert len(first) == 1 and len(second) == 2, (first, second)
+    x, u, ud = _point(mod)
+    out = np.zeros((1, len(mod.OUTPUTS)))
+    kernel(x, u, ud, pack_parameters(mod, mod.DEFAULTS)[None], out)
+    np.testing.assert_allclose(out, mod.outputs(x, u, ud), rtol=1e-12)

@@ -30,9 +30,11 @@ full car.
 
 from __future__ import annotations
 
+import hashlib
 import importlib.util
 import os
 import sys
+import types
 import weakref
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -104,9 +106,37 @@ def compiled_kernel(mod: GeneratedModule, name: str) -> Callable[..., None]:
         # numba's disk cache re-imports the kernel's module by name when it loads a compiled kernel.
         sys.modules.setdefault(mod.__name__, mod)
         # error_model="numpy": a division by zero gives inf or nan as in the numpy functions, not an exception.
-        _COMPILED[key] = numba.njit(_SIGNATURES[name], cache=_on_disk(mod), error_model="numpy", nogil=True,
-                                    **_OPTIONS.get(name, {}))(getattr(mod, name))
+        options = {"error_model": "numpy", "nogil": True, **_OPTIONS.get(name, {})}
+        _COMPILED[key] = numba.njit(_SIGNATURES[name], cache=_on_disk(mod), **options)(
+            _keyed_by(getattr(mod, name), (_SIGNATURES[name], options)))
     return _COMPILED[key]
+
+
+def _keyed_by(kernel: Callable[..., None], options: object) -> Callable[..., None]:
+    """``kernel`` under a name that carries a digest of its compile options, for numba's disk cache.
+
+    numba keys a cached kernel by its source file's stamp, its bytecode and its signature, not by
+    its compile flags: a kernel cached under other options (another symveh's) would keep loading
+    as long as the generated file is untouched.  The cache's file names come from the function's
+    qualified name, so a digest in it gives each set of options its own entry.
+    """
+    digest = hashlib.sha256(_canonical(options).encode()).hexdigest()[:10]
+    keyed = types.FunctionType(kernel.__code__, kernel.__globals__, kernel.__name__, kernel.__defaults__,
+                               kernel.__closure__)
+    keyed.__qualname__ = f"{kernel.__qualname__}__{digest}"
+    keyed.__module__, keyed.__doc__ = kernel.__module__, kernel.__doc__
+    return keyed
+
+
+def _canonical(value: object) -> str:
+    """``repr`` with dict items and set members sorted: the same text in every process (hash seeds aside)."""
+    if isinstance(value, Mapping):
+        return "{" + ", ".join(f"{k!r}: {_canonical(v)}" for k, v in sorted(value.items())) + "}"
+    if isinstance(value, set | frozenset):
+        return "{" + ", ".join(sorted(map(_canonical, value))) + "}"
+    if isinstance(value, tuple | list):
+        return "(" + ", ".join(map(_canonical, value)) + ")"
+    return repr(value)
 
 
 def pack_parameters(mod: GeneratedModule, values: Mapping[str, object]) -> np.ndarray:
