@@ -5,7 +5,7 @@ timed calls alternating so that a change in the machine's load hits both:
 
 1. **symveh** -- ``packed_state_space(mod, P, "AB")``
    (:mod:`symveh.numeric.state_space_kernels`) on the parameters packed
-   beforehand (``P = pack_parameters(mod, p)``, not timed, as the anchor's
+   beforehand (``P = pack_parameter_rows(mod, p)``, not timed, as the anchor's
    stacked input is not), on the ``--backend`` it takes (default ``auto``:
    numba where it is installed, for a batch): allocating A (N, n, n) and B
    (N, n, m) and the two compiled kernels are timed.  The call from the dict
@@ -55,7 +55,7 @@ from symveh.derivation import derive
 from symveh.numeric.loader import load_generated
 from symveh.numeric.state_space_kernels import (
     choose_state_space_backend,
-    pack_parameters,
+    pack_parameter_rows,
     packed_state_space,
     state_space_arrays,
 )
@@ -119,7 +119,7 @@ def main() -> None:
     for N in (100, 1_000, 10_000):
         p = sample_params(model, N)
         X = np.column_stack([p[q.name] for q in model.params])
-        P, _ = pack_parameters(mod, p)
+        P, _ = pack_parameter_rows(mod, p)
         results = symveh(p), packed(P), numpy_path(p)
         A0, B0 = anchor(X)
         for A1, B1 in results:

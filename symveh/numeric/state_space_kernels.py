@@ -9,9 +9,11 @@ the matrices by one of three backends:
 - ``"numba"``: the kernels compiled by numba (``pip install 'symveh[fast]'``),
   cached on disk like the nonlinear ones (:mod:`symveh.numeric.compiled`).
   Measured on the full car's A and B (``benchmarks/bench_state_space_small_n.py``):
-  within 1.2x of symengine's LLVM ``Lambdify`` from N = 100 to 10,000
-  designs, where the numpy functions are 4 to 10x slower (each of their
-  ~250 array operations has a fixed cost).  The first use in a process
+  on parameters packed once (:func:`pack_parameter_rows`, then
+  :func:`packed_state_space`) within 1.2x of symengine's LLVM ``Lambdify``
+  from N = 100 to 10,000 designs; from a dict of arrays, packing included,
+  1.3 to 1.8x; the numpy functions 2.3 to 11x (each of their ~250 array
+  operations has a fixed cost).  The first use in a process
   imports numba and loads the cached kernels (about 0.5 s); a cold cache
   compiles the four kernels of the full car in about 6 s.
 - ``"python"``: the same kernels run by the interpreter, on memoryviews (plain
@@ -129,8 +131,12 @@ def state_space_arrays(mod: GeneratedModule, values: Mapping[str, object], which
     return out if len(shape) == 1 else tuple(a.reshape(shape + a.shape[1:]) for a in out)
 
 
-def pack_parameters(mod: GeneratedModule, values: Mapping[str, object]) -> tuple[np.ndarray, tuple[int, ...]]:
+def pack_parameter_rows(mod: GeneratedModule, values: Mapping[str, object]) -> tuple[np.ndarray, tuple[int, ...]]:
     """Parameter values (name -> SI float or array; defaults for the missing) as the kernels read them.
+
+    One row per parameter (the state-space kernels loop over designs along the
+    rows); :func:`symveh.numeric.compiled.pack_parameters` packs the other way
+    round, one row per design, for the nonlinear kernels.
 
     Returns
     -------
@@ -157,7 +163,7 @@ def _pack(arrays: list, shape: tuple[int, ...]) -> np.ndarray:
 
 def packed_state_space(mod: GeneratedModule, params: np.ndarray, which: str = "ABCD", backend: str = "auto",
                        point: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
-    """The matrices ``which`` at packed parameters (:func:`pack_parameters`), each of shape ``(N, rows, cols)``.
+    """The matrices ``which`` at packed parameters (:func:`pack_parameter_rows`), each of shape ``(N, rows, cols)``.
 
     The call :func:`state_space_arrays` makes after packing, for callers that
     evaluate many times at the same packed designs.
