@@ -60,6 +60,16 @@ class LazyHelp:
     def __contains__(self, text: str) -> bool:
         return text in str(self)
 
+    def __bool__(self) -> bool:
+        return bool(str(self))
+
+    def __getattr__(self, attribute: str) -> Any:
+        # argparse treats a help text as a str (``help.strip()``, ``help.splitlines()``, ...):
+        # every other str method is the loaded text's own.
+        if attribute.startswith("__") or attribute in ("module", "name"):
+            raise AttributeError(attribute)
+        return getattr(str(self), attribute)
+
 
 def make_parents() -> Parents:
     """Build the shared parent parsers."""
