@@ -12,9 +12,12 @@ import re
 import sys
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from symveh.errors import SymvehError
-from symveh.model import Model
+
+if TYPE_CHECKING:  # imported when a file is loaded: finding names needs no sympy
+    from symveh.model import Model
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
 
@@ -163,6 +166,8 @@ def _load_file(path_str: str, mtime_ns: int) -> Model:
                           "a model file only builds MODEL, remove the call.") from None
     finally:
         sys.modules.pop(module_name, None)
+    from symveh.model import Model
+
     model = getattr(module, "MODEL", None)
     if not isinstance(model, Model):
         raise SymvehError(f"model file {path} defines no MODEL; end it with MODEL = spec.build().")
