@@ -92,7 +92,7 @@ def test_the_degree_bound_is_the_sum_over_a_product():
 def test_a_check_beyond_its_time_budget_is_undecided_and_leaves_no_process():
     v = verify(QC, "K[0,1]", HEAVY, seconds=0.5)
     assert (v.status, v.exit_code, v.equal, v.proof) == ("undecided", 2, False, "none")
-    assert "too complex to check within 0.5 s" in v.reason
+    assert "too complex to check within 0.5 CPU seconds" in v.reason
     assert v.describe().count("\n") == 0 and "UNDECIDED" in v.describe()
     data = v.to_json()
     assert data["status"] == "undecided" and data["yours"] is None and data["reason"] == v.reason
@@ -217,5 +217,5 @@ def test_cli_default_budget_is_the_documented_one(cli):
     from symveh.cli.verify import CLI_TIME_LIMIT
 
     status, out, err = cli("verify", "quarter_car", "K[0,1]", HEAVY)
-    assert status == 2 and out == "" and f"too complex to check within {CLI_TIME_LIMIT:g} s" in err
+    assert status == 2 and out == "" and f"too complex to check within {CLI_TIME_LIMIT:g} CPU seconds" in err
     assert f"default {CLI_TIME_LIMIT:g};" in (ROOT / "README.md").read_text()

@@ -2,9 +2,10 @@
 
 Exit status 0 when equal (or equal up to a factor for an equation or a
 characteristic polynomial), 1 when not, 2 on bad input and when the check
-cannot decide (too complex for its time or memory budget, or too few finite
-comparison points): then one line on stderr (and the verdict as JSON on
-stdout with ``--json``).
+cannot decide (too complex for its budget of CPU seconds or memory, or too few
+finite comparison points): then one line on stderr (and the verdict as JSON on
+stdout with ``--json``).  ``--timeout`` counts the CPU time of the comparison,
+so a busy machine gives the same verdict as an idle one.
 """
 
 from __future__ import annotations
@@ -14,8 +15,10 @@ import argparse
 from symveh.cli.support import Parents, emit, load_model_arg
 from symveh.errors import SymvehError
 
-#: Default ``--timeout``: with 1 to 2 s of start-up a refused check ends within 5 s.
-CLI_TIME_LIMIT = 2.5
+#: Default ``--timeout``, CPU seconds: five times the slowest teaching check measured (about 1 CPU second:
+#: a textbook quarter-car transfer function that is not equal), so a slower machine still decides it, and a
+#: refused check costs a few seconds.
+CLI_TIME_LIMIT = 5.0
 
 
 def cmd_verify(args: argparse.Namespace) -> int:
@@ -37,13 +40,13 @@ def cmd_verify(args: argparse.Namespace) -> int:
 
 
 def _seconds(text: str) -> float:
-    """A positive, finite number of seconds (argparse type)."""
+    """A positive, finite number of CPU seconds (argparse type)."""
     try:
         value = float(text)
     except ValueError:
         value = float("nan")
     if not (value > 0 and value < 1e6):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds between 0 and 1e6")
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of CPU seconds between 0 and 1e6")
     return value
 
 
@@ -67,5 +70,6 @@ def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     p.set_defaults(dash_expression=True)
     p.add_argument("--seed", type=int, default=0, help="seed of the random parameter points (0 or more; default 0)")
     p.add_argument("--timeout", type=_seconds, default=CLI_TIME_LIMIT, metavar="SECONDS",
-                   help=f"time budget of the comparison (default {CLI_TIME_LIMIT:g} s); beyond it: undecided, exit 2")
+                   help=f"budget of the comparison in CPU seconds, so a busy machine gives the same verdict "
+                        f"(default {CLI_TIME_LIMIT:g}); beyond it: undecided, exit 2")
     p.set_defaults(func=cmd_verify)

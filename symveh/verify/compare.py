@@ -474,10 +474,13 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
     seed : int
         Seed of the random physical points (results are reproducible), 0 or more.
     seconds, memory : float, int
-        The budget of the comparison: wall-clock seconds and bytes of memory
-        beyond what the process already holds (parsing and comparison run in a
-        forked worker, see :mod:`symveh.verify.budget`; the target is derived
-        before, outside the budget).  Beyond it the verdict is ``undecided``.
+        The budget of the comparison: CPU seconds (user + system; time spent
+        waiting for a core on a busy machine does not count) and bytes of
+        memory beyond what the process already holds (parsing and comparison
+        run in a forked worker, see :mod:`symveh.verify.budget`, with a
+        wall-clock backstop of :func:`symveh.cpu_budget.wall_backstop`; the
+        target is derived before, outside the budget).  Beyond it the verdict
+        is ``undecided``.
     settings : mapping, optional
         Parameter name -> value (a number, or a string with a unit) fixed in
         both sides before comparing: ``{"c_t": 0}`` compares with the
@@ -508,7 +511,7 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise SymvehError(f"seed {seed!r} is not a non-negative integer; give --seed 0 or another whole number >= 0.")
     if not (isinstance(seconds, (int, float)) and math.isfinite(seconds) and seconds > 0):
-        raise SymvehError(f"time limit {seconds!r} is not a positive number of seconds; give e.g. 3.")
+        raise SymvehError(f"time limit {seconds!r} is not a positive number of CPU seconds; give e.g. 5.")
     if not (isinstance(memory, int) and memory > 0):
         raise SymvehError(f"memory limit {memory!r} is not a positive number of bytes; give e.g. {MEMORY_LIMIT}.")
     d = derive(model)
@@ -518,11 +521,20 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
     try:
         return run_bounded(lambda: _verify(d, tgt, text, int(seed), frame), seconds=seconds, memory=memory)
     except BudgetExceeded as exc:
-        limit = f"within {seconds:g} s" if exc.resource == "time" else f"within {memory / 2**20:.0f} MB of memory"
-        reason = (f"too complex to check {limit}; simplify the expression by hand, compare a part of it "
-                  "or raise the budget (--timeout)")
+        reason = _budget_reason(exc, seconds, memory)
         return Verdict(model=model.name, target=tgt.name, description=tgt.description, text=text, status="undecided",
                        proof="none", yours=None, derived=tgt.expr, reason=reason)
+
+
+def _budget_reason(exc: BudgetExceeded, seconds: float, memory: int) -> str:
+    """Why a comparison that ran out of its budget is undecided (one sentence)."""
+    if exc.resource == "wall":  # it spent little CPU: it waited (a lock inherited at the fork, a starved machine)
+        spent = "" if exc.used is None else f" after only {exc.used:.1f} of its {seconds:g} CPU seconds"
+        return (f"the check stopped at its wall-clock backstop of {exc.limit:g} s{spent}; the machine gave it "
+                "too little time or it waited on something: run it again, or raise the budget (--timeout)")
+    limit = f"within {seconds:g} CPU seconds" if exc.resource == "cpu" else f"within {memory / 2**20:.0f} MB of memory"
+    return (f"too complex to check {limit}; simplify the expression by hand, compare a part of it "
+            "or raise the budget (--timeout)")
 
 
 def _verify(d: Derivation, tgt: Target, text: str, seed: int, frame: _Frame) -> Verdict:
