@@ -192,12 +192,20 @@ def run(args: argparse.Namespace) -> tuple[dict, int]:
     else:
         ev = evaluate(loop.model, requirements, point, t_end=t_end, dt=dt)
     stable = bool(ev.stable[0])
+    verdict = str(ev.verdict[0])
+    marginal = verdict == "marginally stable"
+    bounded = bool(ev.bounded[0])
+    hidden = ev.hidden[0]
     data = {
         "model": plant.name, "closed_loop": loop.model.name, "controller": loop.law.description,
         "actuated": actuated, "measured": loop.measured, "disturbances": [u.name for u in loop.model.inputs],
-        "gains": gains, "stable": stable,
+        "gains": gains, "zero_gains": _zero_gains(loop.controller), "stable": stable, "stability": verdict,
         "routh_stable": None if semi_active else loop.stability(point)["routh_stable"],
-        "closed_loop_poles": [[float(p.real), float(p.imag)] for p in ev.poles[0]],
+        "closed_loop_poles": [[float(p.real), float(p.imag)] for p in ev.poles[0][~hidden]],
+        "removed_poles": [{"pole": [float(p.real), float(p.imag)],
+                           "why": " and ".join(w for w, f in (("uncontrollable", c), ("unobservable", o)) if f)}
+                          for p, c, o in zip(ev.poles[0], ev.uncontrollable[0], ev.unobservable[0]) if c or o],
+        "tolerances": _tolerances(ev),
         "characteristic_polynomial": None if semi_active else str(loop.characteristic_polynomial.as_expr()),
         "requirements": [req.to_json(None if not np.isfinite(v) else float(v)) for req, v in zip(requirements,
                                                                                                 ev.values[0])],
@@ -211,19 +219,51 @@ def run(args: argparse.Namespace) -> tuple[dict, int]:
         data["semi_active"] = ("nonlinear loop: the requirements come from its simulation with the controller "
                                f"sampled every {dt:g} s; stable when the damper's passive bounds c_min and c_max "
                                "both are (the poles given are those at c_min)")
-    if stable:
+    if marginal:
+        data["bounded"] = bounded
+    if stable or marginal:
         data["peak"], data["peak_time"] = float(ev.peak[0]), float(ev.peak_time[0])
         settle = float(ev.settling_time[0])
         data["settling_time"] = (settle if np.isfinite(settle) else None) if semi_active else \
             _settling(loop.model, requirements[0], point, ev)
+    if marginal:
+        data["note"] = ("a pole lies on the imaginary axis; the loop was simulated and its response stays bounded "
+                        f"over the {ev.t_end:g} s simulated" if bounded else
+                        "a pole lies on the imaginary axis; the loop was simulated and its response grows over the "
+                        f"{ev.t_end:g} s simulated (a pole at 0 or a repeated one), so no requirement counts as met")
+    elif stable:
+        pass
     elif semi_active:
         data["note"] = "a passive bound of the semi-active damper is unstable; the loop was not simulated"
     else:
         data["note"] = "the closed loop is unstable (a pole in the right half-plane); it was not simulated"
+    if data["removed_poles"] and not semi_active:
+        data["removed_note"] = ("the removed poles belong to modes no disturbance input reaches or no output sees; "
+                                "they are no pole of any transfer function of the loop, and the verdict is that of "
+                                "the poles that remain (the minimal realization); Routh-Hurwitz is of the full "
+                                "characteristic polynomial, removed modes included")
+        if any(r["pole"][0] > data["tolerances"]["axis"] for r in data["removed_poles"]):
+            data["removed_note"] += "; a removed mode grows inside the loop although no output shows it"
     if tuning is not None:
         data["tuning"] = tuning
     ok = stable and all(r["met"] for r in data["requirements"])
     return data, 0 if ok else 1
+
+
+def _zero_gains(controller) -> list[str]:
+    """The PID gains given as 0: terms the controller does not have (no state, no parameter)."""
+    from symveh.control.controllers import PID_GAINS
+
+    return [PID_GAINS[k] for k in getattr(controller, "zero_terms", ())]
+
+
+def _tolerances(ev) -> dict:
+    """The stated tolerances of the verdict: relative ones and the absolute axis tolerance used."""
+    from symveh.control.minimal import AXIS_RTOL, HIDDEN_RTOL
+
+    poles = ev.poles[0]
+    scale = float(np.max(np.abs(poles), initial=0.0)) if np.all(np.isfinite(poles)) else float("nan")
+    return {"hidden_rtol": HIDDEN_RTOL, "axis_rtol": AXIS_RTOL, "axis": AXIS_RTOL * scale}
 
 
 def _settling(model, first, point: dict, ev) -> float | None:
@@ -245,9 +285,15 @@ def _settling(model, first, point: dict, ev) -> float | None:
 def _text(data: dict) -> str:
     lines = [f"{data['closed_loop']}: {data['controller']}, actuating {data['actuated']}",
              "gains: " + ", ".join(f"{k}={v:.6g}" for k, v in data["gains"].items())]
-    poles = ", ".join(f"{re:.4g}{im:+.4g}j" if im else f"{re:.4g}" for re, im in data["closed_loop_poles"])
+    poles = ", ".join(_pole(re, im) for re, im in data["closed_loop_poles"]) or "none"
     lines.append(f"closed-loop poles: {poles}")
-    if not data["stable"]:
+    if data["removed_poles"]:
+        removed = ", ".join(f"{_pole(*r['pole'])} ({r['why']})" for r in data["removed_poles"])
+        lines.append(f"removed (minimal realization): {removed}")
+        lines.append("  " + data.get("removed_note", ""))
+    if data["stability"] == "marginally stable":
+        lines.append(f"MARGINALLY STABLE (|Re| <= {data['tolerances']['axis']:.3g}): " + data["note"])
+    elif not data["stable"]:
         lines.append("UNSTABLE: " + data["note"])
     else:
         lines.append("stable (" + ("semi-active: both passive bounds are stable" if data["routh_stable"] is None
@@ -257,13 +303,17 @@ def _text(data: dict) -> str:
     for r in data["requirements"]:
         value = "n/a" if r["value"] is None else f"{r['value']:.5g}"
         lines.append(f"{r['text']:<40} {value:>12} {r['bound']:>10.4g} {r['unit']:<5} {'yes' if r['met'] else 'NO'}")
-    if data["stable"]:
+    if data["peak"] is not None:
         settle = "never settles in the simulated time" if data["settling_time"] is None else \
             f"settles in {data['settling_time']:.4g} s"
         lines.append(f"peak |{data['output']}| {data['peak']:.5g} at {data['peak_time']:.4g} s; {settle}")
     if "tuning" in data:
         lines.append(f"tuning: {data['tuning']['message']} ({data['tuning']['evaluated']} gain sets evaluated)")
     return "\n".join(lines)
+
+
+def _pole(re: float, im: float) -> str:
+    return f"{re:.4g}{im:+.4g}j" if im else f"{re:.4g}"
 
 
 def cmd_control(args: argparse.Namespace) -> int:

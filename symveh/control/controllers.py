@@ -41,7 +41,8 @@ class Law:
     control : sympy.Expr
         The control signal in the plant's signals and the controller's states.
     description : str
-        One line, ``"PID u = -(Kp y + Ki int y + Kd s/(Tf s + 1) y) on Y1"``.
+        One line, ``"PID u = -(Kp y + Ki int y + Kd s/(Tf s + 1) y) on Y1"`` (``"P u = -(Kp y) on Y1
+        (Ki = 0, Kd = 0: no such term)"`` for a P controller given zero Ki and Kd).
     """
 
     params: tuple[Param, ...]
@@ -72,9 +73,13 @@ class PID:
     """Parallel PID with a filtered derivative, ``C(s) = Kp + Ki/s + Kd s/(Tf s + 1)``, ``u = -C(s) y``.
 
     Give only the terms the controller has: ``PID(Kp=..., Kd=...)`` is a PD
-    controller (no integrator state).  ``Tf`` is the derivative filter's time
-    constant [s]; ``Tf=None`` (the default without a D term) or ``0`` takes the
-    ideal derivative ``Kd s``, which feeds back the measured signal's rate.
+    controller (no integrator state).  A gain given as 0 is a term the
+    controller does not have: ``PID(Kp=1e5, Ki=0, Kd=0)`` is a P controller, with
+    no integrator state and no derivative filter state (a zero-gain integrator
+    would only add a pole at 0 that no signal sees).  ``Tf`` is the derivative
+    filter's time constant [s]; ``Tf=None`` (the default without a D term) or
+    ``0`` takes the ideal derivative ``Kd s``, which feeds back the measured
+    signal's rate.
 
     Parameters
     ----------
@@ -88,6 +93,8 @@ class PID:
     --------
     >>> PID(Kp=832100.0, Ki=624075.0, Kd=208025.0, Tf=1e-3).terms
     ('P', 'I', 'D')
+    >>> PID(Kp=1e5, Ki=0, Kd=0).terms, PID(Kp=1e5, Ki=0, Kd=0).zero_terms
+    (('P',), ('I', 'D'))
     """
 
     Kp: float | None = None
@@ -101,7 +108,7 @@ class PID:
             value = getattr(self, name)
             if value is not None:
                 object.__setattr__(self, name, _number(name, value))
-        if not self.terms:
+        if not self.terms and not self.zero_terms:
             raise SymvehError("a PID controller needs at least one of Kp, Ki, Kd; give its gains (Kp=..., ...).")
         if self.Tf is not None and self.Tf < 0:
             raise SymvehError(f"the derivative filter time constant Tf = {self.Tf:g} s is negative; give Tf > 0 "
@@ -112,12 +119,22 @@ class PID:
 
     @property
     def terms(self) -> tuple[str, ...]:
-        """The terms present, in the order P, I, D."""
-        return tuple(term for term, name in PID_GAINS.items() if getattr(self, name) is not None)
+        """The terms present (gain given and nonzero), in the order P, I, D."""
+        return tuple(term for term, name in PID_GAINS.items() if getattr(self, name))
+
+    @property
+    def zero_terms(self) -> tuple[str, ...]:
+        """The terms whose gain was given as 0: absent from the law, no state, no parameter."""
+        return tuple(term for term, name in PID_GAINS.items() if getattr(self, name) == 0)
+
+    @property
+    def shape(self) -> str:
+        """The controller's shape from its terms: ``"P"``, ``"PD"``, ``"PI"``, ``"PID"``, ... (``"0"``: no term)."""
+        return "".join(self.terms) or "0"
 
     @property
     def gains(self) -> dict[str, float]:
-        """The gains given (and ``Tf`` when the derivative is filtered), SI."""
+        """The gains of the terms present (and ``Tf`` when the derivative is filtered), SI."""
         out = {PID_GAINS[term]: getattr(self, PID_GAINS[term]) for term in self.terms}
         if self.filtered:
             out["Tf"] = self.Tf
@@ -126,23 +143,23 @@ class PID:
     @property
     def filtered(self) -> bool:
         """True when the derivative goes through the first-order filter (``Tf > 0``)."""
-        return self.Kd is not None and bool(self.Tf)
+        return bool(self.Kd) and bool(self.Tf)
 
     def law(self, measured: str, y: sp.Expr, y_unit: str, u_unit: str) -> Law:
         """The PID law on the measured signal ``y`` (an expression of the plant's signals)."""
         params, states, equations, terms = [], [], [], []
-        if self.Kp is not None:
+        if self.Kp:
             p, Kp = _gain("Kp", self.Kp, f"({u_unit})/({y_unit})", "proportional gain")
             params.append(p)
             terms.append(Kp * y)
-        if self.Ki is not None:
+        if self.Ki:
             p, Ki = _gain("Ki", self.Ki, f"({u_unit})/(({y_unit})*s)", "integral gain")
             params.append(p)
             xi = dynamicsymbols(f"{measured}_int")
             states.append(Signal(xi, f"time integral of {measured}", f"({y_unit})*s"))
             equations.append(FirstOrderEquation(xi, xi.diff(t), y, "PID integrator"))
             terms.append(Ki * xi)
-        if self.Kd is not None:
+        if self.Kd:
             p, Kd = _gain("Kd", self.Kd, f"({u_unit})*s/({y_unit})", "derivative gain")
             params.append(p)
             if self.filtered:
@@ -155,9 +172,10 @@ class PID:
             else:
                 terms.append(Kd * y.diff(t))
         text = " + ".join({"P": "Kp y", "I": "Ki int y", "D": "Kd s/(Tf s + 1) y" if self.filtered else "Kd y'"}[k]
-                          for k in self.terms)
+                          for k in self.terms) or "0"
+        zero = f" ({', '.join(PID_GAINS[k] + ' = 0' for k in self.zero_terms)}: no such term)" if self.zero_terms else ""
         return Law(tuple(params), tuple(states), tuple(equations), -sp.Add(*terms),
-                   f"PID u = -({text}) on {measured}")
+                   f"{self.shape} u = -({text}) on {measured}{zero}")
 
 
 @dataclass(frozen=True)

@@ -1,8 +1,13 @@
 """Requirements evaluated on a closed loop for a whole batch of gain sets at once.
 
 Every gain set's poles come from the eigenvalues of its closed-loop ``A``
-(from the loop's generated code, batched over the parameter arrays); an
-unstable set is reported unstable and never simulated.  For a road step into a
+(from the loop's generated code, batched over the parameter arrays), and the
+set is judged on its minimal realization (:mod:`symveh.control.minimal`): a
+mode no input reaches or no output sees is removed and named, the remaining
+poles make the verdict.  An unstable set is reported unstable and never
+simulated; a marginally stable one (a remaining pole on the imaginary axis) is
+simulated, and its requirements count only when its response stays bounded
+over the simulated time.  For a road step into a
 single road input the stable sets' responses are exact sums of modes,
 ``y(t) = y_ss + sum_i r_i exp(lambda_i t)`` with ``r = (C V) (Lambda^-1 V^-1 B h)``,
 advanced sample by sample as ``z <- z exp(lambda dt)`` for every set together
@@ -20,6 +25,7 @@ import numpy as np
 
 from symveh.analysis.roads import Step, apply_excitation
 from symveh.analysis.simulate import simulate_linear
+from symveh.control.minimal import MARGINAL, STABLE, UNSTABLE, loop_modes
 from symveh.control.requirements import Requirement
 from symveh.derivation import derive
 from symveh.errors import SymvehError
@@ -32,6 +38,9 @@ from symveh.units import value_to_si
 _COND = 1e8
 #: Designs per simulate_linear call on the fallback route.
 _CHUNK = 256
+#: A marginal loop's response grows when its largest |y| over the second half of the run exceeds this
+#: times that over the first half (a ramp gives 2, a bounded oscillation about 1).
+_GROWTH = 1.5
 
 
 @dataclass(frozen=True)
@@ -41,8 +50,10 @@ class Evaluation:
     Attributes
     ----------
     stable : numpy.ndarray of bool, shape (N,)
+        Every pole of the minimal realization has a negative real part.
     poles : numpy.ndarray of complex, shape (N, n)
-        Closed-loop poles, ascending real part.
+        Every eigenvalue of the closed-loop ``A``, ascending real part; ``hidden``
+        marks those the minimal realization drops.
     values : numpy.ndarray, shape (N, R)
         Each requirement's measured value (NaN when unstable or not measurable:
         a response that never settles in the simulated time).
@@ -56,6 +67,14 @@ class Evaluation:
         Settling time of that output into the first requirement's band; NaN when it
         has no band, never settles in the simulated time or the set is unstable.
     t_end, dt : float
+    verdict : numpy.ndarray of str, shape (N,)
+        ``"stable"``, ``"marginally stable"`` or ``"unstable"`` (see :mod:`symveh.control.minimal`).
+    uncontrollable, unobservable : numpy.ndarray of bool, shape (N, n)
+        Which of ``poles`` no input reaches / no output sees (removed from the verdict).
+    bounded : numpy.ndarray of bool, shape (N,)
+        The simulated response stayed bounded (always true for a stable set, false for an
+        unstable one; measured for a marginal one).  A marginal set that grows meets no
+        requirement.
     """
 
     stable: np.ndarray
@@ -68,6 +87,30 @@ class Evaluation:
     settling_time: np.ndarray
     t_end: float
     dt: float
+    verdict: np.ndarray | None = None
+    uncontrollable: np.ndarray | None = None
+    unobservable: np.ndarray | None = None
+    bounded: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        # Callers that judge stability themselves (the sampled loop) give only `stable`.
+        if self.verdict is None:
+            object.__setattr__(self, "verdict", np.where(self.stable, STABLE, UNSTABLE))
+        for name in ("uncontrollable", "unobservable"):
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, np.zeros(np.shape(self.poles), dtype=bool))
+        if self.bounded is None:
+            object.__setattr__(self, "bounded", np.asarray(self.stable, dtype=bool).copy())
+
+    @property
+    def hidden(self) -> np.ndarray:
+        """Poles removed from the minimal realization (uncontrollable or unobservable), shape (N, n)."""
+        return self.uncontrollable | self.unobservable
+
+    @property
+    def marginal(self) -> np.ndarray:
+        """Sets with no remaining pole in the right half-plane and one on the imaginary axis, shape (N,)."""
+        return self.verdict == MARGINAL
 
 
 def default_t_end(requirements: Sequence[Requirement]) -> float:
@@ -93,12 +136,19 @@ class _Stats:
 
 
 def _stats_modal(lam, V, B, C, D, u_index: int, y_index: int, height: float, start: float, t_end: float, dt: float,
-                 bands: list, afters: list) -> _Stats:
-    """Step-response statistics by the modal sum, for designs with well-conditioned eigenvectors."""
+                 bands: list, afters: list, hidden: np.ndarray | None = None) -> _Stats:
+    """Step-response statistics by the modal sum, for designs with well-conditioned eigenvectors.
+
+    ``hidden`` (N, n) marks modes of ``lam`` that no input reaches or no output sees: their
+    residues are zero in exact arithmetic and are set so (a hidden mode at 0 would divide by 0).
+    """
     N = lam.shape[0]
     b = B[:, :, u_index] * height                                  # (N, n)
-    w = np.linalg.solve(V, b[..., None])[..., 0] / lam             # Lambda^-1 V^-1 B h
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = np.linalg.solve(V, b[..., None])[..., 0] / lam         # Lambda^-1 V^-1 B h
     r = np.einsum("ki,kij->kj", C[:, y_index, :].astype(complex), V) * w           # residues of the modes
+    if hidden is not None:
+        r = np.where(hidden, 0, r)
     final = np.real(D[:, y_index, u_index] * height - r.sum(axis=1))
     # Conjugate pairs: keep the upper mode of each, doubled (y is real); the lower one's residue goes to zero.
     upper = lam.imag > 0
@@ -233,10 +283,15 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
     N = len(next(iter(flat.values())))
     A, B, C, D = (np.broadcast_to(m, (N, *np.shape(m)[-2:])).copy()
                   for m in load_generated(model).state_space(**flat))
-    lam = np.linalg.eigvals(A)
-    poles = np.take_along_axis(lam, np.lexsort((lam.imag, lam.real), axis=-1), axis=1)
-    finite = np.all(np.isfinite(A.reshape(N, -1)), axis=1)
-    stable = finite & np.all(lam.real < 0, axis=1)
+    finite = np.all(np.isfinite(A.reshape(N, -1)), axis=1) & np.all(np.isfinite(B.reshape(N, -1)), axis=1) \
+        & np.all(np.isfinite(C.reshape(N, -1)), axis=1)
+    clean = [np.where(finite.reshape((N,) + (1,) * (m.ndim - 1)), m, 0.0) for m in (A, B, C)]
+    modes = loop_modes(*clean)
+    poles = np.where(finite[:, None], modes.poles, np.nan)
+    verdict = np.where(finite, modes.verdict, UNSTABLE)
+    stable = verdict == STABLE
+    marginal = verdict == MARGINAL
+    bounded = stable | marginal           # a marginal set's is measured on its simulation below
     R = len(requirements)
     vals = np.full((N, R), np.nan)
     first = requirements[0]
@@ -260,10 +315,12 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
             if good.size:
                 sel = cond < _COND
                 st = _stats_modal(lam_ok[sel], V[sel], B[good], C[good], D[good], u_index, y_index,
-                                  reqs[0].road.height, start, t_end, dt, bands, afters)
+                                  reqs[0].road.height, start, t_end, dt, bands, afters,
+                                  _hidden_of(lam_ok[sel], modes.poles[good], modes.hidden[good]))
                 stats_by_design.append((good, st))
                 modal[good] = True
-        rest = ok[~modal[ok]]
+        # Marginal sets always go through the simulation: a pole at 0 has no modal step response.
+        rest = np.concatenate([ok[~modal[ok]], np.flatnonzero(marginal)])
         for lo in range(0, rest.size, _CHUNK):
             idx = rest[lo:lo + _CHUNK]
             batch = {k: v[idx] for k, v in flat.items()}
@@ -271,6 +328,8 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
             y = run.output(output).reshape(idx.size, -1)
             final = _final_values(A[idx], B[idx], C[idx], D[idx], model, reqs[0], batch, y_index)
             stats_by_design.append((idx, _stats_traces(run.t, y, final, start, bands, afters)))
+            grows = _grows(run.t, y, start)
+            bounded[idx] = np.where(marginal[idx], bounded[idx] & ~grows, bounded[idx])
         for idx, st in stats_by_design:
             for j, req in zip(members, reqs):
                 vals[idx, j] = _value(req, st, dt)
@@ -281,12 +340,35 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
     met = np.zeros((N, R), dtype=bool)
     margin = np.full(N, -np.inf)
     for j, req in enumerate(requirements):
-        met[:, j] = np.isfinite(vals[:, j]) & (vals[:, j] <= req.bound)
+        met[:, j] = np.isfinite(vals[:, j]) & (vals[:, j] <= req.bound) & bounded
     with np.errstate(invalid="ignore"):
         rel = (np.array([r.bound for r in requirements]) - vals) / np.array([r.bound for r in requirements])
     rel = np.where(np.isfinite(rel), rel, -np.inf)
-    margin[stable] = rel[stable].min(axis=1)
-    return Evaluation(stable, poles, vals, met, margin, peak, peak_time, settling, t_end, dt)
+    judged = stable | (marginal & bounded)
+    margin[judged] = rel[judged].min(axis=1)
+    return Evaluation(stable, poles, vals, met, margin, peak, peak_time, settling, t_end, dt, verdict,
+                      modes.uncontrollable & finite[:, None], modes.unobservable & finite[:, None], bounded)
+
+
+def _hidden_of(lam: np.ndarray, poles: np.ndarray, hidden: np.ndarray) -> np.ndarray:
+    """Mark which of ``lam`` (eig's order) are hidden, given the hidden ones among ``poles`` (sorted order)."""
+    out = np.zeros(lam.shape, dtype=bool)
+    for k in np.flatnonzero(hidden.any(axis=1)):
+        free = list(range(lam.shape[1]))
+        for p in poles[k][hidden[k]]:
+            i = min(free, key=lambda j: abs(lam[k, j] - p))
+            out[k, i] = True
+            free.remove(i)
+    return out
+
+
+def _grows(t: np.ndarray, y: np.ndarray, start: float) -> np.ndarray:
+    """Per trace: its largest ``|y|`` over the second half of the run beyond ``_GROWTH`` times the first half's."""
+    on = t >= start - 1e-12
+    half = start + (t[-1] - start) / 2
+    first = np.max(np.where(on & (t <= half), np.abs(y), 0.0), axis=1)
+    second = np.max(np.where(t > half, np.abs(y), 0.0), axis=1)
+    return ~np.isfinite(second) | (second > _GROWTH * first)
 
 
 def _final_values(A, B, C, D, model: Model, req: Requirement, batch: dict, y_index: int) -> np.ndarray:
@@ -298,5 +380,8 @@ def _final_values(A, B, C, D, model: Model, req: Requirement, batch: dict, y_ind
     u = np.zeros(B.shape[-1])
     for name in signals.delays:
         u[model.input_index(name)] = final_value
-    x = -np.linalg.solve(A, (B @ u)[..., None])[..., 0]
+    try:
+        x = -np.linalg.solve(A, (B @ u)[..., None])[..., 0]
+    except np.linalg.LinAlgError:     # a pole at 0 (a marginal loop): the least-squares equilibrium
+        x = -(np.linalg.pinv(A) @ (B @ u)[..., None])[..., 0]
     return np.einsum("kj,kj->k", C[:, y_index, :], x) + D[:, y_index, :] @ u

@@ -24,7 +24,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
-import numpy as np
 import sympy as sp
 
 from symveh.control.controllers import PID, PID_GAINS, Law, SemiActiveSkyhook, Skyhook, StateFeedback
@@ -327,8 +326,10 @@ class ClosedLoop:
         params = dict(params or {})
         for name in params:
             if name in PID_GAINS.values() and isinstance(self.controller, PID) and name not in self.gains:
-                raise SymvehError(f"gain {name} is for a term the controller does not have (it has "
-                                  f"{', '.join(self.gains)}); drop it or add the term to the controller.")
+                zero = " (given as 0, so it adds no term and no state)" if getattr(self.controller, name) == 0 else ""
+                raise SymvehError(f"gain {name} is for a term the controller does not have{zero} (it has "
+                                  f"{', '.join(self.gains) or 'none'}); drop it or close the loop with a nonzero "
+                                  f"{name}.")
             self.model.param(name)
         return ParameterSet.of(self.model, params).single("a stability verdict")
 
@@ -355,21 +356,31 @@ class ClosedLoop:
     def stability(self, params: Mapping[str, float] | None = None) -> dict:
         """Poles and the Routh-Hurwitz verdict at one parameter set (the gains among them).
 
+        The verdict is that of the minimal realization (:mod:`symveh.control.minimal`):
+        a mode no disturbance reaches or no output sees is removed and listed.
+
         Returns
         -------
         dict
-            ``stable`` (bool, from the poles), ``routh_stable`` (bool, from the Routh
-            conditions evaluated at the point, exactly), ``closed_loop_poles`` (pairs
-            ``[re, im]``, ascending real part).
+            ``stable`` (bool: every remaining pole has ``Re < 0``), ``verdict``
+            (``"stable"``, ``"marginally stable"`` or ``"unstable"``), ``routh_stable``
+            (bool, from the Routh conditions of the full characteristic polynomial,
+            hidden modes included, evaluated at the point exactly),
+            ``closed_loop_poles`` (the remaining poles as pairs ``[re, im]``, ascending
+            real part) and ``removed_poles`` (``{"pole": [re, im], "why": ...}``, ``why``
+            ``"uncontrollable"``, ``"unobservable"`` or both).
         """
+        from symveh.control.minimal import loop_modes
+        from symveh.numeric.loader import load_generated
+
         values = self.values(params)
         point = {p.symbol: sp.Rational(float(values[p.name])) for p in self.model.params}
         poly = sp.Poly(self.characteristic_polynomial.as_expr().xreplace(point), s)
-        coeffs = np.array([float(c) for c in poly.all_coeffs()])
-        poles = np.roots(coeffs / coeffs[0]) if coeffs.size > 1 else np.zeros(0)
-        poles = poles[np.lexsort((poles.imag, poles.real))]
-        return {"stable": bool(poles.size == 0 or np.all(poles.real < 0)), "routh_stable": hurwitz_stable(poly),
-                "closed_loop_poles": [[float(p.real), float(p.imag)] for p in poles]}
+        A, B, C, _ = load_generated(self.model).state_space(**values)
+        modes = loop_modes(A, B, C)
+        return {"stable": bool(modes.stable[0]), "verdict": str(modes.verdict[0]), "routh_stable": hurwitz_stable(poly),
+                "closed_loop_poles": [[float(p.real), float(p.imag)] for p in modes.remaining(0)],
+                "removed_poles": [{"pole": [p.real, p.imag], "why": why} for p, why in modes.removed(0)]}
 
 
 def close_loop(plant: Model, controller: Controller, actuated: str, measured: str | None = None,

@@ -1,0 +1,163 @@
+"""The closed loop judged on its minimal realization: hidden modes found, the remaining poles classified.
+
+A mode ``lambda`` of ``(A, B, C)`` is *uncontrollable* when ``[A - lambda I, B]``
+loses rank and *unobservable* when ``[A - lambda I; C]`` does (the
+Popov-Belevitch-Hautus test).  Such a mode is no pole of any transfer function
+of the loop: no input moves it, or no output sees it.  It is removed, and the
+loop is judged on the poles that remain, those of its minimal realization
+(what ``control.minreal`` keeps).  Modes are tested at once for a whole batch of
+designs (numpy's batched SVD), so the tuner's thousands of gain sets cost one
+call.
+
+Tolerances, stated:
+
+- :data:`HIDDEN_RTOL`: a mode is hidden when the smallest singular value of its
+  PBH matrix is below ``HIDDEN_RTOL * ||A||`` (2-norm), after a diagonal
+  balancing of ``A`` and with each column of ``B`` and row of ``C`` scaled to the
+  norm of ``A``.  Only exact structure passes this (a state that no gain feeds,
+  a body that no input reaches): a mode that is merely weakly controllable stays.
+- :data:`AXIS_RTOL`: a pole whose ``|Re|`` is at most ``AXIS_RTOL`` times the
+  largest pole magnitude lies on the imaginary axis.  The loop is *stable* when
+  every remaining pole has ``Re < -tol``, *unstable* when one has ``Re > tol``,
+  and *marginally stable* otherwise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: A mode is uncontrollable / unobservable when its PBH matrix has a singular value below this times ||A||.
+HIDDEN_RTOL = 1e-10
+#: Poles with |Re| at most this times the largest pole magnitude lie on the imaginary axis.
+AXIS_RTOL = 1e-6
+
+STABLE, MARGINAL, UNSTABLE = "stable", "marginally stable", "unstable"
+
+
+@dataclass(frozen=True)
+class LoopModes:
+    """The modes of a batch of closed loops, each design's hidden ones marked.
+
+    Attributes
+    ----------
+    poles : numpy.ndarray of complex, shape (N, n)
+        Every eigenvalue of ``A``, ascending real part (then imaginary part).
+    uncontrollable, unobservable : numpy.ndarray of bool, shape (N, n)
+        Which of ``poles`` fail the PBH controllability / observability test.
+    verdict : numpy.ndarray of str, shape (N,)
+        :data:`STABLE`, :data:`MARGINAL` or :data:`UNSTABLE`, from the poles that remain.
+    axis_tol : numpy.ndarray, shape (N,)
+        The tolerance on ``|Re|`` that was used, ``AXIS_RTOL`` times the largest pole magnitude.
+    """
+
+    poles: np.ndarray
+    uncontrollable: np.ndarray
+    unobservable: np.ndarray
+    verdict: np.ndarray
+    axis_tol: np.ndarray
+
+    @property
+    def hidden(self) -> np.ndarray:
+        """Modes removed from the minimal realization (uncontrollable or unobservable), shape (N, n)."""
+        return self.uncontrollable | self.unobservable
+
+    @property
+    def stable(self) -> np.ndarray:
+        """True where every remaining pole has a negative real part."""
+        return self.verdict == STABLE
+
+    @property
+    def marginal(self) -> np.ndarray:
+        """True where no remaining pole is in the right half-plane and one is on the imaginary axis."""
+        return self.verdict == MARGINAL
+
+    def remaining(self, k: int = 0) -> np.ndarray:
+        """The poles of design ``k``'s minimal realization."""
+        return self.poles[k][~self.hidden[k]]
+
+    def removed(self, k: int = 0) -> list[tuple[complex, str]]:
+        """Design ``k``'s hidden modes with why: ``"uncontrollable"``, ``"unobservable"`` or both joined by ``" and "``."""
+        out = []
+        for p, c, o in zip(self.poles[k], self.uncontrollable[k], self.unobservable[k]):
+            if c or o:
+                out.append((complex(p), " and ".join(w for w, f in (("uncontrollable", c), ("unobservable", o)) if f)))
+        return out
+
+
+def _balance(A: np.ndarray, sweeps: int = 12) -> np.ndarray:
+    """Diagonal scalings ``d`` (powers of 2) with ``D^-1 A D`` balanced (Osborne's iteration, batched)."""
+    N, n = A.shape[0], A.shape[-1]
+    d = np.ones((N, n))
+    off = ~np.eye(n, dtype=bool)
+    for _ in range(sweeps):
+        Ab = A * d[:, None, :] / d[:, :, None]
+        col = np.sqrt(np.sum(np.where(off, Ab, 0.0) ** 2, axis=1))
+        row = np.sqrt(np.sum(np.where(off, Ab, 0.0) ** 2, axis=2))
+        ok = (col > 0) & (row > 0)
+        f = np.where(ok, 2.0 ** np.round(0.5 * np.log2(np.where(ok, row / np.where(ok, col, 1), 1))), 1.0)
+        if np.all(f == 1):
+            break
+        d = d * f
+    return d
+
+
+def _unit_lines(X: np.ndarray, axis: int, norm: np.ndarray) -> np.ndarray:
+    """``X`` with each column (axis=1) or row (axis=2) scaled to ``norm``; zero lines stay zero."""
+    size = np.linalg.norm(X, axis=axis, keepdims=True)
+    return X * np.where(size > 0, norm[:, None, None] / np.where(size > 0, size, 1), 0.0)
+
+
+def _smallest_singular(M: np.ndarray) -> np.ndarray:
+    return np.linalg.svd(M, compute_uv=False)[..., -1] if M.size else np.zeros(M.shape[:-2])
+
+
+def loop_modes(A: np.ndarray, B: np.ndarray, C: np.ndarray, hidden_rtol: float = HIDDEN_RTOL,
+               axis_rtol: float = AXIS_RTOL) -> LoopModes:
+    """Find each design's uncontrollable and unobservable modes and classify the poles that remain.
+
+    Parameters
+    ----------
+    A, B, C : numpy.ndarray
+        Shapes ``(N, n, n)``, ``(N, n, m)``, ``(N, p, n)`` (or without the leading ``N``
+        for one design): the closed loop from its disturbance inputs to its outputs.
+    hidden_rtol, axis_rtol : float
+        The tolerances (module docstring); defaults :data:`HIDDEN_RTOL`, :data:`AXIS_RTOL`.
+
+    Returns
+    -------
+    LoopModes
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> m = loop_modes(np.diag([-1.0, 0.0]), np.array([[1.0], [0.0]]), np.array([[1.0, 0.0]]))
+    >>> m.removed(0), m.remaining(0).tolist(), str(m.verdict[0])
+    ([(0j, 'uncontrollable and unobservable')], [(-1+0j)], 'stable')
+    """
+    A, B, C = (np.asarray(x, dtype=float) for x in (A, B, C))
+    if A.ndim == 2:
+        A, B, C = A[None], B[None], C[None]
+    N, n = A.shape[0], A.shape[-1]
+    lam = np.linalg.eigvals(A) if n else np.zeros((N, 0), complex)
+    lam = np.take_along_axis(lam, np.lexsort((lam.imag, lam.real), axis=-1), axis=1)
+    d = _balance(A) if n else np.ones((N, 0))
+    Ab = A * d[:, None, :] / d[:, :, None]
+    norm = np.linalg.norm(Ab, ord=2, axis=(1, 2)) if n else np.zeros(N)
+    norm = np.where(norm > 0, norm, 1.0)
+    Bb = _unit_lines(B / d[:, :, None], 1, norm)
+    Cb = _unit_lines(C * d[:, None, :], 2, norm)
+    shifted = Ab[:, None, :, :] - lam[:, :, None, None] * np.eye(n)               # (N, n, n, n)
+    ctrb = np.concatenate([shifted, np.broadcast_to(Bb[:, None], (N, n, *Bb.shape[1:])).astype(complex)], axis=3)
+    obsv = np.concatenate([shifted, np.broadcast_to(Cb[:, None], (N, n, *Cb.shape[1:])).astype(complex)], axis=2)
+    limit = hidden_rtol * norm[:, None]
+    uncontrollable = _smallest_singular(ctrb) <= limit
+    unobservable = _smallest_singular(obsv) <= limit
+    hidden = uncontrollable | unobservable
+    scale = np.max(np.abs(lam), axis=1, initial=0.0)
+    tol = axis_rtol * scale
+    re = np.where(hidden, -np.inf, lam.real)
+    verdict = np.where(np.any(re > tol[:, None], axis=1), UNSTABLE,
+                       np.where(np.any(re >= -tol[:, None], axis=1), MARGINAL, STABLE))
+    return LoopModes(lam, uncontrollable, unobservable, verdict, tol)
