@@ -1,4 +1,12 @@
-"""``symveh export MODEL --lang octave|c|julia|matlab|mat``: state space and transfer functions for other tools."""
+"""``symveh export MODEL --lang octave|c|julia|matlab|mat``: state space and transfer functions for other tools.
+
+``--form symbolic`` writes formulas of the parameters; ``--form numeric`` the
+linear model at one parameter set (defaults, or ``--set``) in numbers, at its
+operating point, which the file's header lists with every parameter value.
+``--form auto`` (the default) writes numbers for a model linearized at a
+numerically solved equilibrium or larger than the expanded-form limit
+(:mod:`symveh.codegen.export_point`), formulas otherwise.
+"""
 
 from __future__ import annotations
 
@@ -13,45 +21,76 @@ LANGUAGES = ("octave", "c", "julia", "matlab", "mat")
 BINARY = ("mat",)
 
 
-def render(model, lang: str) -> dict[str, str | bytes]:
-    """File name -> text of the export of ``model`` in ``lang``.
+def render(model, lang: str, form: str = "auto", values: dict[str, float] | None = None,
+           source: str | None = None) -> dict[str, str | bytes]:
+    """File name -> text (or bytes) of the export of ``model`` in ``lang``.
+
+    Parameters
+    ----------
+    model : Model
+    lang : str
+        One of :data:`LANGUAGES`.
+    form : {"auto", "symbolic", "numeric"}
+        Formulas of the parameters, or the linear model at one parameter set
+        in numbers; ``auto`` gives numbers for a model linearized at a
+        numerically solved equilibrium or larger than the expanded-form limit
+        (:func:`symveh.codegen.export_point.export_form`).  ``mat`` is always numbers.
+    values : dict, optional
+        Parameter overrides (SI, or text with a unit): where the numbers are
+        taken, or the values a symbolic export lists (and the MATLAB script assigns).
+    source : str, optional
+        How the model was named on the command line, for the header's
+        "export again" lines (default: its name).
 
     Raises
     ------
     SymvehError
-        For a model linearized at a numerically solved equilibrium, in every
-        language but ``mat``: its matrices are functions of that point, which
-        the exported code would have to solve for (only the generated numpy
-        module does; the .mat file holds its numbers at the defaults).
+        ``form="symbolic"`` for a model linearized at a numerically solved
+        equilibrium (no formula for that point), a bad parameter value, or no
+        equilibrium for it.
     """
-    from symveh.derivation import derive
-    from symveh.errors import SymvehError
+    from symveh.codegen.export_point import export_form, point_export
+    from symveh.numeric import parameter_values
 
+    values = dict(values or {})
     if lang == "mat":
         from symveh.codegen.export_matlab import render_mat
 
-        return render_mat(model)
-    if derive(model).linear.numeric_equilibrium:
-        raise SymvehError(
-            f"model {model.name!r} is linearized at a numerically solved equilibrium, which exports do not "
-            f"solve; export --lang mat (its numbers at the defaults) or use its generated numpy module "
-            "(static_equilibrium, state_space) instead."
-        )
+        return render_mat(model, values)
+    if export_form(model, form) == "numeric":
+        point = point_export(model, values)
+        command = f"symveh export {source or model.name} --lang {lang}"
+        if lang == "c":
+            from symveh.codegen.export_c import render_c_point
+
+            return {f"{model.name}.c": render_c_point(point, command)}
+        if lang == "julia":
+            from symveh.codegen.export_julia import render_julia_point
+
+            return {f"{model.name}.jl": render_julia_point(point, command)}
+        if lang == "matlab":
+            from symveh.codegen.export_matlab import render_matlab_point
+
+            return render_matlab_point(point, command)
+        from symveh.codegen.export_octave import render_octave_point
+
+        return render_octave_point(point, command)
+    si = parameter_values(model, values)  # checked even where the formulas take them as arguments
     if lang == "c":
         from symveh.codegen.export_c import render_c
 
-        return {f"{model.name}.c": render_c(model)}
+        return {f"{model.name}.c": render_c(model, si)}
     if lang == "julia":
         from symveh.codegen.export_julia import render_julia
 
-        return {f"{model.name}.jl": render_julia(model)}
+        return {f"{model.name}.jl": render_julia(model, si)}
     if lang == "matlab":
         from symveh.codegen.export_matlab import render_matlab
 
-        return render_matlab(model)
+        return render_matlab(model, si)
     from symveh.codegen.export_octave import render_octave_files
 
-    return render_octave_files(model)
+    return render_octave_files(model, si)
 
 
 def cmd_export(args: argparse.Namespace) -> int:
@@ -67,7 +106,10 @@ def cmd_export(args: argparse.Namespace) -> int:
             raise SymvehError(f"--output {args.output} is a file, not a folder; give a folder to write into.")
     elif args.lang in BINARY:
         raise SymvehError(f"--lang {args.lang} writes a binary file; give --output DIR, the folder to write it into.")
-    files = render(load_model_arg(args), args.lang)
+    from symveh.units import split_assignment
+
+    overrides = dict(split_assignment(item) for item in args.set)
+    files = render(load_model_arg(args), args.lang, args.form, overrides, args.model)
     if not args.output:
         for name, text in files.items():
             if len(files) > 1:
@@ -85,10 +127,16 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     """Add the ``export`` subcommand."""
-    p = sub.add_parser("export", parents=[parents.common, parents.numeric],
+    p = sub.add_parser("export", parents=[parents.common, parents.settable, parents.numeric],
                        help="state space and transfer functions for Octave/MATLAB, C or Julia; a MATLAB script "
                             "with named ss/tf objects; a .mat file")
     p.add_argument("model", help="built-in model name or path to a model file")
     p.add_argument("--lang", choices=LANGUAGES, required=True)
+    from symveh.transfer_policy import EXPANDED_MAX_DOF  # no sympy: cheap at parser time
+
+    p.add_argument("--form", choices=("auto", "symbolic", "numeric"), default="auto",
+                   help="formulas of the parameters, or the linear model at the parameters (--set) in numbers; "
+                        "auto: numbers for a model linearized at a numerically solved equilibrium or with more "
+                        f"than {EXPANDED_MAX_DOF} coordinates and internal states (default: auto)")
     p.add_argument("--output", "-o", metavar="DIR", help="folder to write the file(s) into (default: print)")
     p.set_defaults(func=cmd_export)

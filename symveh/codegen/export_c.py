@@ -21,6 +21,11 @@ allocates::
     void smd_tf_coefficients(double m, double c, double k, double *den, double *num);
 
 ``num`` is indexed ``num[(output * N_INPUTS + input) * TF_WIDTH + power_index]``.
+
+At one parameter set (:mod:`symveh.codegen.export_point`: a model linearized
+at a numerically solved equilibrium, or a large one) the functions take no
+parameters and copy literal arrays, and ``MODEL_equilibrium(double *q)``
+gives the operating point (``MODEL_N_EQUILIBRIUM`` values).
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ from dataclasses import dataclass
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
+from symveh.codegen.export_point import PointExport, literal
 from symveh.derivation import Derivation, derive
 from symveh.model import Model
 
@@ -76,12 +82,18 @@ class ExportPlan:
     width: int
     functions: tuple[ExportFunction, ...]
 
-    def header_lines(self) -> list[str]:
-        """Comment lines (without the comment marker) describing the exported functions."""
+    def header_lines(self, values: dict[str, float] | None = None) -> list[str]:
+        """Comment lines (without the comment marker) describing the exported functions.
+
+        ``values`` (name -> SI value) are listed beside the defaults where they differ (``--set``).
+        """
         m = self.model
         lines = [f"{m.name}: {m.title}", "Written by `symveh export` from the symbolic derivation; do not edit by hand.",
                  "", "Arguments of every function, in order (SI units):"]
-        lines += [f"  {p.name} [{p.unit}]: {p.description} (default {p.default!r})" for p in m.params]
+        for p in m.params:
+            value = (values or {}).get(p.name, p.default)
+            given = f"; value given {float(value)!r}" if float(value) != float(p.default) else ""
+            lines.append(f"  {p.name} [{p.unit}]: {p.description} (default {p.default!r}{given})")
         lines += ["", f"states  ({len(self.states)}): {', '.join(self.states)}",
                   f"inputs  ({len(self.inputs)}): {', '.join(self.inputs)}",
                   f"outputs ({len(self.outputs)}): {', '.join(self.outputs)}",
@@ -142,8 +154,8 @@ def plan(d: Derivation) -> ExportPlan:
                       tuple(functions))
 
 
-def render_c(model: Model) -> str:
-    """The C99 source of ``model``'s state-space and transfer-function functions.
+def render_c(model: Model, values: dict[str, float] | None = None) -> str:
+    """The C99 source of ``model``'s state-space and transfer-function functions (``values``: see ``header_lines``).
 
     Examples
     --------
@@ -154,7 +166,7 @@ def render_c(model: Model) -> str:
     p = plan(derive(model))
     printer = C99CodePrinter()
     prefix = model.name
-    lines = ["/*"] + [f" * {line}".rstrip() for line in p.header_lines()] + [" */", "",
+    lines = ["/*"] + [f" * {line}".rstrip() for line in p.header_lines(values)] + [" */", "",
              "#include <math.h>", ""]
     macro = prefix.upper()
     lines += [f"#define {macro}_N_STATES {len(p.states)}", f"#define {macro}_N_INPUTS {len(p.inputs)}",
@@ -168,5 +180,49 @@ def render_c(model: Model) -> str:
         for o in fn.outputs:
             for k, e in enumerate(o.entries):
                 lines.append(f"    {o.name}[{k}] = {printer.doprint(e)};")
+        lines += ["}", ""]
+    return "\n".join(lines)
+
+
+def _c_array(name: str, array) -> list[str]:
+    """``static const double NAME[n] = {...};``, row-major, four numbers a line (nothing for an empty array)."""
+    flat = [literal(x) for x in array.reshape(-1)]
+    if not flat:
+        return []
+    rows = [", ".join(flat[k:k + 4]) for k in range(0, len(flat), 4)]
+    return [f"static const double {name}[{len(flat)}] = {{", *(f"    {r}," for r in rows), "};"]
+
+
+def render_c_point(p: PointExport, command: str) -> str:
+    """The C99 source of an export at one parameter set: literal arrays and argument-free functions copying them.
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> from symveh.codegen.export_point import point_export
+    >>> "void full_car_nl_state_space(double *A" in render_c_point(point_export(load_model("full_car_nl")), "")
+    True
+    """
+    prefix, arrays = p.model.name, p.arrays()
+    macro = prefix.upper()
+    lines = ["/*"] + [f" * {line}".rstrip() for line in p.header_lines(command)] + [" */", "",
+             "#include <string.h>", ""]
+    lines += [f"#define {macro}_N_STATES {len(p.states)}", f"#define {macro}_N_INPUTS {len(p.inputs)}",
+              f"#define {macro}_N_OUTPUTS {len(p.outputs)}", f"#define {macro}_TF_WIDTH {p.width}",
+              f"#define {macro}_N_EQUILIBRIUM {len(p.point)}", ""]
+    for name, array in arrays.items():
+        lines += _c_array(f"{prefix}_{name}_values", array)
+    lines.append("")
+    for fn, summary, outs in (("equilibrium", "The operating point (SI), where the model is linearized", ("q",)),
+                              ("state_space", "State space A, B, C, D of x' = A x + B u, y = C x + D u",
+                               ("A", "B", "C", "D")),
+                              ("tf_coefficients", "Transfer-function denominator and numerators, highest power "
+                               "of s first", ("den", "num"))):
+        sources = ("equilibrium",) if fn == "equilibrium" else outs
+        shapes = "; ".join(f"{o}[{arrays[s].size}]" for o, s in zip(outs, sources))
+        lines += [f"/* {summary}; row-major arrays {shapes}. */",
+                  f"void {prefix}_{fn}({', '.join(f'double *{o}' for o in outs)})", "{"]
+        lines += [f"    memcpy({o}, {prefix}_{s}_values, sizeof {prefix}_{s}_values);"
+                  for o, s in zip(outs, sources) if arrays[s].size]
         lines += ["}", ""]
     return "\n".join(lines)

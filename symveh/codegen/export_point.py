@@ -1,0 +1,224 @@
+"""The numbers every export writes when it is made at one parameter set: the linear model at its operating point.
+
+An export holds formulas of the parameters (:func:`symveh.codegen.export_c.plan`)
+only where they can be written and stay small.  Two kinds of model get
+numbers instead (``symveh export --form numeric``, chosen by ``--form auto``):
+
+- a model linearized at a numerically solved static equilibrium (gravity on a
+  nonlinear spring): its matrices are functions of that point, which a
+  formula export would have to solve for;
+- a model larger than :data:`symveh.transfer_policy.EXPANDED_MAX_DOF`
+  coordinates and internal states: its expanded transfer-function
+  coefficients run to hundreds of kilobytes and take seconds to tens of
+  seconds to form (a 6-DOF truck with a cab: 180 KB and 10 s of CPU).
+
+:func:`point_export` evaluates the model's generated module once at the
+parameters: ``static_equilibrium``, then ``state_space``, ``tf_den`` and
+``tf_num`` at that point, the numbers :mod:`symveh.numeric` gives.  Each
+language writes them as literals with every digit a double holds
+(:func:`literal`), and :meth:`PointExport.header_lines` says where they hold:
+the equilibrium (each coordinate with its unit) and every parameter value.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from symveh.derivation import derive
+from symveh.errors import SymvehError
+from symveh.model import Model
+from symveh.transfer_policy import EXPANDED_MAX_DOF
+
+#: The forms ``symveh export --form`` takes.
+FORMS = ("auto", "symbolic", "numeric")
+
+
+def export_form(model: Model, form: str = "auto") -> str:
+    """``"symbolic"`` or ``"numeric"``: the form an export of ``model`` is written in.
+
+    Parameters
+    ----------
+    model : Model
+    form : {"auto", "symbolic", "numeric"}
+        ``auto`` gives numbers for a model linearized at a numerically solved
+        equilibrium or larger than ``EXPANDED_MAX_DOF`` coordinates and
+        internal states, formulas otherwise.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    SymvehError
+        ``symbolic`` for a model linearized at a numerically solved equilibrium
+        (a formula export would need that point as a formula, which it has not).
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> export_form(load_model("quarter_car")), export_form(load_model("full_car_nl"))
+    ('symbolic', 'numeric')
+    """
+    if form not in FORMS:
+        raise SymvehError(f"unknown export form {form!r}; use one of {', '.join(FORMS)}.")
+    lin = derive(model).linear
+    if form == "symbolic" and lin.numeric_equilibrium:
+        raise SymvehError(f"model {model.name!r} is linearized at a numerically solved equilibrium, which has no "
+                          "formula to export; use --form numeric (the default) for the linear model at the "
+                          "equilibrium of the parameters given with --set.")
+    if form != "auto":
+        return form
+    return "numeric" if lin.numeric_equilibrium or lin.size > EXPANDED_MAX_DOF else "symbolic"
+
+
+def literal(x: float) -> str:
+    """A double as the shortest text that reads back to the same double (Python's repr, 17 digits at most)."""
+    return repr(float(x))
+
+
+@dataclass(frozen=True)
+class PointExport:
+    """The linear model of one parameter set at its operating point, in numbers.
+
+    Attributes
+    ----------
+    model : Model
+    values : dict
+        Every parameter's SI value, in declared order.
+    given : tuple of str
+        The parameters set by the caller (``--set``); the others are defaults.
+    point : dict
+        Coordinate (then internal state) name -> value at the operating point (SI).
+    numeric_equilibrium : bool
+        The operating point was solved numerically (else it is in closed form).
+    states, inputs, outputs : tuple of str
+    A, B, C, D : numpy.ndarray
+    den : numpy.ndarray, shape (width,)
+        ``det(M s^2 + C s + K)`` at the point, highest power of s first.
+    num : numpy.ndarray, shape (outputs, inputs, width)
+        Each numerator, zero-padded to ``den``'s length.
+    """
+
+    model: Model
+    values: dict[str, float]
+    given: tuple[str, ...]
+    point: dict[str, float]
+    numeric_equilibrium: bool
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    den: np.ndarray
+    num: np.ndarray
+
+    @property
+    def width(self) -> int:
+        """Length of the coefficient vectors (denominator degree + 1)."""
+        return len(self.den)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """Name -> array of everything the export holds, in the order the files write them."""
+        return {"equilibrium": np.array(list(self.point.values())), "A": self.A, "B": self.B, "C": self.C,
+                "D": self.D, "den": self.den, "num": self.num}
+
+    def header_lines(self, command: str) -> list[str]:
+        """Comment lines (without the comment marker): what the numbers are, where they hold, how to get others.
+
+        Parameters
+        ----------
+        command : str
+            The export command, e.g. ``"symveh export nl_quarter --lang c"``, for the lines on how
+            to write the file for other parameters or in formulas.
+        """
+        m, lin = self.model, derive(self.model).linear
+        lines = [f"{m.name}: {m.title}", "Written by `symveh export` from the generated model; do not edit by hand.", ""]
+        if self.numeric_equilibrium:
+            lines += ["The linear model at the static equilibrium solved numerically (the generated",
+                      "static_equilibrium, damped Newton to 1e-12) for the parameters below: every matrix is",
+                      "numbers, not formulas, since the equilibrium itself has no formula.",
+                      f"For another design: {command} --set NAME=VALUE ..."]
+        else:
+            lines += [f"The linear model at the parameters below, in numbers: the model has {lin.size} coordinates "
+                      "and internal states,",
+                      f"more than {EXPANDED_MAX_DOF} (symveh.transfer_policy.EXPANDED_MAX_DOF), where the exact "
+                      "transfer-function",
+                      "coefficients expand to hundreds of kilobytes of formulas and take seconds to form.",
+                      f"The formulas (slow, large): {command} --form symbolic",
+                      f"For another design: {command} --set NAME=VALUE ..."]
+        where = "Static equilibrium" if self.numeric_equilibrium else "Operating point (closed form)"
+        lines += ["", f"{where}, SI (the exported equilibrium, in this order):"]
+        signals = {s.name: s for s in (*m.coordinates, *m.states)}
+        lines += [f"  {name} = {literal(v)} {signals[name].unit}: {signals[name].description}"
+                  for name, v in self.point.items()]
+        lines += ["", "Parameters used, SI:"]
+        for p in m.params:
+            source = f"set; default {literal(p.default)}" if p.name in self.given else "default"
+            lines.append(f"  {p.name} = {literal(self.values[p.name])} {p.unit}: {p.description} ({source})")
+        lines += ["", f"states  ({len(self.states)}): {', '.join(self.states)}",
+                  f"inputs  ({len(self.inputs)}): {', '.join(self.inputs)}",
+                  f"outputs ({len(self.outputs)}): {', '.join(self.outputs)}",
+                  f"transfer functions: denominator and numerators of length {self.width}, highest power of s first"]
+        return lines
+
+
+def point_export(model: Model, overrides: Mapping[str, object] | None = None) -> PointExport:
+    """The linear model of ``model`` at its operating point for one parameter set, in numbers.
+
+    Parameters
+    ----------
+    model : Model
+    overrides : mapping, optional
+        Parameter name -> value (SI number, or text with a unit), as for
+        :meth:`symveh.numeric.ParameterSet.of`.
+
+    Returns
+    -------
+    PointExport
+
+    Raises
+    ------
+    SymvehError
+        A bad parameter value, no static equilibrium for it, or a matrix entry
+        that is not finite (which no export can write as a number).
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> p = point_export(load_model("full_car_nl"), {"m_s": 1600.0})
+    >>> p.A.shape, p.numeric_equilibrium, sorted(p.point)[:2]
+    ((14, 14), True, ['phi', 'theta'])
+    """
+    from symveh.numeric import ParameterSet, load_generated
+
+    pset = ParameterSet.of(model, overrides)
+    values = pset.single(f"an export of model {model.name!r}")
+    mod = load_generated(model)
+    numeric_eq = derive(model).linear.numeric_equilibrium
+    try:
+        q = np.asarray(mod.static_equilibrium(**values), dtype=float)
+    except RuntimeError as exc:  # the generated module's EquilibriumError (it does not import symveh)
+        if type(exc).__name__ != "EquilibriumError":
+            raise
+        raise SymvehError(str(exc)) from None
+    at = {"equilibrium": q} if numeric_eq else {}
+    A, B, C, D = (np.asarray(x, dtype=float) for x in mod.state_space(**values, **at))
+    den = np.asarray(mod.tf_den(**values, **at), dtype=float).reshape(-1)
+    num = np.asarray(mod.tf_num(**values, **at), dtype=float).reshape(len(mod.OUTPUTS), len(mod.INPUTS), len(den))
+    names = (*mod.COORDINATES, *mod.INTERNAL_STATES)
+    export = PointExport(model, values, tuple(n for n in (overrides or {}) if n in values),
+                         {n: float(v) for n, v in zip(names, q.reshape(-1))}, numeric_eq, tuple(mod.STATES),
+                         tuple(mod.INPUTS), tuple(mod.OUTPUTS), A, B, C, D, den, num)
+    for name, array in export.arrays().items():
+        bad = np.argwhere(~np.isfinite(array))
+        if len(bad):
+            raise SymvehError(f"the linear model of {model.name!r} at these parameters has {name}"
+                              f"{list(bad[0])} = {array[tuple(bad[0])]}, which no export can write as a number; "
+                              "check the parameter values (a zero mass or rate, a wheel off the road).")
+    return export
