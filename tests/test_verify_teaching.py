@@ -7,6 +7,7 @@ would; symveh derives the other side.
 from __future__ import annotations
 
 import pytest
+from busy import busy_cores  # noqa: F401
 from conftest import ROOT
 
 from symveh import ModelSpec, SymvehError, load_model
@@ -96,3 +97,47 @@ def test_an_alias_is_an_expression_in_parameters_only():
         spec.alias("moving", a + x, "m", "a plus a signal")
     with pytest.raises(SymvehError, match="declared twice"):
         spec.alias("a", a, "m", "clashes with the parameter")
+
+
+#: The teaching checks above, as (model, target, text, settings, convention): the verdict must not depend on load.
+TEACHING_CASES = [
+    ("quarter_car", "tf:z_r->z_s", TEXTBOOK_QC, {}, "derivative"),  # the slowest: about 1 CPU second, not equal
+    ("quarter_car", "tf:z_r->z_s", TEXTBOOK_QC, {"c_t": 0}, "derivative"),
+    ("quarter_car", "tf:z_r->z_s", TEXTBOOK_QC, {"c_t": 0, "k_s": "20 kN/m"}, "derivative"),
+    ("half_car", "dc:y_f->z", "b/l", {}, "derivative"),
+    ("half_car", "dc:y_f->z", "a/l", {}, "derivative"),
+    ("bicycle", "K", POSITIVE_K, {}, "positive"),
+    ("bicycle", "K", POSITIVE_K, {}, "derivative"),
+    ("quarter_car", "K[0,1]", "k_s", {}, "derivative"),
+    ("quarter_car", "eom:z_s", "-(m_s z_s'' + k_s (z_s - z_u) + c_s (z_s' - z_u'))", {}, "derivative"),
+]
+
+
+def _verdicts(models) -> list[tuple]:
+    from symveh.cli.verify import CLI_TIME_LIMIT
+
+    found = []
+    for name, target, text, settings, convention in TEACHING_CASES:
+        v = verify(models[name], target, text, settings=settings, convention=convention, seconds=CLI_TIME_LIMIT)
+        found.append((name, target, v.status, v.proof, str(v.factor)))
+    return found
+
+
+@pytest.fixture(scope="module")
+def idle_verdicts(models):
+    """The teaching verdicts within the command line's default budget, without busy loops."""
+    return _verdicts(models)
+
+
+def test_the_teaching_checks_are_decided_within_the_default_budget(idle_verdicts):
+    assert [v[2] for v in idle_verdicts] == ["not_equal", "equal", "equal", "equal", "not_equal", "equal", "factor",
+                                            "factor", "factor"]
+
+
+@pytest.mark.slow
+def test_beside_busy_cores_the_teaching_verdicts_are_the_same(models, idle_verdicts, busy_cores, cli):  # noqa: F811
+    assert _verdicts(models) == idle_verdicts
+    # The command line with its default budget: the slowest check is still decided (exit 1: not equal), not refused.
+    status, out, err = cli("verify", "quarter_car", "tf:z_r->z_s", TEXTBOOK_QC)
+    assert (status, err) == (1, "") and "NOT EQUAL" in out
+    assert all(p.poll() is None for p in busy_cores)  # the loops ran throughout
