@@ -1,4 +1,4 @@
-"""The ``busy_cores`` fixture: every core this process may use kept busy by another process.
+"""Tests on a loaded machine: the ``busy_cores`` fixture, and subprocesses bounded by CPU time, not the clock.
 
 A budget that counts the clock gives a different verdict on a loaded machine;
 one that counts CPU time does not.  Tests that take this fixture run their work
@@ -7,6 +7,10 @@ beside one busy-loop process per usable core.  Each loop ends itself after
 killed before teardown; teardown kills them at once.
 
 Import it into a test module with ``from busy import busy_cores  # noqa: F401``.
+
+:func:`run_cpu_bounded` runs a command whose hang guard is CPU seconds
+(``RLIMIT_CPU``) with the package's wall-clock backstop, instead of a
+``timeout=`` that a loaded machine can run out.
 """
 
 from __future__ import annotations
@@ -17,6 +21,8 @@ import sys
 from collections.abc import Iterator
 
 import pytest
+
+from symveh.cpu_budget import wall_backstop
 
 #: Seconds after which a busy loop ends by itself.
 LIFETIME_S = 120
@@ -51,3 +57,20 @@ def busy_cores() -> Iterator[list[subprocess.Popen]]:
             proc.kill()
         for proc in loops:
             proc.wait()
+
+
+def run_cpu_bounded(command: list[str], cpu_seconds: float, **kwargs) -> subprocess.CompletedProcess:
+    """``subprocess.run(command, **kwargs)`` stopped by the kernel after ``cpu_seconds`` of CPU.
+
+    The wall-clock limit is only the backstop of :func:`symveh.cpu_budget.wall_backstop`, for a command
+    that waits instead of computing; a command over its CPU seconds dies of ``SIGXCPU`` (a negative
+    return code).
+    """
+    import resource
+
+    limit = int(cpu_seconds) + 1
+
+    def cap() -> None:
+        resource.setrlimit(resource.RLIMIT_CPU, (limit, limit + 1))
+
+    return subprocess.run(command, preexec_fn=cap, timeout=wall_backstop(cpu_seconds), **kwargs)

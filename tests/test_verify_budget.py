@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from busy import cpu_seconds_of, run_cpu_bounded
 from conftest import ROOT
 
 from symveh import SymvehError, load_model
@@ -106,7 +106,7 @@ def test_a_check_beyond_its_memory_budget_is_undecided():
     code = ("from symveh import load_model; from symveh.verify import verify; "
             f"v = verify(load_model('quarter_car'), 'K[0,1]', {HEAVY!r}, seconds=30, memory=2**20); "
             "print(v.status); print(v.reason)")
-    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    proc = run_cpu_bounded([sys.executable, "-c", code], 60, cwd=ROOT, capture_output=True, text=True)
     status, reason = proc.stdout.splitlines()[:2]
     assert status == "undecided" and "within 1 MB of memory" in reason
 
@@ -195,9 +195,8 @@ def test_a_worker_dies_with_its_killed_caller(tmp_path):
               "run_bounded(work, seconds=60)\n")
     caller = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT)
     try:
-        for _ in range(200):  # the worker announces itself
-            if mark.exists() and mark.read_text():
-                break
+        # The worker announces itself; the caller's start-up is bounded by its CPU seconds, not by the clock.
+        while not (mark.exists() and mark.read_text()) and caller.poll() is None and cpu_seconds_of(caller.pid) < 30:
             time.sleep(0.05)
         worker = int(mark.read_text())
         assert _alive(worker)
