@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from typing import TYPE_CHECKING
 
+import numpy as np
 import sympy as sp
 
 from symveh.errors import SymvehError
@@ -24,6 +25,7 @@ from symveh.model import Model, t
 from symveh.replace import xreplace
 from symveh.symbols import PlainSymbols
 from symveh.transfer_policy import tf_policy
+from symveh.value_agreement import Decision, compare_values, random_points
 
 if TYPE_CHECKING:
     from sympy.physics.mechanics import LagrangesMethod
@@ -159,10 +161,15 @@ class Agreement:
     lagrange_declared : bool
         False for a model that declares only its Newton equations (no T, V, D
         or generalized force), which leaves nothing to compare.
+    how : str
+        How it was decided: ``"identical after expansion"``, or the value comparison's
+        account (:meth:`symveh.value_agreement.Decision.how`) for the equations whose
+        expanded difference is not zero.
     """
 
     disagreements: tuple[Disagreement, ...]
     lagrange_declared: bool = True
+    how: str = "identical after expansion"
 
     @property
     def agree(self) -> bool:
@@ -193,16 +200,32 @@ def declares_lagrange(model: Model) -> bool:
     return any(sp.S(part) != 0 for part in parts)
 
 
-def compare(model: Model, newton: EquationsOfMotion, lagrange: EquationsOfMotion) -> Agreement:
-    """Compare the two forms; a difference survives ``expand`` and ``simplify``."""
-    found = []
+def compare(model: Model, newton: EquationsOfMotion, lagrange: EquationsOfMotion,
+            symbols: PlainSymbols | None = None, seed: int = 0) -> Agreement:
+    """Compare the two forms coordinate by coordinate: first by expansion, then by value.
+
+    An equation whose expanded difference is zero agrees.  The others are compared by
+    their values at random points of the coordinates, rates, inputs and parameters
+    (:func:`symveh.value_agreement.compare_values`: exact rational arithmetic where
+    every value is rational, else 50 digits to a relative 1e-30), since equal forms
+    need not expand to one expression (``(x/d)^n`` against ``x^n / d^n``, a square
+    root, a piecewise law).  A difference is reported by its expanded terms.
+    """
+    symbols = symbols or PlainSymbols.of(model)
+    pending = []
     for q, rn, rl in zip(model.coordinates, newton.residuals, lagrange.residuals):
         diff = sp.expand(rn - rl)
         if diff != 0:
-            diff = sp.simplify(diff)
-        if diff != 0:
-            found.append(Disagreement(q.name, sp.expand(diff)))
-    return Agreement(tuple(found))
+            pending.append((q, symbols.to_plain(rn), symbols.to_plain(rl), diff))
+    if not pending:
+        return Agreement(())
+    pairs = [(rn, rl) for _, rn, rl, _ in pending]
+    free = set().union(*(rn.free_symbols | rl.free_symbols for rn, rl in pairs))
+    points = random_points(free, model.params, np.random.default_rng(seed))
+    decision, worst = compare_values(pairs, points)
+    found = tuple(Disagreement(q.name, diff) for (q, _, _, diff), w in zip(pending, worst)
+                  if not Decision(decision.exact, decision.points, w).equal)
+    return Agreement(found, how=decision.how())
 
 
 class Derivation:
@@ -268,7 +291,7 @@ class Derivation:
         """Newton against Lagrange (nothing to compare for a Newton-only model)."""
         if not declares_lagrange(self.model):
             return Agreement((), lagrange_declared=False)
-        return compare(self.model, self.newton, self.lagrange)
+        return compare(self.model, self.newton, self.lagrange, self.symbols)
 
     @cached_property
     def linear(self):
