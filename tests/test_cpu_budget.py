@@ -62,6 +62,7 @@ def test_the_wall_backstop_stops_a_worker_that_only_waits():
     assert (exc.resource, exc.limit) == ("wall", 0.5) and exc.used < 5
 
 
+@pytest.mark.slow  # RLIMIT_CPU counts whole seconds: 2 CPU seconds spent
 def test_without_proc_the_kernels_cpu_limit_stops_the_worker(monkeypatch):
     # Where the parent cannot read the worker's CPU time, RLIMIT_CPU (the budget rounded up, plus 1 s) is the stop.
     monkeypatch.setattr(cb, "process_cpu_seconds", lambda pid=None: None)

@@ -212,9 +212,27 @@ def test_a_worker_dies_with_its_killed_caller(tmp_path):
         caller.wait()
 
 
+@pytest.mark.slow  # spends the whole default budget (5 CPU seconds)
 def test_cli_default_budget_is_the_documented_one(cli):
     from symveh.cli.verify import CLI_TIME_LIMIT
 
     status, out, err = cli("verify", "quarter_car", "K[0,1]", HEAVY)
     assert status == 2 and out == "" and f"too complex to check within {CLI_TIME_LIMIT:g} CPU seconds" in err
     assert f"default {CLI_TIME_LIMIT:g};" in (ROOT / "README.md").read_text()
+
+
+def test_a_check_stopped_by_the_wall_backstop_says_so(monkeypatch):
+    import symveh.verify.compare as compare
+
+    def waited(fn, *, seconds, memory):
+        raise BudgetExceeded("wall", 35.0, 0.4)
+
+    monkeypatch.setattr(compare, "run_bounded", waited)
+    v = verify(QC, "K[0,1]", "-k_s", seconds=5)
+    assert (v.status, v.exit_code) == ("undecided", 2)
+    assert "wall-clock backstop of 35 s after only 0.4 of its 5 CPU seconds" in v.reason and "\n" not in v.reason
+
+
+def test_cli_timeout_is_documented_as_cpu_seconds(cli):
+    status, out, _ = cli("verify", "--help")
+    assert status == 0 and "CPU seconds" in " ".join(out.split())
