@@ -14,7 +14,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from symveh.errors import SymvehError
+from symveh.errors import ModelFileError, SymvehError
 
 if TYPE_CHECKING:  # imported when a file is loaded: finding names needs no sympy
     from symveh.model import Model
@@ -156,25 +156,66 @@ def _load_file(path_str: str, mtime_ns: int) -> Model:
     sys.modules[module_name] = module
     try:
         spec.loader.exec_module(module)
-    except SymvehError:
+    except ModelFileError as exc:
+        if exc.file is None:
+            raise ModelFileError(exc.message, str(path), _failing_line(exc, path)) from None
         raise
+    except SymvehError as exc:
+        raise ModelFileError(str(exc), str(path), _failing_line(exc, path)) from None
+    except SyntaxError as exc:  # the file is not Python: the parser says where
+        where = exc.lineno if exc.filename in (None, str(path)) else _failing_line(exc, path)
+        raise ModelFileError(f"the file failed to load ({type(exc).__name__}: {exc.msg}); fix the Python syntax there.",
+                             str(path), where) from None
     except Exception as exc:  # a user's file can fail in any way; say where
-        raise SymvehError(f"model file {path} failed to load ({type(exc).__name__}: {_short(str(exc), 200)}); "
-                          "fix the file.") from None
+        raise ModelFileError(f"the file failed to load ({type(exc).__name__}: {_short(str(exc), 200)}); {_fix_for(exc)}",
+                             str(path), _failing_line(exc, path)) from None
     except BaseException as exc:  # sys.exit() or a raised KeyboardInterrupt must not end the command
-        raise SymvehError(f"model file {path} tried to end the process ({type(exc).__name__}) while loading; "
-                          "a model file only builds MODEL, remove the call.") from None
+        raise ModelFileError(f"the file tried to end the process ({type(exc).__name__}) while loading; "
+                             "a model file only builds MODEL, remove the call.", str(path),
+                             _failing_line(exc, path)) from None
     finally:
         sys.modules.pop(module_name, None)
     from symveh.model import Model
 
     model = getattr(module, "MODEL", None)
     if not isinstance(model, Model):
-        raise SymvehError(f"model file {path} defines no MODEL; end it with MODEL = spec.build().")
+        raise _no_model(path, source, model)
     _refuse_name_clash(path, model.name)
     object.__setattr__(model, "source", source)
     object.__setattr__(model, "path", path)
     return model
+
+
+def _failing_line(exc: BaseException, path: Path) -> int | None:
+    """The line of ``path`` that was running when ``exc`` was raised: the innermost frame in the model file."""
+    line, tb = None, exc.__traceback__
+    while tb is not None:
+        if tb.tb_frame.f_code.co_filename == str(path):
+            line = tb.tb_lineno
+        tb = tb.tb_next
+    return line
+
+
+def _fix_for(exc: Exception) -> str:
+    """The fix for a Python error raised by a model file's own code."""
+    if isinstance(exc, NameError):
+        return ("declare the name before this line (a parameter with spec.param(...), a signal with "
+                "spec.coordinate, spec.input or spec.state) or import it.")
+    if isinstance(exc, ImportError):
+        return "a model file imports symveh (ModelSpec, t), symveh.laws, symveh.elements and sympy; fix the import."
+    return "fix the file there."
+
+
+def _no_model(path: Path, source: str, found: object) -> ModelFileError:
+    """The error for a file that ran but left no built model in ``MODEL``."""
+    lines = source.splitlines()
+    if found is None:
+        return ModelFileError("the file defines no MODEL; end it with MODEL = spec.build().", str(path), len(lines) or 1)
+    assigned = next((i for i in range(len(lines), 0, -1) if re.match(r"MODEL\s*[:=]", lines[i - 1])), None)
+    what = type(found).__name__
+    fix = "write MODEL = spec.build()" if what == "ModelSpec" else "end the file with MODEL = spec.build()"
+    return ModelFileError(f"the file defines no MODEL built by spec.build() (MODEL is a {what}); {fix}.", str(path),
+                          assigned or len(lines) or 1)
 
 
 def _refuse_name_clash(path: Path, name: str) -> None:

@@ -8,6 +8,7 @@ is a set of pure functions of it.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import keyword
 import math
@@ -18,7 +19,7 @@ from typing import Any
 
 import sympy as sp
 
-from symveh.errors import SymvehError
+from symveh.errors import ModelFileError, SymvehError, model_file_location
 from symveh.roles import (
     TRACKS,
     Axle,
@@ -29,6 +30,7 @@ from symveh.roles import (
     SuspensionUnit,
     Tyre,
 )
+from symveh.units import unit_problem
 
 #: The time symbol shared by every model (equal to sympy.physics.mechanics' ``dynamicsymbols._t``).
 t = sp.Symbol("t")
@@ -79,6 +81,44 @@ CONSTRAINTS: dict[str, tuple[dict[str, bool], Callable[[float], bool]]] = {
     "nonzero": ({"nonzero": True, "real": True}, lambda v: v != 0),
     "real": ({"real": True}, lambda v: True),
 }
+
+
+#: Functions of sympy that a model's equations cannot hold, with why and what symveh has instead: found by
+#: deriving, linearizing and generating code for a one-mass model with each (sign, Heaviside and DiracDelta
+#: leave Dirac deltas the generated code cannot print; floor and ceiling have no derivative sympy takes;
+#: Max and Min linearize at their kink with sympy's Heaviside(0) = 1/2, half of each side's slope).
+_UNSUPPORTED: tuple[tuple[type, str], ...] = (
+    (sp.sign, "differentiates into a Dirac delta that no linearization or generated code can evaluate; "
+              "write the law with sp.Piecewise, e.g. symveh.laws.asymmetric_damper(c_compression, c_rebound, rate), "
+              "or a smooth tanh(rate / v0) for dry friction"),
+    (sp.Heaviside, "differentiates into a Dirac delta that no linearization or generated code can "
+                   "evaluate; write a one-sided law with symveh.laws.OneSidedPower(x, n) (x**n for x > 0, else 0), "
+                   "symveh.laws.progressive_spring(k, d0, n, compression) or symveh.laws.never_pulling(force, contact)"),
+    (sp.DiracDelta, "is an impulse no equation of motion can hold; drive the model through an "
+                    "input (a force or a road) instead"),
+    (sp.Max, "linearizes at its kink with half of each side's slope (sympy's Heaviside(0) = 1/2); write "
+             "sp.Piecewise((a, a > b), (b, True)), or symveh.laws.never_pulling(force, contact) for max(force, 0)"),
+    (sp.Min, "linearizes at its kink with half of each side's slope (sympy's Heaviside(0) = 1/2); write "
+             "sp.Piecewise((a, a < b), (b, True))"),
+    (sp.floor, "has no derivative, so the model cannot be linearized; write a smooth or sp.Piecewise law"),
+    (sp.ceiling, "has no derivative, so the model cannot be linearized; write a smooth or sp.Piecewise law"),
+)
+_UNSUPPORTED_TYPES = tuple(kind for kind, _ in _UNSUPPORTED)
+
+
+def _located(method: Callable) -> Callable:
+    """A ModelSpec method whose refusals name the model file's line that called it (see :class:`ModelFileError`)."""
+
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        try:
+            return method(self, *args, **kwargs)
+        except ModelFileError:
+            raise
+        except SymvehError as exc:
+            raise ModelFileError(str(exc), *model_file_location()) from None
+
+    return wrapper
 
 
 @dataclass(frozen=True)
@@ -311,7 +351,12 @@ class ModelSpec:
     ['m', 'k']
     """
 
+    @_located
     def __init__(self, name: str, title: str, description: str = "") -> None:
+        #: Where each declaration was made (file, line), by the id of what it declared: build's refusals point there.
+        self._where: dict[int, tuple[str | None, int | None]] = {}
+        #: The Lagrange parts (T, V, D and generalized forces) as declared, each with its place.
+        self._lagrange_parts: list[tuple[sp.Expr, tuple[str | None, int | None]]] = []
         if not name.isidentifier() or keyword.iskeyword(name):
             raise SymvehError(f"model name {name!r} is not a Python identifier; use letters, digits and _.")
         self.name = name
@@ -339,6 +384,33 @@ class ModelSpec:
         self._first_order: list[FirstOrderEquation] = []
         self._aliases: list[Alias] = []
 
+    def _here(self, thing: object) -> object:
+        """Remember where the model file declared ``thing``; return it."""
+        self._where[id(thing)] = model_file_location()
+        return thing
+
+    def _refuse(self, thing: object, message: str) -> ModelFileError:
+        """An error naming the line that declared ``thing`` (the caller's line when it is not known)."""
+        return ModelFileError(message, *self._where.get(id(thing), model_file_location()))
+
+    def _check_declared(self, name: str, unit: str, description: str, kind: str) -> None:
+        """A declaration's unit parses (pint syntax) and it has a description: checked as it is made."""
+        if not isinstance(description, str) or not description.strip():
+            raise SymvehError(f"{kind} {name!r} has no description; say in words what it is (its sign convention too).")
+        if isinstance(unit, str) and not unit.strip():
+            raise SymvehError(f"{kind} {name!r} has no unit; give its SI unit in pint syntax, e.g. 'N*s/m' "
+                              "(or '1' when it has none).")
+        problem = unit_problem(unit)
+        if problem is not None:
+            raise SymvehError(problem)
+
+    def _check_functions(self, expr: sp.Expr, what: str) -> None:
+        """Refuse a function the derivation, linearization or generated code cannot take, naming what to write."""
+        found = expr.atoms(*_UNSUPPORTED_TYPES) if isinstance(expr, sp.Basic) else ()
+        for kind, why in _UNSUPPORTED:
+            if any(isinstance(f, kind) for f in found):
+                raise SymvehError(f"{what} uses {kind.__name__}(...), which {why}.")
+
     def _claim(self, name: str) -> None:
         if not name.isidentifier() or keyword.iskeyword(name) or "__" in name or name.startswith("_"):
             raise SymvehError(
@@ -352,6 +424,7 @@ class ModelSpec:
             raise SymvehError(f"name {name!r} is declared twice in model {self.name!r}; rename one.")
         self._names.add(name)
 
+    @_located
     def param(
         self, name: str, default: float, unit: str, description: str, constraint: str = "positive"
     ) -> sp.Symbol:
@@ -376,6 +449,7 @@ class ModelSpec:
                 f"constraint {constraint!r} of parameter {name!r} is unknown; use one of {', '.join(CONSTRAINTS)}."
             )
         self._claim(name)
+        self._check_declared(name, unit, description, "parameter")
         try:
             value = float(default)
         except (TypeError, ValueError):
@@ -386,25 +460,30 @@ class ModelSpec:
         param = Param(symbol, description, unit, value, constraint)
         if not param.admits(param.default):
             raise SymvehError(f"default {default} of parameter {name!r} breaks its constraint ({constraint}); fix the default.")
-        self._params.append(param)
+        self._params.append(self._here(param))
         return symbol
 
+    @_located
     def coordinate(self, name: str, unit: str, description: str) -> sp.Expr:
         """Declare a generalized coordinate and return it as ``name(t)``."""
         self._claim(name)
+        self._check_declared(name, unit, description, "coordinate")
         q = dynamicsymbols(name)
-        self._coords.append(Signal(q, description, unit))
+        self._coords.append(self._here(Signal(q, description, unit)))
         return q
 
+    @_located
     def input(self, name: str, unit: str, description: str) -> sp.Expr:
         """Declare an input (road displacement, force, steer) as ``name(t)``."""
         self._claim(name)
+        self._check_declared(name, unit, description, "input")
         u = dynamicsymbols(name)
-        self._inputs.append(Signal(u, description, unit))
+        self._inputs.append(self._here(Signal(u, description, unit)))
         return u
 
     # ----------------------------------------------------------------- internal states
 
+    @_located
     def state(self, name: str, unit: str, description: str) -> sp.Expr:
         """Declare an internal state governed by a first-order equation and return it as ``name(t)``.
 
@@ -414,10 +493,12 @@ class ModelSpec:
         outputs may use the state (the outputs also its rate).
         """
         self._claim(name)
+        self._check_declared(name, unit, description, "internal state")
         w = dynamicsymbols(name)
-        self._states.append(Signal(w, description, unit))
+        self._states.append(self._here(Signal(w, description, unit)))
         return w
 
+    @_located
     def first_order(self, state: sp.Expr, lhs: sp.Expr, rhs: sp.Expr, element: str = "") -> FirstOrderEquation:
         """Declare the equation ``lhs = rhs`` of an internal state.
 
@@ -427,7 +508,8 @@ class ModelSpec:
         describes (``"Maxwell damper"``).
         """
         eq = FirstOrderEquation(state, sp.sympify(lhs), sp.sympify(rhs), element or str(getattr(state, "func", state)))
-        self._first_order.append(eq)
+        self._check_functions(eq.residual, f"the first-order equation of {state}")
+        self._first_order.append(self._here(eq))
         return eq
 
     def _check_states(self) -> None:
@@ -442,7 +524,7 @@ class ModelSpec:
         governed = [eq.state for eq in self._first_order]
         for w in self._states:
             if governed.count(w.function) != 1:
-                raise SymvehError(
+                raise self._refuse(w,
                     f"model {self.name!r} needs exactly one first-order equation for state {w.name!r}; "
                     f"found {governed.count(w.function)} (add spec.first_order({w.name}, ...))."
                 )
@@ -486,6 +568,7 @@ class ModelSpec:
 
     # ----------------------------------------------------------------- outputs
 
+    @_located
     def output(self, name: str, expr: sp.Expr, unit: str, description: str) -> None:
         """Declare a named output, any expression of coordinates, rates and inputs.
 
@@ -496,8 +579,12 @@ class ModelSpec:
             raise SymvehError(f"output name {name!r} in model {self.name!r} is not a Python identifier without '__'.")
         if name in {y.name for y in self._outputs} or name in {p.name for p in self._params}:
             raise SymvehError(f"output name {name!r} in model {self.name!r} is already used; rename it.")
-        self._outputs.append(Output(name, sp.sympify(expr), description, unit))
+        self._check_declared(name, unit, description, "output")
+        expr = sp.sympify(expr)
+        self._check_functions(expr, f"output {name!r}")
+        self._outputs.append(self._here(Output(name, expr, description, unit)))
 
+    @_located
     def alias(self, name: str, expr: sp.Expr, unit: str, description: str) -> sp.Expr:
         """Name an expression in the parameters (``spec.alias("l", a + b, "m", "wheelbase")``); return it.
 
@@ -512,51 +599,71 @@ class ModelSpec:
         if stray:
             raise SymvehError(f"alias {name!r} in model {self.name!r} uses {', '.join(stray)}; an alias is an "
                               "expression in the declared parameters only.")
-        if not description.strip() or not unit.strip():
-            raise SymvehError(f"alias {name!r} in model {self.name!r} needs a description and a unit.")
-        self._aliases.append(Alias(name, expr, _unit(unit), description))
+        self._check_declared(name, unit, description, "alias")
+        self._check_functions(expr, f"alias {name!r}")
+        self._aliases.append(self._here(Alias(name, expr, _unit(unit), description)))
         return expr
 
+    @_located
     def newton(self, coordinate: sp.Expr, lhs: sp.Expr, rhs: sp.Expr, body: str = "") -> NewtonEquation:
         """Declare the free-body equation that governs ``coordinate``.
 
         Write it as by hand: ``lhs`` is mass times acceleration (or inertia
         times angular acceleration), ``rhs`` the sum of forces (moments).
         """
-        eq = NewtonEquation(coordinate, sp.sympify(lhs), sp.sympify(rhs), body or str(coordinate.func))
-        self._newton.append(eq)
+        eq = NewtonEquation(coordinate, sp.sympify(lhs), sp.sympify(rhs), body or str(getattr(coordinate, "func", coordinate)))
+        self._check_functions(eq.residual, f"the Newton equation of {coordinate}")
+        self._newton.append(self._here(eq))
         return eq
 
+    def _lagrange_part(self, expr: sp.Expr, what: str) -> sp.Expr:
+        """``expr`` checked and remembered with its place, for build's check of its symbols."""
+        expr = sp.sympify(expr)
+        self._check_functions(expr, what)
+        self._lagrange_parts.append((expr, model_file_location()))
+        return expr
+
+    @_located
     def kinetic(self, expr: sp.Expr) -> None:
         """Add to the kinetic energy T."""
-        self._T += sp.sympify(expr)
+        self._T += self._lagrange_part(expr, "the kinetic energy")
 
+    @_located
     def potential(self, expr: sp.Expr) -> None:
         """Add to the potential energy V."""
-        self._V += sp.sympify(expr)
+        self._V += self._lagrange_part(expr, "the potential energy")
 
+    @_located
     def dissipation(self, expr: sp.Expr) -> None:
         """Add to the Rayleigh dissipation function D."""
-        self._D += sp.sympify(expr)
+        self._D += self._lagrange_part(expr, "the dissipation function")
 
+    @_located
     def generalized_force(self, coordinate: sp.Expr, expr: sp.Expr) -> None:
         """Add a non-conservative generalized force acting on ``coordinate``."""
-        self._forces[coordinate] = self._forces.get(coordinate, sp.S.Zero) + sp.sympify(expr)
+        expr = self._lagrange_part(expr, f"the generalized force on {coordinate}")
+        if coordinate not in self._forces:
+            self._where[id(coordinate)] = model_file_location()
+        self._forces[coordinate] = self._forces.get(coordinate, sp.S.Zero) + expr
 
+    @_located
     def mass(self, m: sp.Expr, velocity: sp.Expr) -> None:
         """Element: a mass moving at ``velocity`` adds ``m v^2 / 2`` to T."""
         self.kinetic(m * velocity**2 / 2)
 
+    @_located
     def spring(self, k: sp.Expr, stretch: sp.Expr) -> None:
         """Element: a linear spring of rate ``k`` adds ``k stretch^2 / 2`` to V."""
         self.potential(k * stretch**2 / 2)
 
+    @_located
     def damper(self, c: sp.Expr, rate: sp.Expr) -> None:
         """Element: a linear damper adds ``c rate^2 / 2`` to D."""
         self.dissipation(c * rate**2 / 2)
 
     # -- Roles: what the parts of the model are (see symveh.roles) ---------------------------
 
+    @_located
     def road_contact(self, name: str, input: sp.Expr, x: sp.Expr = 0, y: sp.Expr = 0, track: str = "centre") -> None:
         """Role: ``input`` is the road height under the contact point ``name``.
 
@@ -579,6 +686,7 @@ class ModelSpec:
             raise SymvehError(f"road contact {name!r} is declared twice in model {self.name!r}; rename one.")
         self._contacts.append(RoadContact(name, _signal_name(input), sp.sympify(x), sp.sympify(y), track))
 
+    @_located
     def tyre(self, name: str, deflection: str, stiffness: sp.Symbol, damping: sp.Symbol | None = None,
              contact: str | None = None) -> None:
         """Role: a tyre whose deflection output, stiffness and damping give the dynamic tyre load.
@@ -598,6 +706,7 @@ class ModelSpec:
         """
         self._tyres.append(Tyre(name, deflection, stiffness, damping, contact))
 
+    @_located
     def suspension(self, name: str, travel: str, spring: sp.Expr, damper: sp.Expr | None = None) -> None:
         """Role: a suspension unit with its travel output, spring and damper.
 
@@ -613,12 +722,14 @@ class ModelSpec:
         self._suspensions.append(SuspensionUnit(name, travel, sp.sympify(spring),
                                                 None if damper is None else sp.sympify(damper)))
 
+    @_located
     def speed(self, parameter: sp.Symbol) -> None:
         """Role: ``parameter`` is the forward speed [m/s] (a handling model's ``V``)."""
         if self._speed is not None:
             raise SymvehError(f"model {self.name!r} declares its speed twice; keep one spec.speed(...).")
         self._speed = parameter
 
+    @_located
     def measurement_point(self, name: str, acceleration: str, weighting: str = "Wk") -> None:
         """Role: an output that is the vertical (``Wk``) or horizontal (``Wd``) acceleration at a point.
 
@@ -638,6 +749,7 @@ class ModelSpec:
             raise SymvehError(f"weighting {weighting!r} of measurement point {name!r} is unknown; use Wk or Wd.")
         self._points.append(MeasurementPoint(name, acceleration, weighting))
 
+    @_located
     def handling(self, lateral: sp.Expr, yaw: sp.Expr, side_force: sp.Expr | None = None,
                  yaw_moment: sp.Expr | None = None) -> None:
         """Role: the model is a handling model in the coordinates ``lateral`` (y, m) and ``yaw`` (psi, rad).
@@ -657,6 +769,7 @@ class ModelSpec:
                                              None if side_force is None else _signal_name(side_force),
                                              None if yaw_moment is None else _signal_name(yaw_moment))
 
+    @_located
     def axle(self, name: str, x: sp.Expr, cornering_stiffness: sp.Symbol, slip_angle: str | None = None,
              lateral_force: str | None = None, steer: sp.Expr | None = None, tyres: int = 2) -> None:
         """Role: an axle of a handling model (declare the front axle first).
@@ -679,6 +792,7 @@ class ModelSpec:
         self._axles.append(Axle(name, sp.sympify(x), cornering_stiffness, slip_angle, lateral_force,
                                 None if steer is None else _signal_name(steer), int(tyres)))
 
+    @_located
     def check(self, name: str, description: str) -> Callable:
         """Decorator registering a closed-form check ``f(context) -> (ok, detail)``.
 
@@ -693,24 +807,30 @@ class ModelSpec:
 
         return register
 
+    @_located
     def build(self) -> Model:
         """Validate the declarations and return the frozen :class:`Model`."""
         if not self._coords:
-            raise SymvehError(f"model {self.name!r} declares no coordinate; add spec.coordinate(...).")
+            raise SymvehError(f"model {self.name!r} declares no coordinate; add one with "
+                              "spec.coordinate(NAME, UNIT, DESCRIPTION) and its equation with spec.newton(...).")
+        coords = [q.function for q in self._coords]
+        for eq in self._newton:
+            if eq.coordinate not in coords:
+                raise self._refuse(eq, f"the Newton equation of {eq.coordinate} governs no declared coordinate; pass "
+                                       "what spec.coordinate(...) returned as its first argument.")
         governed = [eq.coordinate for eq in self._newton]
         for q in self._coords:
-            if governed.count(q.function) != 1:
-                raise SymvehError(
-                    f"model {self.name!r} needs exactly one Newton equation for coordinate {q.name!r}; "
-                    f"found {governed.count(q.function)}."
-                )
-        coords = [q.function for q in self._coords]
+            if governed.count(q.function) == 0:
+                raise self._refuse(q, f"coordinate {q.name!r} has no Newton equation; add "
+                                      f"spec.newton({q.name}, MASS * {q.name}.diff(t, 2), SUM_OF_FORCES).")
+            if governed.count(q.function) > 1:
+                second = [eq for eq in self._newton if eq.coordinate == q.function][1]
+                raise self._refuse(second, f"coordinate {q.name!r} has a second Newton equation; keep one "
+                                           "spec.newton(...) per coordinate.")
         extra = [q for q in self._forces if q not in coords]
         if extra:
-            raise SymvehError(f"generalized force on {extra[0]} in model {self.name!r}: it is not a declared coordinate.")
-        for thing in (*self._params, *self._coords, *self._inputs, *self._states, *self._outputs):
-            if not thing.description.strip() or not thing.unit.strip():
-                raise SymvehError(f"{thing.name!r} in model {self.name!r} needs a description and a unit.")
+            raise self._refuse(extra[0], f"the generalized force on {extra[0]} acts on no declared coordinate; pass "
+                                         "what spec.coordinate(...) returned.")
         self._check_states()
         self._check_symbols(coords)
         order = {q: i for i, q in enumerate(coords)}
@@ -820,24 +940,29 @@ class ModelSpec:
                      tuple(self._points), tuple(self._axles), self._handling)
 
     def _check_symbols(self, coords: list[sp.Expr]) -> None:
-        """Refuse expressions that use symbols the model never declared."""
+        """Refuse expressions that use symbols the model never declared, at the line that wrote them."""
         known_syms = {p.symbol for p in self._params} | {t}
+        declared = {p.name for p in self._params}
         known_funcs = {q.func for q in coords} | {u.function.func for u in self._inputs}
         known_funcs |= {w.function.func for w in self._states}
-        exprs = [eq.residual for eq in self._newton] + [y.expr for y in self._outputs]
-        exprs += [eq.residual for eq in self._first_order]
-        exprs += [self._T, self._V, self._D, *self._forces.values()]
-        for expr in exprs:
+        exprs = [(eq.residual, self._where.get(id(eq))) for eq in (*self._newton, *self._first_order)]
+        exprs += [(y.expr, self._where.get(id(y))) for y in self._outputs]
+        exprs += self._lagrange_parts
+        for expr, place in exprs:
+            place = place or model_file_location()
             stray = expr.free_symbols - known_syms
             if stray:
                 names = ", ".join(sorted(str(s) for s in stray))
-                raise SymvehError(f"model {self.name!r} uses undeclared symbol(s) {names}; declare them with spec.param(...).")
+                twins = sorted(str(s) for s in stray if str(s) in declared)
+                fix = (f"use the symbol spec.param returned for {', '.join(twins)} (a new sp.Symbol of the same name "
+                       "is another symbol)" if twins else
+                       "declare it with spec.param(NAME, DEFAULT, UNIT, DESCRIPTION) and use the symbol it returns")
+                raise ModelFileError(f"model {self.name!r} uses undeclared symbol {names}; {fix}.", *place)
             funcs = {f.func for f in expr.atoms(sp.core.function.AppliedUndef)} - known_funcs
             if funcs:
                 names = ", ".join(sorted(str(f) for f in funcs))
-                raise SymvehError(
-                    f"model {self.name!r} uses undeclared signal(s) {names}; declare them with spec.coordinate, spec.input or spec.state."
-                )
+                raise ModelFileError(f"model {self.name!r} uses undeclared signal {names}; declare it with "
+                                     "spec.coordinate, spec.input or spec.state and use what it returns.", *place)
 
 
 def _signal_name(signal: sp.Expr | str) -> str:

@@ -297,3 +297,150 @@ def value_to_base_si(value: object, name: str) -> float | np.ndarray:
 def as_quantity_if(value: object, unit: str, wanted: bool) -> object:
     """``value`` as it is (SI numbers), or as a pint Quantity in ``unit`` when ``wanted``: the results' option."""
     return as_quantity(value, unit) if wanted else value
+
+
+# --------------------------------------------------------------------------- unit strings of a model file
+
+#: Unit names a model file's unit string may use without waking pint (checking a shipped model's
+#: units then costs microseconds, not pint's half second); tests/test_units_at_build.py proves pint
+#: reads each one as the unit it looks like.  Any other name goes to pint.
+KNOWN_UNIT_NAMES = frozenset({
+    "kg", "g", "m", "mm", "cm", "km", "s", "ms", "N", "kN", "J", "W", "kW", "Pa", "kPa", "MPa",
+    "rad", "deg", "V", "A", "Hz", "dimensionless",
+})
+
+#: The SI names a run-together spelling is split into (``Ns`` -> ``N*s``): those the shipped models use, and a few more.
+_JOINABLE = ("kg", "N", "m", "s", "rad", "V", "W", "A", "J", "Pa", "Hz")
+
+#: Names pint reads as something other than what they look like in a vehicle model, with what was meant.
+_TRAPS = {"Nm": "N*m", "Nms": "N*m*s", "kgm": "kg*m"}
+
+_LEADING_ONE = re.compile(r"^\s*1\s*(?=/|$)")
+
+
+def unit_problem(unit: str) -> str | None:
+    """Why ``unit`` is not a unit in pint syntax, as the part of a sentence after the file and line; None when it is one.
+
+    Parameters
+    ----------
+    unit : str
+        A unit string from a model file (``"N*s/m"``, ``"1/m"``, ``"rad/s**2"``).
+
+    Returns
+    -------
+    str or None
+        ``"'Ns/m' is not a unit; did you mean 'N*s/m'?"`` or None.
+
+    Examples
+    --------
+    >>> unit_problem("N*s/m") is None
+    True
+    >>> unit_problem("Ns/m")
+    "'Ns/m' is not a unit; did you mean 'N*s/m'?"
+    """
+    if not isinstance(unit, str):
+        return f"the unit {unit!r} is not a text; write it in pint syntax, e.g. 'N*s/m'"
+    if not unit.strip():
+        return "the unit is empty; write the SI unit in pint syntax, e.g. 'N*s/m' (or '1' when it has none)"
+    names = _unit_names(unit)
+    if names is None:
+        return f"{unit!r} is not a unit in pint syntax (names joined by '*', '/', parentheses and powers like **2); " \
+               "write it e.g. 'N*s/m'"
+    if all(name in KNOWN_UNIT_NAMES for name in names):
+        return None
+    bad = [name for name in names if name in _TRAPS or not _defined(name)]
+    if not bad:
+        try:
+            registry().parse_units(unit)
+        except Exception:  # pint's parser refuses what the grammar let through: say so plainly
+            return f"{unit!r} is not a unit in pint syntax; write it e.g. 'N*s/m'"
+        return None
+    fix = _respelled(unit, bad)
+    what = f"{bad[0]!r} is a prefix, not a unit" if _is_prefix(bad[0]) and unit.strip() == bad[0] else \
+        f"{unit!r} is not a unit"
+    if bad[0] in _TRAPS:
+        what = f"{unit!r} reads as {registry().parse_units(bad[0])} in pint"
+    return f"{what}; did you mean {fix!r}?" if fix else f"{what}; write it in pint syntax, e.g. 'N*s/m'"
+
+
+def _unit_names(unit: str) -> list[str] | None:
+    """The names in a unit string when it follows the grammar of :func:`to_si`'s unit part, else None."""
+    text = _LEADING_ONE.sub("", unit, count=1)
+    names, pos, last, depth = [], 0, "", 0
+    while pos < len(text):
+        m = _UNIT_TOKEN.match(text, pos)
+        if m is None or (m.lastgroup == "power" and last not in ("name", ")")):
+            return None
+        pos = m.end()
+        depth += (m.group() == "(") - (m.group() == ")")
+        if depth < 0:
+            return None
+        if m.lastgroup == "name":
+            names.append(m.group())
+        if m.lastgroup != "space":
+            last = ")" if m.group() == ")" else m.lastgroup
+    return names if depth == 0 else None
+
+
+def _defined(name: str) -> bool:
+    import pint
+
+    try:
+        registry().parse_units(name)
+    except pint.errors.UndefinedUnitError:
+        return False
+    except Exception:
+        return False
+    return True
+
+
+def _is_prefix(name: str) -> bool:
+    prefixes = getattr(registry(), "_prefixes", {})
+    return bool(name) and name in prefixes
+
+
+def _respelled(unit: str, bad: list[str]) -> str | None:
+    """``unit`` with each bad name replaced by its nearest valid spelling, when the result is a unit."""
+    fixed = unit
+    for name in dict.fromkeys(bad):
+        nearest = _nearest_name(name)
+        if nearest is None:
+            return None
+        fixed = re.sub(rf"(?<![A-Za-z_0-9]){re.escape(name)}(?![A-Za-z_0-9])", nearest, fixed)
+    try:
+        registry().parse_units(fixed)
+    except Exception:
+        return None
+    return fixed
+
+
+def _nearest_name(name: str) -> str | None:
+    """The valid spelling nearest to one unknown unit name: run-together units, a power without ``**``, a near name."""
+    import difflib
+
+    if name in _TRAPS:
+        return _TRAPS[name]
+    split = _split_joined(name)
+    if split:
+        return "*".join(split)
+    m = re.fullmatch(r"([A-Za-z_]+?)(\d{1,2})", name)  # s2 -> s**2
+    if m and _defined(m.group(1)):
+        return f"{m.group(1)}**{m.group(2)}"
+    units = list(registry())
+    lower = {u.lower(): u for u in (*units, *_JOINABLE)}
+    if name.lower() in lower and lower[name.lower()] != name:
+        return lower[name.lower()]
+    close = difflib.get_close_matches(name, [*_JOINABLE, *units], n=1, cutoff=0.6)
+    return close[0] if close else None
+
+
+def _split_joined(name: str) -> list[str] | None:
+    """``name`` as several SI names written together (``Ns`` -> ``[N, s]``), the fewest pieces first."""
+    best: dict[int, list[str]] = {0: []}
+    for end in range(1, len(name) + 1):
+        options = [best[start] + [name[start:end]] for start in range(end)
+                   if start in best and name[start:end] in _JOINABLE]
+        if options:
+            best[end] = min(options, key=len)
+    pieces = best.get(len(name))
+    return pieces if pieces and len(pieces) > 1 else None

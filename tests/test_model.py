@@ -46,7 +46,7 @@ def test_undeclared_symbol_is_refused_with_its_name():
 
 def test_missing_newton_equation_is_refused():
     spec, m, x = _spec()
-    with pytest.raises(SymvehError, match="exactly one Newton equation for coordinate 'x'"):
+    with pytest.raises(SymvehError, match="coordinate 'x' has no Newton equation"):
         spec.build()
 
 
