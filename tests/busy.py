@@ -1,12 +1,16 @@
 """Tests on a loaded machine: the ``busy_cores`` fixture, and subprocesses bounded by CPU time, not the clock.
 
 A budget that counts the clock gives a different verdict on a loaded machine;
-one that counts CPU time does not.  Tests that take this fixture run their work
-beside one busy-loop process per usable core.  Each loop ends itself after
-:data:`LIFETIME_S` seconds, so none can outlive the test run even if the run is
-killed before teardown; teardown kills them at once.
+one that counts CPU time does not.  Tests that take the ``busy_cores`` fixture
+run their work beside one busy-loop process per usable core.  Each loop ends
+itself after :data:`LIFETIME_S` seconds, or at once when the test process is
+gone, so none can outlive the test run even if the run is killed before
+teardown; teardown kills them at once.  Import the fixture into a test module
+with ``from busy import busy_cores  # noqa: F401``.
 
-Import it into a test module with ``from busy import busy_cores  # noqa: F401``.
+``tests/conftest.py`` imports ``busy_machine`` too: with ``SYMVEH_BUSY_CORES=1``
+in the environment, the whole run (any selection of tests) runs beside the
+busy loops.
 
 :func:`run_cpu_bounded` runs a command whose hang guard is CPU seconds
 (``RLIMIT_CPU``) with the package's wall-clock backstop, instead of a
@@ -27,10 +31,28 @@ from symveh.cpu_budget import wall_backstop
 #: Seconds after which a busy loop ends by itself.
 LIFETIME_S = 120
 
-_LOOP = ("import time\n"
-         f"end = time.monotonic() + {LIFETIME_S}\n"
-         "while time.monotonic() < end:\n"
-         "    pass\n")
+#: Seconds a busy loop of the whole run (``SYMVEH_BUSY_CORES=1``) lasts at most.
+SUITE_LIFETIME_S = 4 * 3600
+
+
+def _loop(lifetime: float) -> list[str]:
+    """The command of one busy loop: it ends after ``lifetime`` seconds, or as soon as its parent has gone."""
+    code = ("import os, time\n"
+            f"end = time.monotonic() + {lifetime}\n"
+            f"while time.monotonic() < end and os.getppid() == {os.getpid()}:\n"
+            "    pass\n")
+    return [sys.executable, "-c", code]
+
+
+def _start(lifetime: float) -> list[subprocess.Popen]:
+    return [subprocess.Popen(_loop(lifetime), stdin=subprocess.DEVNULL) for _ in range(usable_cores())]
+
+
+def _stop(loops: list[subprocess.Popen]) -> None:
+    for proc in loops:
+        proc.kill()
+    for proc in loops:
+        proc.wait()
 
 
 def usable_cores() -> int:
@@ -48,15 +70,26 @@ def cpu_seconds_of(pid: int) -> float:
 @pytest.fixture
 def busy_cores() -> Iterator[list[subprocess.Popen]]:
     """One busy-loop process per usable core for the duration of the test; yields the processes."""
-    loops = [subprocess.Popen([sys.executable, "-c", _LOOP], stdin=subprocess.DEVNULL)
-             for _ in range(usable_cores())]
+    loops = _start(LIFETIME_S)
     try:
         yield loops
     finally:
-        for proc in loops:
-            proc.kill()
-        for proc in loops:
-            proc.wait()
+        _stop(loops)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def busy_machine() -> Iterator[None]:
+    """With ``SYMVEH_BUSY_CORES=1``: the whole run beside a busy loop per usable core (once, not per xdist worker).
+
+    ``SYMVEH_BUSY_CORES=1 python -m pytest tests/test_verify_teaching.py ...`` shows that those tests give the
+    same results on a saturated machine.  Without the variable this does nothing.
+    """
+    first = os.environ.get("PYTEST_XDIST_WORKER", "gw0") == "gw0"
+    loops = _start(SUITE_LIFETIME_S) if os.environ.get("SYMVEH_BUSY_CORES") == "1" and first else []
+    try:
+        yield
+    finally:
+        _stop(loops)
 
 
 def run_cpu_bounded(command: list[str], cpu_seconds: float, **kwargs) -> subprocess.CompletedProcess:

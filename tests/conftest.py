@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from busy import busy_machine  # noqa: F401  (SYMVEH_BUSY_CORES=1: the run beside a busy loop per core)
 
 from symveh.cli import main
 from symveh.loader import builtin_names, load_model
