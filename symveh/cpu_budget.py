@@ -141,10 +141,13 @@ def process_cpu_seconds(pid: int | None = None) -> float | None:
 class CpuBudget:
     """CPU seconds this process may spend from now on, checked by the work itself (see :func:`cpu_budget`).
 
+    The CPU time of workers this process has reaped meanwhile (those of
+    :func:`run_bounded`) counts too: the budget is that of the whole work.
+
     Parameters
     ----------
     seconds : float
-        CPU seconds (user + system, all threads of the process).
+        CPU seconds (user + system, all threads of the process and its reaped children).
     wall : float, optional
         Wall-clock backstop in seconds (default :func:`wall_backstop`).
     """
@@ -153,12 +156,12 @@ class CpuBudget:
         _check_seconds(seconds)
         self.seconds = float(seconds)
         self.wall = wall_backstop(seconds) if wall is None else float(wall)
-        self._cpu0 = time.process_time()
+        self._cpu0 = process_cpu_seconds()
         self._wall0 = time.monotonic()
 
     def used(self) -> float:
         """CPU seconds spent since the budget started."""
-        return time.process_time() - self._cpu0
+        return process_cpu_seconds() - self._cpu0
 
     def left(self) -> float:
         """CPU seconds left (negative once overspent)."""

@@ -136,3 +136,25 @@ def test_beside_busy_cores_work_that_fits_its_budget_still_finishes(idle_work_cp
         run_bounded(_spin, seconds=0.3)
     assert err.value.resource == "cpu" and 0.3 <= err.value.used < 1.3  # the same verdict as idle
     assert all(p.poll() is None and cpu_seconds_of(p.pid) > 0 for p in busy_cores)
+
+
+def test_an_in_process_budget_counts_the_cpu_of_its_workers():
+    # The caller only waits while its worker spins: the worker's CPU seconds are the work's all the same.
+    with cpu_budget(0.3) as budget:
+        with pytest.raises(BudgetExceeded):
+            run_bounded(_spin, seconds=0.4)
+        assert budget.used() >= 0.4
+        with pytest.raises(BudgetExceeded) as err:
+            budget.check()
+    assert err.value.resource == "cpu"
+
+
+def test_the_budget_module_imports_only_the_foundation():
+    # Any layer (transfer functions, control, reports) may use it without an import cycle.
+    import ast
+    from pathlib import Path
+
+    tree = ast.parse(Path(cb.__file__).read_text())
+    imported = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module}
+    imported |= {a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names}
+    assert {m for m in imported if m.split(".")[0] == "symveh"} == {"symveh.errors"}
