@@ -172,8 +172,12 @@ def _solved_equilibrium(d: Derivation, point: dict[sp.Symbol, sp.Rational]) -> d
     model, lin = d.model, d.linear
     params = {p.name: float(point.get(p.symbol, p.default)) for p in model.params}
     try:
-        q_eq = np.asarray(load_generated(model).static_equilibrium(**params), dtype=float).ravel()
+        # A trial Newton step may take a power of a negative base (nan), which the solver then halves.
+        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+            q_eq = np.asarray(load_generated(model).static_equilibrium(**params), dtype=float).ravel()
     except RuntimeError:  # the module's EquilibriumError: keep the random values
+        return {}
+    if not np.all(np.isfinite(q_eq)):
         return {}
     return {e: sp.Rational(round(float(v) * 10**12), 10**12) for e, v in zip(lin.equilibrium_symbols, q_eq)}
 
