@@ -143,6 +143,9 @@ def _bounds(items: list[str], loop) -> dict[str, tuple[float, float]] | None:
         lo, colon, hi = rng.partition(":")
         if not sep or not colon:
             raise SymvehError(f"--bounds {item!r} is not GAIN=LO:HI; write e.g. --bounds Kp=1e4:1e7.")
+        if name not in units and getattr(loop.controller, name, None) == 0:
+            raise SymvehError(f"--bounds names {name!r}, which was given as 0, so the controller has no such term; "
+                              f"give {name} a nonzero starting value in the controller to tune it.")
         if name not in units:
             raise SymvehError(f"--bounds names {name!r}, which is not a gain of this controller ({', '.join(units)}).")
         out[name] = (to_si(lo, units[name], name), to_si(hi, units[name], name))
@@ -243,7 +246,8 @@ def run(args: argparse.Namespace) -> tuple[dict, int]:
                                 "the poles that remain (the minimal realization); Routh-Hurwitz is of the full "
                                 "characteristic polynomial, removed modes included")
         if any(r["pole"][0] > data["tolerances"]["axis"] for r in data["removed_poles"]):
-            data["removed_note"] += "; a removed mode grows inside the loop although no output shows it"
+            data["removed_note"] += ("; a removed mode is unstable: the disturbances do not excite it or the "
+                                     "outputs do not show it, but it grows inside the loop from any other start")
     if tuning is not None:
         data["tuning"] = tuning
     ok = stable and all(r["met"] for r in data["requirements"])
@@ -298,6 +302,8 @@ def _text(data: dict) -> str:
     else:
         lines.append("stable (" + ("semi-active: both passive bounds are stable" if data["routh_stable"] is None
                                    else "Routh-Hurwitz: every condition holds" if data["routh_stable"] else
+                                   "Routh-Hurwitz of the full polynomial: a condition fails, through the removed "
+                                   "modes" if data["removed_poles"] else
                                    "Routh-Hurwitz: a condition fails at this precision") + ")")
     lines.append(f"{'requirement':<40} {'value':>12} {'bound':>10} {'unit':<5} met")
     for r in data["requirements"]:

@@ -7,7 +7,9 @@ mode no input reaches or no output sees is removed and named, the remaining
 poles make the verdict.  An unstable set is reported unstable and never
 simulated; a marginally stable one (a remaining pole on the imaginary axis) is
 simulated, and its requirements count only when its response stays bounded
-over the simulated time.  For a road step into a
+over the simulated time (one with a remaining pole at 0 has no equilibrium:
+its final value, for ``band`` and ``settle``, is the mean of the second half
+of its run).  For a road step into a
 single road input the stable sets' responses are exact sums of modes,
 ``y(t) = y_ss + sum_i r_i exp(lambda_i t)`` with ``r = (C V) (Lambda^-1 V^-1 B h)``,
 advanced sample by sample as ``z <- z exp(lambda dt)`` for every set together
@@ -146,7 +148,7 @@ def _stats_modal(lam, V, B, C, D, u_index: int, y_index: int, height: float, sta
     b = B[:, :, u_index] * height                                  # (N, n)
     with np.errstate(divide="ignore", invalid="ignore"):
         w = np.linalg.solve(V, b[..., None])[..., 0] / lam         # Lambda^-1 V^-1 B h
-    r = np.einsum("ki,kij->kj", C[:, y_index, :].astype(complex), V) * w           # residues of the modes
+        r = np.einsum("ki,kij->kj", C[:, y_index, :].astype(complex), V) * w       # residues of the modes
     if hidden is not None:
         r = np.where(hidden, 0, r)
     final = np.real(D[:, y_index, u_index] * height - r.sum(axis=1))
@@ -292,6 +294,8 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
     stable = verdict == STABLE
     marginal = verdict == MARGINAL
     bounded = stable | marginal           # a marginal set's is measured on its simulation below
+    # A remaining pole at 0 leaves the equilibrium undefined: such a set's final value is its late mean.
+    at_zero = marginal & np.any(~modes.hidden & (np.abs(modes.poles) <= modes.axis_tol[:, None]), axis=1)
     R = len(requirements)
     vals = np.full((N, R), np.nan)
     first = requirements[0]
@@ -326,7 +330,11 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
             batch = {k: v[idx] for k, v in flat.items()}
             run = simulate_linear(model, reqs[0].road, t_end, dt, params=batch, outputs=[output])
             y = run.output(output).reshape(idx.size, -1)
-            final = _final_values(A[idx], B[idx], C[idx], D[idx], model, reqs[0], batch, y_index)
+            final = _late_mean(run.t, y, start)
+            solved = ~at_zero[idx]
+            if solved.any():
+                final[solved] = _final_values(A[idx][solved], B[idx][solved], C[idx][solved], D[idx][solved],
+                                              model, reqs[0], batch, y_index)
             stats_by_design.append((idx, _stats_traces(run.t, y, final, start, bands, afters)))
             grows = _grows(run.t, y, start)
             bounded[idx] = np.where(marginal[idx], bounded[idx] & ~grows, bounded[idx])
@@ -360,6 +368,12 @@ def _hidden_of(lam: np.ndarray, poles: np.ndarray, hidden: np.ndarray) -> np.nda
             out[k, i] = True
             free.remove(i)
     return out
+
+
+def _late_mean(t: np.ndarray, y: np.ndarray, start: float) -> np.ndarray:
+    """Per trace: the mean of ``y`` over the second half of the run after ``start``."""
+    late = t > start + (t[-1] - start) / 2
+    return y[:, late].mean(axis=1) if late.any() else y[:, -1].copy()
 
 
 def _grows(t: np.ndarray, y: np.ndarray, start: float) -> np.ndarray:

@@ -140,7 +140,7 @@ def loop_modes(A: np.ndarray, B: np.ndarray, C: np.ndarray, hidden_rtol: float =
     if A.ndim == 2:
         A, B, C = A[None], B[None], C[None]
     N, n = A.shape[0], A.shape[-1]
-    lam = np.linalg.eigvals(A) if n else np.zeros((N, 0), complex)
+    lam = (np.linalg.eigvals(A) if n else np.zeros((N, 0))).astype(complex)   # real for a real spectrum
     lam = np.take_along_axis(lam, np.lexsort((lam.imag, lam.real), axis=-1), axis=1)
     d = _balance(A) if n else np.ones((N, 0))
     Ab = A * d[:, None, :] / d[:, :, None]

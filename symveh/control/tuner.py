@@ -59,7 +59,8 @@ def _cost(ev: Evaluation) -> np.ndarray:
     m = ev.margin
     with np.errstate(invalid="ignore"):
         cost = np.where(np.isfinite(m), -m / (1 + np.abs(m)), 2.0)
-    growth = np.nan_to_num(np.max(ev.poles.real, axis=1), nan=1e6, posinf=1e6)
+    # Only the poles the outputs see: a removed (hidden) mode is no measure of how unstable a set is.
+    growth = np.nan_to_num(np.max(np.where(ev.hidden, -np.inf, ev.poles.real), axis=1), nan=1e6, posinf=1e6)
     return np.where(ev.stable, cost, 3.0 + np.clip(growth, 0, 1e6) / 1e6)
 
 
@@ -100,7 +101,10 @@ def tune(loop: ClosedLoop, requirements: Sequence[Requirement], bounds: Mapping[
     names, lo, hi, sign = [], [], [], []
     for name, (a, b) in bounds.items():
         if name not in gains:
-            raise SymvehError(f"cannot tune {name!r}: the controller's gains are {', '.join(gains)}.")
+            zero = getattr(loop.controller, name, None) == 0
+            raise SymvehError(f"cannot tune {name!r}: " + (f"it was given as 0, so the controller has no such term; "
+                              f"close the loop with a nonzero {name} to tune it." if zero else
+                              f"the controller's gains are {', '.join(gains) or 'none'}."))
         if not (np.isfinite(a) and np.isfinite(b) and a * b > 0 and a != b):
             raise SymvehError(f"bounds of {name} ({a}, {b}) must be two finite numbers of the same sign, "
                               "not zero; give e.g. Kp=1e4:1e7.")
