@@ -344,6 +344,9 @@ def unit_problem(unit: str) -> str | None:
         return "the unit is empty; write the SI unit in pint syntax, e.g. 'N*s/m' (or '1' when it has none)"
     names = _unit_names(unit)
     if names is None:
+        dotted = re.sub(r"(?<=[A-Za-z])\s*[.\u00b7\u22c5]\s*(?=[A-Za-z])", "*", unit)  # N.s/m, N·s/m
+        if dotted != unit and unit_problem(dotted) is None:
+            return f"{unit!r} is not a unit; did you mean {dotted!r}?"
         return f"{unit!r} is not a unit in pint syntax (names joined by '*', '/', parentheses and powers like **2); " \
                "write it e.g. 'N*s/m'"
     if all(name in KNOWN_UNIT_NAMES for name in names):
@@ -358,7 +361,7 @@ def unit_problem(unit: str) -> str | None:
     fix = _respelled(unit, bad)
     what = f"{bad[0]!r} is a prefix, not a unit" if _is_prefix(bad[0]) and unit.strip() == bad[0] else \
         f"{unit!r} is not a unit"
-    if bad[0] in _TRAPS:
+    if bad[0] in _TRAPS and _defined(bad[0]):
         what = f"{unit!r} reads as {registry().parse_units(bad[0])} in pint"
     return f"{what}; did you mean {fix!r}?" if fix else f"{what}; write it in pint syntax, e.g. 'N*s/m'"
 
