@@ -20,6 +20,9 @@ ROOT = Path(__file__).resolve().parent.parent
 # tests/test_compiled_kernels.py checks both against the numpy reference; SYMVEH_KERNELS=auto runs
 # the whole suite compiled.
 os.environ.setdefault("SYMVEH_KERNELS", "python")
+# No stored command output (symveh.derivation_cache): every test computes what it checks;
+# tests/test_startup.py gives its commands a private cache folder.
+os.environ["SYMVEH_CACHE_DIR"] = ""
 MODEL_NAMES = builtin_names(ROOT)
 
 #: Most workers ``-n auto`` starts: each derives the models its tests need and holds about 0.6 GB.

@@ -1,4 +1,8 @@
-"""``symveh show MODEL``: parameters, both forms of the equations, their agreement and the matrices."""
+"""``symveh show MODEL``: parameters, both forms of the equations, their agreement and the matrices.
+
+The printed text of a model in a ``models/`` folder is kept by content
+(:mod:`symveh.derivation_cache`), so showing it again costs no derivation.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +13,15 @@ from symveh.cli.support import Parents, emit, load_model_arg
 
 def cmd_show(args) -> int:
     """Show parameters, both forms of the equations, their agreement and the matrices."""
+    from symveh.derivation_cache import cached_run
+    from symveh.loader import find_root, model_path
+
+    path = model_path(args.model, find_root(args.root), fallback=args.root is None)
+    options = ("json" if args.json else args.format,)
+    return cached_run("show", path, options, lambda: _show(args))
+
+
+def _show(args) -> int:
     from symveh import display
     from symveh.derivation import derive
 

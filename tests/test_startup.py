@@ -1,0 +1,118 @@
+"""Read-only commands import only what they use, and ``show`` reuses its stored output by content.
+
+Each command runs in a fresh interpreter that records ``sys.modules`` when the
+command is done, so the assertions are about imports, never about time
+(benchmarks/bench_startup.py measures the CPU).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: Runs ``symveh ARGS`` as the console script does, then writes its status and every imported module to a file.
+SCRIPT = """
+import json, sys
+from symveh.cli import main
+try:
+    status = main(sys.argv[2:])
+except SystemExit as exc:
+    status = exc.code
+sys.stdout.flush()
+with open(sys.argv[1], "w") as fh:
+    json.dump({"status": status, "modules": sorted(sys.modules)}, fh)
+"""
+
+#: Imported only by the commands that draw, simulate, build LTI objects or read units.
+HEAVY = ("control", "scipy.signal", "matplotlib", "pint")
+
+
+def run(tmp_path: Path, *args: str, cache: Path | None = None, cwd: Path | None = None) -> tuple[int, str, set]:
+    """``symveh ARGS`` in a fresh interpreter: (exit status, stdout, the modules it imported)."""
+    record = tmp_path / f"modules-{len(list(tmp_path.glob('modules-*')))}.json"
+    env = {**os.environ, "SYMVEH_CACHE_DIR": "" if cache is None else str(cache)}
+    proc = subprocess.run([sys.executable, "-c", SCRIPT, str(record), *args], cwd=cwd or tmp_path, env=env,
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    data = json.loads(record.read_text())
+    return data["status"], proc.stdout, set(data["modules"])
+
+
+@pytest.mark.parametrize(("args", "absent"), [
+    (("--version",), (*HEAVY, "sympy", "scipy")),
+    (("list",), (*HEAVY, "sympy", "scipy")),
+    (("show", "quarter_car"), HEAVY),
+    (("modes", "quarter_car"), HEAVY),
+])
+def test_a_read_only_command_imports_only_what_it_uses(tmp_path, args, absent):
+    status, out, modules = run(tmp_path, *args)
+    assert status == 0 and out.strip()
+    assert [m for m in absent if m in modules] == []
+    if args[0] in ("show", "modes"):  # the record sees imports: these two do need sympy
+        assert "sympy" in modules
+
+
+def test_list_reads_names_and_titles_without_building_the_models(tmp_path):
+    status, out, modules = run(tmp_path, "list", "--json")
+    rows = json.loads(out)
+    names = sorted(p.stem for p in (ROOT / "models").glob("*.py") if not p.name.startswith("_"))
+    assert status == 0 and [r["name"] for r in rows] == names
+    # The title is the model's own, as loading it gives it (checked here in this process).
+    from symveh.loader import load_model
+
+    assert rows[names.index("quarter_car")]["title"] == load_model("quarter_car", ROOT).title
+    assert not any(m.startswith("symveh_model_") for m in modules) and "symveh.model" not in modules
+
+
+def test_list_loads_a_model_whose_header_is_not_plain_text(tmp_path):
+    project = tmp_path / "project"
+    (project / "models").mkdir(parents=True)
+    source = (ROOT / "models" / "smd.py").read_text()
+    title = '"Single spring-mass-damper driven by a force"'
+    assert title in source
+    (project / "models" / "smd.py").write_text(source.replace(title, "TITLE").replace("spec = ", f"TITLE = {title}\nspec = ", 1))
+    status, out, modules = run(tmp_path, "list", "--root", str(project), "--json")
+    assert status == 0 and json.loads(out)[0]["title"] == "Single spring-mass-damper driven by a force"
+    assert "symveh.model" in modules  # read by building it
+
+
+def _newest(cache: Path) -> dict:
+    """The entry written last (the key also covers the package's files, so another entry may be the current one)."""
+    return json.loads(max(cache.rglob("*.json"), key=lambda p: p.stat().st_mtime_ns).read_text())
+
+
+@pytest.mark.slow
+def test_show_is_stored_by_content_and_a_bad_entry_is_rewritten(tmp_path):
+    cache = tmp_path / "cache"
+    project = tmp_path / "project"
+    (project / "models").mkdir(parents=True)
+    shutil.copy(ROOT / "models" / "smd.py", project / "models" / "smd.py")
+    show = ("show", "smd", "--root", str(project))
+    _, first, modules = run(tmp_path, *show, cache=cache)
+    assert "sympy" in modules and _newest(cache)["stdout"] == first
+    for _ in range(3):  # printed from the store (a retry: a file of the package edited meanwhile is a new key)
+        _, again, modules = run(tmp_path, *show, cache=cache)
+        assert again == first
+        if "sympy" not in modules:
+            break
+    assert "sympy" not in modules
+    _, uncached, _ = run(tmp_path, *show)
+    assert uncached == first                                 # what the store holds is what the command prints
+    for entry in cache.rglob("*.json"):                      # a corrupt entry is ignored and rewritten
+        entry.write_text("{not json")
+    _, repaired, modules = run(tmp_path, *show, cache=cache)
+    assert repaired == first and "sympy" in modules and _newest(cache)["stdout"] == first
+    count = len(list(cache.rglob("*.json")))
+    model = project / "models" / "smd.py"                    # a changed model is a new key
+    model.write_text(model.read_text().replace("driven by a force", "pushed by a force"))
+    _, changed, modules = run(tmp_path, *show, cache=cache)
+    assert "pushed by a force" in changed and "sympy" in modules
+    assert len(list(cache.rglob("*.json"))) == count + 1 and _newest(cache)["stdout"] == changed
