@@ -201,3 +201,38 @@ def test_an_uncontrollable_mode_is_named_and_not_a_right_half_plane_pole(cli, pl
     status, out, _ = cli("control", str(absorber), "--pid", "Kp=1e5", "--set", f"A3={A3}",
                          "--requirement", "step:0.1m Y1 peak:0.2m", "--t-end", "3", "--dt", "2ms")
     assert "(uncontrollable)" in out and "UNSTABLE" not in out and "right half-plane" not in out
+
+
+def _state_feedback_poles(plant, K: dict[str, float]) -> np.ndarray:
+    """Eigenvalues of ``A - B_U K`` from the plant's StateSpace: the loop ``U = -K x`` built by hand."""
+    P = numeric.state_space(plant)
+    k = np.array([K.get(name, 0.0) for name in P.state_labels])
+    b = np.asarray(P.B)[:, P.input_labels.index("U")]
+    return np.sort_complex(np.linalg.eigvals(np.asarray(P.A) - np.outer(b, k)))
+
+
+@pytest.mark.parametrize("option, value, gains", [
+    ("--skyhook", "X1=5000", lambda data: {"X1_dot": 5000.0}),                   # U = -c X1'
+    ("--lqr", "Y1=1e8,body_acceleration=1,r=1e-6", lambda data: {k[2:]: v for k, v in data["gains"].items()}),
+    ("--state-feedback", "X1=2e4,X1_dot=3000", lambda data: {"X1": 2e4, "X1_dot": 3000.0}),
+])
+def test_skyhook_lqr_and_state_feedback_have_the_poles_of_a_minus_bk(cli, plants, option, value, gains):
+    status, out, _ = cli("control", "quarter_bus", option, value, "--requirement", "step:0.1m X1 peak:1m",
+                         "--t-end", "3", "--dt", "2ms", "--json")
+    data = json.loads(out)
+    want = _state_feedback_poles(plants[BUS[0]], gains(data))
+    assert np.allclose(_complex(data["closed_loop_poles"]), want, rtol=1e-7, atol=0)
+    assert data["stability"] == "stable" and data["removed_poles"] == [] and status == 0
+
+
+def test_a_marginal_loop_whose_response_grows_is_said_to_grow_and_meets_nothing(cli, plants):
+    # U = +K1 X1 takes the body's spring away: a pole at 0 that the road step drives, so X1 ramps.
+    status, out, _ = cli("control", "quarter_bus", "--state-feedback", "X1=-80000", "--requirement",
+                         "step:0.1m X1 peak:1000m", "--t-end", "4", "--dt", "2ms", "--json")
+    data = json.loads(out)
+    want = _state_feedback_poles(plants[BUS[0]], {"X1": -80000.0})
+    assert np.min(np.abs(want)) <= 1e-9 * np.max(np.abs(want))             # numpy: a pole at 0
+    assert np.allclose(_complex(data["closed_loop_poles"]), want, rtol=1e-7, atol=1e-9 * np.max(np.abs(want)))
+    assert data["stability"] == "marginally stable" and data["bounded"] is False and "grows" in data["note"]
+    assert data["requirements"][0]["met"] is False and status == 1          # measured, but not met: it grows
+    assert data["requirements"][0]["value"] < 1000.0

@@ -210,8 +210,9 @@ def run(args: argparse.Namespace) -> tuple[dict, int]:
                           for p, c, o in zip(ev.poles[0], ev.uncontrollable[0], ev.unobservable[0]) if c or o],
         "tolerances": _tolerances(ev),
         "characteristic_polynomial": None if semi_active else str(loop.characteristic_polynomial.as_expr()),
-        "requirements": [req.to_json(None if not np.isfinite(v) else float(v)) for req, v in zip(requirements,
-                                                                                                ev.values[0])],
+        # "met" is the evaluation's: a marginal loop whose response grows meets nothing, whatever it measured.
+        "requirements": [{**req.to_json(None if not np.isfinite(v) else float(v)), "met": bool(m)}
+                         for req, v, m in zip(requirements, ev.values[0], ev.met[0])],
         "output": requirements[0].output,
         "peak": None, "peak_time": None, "settling_time": None,
         "t_end": ev.t_end, "dt": ev.dt, "parameters": values,
