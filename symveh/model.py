@@ -684,7 +684,7 @@ class ModelSpec:
             raise SymvehError(f"track {track!r} of road contact {name!r} is unknown; use one of {', '.join(TRACKS)}.")
         if name in {c.name for c in self._contacts}:
             raise SymvehError(f"road contact {name!r} is declared twice in model {self.name!r}; rename one.")
-        self._contacts.append(RoadContact(name, _signal_name(input), sp.sympify(x), sp.sympify(y), track))
+        self._contacts.append(self._here(RoadContact(name, _signal_name(input), sp.sympify(x), sp.sympify(y), track)))
 
     @_located
     def tyre(self, name: str, deflection: str, stiffness: sp.Symbol, damping: sp.Symbol | None = None,
@@ -704,7 +704,7 @@ class ModelSpec:
         contact : str, optional
             The road contact under the tyre (default: the contact called ``name``, if any).
         """
-        self._tyres.append(Tyre(name, deflection, stiffness, damping, contact))
+        self._tyres.append(self._here(Tyre(name, deflection, stiffness, damping, contact)))
 
     @_located
     def suspension(self, name: str, travel: str, spring: sp.Expr, damper: sp.Expr | None = None) -> None:
@@ -719,8 +719,8 @@ class ModelSpec:
         spring, damper : sympy.Expr
             The unit's spring rate and damping coefficient parameters.
         """
-        self._suspensions.append(SuspensionUnit(name, travel, sp.sympify(spring),
-                                                None if damper is None else sp.sympify(damper)))
+        self._suspensions.append(self._here(SuspensionUnit(name, travel, sp.sympify(spring),
+                                                           None if damper is None else sp.sympify(damper))))
 
     @_located
     def speed(self, parameter: sp.Symbol) -> None:
@@ -747,7 +747,7 @@ class ModelSpec:
         """
         if weighting not in ("Wk", "Wd"):
             raise SymvehError(f"weighting {weighting!r} of measurement point {name!r} is unknown; use Wk or Wd.")
-        self._points.append(MeasurementPoint(name, acceleration, weighting))
+        self._points.append(self._here(MeasurementPoint(name, acceleration, weighting)))
 
     @_located
     def handling(self, lateral: sp.Expr, yaw: sp.Expr, side_force: sp.Expr | None = None,
@@ -765,9 +765,9 @@ class ModelSpec:
             Inputs of an external side force at the CG and a yaw moment: the
             steady-state responses to them are reported too.
         """
-        self._handling = HandlingCoordinates(_signal_name(lateral), _signal_name(yaw),
-                                             None if side_force is None else _signal_name(side_force),
-                                             None if yaw_moment is None else _signal_name(yaw_moment))
+        self._handling = self._here(HandlingCoordinates(_signal_name(lateral), _signal_name(yaw),
+                                                        None if side_force is None else _signal_name(side_force),
+                                                        None if yaw_moment is None else _signal_name(yaw_moment)))
 
     @_located
     def axle(self, name: str, x: sp.Expr, cornering_stiffness: sp.Symbol, slip_angle: str | None = None,
@@ -789,8 +789,8 @@ class ModelSpec:
         tyres : int, default 2
             Tyres the axle lumps.
         """
-        self._axles.append(Axle(name, sp.sympify(x), cornering_stiffness, slip_angle, lateral_force,
-                                None if steer is None else _signal_name(steer), int(tyres)))
+        self._axles.append(self._here(Axle(name, sp.sympify(x), cornering_stiffness, slip_angle, lateral_force,
+                                           None if steer is None else _signal_name(steer), int(tyres))))
 
     @_located
     def check(self, name: str, description: str) -> Callable:
@@ -849,11 +849,21 @@ class ModelSpec:
             dissipation=self._D,
             generalized_forces=tuple(self._forces.get(q, sp.S.Zero) for q in coords),
             checks=tuple(self._checks),
-            roles=self._roles(),
+            roles=self._located_roles(),
             states=tuple(self._states),
             aliases=tuple(self._aliases),
             first_order=tuple(sorted(self._first_order, key=lambda eq: [w.function for w in self._states].index(eq.state))),
         )
+
+    def _located_roles(self) -> Roles:
+        """:meth:`_roles`, whose refusals name the line that declared the role at fault."""
+        self._blamed = None
+        try:
+            return self._roles()
+        except ModelFileError:
+            raise
+        except SymvehError as exc:
+            raise self._refuse(self._blamed, str(exc)) from None
 
     def _roles(self) -> Roles:
         """Validate the declared roles against the declarations and freeze them."""
@@ -879,6 +889,7 @@ class ModelSpec:
                                   "parameter; write it in the model's parameters.")
 
         for c in self._contacts:
+            self._blamed = c  # a refusal below names the line that declared it
             if c.input not in inputs:
                 raise SymvehError(f"{where(f'road contact {c.name!r}')} names input {c.input!r}, which is not declared.")
             if _unit(inputs[c.input].unit) != "m":
@@ -891,6 +902,7 @@ class ModelSpec:
         contact_names = {c.name for c in self._contacts}
         tyres = []
         for ty in self._tyres:
+            self._blamed = ty  # a refusal below names the line that declared it
             role = f"tyre {ty.name!r}"
             need_output(ty.deflection, "m", role)
             for value in (ty.stiffness, ty.damping):
@@ -902,6 +914,7 @@ class ModelSpec:
                 raise SymvehError(f"{where(role)} stands on road contact {contact!r}, which is not declared.")
             tyres.append(Tyre(ty.name, ty.deflection, ty.stiffness, ty.damping, contact))
         for su in self._suspensions:
+            self._blamed = su  # a refusal below names the line that declared it
             need_output(su.travel, "m", f"suspension {su.name!r}")
             need_params(su.spring, f"suspension {su.name!r}")
             if su.damper is not None:
@@ -912,8 +925,10 @@ class ModelSpec:
             if _unit(unit) != "m/s":
                 raise SymvehError(f"{where('the speed')} needs a parameter in m/s; {self._speed} is in {unit}.")
         for pt in self._points:
+            self._blamed = pt  # a refusal below names the line that declared it
             need_output(pt.acceleration, "m/s**2", f"measurement point {pt.name!r}")
         for ax in self._axles:
+            self._blamed = ax  # a refusal below names the line that declared it
             role = f"axle {ax.name!r}"
             need_params(ax.x, role)
             need_params(ax.cornering_stiffness, role)
@@ -923,6 +938,7 @@ class ModelSpec:
             if ax.steer is not None and ax.steer not in inputs:
                 raise SymvehError(f"{where(role)} is steered by {ax.steer!r}, which is not a declared input.")
         if self._handling is not None:
+            self._blamed = self._handling  # a refusal below names the line that declared it
             for name in (self._handling.lateral, self._handling.yaw):
                 if name not in coords:
                     raise SymvehError(f"{where('the handling role')} names coordinate {name!r}, which is not declared.")
@@ -931,6 +947,7 @@ class ModelSpec:
                     raise SymvehError(f"{where('the handling role')} names input {name!r}, which is not declared.")
             if self._speed is None:
                 raise SymvehError(f"handling model {self.name!r} needs its forward speed; declare spec.speed(V).")
+        self._blamed = None
         for group, label in ((self._tyres, "tyre"), (self._suspensions, "suspension"), (self._points, "measurement point"),
                              (self._axles, "axle")):
             names = [g.name for g in group]

@@ -59,6 +59,8 @@ CASES = {
               'x = spec.coordinate("x", "m", "position of the mass, up")\n'
               'y = spec.coordinate("y", "m", "a second position, up")'),
         ["'y' has no Newton equation", "spec.newton(y,"]),
+    "a role naming an undeclared output": (_with(FORCE, FORCE + '\nspec.suspension("mass", "travel", k, c_p)'),
+                                           ["names output 'travel', which is not declared", "spec.output(...)"]),
     "sign": (_with(FORCE, "spec.generalized_force(x, F - 5 * sp.sign(x.diff(t)))"),
              ["sign(...)", "Dirac delta", "symveh.laws.asymmetric_damper"]),
     "Heaviside": (_with(FORCE, "spec.generalized_force(x, F - k * x * sp.Heaviside(x))"),
