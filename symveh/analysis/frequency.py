@@ -244,8 +244,34 @@ def _squared_magnitude_poly(c: np.ndarray) -> np.ndarray:
     return np.trim_zeros(sq[::2][::-1], "f")
 
 
+def _frequency_scale(den: np.ndarray) -> float:
+    """``w0``, the geometric mean of the magnitudes of the roots of ``den`` (its lowest and highest non-zero terms).
+
+    With ``s = w0 sigma`` the coefficients of a high-degree polynomial come within a few decades of
+    each other instead of a few hundred (a 20-mass chain: 1e0 to 1e90), so ``|H|^2`` and its
+    derivative stay finite.  Computed in logarithms, so the ratio itself never overflows.
+    """
+    nz = np.flatnonzero(den)
+    if nz.size < 2:
+        return 1.0
+    hi, lo = nz[0], nz[-1]                              # highest first: position -> power len - 1 - position
+    return float(np.exp((np.log(abs(den[lo])) - np.log(abs(den[hi]))) / (lo - hi)))
+
+
+def _scaled(c: np.ndarray, w0: float) -> tuple[np.ndarray, float]:
+    """Coefficients of ``c(w0 sigma)`` divided by their largest magnitude, and the log of that divisor."""
+    power = np.arange(c.size - 1, -1, -1, dtype=float)
+    with np.errstate(divide="ignore"):
+        logs = np.log(np.abs(c)) + power * np.log(w0)
+    top = float(np.max(logs[np.isfinite(logs)])) if np.isfinite(logs).any() else 0.0
+    return np.sign(c) * np.exp(logs - top), top
+
+
 def resonances(num: np.ndarray, den: np.ndarray) -> list[Resonance]:
     """Local maxima of ``|num(jw)/den(jw)|`` over ``w > 0``, exact up to polynomial root finding.
+
+    The polynomials are first written in ``sigma = w / w0`` (:func:`_frequency_scale`) and
+    normalized, so that long chains (degree 40 and more) neither overflow nor lose the peaks.
 
     Parameters
     ----------
@@ -257,22 +283,29 @@ def resonances(num: np.ndarray, den: np.ndarray) -> list[Resonance]:
     list of Resonance
         Ascending in frequency.
     """
-    P, Q = _squared_magnitude_poly(num), _squared_magnitude_poly(den)
+    num, den = np.trim_zeros(np.asarray(num, dtype=float), "f"), np.trim_zeros(np.asarray(den, dtype=float), "f")
+    if num.size == 0 or den.size == 0:
+        return []
+    w0 = _frequency_scale(den)
+    (n_s, log_n), (d_s, log_d) = _scaled(num, w0), _scaled(den, w0)
+    P, Q = _squared_magnitude_poly(n_s), _squared_magnitude_poly(d_s)
     crit = np.polysub(np.polymul(np.polyder(P), Q), np.polymul(P, np.polyder(Q)))
     crit = np.trim_zeros(crit, "f")
     if crit.size < 2:
         return []
+    crit = crit / np.max(np.abs(crit))
     roots = np.roots(crit)
     scale = max(1.0, float(np.max(np.abs(roots)))) if roots.size else 1.0
-    x = np.sort(roots[(np.abs(roots.imag) <= 1e-7 * scale) & (roots.real > 0)].real)
+    x = np.sort(roots[(np.abs(roots.imag) <= 1e-7 * scale) & (roots.real > 0)].real)  # x = sigma^2
     peaks = []
     for xi in x:
         with np.errstate(divide="ignore"):  # an undamped pole: an unbounded peak
             f = np.polyval(P, xi) / np.polyval(Q, xi)
         lo, hi = xi * (1 - 1e-4), xi * (1 + 1e-4)
         if f >= np.polyval(P, lo) / np.polyval(Q, lo) and f >= np.polyval(P, hi) / np.polyval(Q, hi):
-            w = float(np.sqrt(xi))
-            g = float(np.sqrt(f))
+            w = float(w0 * np.sqrt(xi))
+            with np.errstate(over="ignore"):
+                g = float(np.sqrt(f) * np.exp(log_n - log_d))
             peaks.append(Resonance(w, w / (2 * np.pi), g, float(20 * np.log10(g))))
     return peaks
 
