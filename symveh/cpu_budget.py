@@ -6,8 +6,11 @@ time budget in the package therefore counts the CPU time (user + system) of the
 work itself, and keeps a wall-clock limit only as a backstop against work that
 waits instead of computing (a lock, a sleep, a stalled pipe):
 :func:`wall_backstop` makes it :data:`WALL_FACTOR` times the CPU budget, and at
-least :data:`WALL_MARGIN` seconds more than it, so a machine would have to give
-the work less than a fifth of a core before the backstop decides.
+least :data:`WALL_MARGIN` seconds more than it.  The backstop counts wall-clock
+time less the time the work spent waiting in the kernel's run queue for a core
+(``/proc/<pid>/schedstat``, where Linux has it), so however loaded the
+machine, work that is starved of a core is not taken for work that waits;
+without ``schedstat`` it is plain wall-clock time.
 
 Two ways to spend a budget:
 
@@ -113,6 +116,26 @@ def wall_backstop(seconds: float) -> float:
     return max(WALL_FACTOR * seconds, seconds + WALL_MARGIN)
 
 
+def queue_wait_seconds(pid: int | None = None) -> float:
+    """Seconds a process (its main thread) has waited in the run queue for a core; 0 where unknown.
+
+    Parameters
+    ----------
+    pid : int, optional
+        The process; this one when omitted.
+
+    Returns
+    -------
+    float
+        The second field of ``/proc/<pid>/schedstat`` (nanoseconds) in seconds.
+    """
+    try:
+        with open(f"/proc/{'self' if pid is None else pid}/schedstat") as fh:
+            return int(fh.read().split()[1]) / 1e9
+    except (OSError, ValueError, IndexError):
+        return 0.0
+
+
 def process_cpu_seconds(pid: int | None = None) -> float | None:
     """CPU seconds (user + system, with those of reaped children) a process has spent.
 
@@ -149,7 +172,8 @@ class CpuBudget:
     seconds : float
         CPU seconds (user + system, all threads of the process and its reaped children).
     wall : float, optional
-        Wall-clock backstop in seconds (default :func:`wall_backstop`).
+        Wall-clock backstop in seconds, less the time spent waiting for a core
+        (default :func:`wall_backstop`).
     """
 
     def __init__(self, seconds: float, wall: float | None = None) -> None:
@@ -157,7 +181,7 @@ class CpuBudget:
         self.seconds = float(seconds)
         self.wall = wall_backstop(seconds) if wall is None else float(wall)
         self._cpu0 = process_cpu_seconds()
-        self._wall0 = time.monotonic()
+        self._wall0 = time.monotonic() - queue_wait_seconds()
 
     def used(self) -> float:
         """CPU seconds spent since the budget started."""
@@ -172,7 +196,7 @@ class CpuBudget:
         used = self.used()
         if used > self.seconds:
             raise BudgetExceeded("cpu", self.seconds, used)
-        if time.monotonic() - self._wall0 > self.wall:
+        if time.monotonic() - queue_wait_seconds() - self._wall0 > self.wall:
             raise BudgetExceeded("wall", self.wall, used)
 
 
@@ -185,7 +209,8 @@ def cpu_budget(seconds: float, wall: float | None = None) -> Iterator[CpuBudget]
     seconds : float
         CPU seconds the block may spend.
     wall : float, optional
-        Wall-clock backstop in seconds (default :func:`wall_backstop`).
+        Wall-clock backstop in seconds, less the time spent waiting for a core
+        (default :func:`wall_backstop`).
 
     Yields
     ------
@@ -288,7 +313,8 @@ def run_bounded(fn: Callable[[], T], *, seconds: float = TIME_LIMIT, memory: int
         Address space the worker may add to what it inherits, in bytes.
     wall : float, optional
         Wall-clock backstop in seconds, for work that waits instead of
-        computing (default :func:`wall_backstop` of ``seconds``).
+        computing (default :func:`wall_backstop` of ``seconds``); the time the
+        worker waits for a core does not count (:func:`queue_wait_seconds`).
 
     Returns
     -------
@@ -315,7 +341,7 @@ def run_bounded(fn: Callable[[], T], *, seconds: float = TIME_LIMIT, memory: int
         _child(fn, write_fd, seconds, memory, parent)
     os.close(write_fd)
     chunks: list[bytes] = []
-    deadline = time.monotonic() + wall
+    start = time.monotonic()
     used: float | None = 0.0
     stopped = ""  # the resource that ran out, or "" once the worker has answered or died
     try:
@@ -323,7 +349,7 @@ def run_bounded(fn: Callable[[], T], *, seconds: float = TIME_LIMIT, memory: int
             if (used := process_cpu_seconds(pid)) is not None and used > seconds:
                 stopped = "cpu"
                 break
-            left = deadline - time.monotonic()
+            left = wall - (time.monotonic() - start - queue_wait_seconds(pid))  # a starved worker is not waiting
             if left <= 0:
                 stopped = "wall"
                 break

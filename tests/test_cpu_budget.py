@@ -135,7 +135,13 @@ def test_beside_busy_cores_work_that_fits_its_budget_still_finishes(idle_work_cp
     with pytest.raises(BudgetExceeded) as err:
         run_bounded(_spin, seconds=0.3)
     assert err.value.resource == "cpu" and 0.3 <= err.value.used < 1.3  # the same verdict as idle
+    # A backstop of 0.7 s: plain wall-clock time would be spent first (a core shared with the busy loops gives at
+    # most 2/3 of it, 0.75 s for 0.5 CPU seconds); the time spent waiting for a core does not count.
+    with pytest.raises(BudgetExceeded) as err:
+        run_bounded(_spin, seconds=0.5, wall=0.7)
+    assert err.value.resource == "cpu"
     assert all(p.poll() is None and cpu_seconds_of(p.pid) > 0 for p in busy_cores)
+    assert max(cb.queue_wait_seconds(p.pid) for p in busy_cores) > 0  # the loops did compete for the cores
 
 
 def test_an_in_process_budget_counts_the_cpu_of_its_workers():

@@ -528,10 +528,10 @@ def verify(model: Model, target: str, text: str, *, seed: int = 0, seconds: floa
 
 def _budget_reason(exc: BudgetExceeded, seconds: float, memory: int) -> str:
     """Why a comparison that ran out of its budget is undecided (one sentence)."""
-    if exc.resource == "wall":  # it spent little CPU: it waited (a lock inherited at the fork, a starved machine)
+    if exc.resource == "wall":  # it waited instead of computing (a lock inherited at the fork); not a busy machine
         spent = "" if exc.used is None else f" after only {exc.used:.1f} of its {seconds:g} CPU seconds"
-        return (f"the check stopped at its wall-clock backstop of {exc.limit:g} s{spent}; the machine gave it "
-                "too little time or it waited on something: run it again, or raise the budget (--timeout)")
+        return (f"the check stopped at its wall-clock backstop of {exc.limit:g} s{spent}: it waited instead of "
+                "computing; run it again from a fresh process, or raise the budget (--timeout)")
     limit = f"within {seconds:g} CPU seconds" if exc.resource == "cpu" else f"within {memory / 2**20:.0f} MB of memory"
     return (f"too complex to check {limit}; simplify the expression by hand, compare a part of it "
             "or raise the budget (--timeout)")
