@@ -1,11 +1,13 @@
 """What a read-only command printed from a model's derivation, kept by content so a repeat costs no sympy.
 
 ``symveh show MODEL`` derives the model (seconds of sympy for the full car)
-and prints a pure function of what it was given.  The printed text is stored
-under a key that hashes every input it depends on: the model file's bytes,
-its generated module's bytes (when there is one), the bytes of every file of
-the installed symveh package, sympy's release file, the Python version, the
-command's options and the terminal width the text was laid out for.  A
+and prints a pure function of what it was given; so does ``symveh modes``
+from the generated module.  The printed text is stored under a key that
+hashes every input it depends on: the model file's bytes, its generated
+module's bytes (when there is one), the bytes of every file of the installed
+symveh package, the version files of the libraries the command uses (sympy;
+numpy and scipy for numbers), the Python version, the command's options and
+the terminal width the text was laid out for.  A
 repeat with the same inputs prints the stored text without importing sympy;
 any change to any input is a new key, so a stale entry is never read.
 
@@ -49,9 +51,13 @@ def cache_dir() -> Path | None:
     return Path(base) / "symveh" / "output"
 
 
-@lru_cache(maxsize=1)
-def _code_digest() -> str | None:
-    """SHA-256 of every file of the symveh package (its code, and its models and data in a wheel).
+#: The file of each library that holds its version (read, not imported).
+VERSION_FILES = {"sympy": "release.py", "numpy": "version.py", "scipy": "version.py"}
+
+
+@lru_cache(maxsize=8)
+def _code_digest(libraries: tuple[str, ...]) -> str | None:
+    """SHA-256 of every file of the symveh package (its code, and its models and data in a wheel) and the libraries' versions.
 
     Byte code and hidden files (an editor's or a writer's temporary files) are left out.
     """
@@ -61,20 +67,21 @@ def _code_digest() -> str | None:
                        and not any(part.startswith(".") for part in p.relative_to(_PACKAGE_DIR).parts))
         for path in files:
             digest.update(str(path.relative_to(_PACKAGE_DIR)).encode() + b"\0" + path.read_bytes() + b"\0")
-        digest.update(_sympy_release())
-    except (OSError, ValueError):
+        for library in libraries:
+            digest.update(library.encode() + b"\0" + _version_file(library) + b"\0")
+    except (OSError, ValueError, KeyError):
         return None
     return digest.hexdigest()
 
 
-def _sympy_release() -> bytes:
-    """The bytes of sympy's ``release.py`` (its version), found without importing sympy."""
+def _version_file(library: str) -> bytes:
+    """The bytes of ``library``'s version file (:data:`VERSION_FILES`), found without importing it."""
     import importlib.util
 
-    spec = importlib.util.find_spec("sympy")
+    spec = importlib.util.find_spec(library)
     if spec is None or spec.origin is None:
-        raise ValueError("sympy is not installed")
-    return (Path(spec.origin).parent / "release.py").read_bytes()
+        raise ValueError(f"{library} is not installed")
+    return (Path(spec.origin).parent / VERSION_FILES[library]).read_bytes()
 
 
 def _terminal() -> str:
@@ -88,7 +95,8 @@ def _terminal() -> str:
     return f"file {columns}"
 
 
-def entry_key(command: str, model_file: Path, options: Sequence[str]) -> str | None:
+def entry_key(command: str, model_file: Path, options: Sequence[str],
+              libraries: Sequence[str] = ("sympy",)) -> str | None:
     """The key of ``command``'s output for ``model_file`` and ``options``, or ``None`` when it is not cached.
 
     Parameters
@@ -99,11 +107,13 @@ def entry_key(command: str, model_file: Path, options: Sequence[str]) -> str | N
         The model file the command reads.
     options : sequence of str
         Everything else the output depends on (its format, its options).
+    libraries : sequence of str
+        The libraries whose versions the output depends on (keys of :data:`VERSION_FILES`).
     """
     model_file = Path(model_file)
     if model_file.parent.name != "models":
         return None
-    code = _code_digest()
+    code = _code_digest(tuple(libraries))
     if code is None:
         return None
     generated = model_file.parent.parent / "generated" / f"{model_file.stem}.py"
@@ -153,12 +163,13 @@ def _store(path: Path, key: str, stdout: str) -> None:
         pass  # the cache is an optimization: an unwritable folder changes nothing else
 
 
-def cached_run(command: str, model_file: Path, options: Sequence[str], run: Callable[[], int]) -> int:
+def cached_run(command: str, model_file: Path, options: Sequence[str], run: Callable[[], int],
+               libraries: Sequence[str] = ("sympy",)) -> int:
     """Print ``run``'s stored output when its inputs are unchanged, else call it and store what it printed.
 
     Parameters
     ----------
-    command, model_file, options
+    command, model_file, options, libraries
         What the output depends on (see :func:`entry_key`).
     run : callable
         The command's work: prints to ``sys.stdout``, returns the exit status.
@@ -169,7 +180,7 @@ def cached_run(command: str, model_file: Path, options: Sequence[str], run: Call
         The exit status (0 for a stored entry).
     """
     folder = cache_dir()
-    key = entry_key(command, model_file, options) if folder is not None else None
+    key = entry_key(command, model_file, options, libraries) if folder is not None else None
     if key is None:
         return run()
     path = folder / f"{key[:2]}" / f"{key}.json"

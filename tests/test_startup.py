@@ -14,6 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -116,3 +117,24 @@ def test_show_is_stored_by_content_and_a_bad_entry_is_rewritten(tmp_path):
     _, changed, modules = run(tmp_path, *show, cache=cache)
     assert "pushed by a force" in changed and "sympy" in modules
     assert len(list(cache.rglob("*.json"))) == count + 1 and _newest(cache)["stdout"] == changed
+
+
+@pytest.mark.slow
+def test_modes_is_stored_with_its_settings_in_the_key(tmp_path):
+    cache = tmp_path / "cache"
+    modes = ("modes", "quarter_car", "--json")
+    _, first, _ = run(tmp_path, *modes, cache=cache)
+    for _ in range(3):  # a retry: a file of the package edited meanwhile is a new key
+        _, again, modules = run(tmp_path, *modes, cache=cache)
+        assert again == first
+        if "sympy" not in modules:
+            break
+    assert "sympy" not in modules and "scipy" not in modules
+    # Another parameter value is another entry, with its own numbers: undamped heave of the
+    # heavier body, from the eigenvalues of K v = w^2 M v computed here with numpy.
+    _, heavier, modules = run(tmp_path, *modes, "--set", "m_s=454", cache=cache)
+    assert "sympy" in modules
+    mass, stiffness = np.diag([454.0, 22.7]), np.array([[81000.0, -81000.0], [-81000.0, 81000.0 + 350000.0]])
+    expected = np.sort(np.sqrt(np.linalg.eigvals(np.linalg.solve(mass, stiffness)).real))
+    assert np.allclose(sorted(json.loads(heavier)["undamped_wn_rad_s"]), expected, rtol=1e-9)
+    assert not np.allclose(sorted(json.loads(first)["undamped_wn_rad_s"]), expected, rtol=1e-3)

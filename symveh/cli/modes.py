@@ -131,7 +131,16 @@ def _tex_note(note: str, escape) -> str:
 
 
 def cmd_modes(args) -> int:
-    """Undamped natural frequencies and mode shapes, damped poles."""
+    """Undamped natural frequencies and mode shapes, damped poles (stored by content, :mod:`symveh.derivation_cache`)."""
+    from symveh.derivation_cache import cached_run
+    from symveh.loader import find_root, model_path
+
+    path = model_path(args.model, find_root(args.root), fallback=args.root is None)
+    options = ("json" if args.json else args.format, f"unchecked={args.unchecked_forms}", *args.set)
+    return cached_run("modes", path, options, lambda: _modes(args), libraries=("sympy", "numpy", "scipy"))
+
+
+def _modes(args) -> int:
     from symveh import numeric
 
     model = load_model_arg(args)
