@@ -50,7 +50,8 @@ def test_asymmetric_damper_and_contact():
 
 
 def test_export_refuses_a_numerically_solved_operating_point(cli):
-    status, out, err = cli("export", "full_car_nl", "--lang", "c")
+    # Formulas are refused there; the default export holds the numbers at the equilibrium.
+    status, out, err = cli("export", "full_car_nl", "--lang", "c", "--form", "symbolic")
     assert status == 2 and "numerically solved equilibrium" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
 
