@@ -31,8 +31,11 @@ from symveh.derivation import Derivation
 from symveh.value_agreement import TOLERANCE, compare_values, is_exact
 
 USER = ROOT / "tests" / "user_models"
-#: The user models that must pass every check; the comparison each one's Cramer check makes.
-PASSING = ("progressive_exponent", "bump_stop", "strut_sqrt", "air_spring", "nl_quarter")
+#: The user models that must pass every check, and how each one's Cramer check decides.
+CRAMER = {"progressive_exponent": "numerically to 1e-30 at 4 random points", "bump_stop": "numerically to 1e-30",
+          "strut_sqrt": "numerically to 1e-30", "air_spring": "numerically to 1e-30", "nl_quarter": "numerically to 1e-30",
+          "piecewise_tyre": "exact rational arithmetic"}
+PASSING = tuple(CRAMER)
 
 
 @pytest.fixture(scope="module")
@@ -47,8 +50,8 @@ def test_every_check_passes_on_a_users_nonlinear_model(models, name):
     assert [o.name for o in outcomes] == ["newton_lagrange", "cramer_vs_state_space", "generated_vs_symbolic"]
     assert all(o.passed for o in outcomes), [o.detail for o in outcomes if not o.passed]
     cramer = next(o for o in outcomes if o.name == "cramer_vs_state_space")
-    # Irrational powers at the point: decided numerically, and the detail says so.
-    assert f"numerically to {TOLERANCE:.0e} at 4 random points" in cramer.detail
+    # Irrational powers or square roots at the point: decided numerically, and the detail says so.
+    assert CRAMER[name] in cramer.detail, cramer.detail
 
 
 @pytest.mark.parametrize("name", PASSING)
@@ -73,6 +76,20 @@ def test_air_spring_newton_and_lagrange_are_equal_by_value_not_by_expansion(mode
     assert sp.expand(rn - rl) != 0  # so the value comparison is what decides
     passed, detail = check_newton_lagrange(d)
     assert passed and f"numerically to {TOLERANCE:.0e}" in detail, detail
+
+
+def test_a_piecewise_potential_is_compared_on_both_sides_of_contact(models, tmp_path):
+    d = derive(models["piecewise_tyre"])
+    passed, detail = check_newton_lagrange(d)
+    assert passed and "exact rational arithmetic" in detail
+    # Half the tyre's potential: wrong only in contact, which the random points must visit.
+    source = (USER / "piecewise_tyre.py").read_text()
+    wrong = source.replace("k_t * deflection**2 / 2, deflection > 0", "k_t * deflection**2 / 4, deflection > 0")
+    assert wrong != source
+    (tmp_path / "wrong_tyre.py").write_text(wrong)
+    for seed in (0, 1, 2):
+        passed, detail = check_newton_lagrange(derive(load_model(str(tmp_path / "wrong_tyre.py"))), seed)
+        assert not passed and detail.startswith("equation of z_u"), (seed, detail)
 
 
 @pytest.mark.filterwarnings("ignore::symveh.numeric.forms.UncheckedFormsWarning")
