@@ -975,11 +975,35 @@ class ModelSpec:
                        "is another symbol)" if twins else
                        "declare it with spec.param(NAME, DEFAULT, UNIT, DESCRIPTION) and use the symbol it returns")
                 raise ModelFileError(f"model {self.name!r} uses undeclared symbol {names}; {fix}.", *place)
-            funcs = {f.func for f in expr.atoms(sp.core.function.AppliedUndef)} - known_funcs
+            signals = expr.atoms(sp.core.function.AppliedUndef)
+            funcs = {f.func for f in signals} - known_funcs
             if funcs:
                 names = ", ".join(sorted(str(f) for f in funcs))
                 raise ModelFileError(f"model {self.name!r} uses undeclared signal {names}; declare it with "
                                      "spec.coordinate, spec.input or spec.state and use what it returns.", *place)
+            self._check_derivatives(expr, signals, place)
+
+    def _check_derivatives(self, expr: sp.Expr, signals: set, place: tuple[str | None, int | None]) -> None:
+        """Refuse what no plain symbol stands for: a third derivative, an input's second one, time outside a signal."""
+        inputs = {u.function.func for u in self._inputs}
+        rates = expr.atoms(sp.Derivative)
+        for d in rates:
+            name = getattr(d.expr, "func", d.expr)
+            if any(v != t for v in d.variables) or not isinstance(d.expr, sp.core.function.AppliedUndef):
+                raise ModelFileError(f"model {self.name!r} uses the derivative {d}; only signals are differentiated, "
+                                     "and only by t (x.diff(t)).", *place)
+            if d.derivative_count > 2 or (name in inputs and d.derivative_count > 1):
+                most = "first" if name in inputs else "second"
+                raise ModelFileError(f"model {self.name!r} uses {d}, a derivative of order {d.derivative_count} of "
+                                     f"{name}; the equations take at most the {most} derivative of it (declare an "
+                                     "internal state with spec.state for a higher order).", *place)
+        if t in expr.free_symbols:
+            bare = expr.xreplace({d: sp.Dummy() for d in rates})
+            bare = bare.xreplace({f: sp.Dummy() for f in signals})
+            if t in bare.free_symbols:
+                raise ModelFileError(f"model {self.name!r} uses the time t outside a signal; the equations are "
+                                     "autonomous: bring a force that varies in time in through an input "
+                                     "(spec.input) and give its history to simulate.", *place)
 
 
 def _signal_name(signal: sp.Expr | str) -> str:
