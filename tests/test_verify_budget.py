@@ -22,7 +22,7 @@ HEAVY = "(k_s+k_t+m_s+m_u+c_s+c_t)^12 (k_s+k_t+m_s+m_u+c_s+2c_t)^12"
 
 
 def _children() -> list[int]:
-    """Process ids whose parent is this process (Linux /proc)."""
+    """Process ids whose parent is this process (Linux /proc), sorted."""
     me, found = os.getpid(), []
     for entry in Path("/proc").iterdir():
         if entry.name.isdigit():
@@ -32,7 +32,7 @@ def _children() -> list[int]:
                 continue
             if int(stat.rsplit(")", 1)[1].split()[1]) == me:
                 found.append(int(entry.name))
-    return found
+    return sorted(found)
 
 
 @pytest.mark.parametrize(("target", "text", "match"), [
@@ -90,6 +90,7 @@ def test_the_degree_bound_is_the_sum_over_a_product():
 
 
 def test_a_check_beyond_its_time_budget_is_undecided_and_leaves_no_process():
+    before = _children()  # busy loops of SYMVEH_BUSY_CORES=1, if any
     v = verify(QC, "K[0,1]", HEAVY, seconds=0.5)
     assert (v.status, v.exit_code, v.equal, v.proof) == ("undecided", 2, False, "none")
     assert "too complex to check within 0.5 CPU seconds" in v.reason
@@ -97,7 +98,7 @@ def test_a_check_beyond_its_time_budget_is_undecided_and_leaves_no_process():
     data = v.to_json()
     assert data["status"] == "undecided" and data["yours"] is None and data["reason"] == v.reason
     assert data["derived"] == "-k_s"
-    assert _children() == []
+    assert _children() == before
 
 
 def test_a_check_beyond_its_memory_budget_is_undecided():
@@ -112,6 +113,7 @@ def test_a_check_beyond_its_memory_budget_is_undecided():
 
 
 def test_the_worker_returns_results_and_errors_and_reports_exhaustion():
+    before = _children()
     assert run_bounded(lambda: [1, 2, 3]) == [1, 2, 3]
     with pytest.raises(SymvehError, match="exactly this"):
         run_bounded(lambda: (_ for _ in ()).throw(SymvehError("exactly this")))
@@ -120,7 +122,7 @@ def test_the_worker_returns_results_and_errors_and_reports_exhaustion():
     assert err.value.resource == "memory"
     with pytest.raises(KeyError):
         run_bounded(lambda: {}["x"])
-    assert _children() == []
+    assert _children() == before
 
 
 def test_overflow_at_every_point_is_undecided_not_equal():
