@@ -37,8 +37,11 @@ def plants():
 
 
 def _reference_loop(plant, actuated: str, measured: str, road: str, gains: dict,
-                    params: dict | None = None) -> control.TransferFunction:
-    """``measured/road`` of the loop ``u = -C(s) y``, built in python-control from the plant's StateSpace."""
+                    params: dict | None = None, tol: float | None = None) -> control.TransferFunction:
+    """``measured/road`` of the loop ``u = -C(s) y``, built in python-control from the plant's StateSpace.
+
+    ``tol`` is minreal's cancellation tolerance (python-control's default when None).
+    """
     P = numeric.state_space(plant, params)
     iy = P.output_labels.index(measured)
     G1 = control.ss2tf(P[iy, P.input_labels.index(actuated)])
@@ -51,7 +54,7 @@ def _reference_loop(plant, actuated: str, measured: str, road: str, gains: dict,
         C = C + gains["Ki"] / s
     if gains.get("Kd"):
         C = C + (gains["Kd"] * s / (gains["Tf"] * s + 1) if gains.get("Tf") else gains["Kd"] * s)
-    return control.minreal(control.feedback(control.tf(1, 1), C * G1) * G2, verbose=False)
+    return control.minreal(control.feedback(control.tf(1, 1), C * G1) * G2, tol=tol, verbose=False)
 
 
 def _complex(pairs) -> np.ndarray:
@@ -236,3 +239,20 @@ def test_a_marginal_loop_whose_response_grows_is_said_to_grow_and_meets_nothing(
     assert data["stability"] == "marginally stable" and data["bounded"] is False and "grows" in data["note"]
     assert data["requirements"][0]["met"] is False and status == 1          # measured, but not met: it grows
     assert data["requirements"][0]["value"] < 1000.0
+
+
+def test_a_gain_that_cancels_the_spring_leaves_an_uncontrollable_mode_at_zero_not_a_marginal_loop(cli, plants):
+    # Kp = -K1: no spring between body and axle, so M1 X1' + B1 (X1 - X2) is conserved whatever the road does.
+    status, out, _ = cli("control", "quarter_bus", "--pid", "Kp=-80000", "--requirement", "step:0.1m Y1 peak:0.2m",
+                         "--t-end", "3", "--dt", "2ms", "--json")
+    data = json.loads(out)
+    assert [(r["pole"], r["why"]) for r in data["removed_poles"]] == [([0.0, 0.0], "uncontrollable")]
+    # The pole at 0 meets G2's double zero there; its roots are found to ~1e-8, hence minreal's wider tol.
+    minimal = _reference_loop(plants[BUS[0]], "U", "Y1", "W", {"Kp": -80000.0}, tol=1e-6).poles()
+    assert minimal.size == 3 and np.min(np.abs(minimal)) > 0.1               # python-control: 0 cancels
+    P = numeric.state_space(plants[BUS[0]])
+    loop = control.feedback(P[P.output_labels.index("Y1"), P.input_labels.index("U")], -80000.0)   # u = -Kp y
+    every = np.sort_complex(np.linalg.eigvals(np.asarray(loop.A)))
+    got = np.sort_complex(np.concatenate([_complex(data["closed_loop_poles"]), [0.0]]))
+    assert np.allclose(got, every, rtol=1e-7, atol=1e-9 * np.max(np.abs(every)))
+    assert data["stability"] == "stable" and status == 0

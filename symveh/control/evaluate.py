@@ -27,7 +27,7 @@ import numpy as np
 
 from symveh.analysis.roads import Step, apply_excitation
 from symveh.analysis.simulate import simulate_linear
-from symveh.control.minimal import MARGINAL, STABLE, UNSTABLE, loop_modes
+from symveh.control.minimal import MARGINAL, STABLE, UNSTABLE, exact_point, loop_modes
 from symveh.control.requirements import Requirement
 from symveh.derivation import derive
 from symveh.errors import SymvehError
@@ -288,7 +288,7 @@ def evaluate(model: Model, requirements: Sequence[Requirement], params: Mapping[
     finite = np.all(np.isfinite(A.reshape(N, -1)), axis=1) & np.all(np.isfinite(B.reshape(N, -1)), axis=1) \
         & np.all(np.isfinite(C.reshape(N, -1)), axis=1)
     clean = [np.where(finite.reshape((N,) + (1,) * (m.ndim - 1)), m, 0.0) for m in (A, B, C)]
-    modes = loop_modes(*clean)
+    modes = loop_modes(*clean, exact=exact_point(model, flat))
     poles = np.where(finite[:, None], modes.poles, np.nan)
     verdict = np.where(finite, modes.verdict, UNSTABLE)
     stable = verdict == STABLE

@@ -370,14 +370,14 @@ class ClosedLoop:
             real part) and ``removed_poles`` (``{"pole": [re, im], "why": ...}``, ``why``
             ``"uncontrollable"``, ``"unobservable"`` or both).
         """
-        from symveh.control.minimal import loop_modes
+        from symveh.control.minimal import exact_point, loop_modes
         from symveh.numeric.loader import load_generated
 
         values = self.values(params)
         point = {p.symbol: sp.Rational(float(values[p.name])) for p in self.model.params}
         poly = sp.Poly(self.characteristic_polynomial.as_expr().xreplace(point), s)
         A, B, C, _ = load_generated(self.model).state_space(**values)
-        modes = loop_modes(A, B, C)
+        modes = loop_modes(A, B, C, exact=exact_point(self.model, values))
         return {"stable": bool(modes.stable[0]), "verdict": str(modes.verdict[0]), "routh_stable": hurwitz_stable(poly),
                 "closed_loop_poles": [[float(p.real), float(p.imag)] for p in modes.remaining(0)],
                 "removed_poles": [{"pole": [p.real, p.imag], "why": why} for p, why in modes.removed(0)]}
