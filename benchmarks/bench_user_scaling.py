@@ -9,9 +9,11 @@ Each command is a fresh ``python -m symveh ...`` subprocess on the model file
 ``examples/chain.py`` with ``SYMVEH_CHAIN_N=n`` (``generate`` on a copy in a
 scratch project's ``models/``, with ``--root``).  Its cost is read from the
 kernel's accounting of that one child (``os.wait4``): CPU = user + system
-seconds, peak RSS = ``ru_maxrss``.  A child is stopped beyond ``--timeout``
-seconds of wall clock or ``--memory`` GB of address space (``RLIMIT_AS``), so a
-run that would not fit stays bounded; the table says so instead of a number.
+seconds, peak RSS = ``ru_maxrss``.  A child is stopped beyond ``--cpu`` seconds of
+CPU (``RLIMIT_CPU``: the same on a busy machine as on an idle one; exit
+``cpu-limit``), ``--memory`` GB of address space (``RLIMIT_AS``: exit
+``memory``, its MemoryError) or, as a backstop, ``--timeout`` seconds of wall
+clock, so a run that would not fit stays bounded; the table says so.
 The goal of issue 23: n = 20 through every command in under 30 s of CPU and
 under 1 GB each.  The exit column is the command's status (0 done, 2 refused by
 an estimate, with its one sentence shown under the table).
@@ -23,6 +25,7 @@ import argparse
 import os
 import resource
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -52,13 +55,15 @@ def commands(n: int, scratch: Path) -> dict[str, list[str]]:
     }
 
 
-def run(args: list[str], n: int, timeout: float, memory_gb: float) -> dict:
+def run(args: list[str], n: int, timeout: float, memory_gb: float, cpu_s: float) -> dict:
     """Run ``python -m symveh ARGS`` once; its exit status, CPU s, peak RSS (MB), wall s and last stderr line."""
-    env = {**os.environ, "SYMVEH_CHAIN_N": str(n), "PYTHONHASHSEED": "0"}
+    # No stored output (SYMVEH_CACHE_DIR empty): each figure is the work itself, not a cache hit.
+    env = {**os.environ, "SYMVEH_CHAIN_N": str(n), "PYTHONHASHSEED": "0", "SYMVEH_CACHE_DIR": ""}
     limit = int(memory_gb * 2**30)
 
     def cap() -> None:  # in the child: a runaway allocation fails there instead of swapping the machine
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+        resource.setrlimit(resource.RLIMIT_CPU, (int(cpu_s), int(cpu_s) + 5))
 
     start = time.perf_counter()
     with tempfile.TemporaryFile() as err:
@@ -80,6 +85,8 @@ def run(args: list[str], n: int, timeout: float, memory_gb: float) -> dict:
         lines = err.read().decode(errors="replace").strip().splitlines()
     if status == 1 and lines and lines[-1].startswith("MemoryError"):
         status = "memory"
+    elif status == -signal.SIGXCPU:
+        status = "cpu-limit"
     return {
         "exit": status,
         "cpu": usage.ru_utime + usage.ru_stime,
@@ -93,7 +100,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[4, 8, 12, 20, 40])
     parser.add_argument("--commands", nargs="+", default=None, help="a subset of the commands (default all)")
-    parser.add_argument("--timeout", type=float, default=300.0, help="wall seconds before a child is stopped")
+    parser.add_argument("--cpu", type=float, default=120.0, help="CPU seconds before a child is stopped")
+    parser.add_argument("--timeout", type=float, default=3600.0, help="wall seconds before a child is stopped")
     parser.add_argument("--memory", type=float, default=2.0, help="address-space limit of a child, GB")
     args = parser.parse_args()
     rows, notes = [], []
@@ -105,7 +113,7 @@ def main() -> None:
             for name, cmd in commands(n, scratch).items():
                 if args.commands and name not in args.commands:
                     continue
-                figure = run(cmd, n, args.timeout, args.memory)
+                figure = run(cmd, n, args.timeout, args.memory, args.cpu)
                 rows.append((n, name, figure))
                 if figure["exit"] != 0:
                     notes.append(f"n={n} {name} (exit {figure['exit']}): {figure['message']}")
