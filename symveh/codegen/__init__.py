@@ -1,6 +1,36 @@
-"""Code generation: plain-numpy modules written into ``generated/`` (loaded by :mod:`symveh.numeric.loader`)."""
+"""Code generation: plain-numpy modules written into ``generated/`` (loaded by :mod:`symveh.numeric.loader`).
 
-from symveh.codegen.files import CheckResult, check_generated, generate, generated_path
-from symveh.codegen.numpy_module import render_module
+The names load on first use (PEP 562): reading a generated file's header
+(:mod:`symveh.codegen.files`) does not import the code generator itself.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
+
+#: Public name -> the submodule that defines it.
+_LAZY = {
+    "CheckResult": "symveh.codegen.files", "check_generated": "symveh.codegen.files",
+    "generate": "symveh.codegen.files", "generated_path": "symveh.codegen.files",
+    "render_module": "symveh.codegen.numpy_module",
+}
+
+if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
+    from symveh.codegen.files import CheckResult, check_generated, generate, generated_path
+    from symveh.codegen.numpy_module import render_module
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value  # later lookups skip this hook
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = ["CheckResult", "check_generated", "generate", "generated_path", "render_module"]

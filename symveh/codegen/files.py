@@ -24,8 +24,6 @@ from pathlib import Path
 
 import sympy
 
-from symveh.codegen.numpy_module import render_module
-from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
 from symveh.version import __version__
@@ -44,6 +42,9 @@ def _sha(text: str) -> str:
 
 def render_file(model: Model) -> str:
     """The full text of the generated file for ``model``: header and body."""
+    from symveh.codegen.numpy_module import render_module  # the generator: not needed to read a header
+    from symveh.derivation import derive
+
     body = render_module(derive(model))
     header = [
         f"{HEADER_PREFIX}: written by `symveh generate` from {model.name}.py; do not edit by hand.",
