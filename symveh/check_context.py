@@ -23,7 +23,7 @@ from symveh.handling.steady import steady_forms
 from symveh.loader import load_model
 from symveh.model import Model
 from symveh.numeric.loader import load_generated
-from symveh.value_agreement import compare_values, random_points
+from symveh.value_agreement import POINTS, compare_values, random_points
 
 
 class CheckContext:
@@ -85,7 +85,8 @@ class CheckContext:
         if not pairs:
             return True, "identical after expansion"
         free = set().union(*(x.free_symbols | y.free_symbols for x, y in pairs))
-        decision, _ = compare_values(pairs, random_points(free, self.model.params, np.random.default_rng(seed)))
+        points = random_points(free, self.model.params, np.random.default_rng(seed), 3 * POINTS)
+        decision, _ = compare_values(pairs, points, want=POINTS, real=True)
         return decision.equal, decision.how()
 
     def modes(self, params: Mapping[str, float | str] | None = None) -> Any:

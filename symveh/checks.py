@@ -101,7 +101,8 @@ def check_linearization(d: Derivation, seed: int = 0) -> tuple[bool, str]:
         return True, "linear model reproduced exactly (identical after expansion)"
     pairs = _linearization_pairs(d)
     free = set().union(*(a.free_symbols | b.free_symbols for a, b in pairs))
-    decision, worst = compare_values(pairs, random_points(free, d.model.params, np.random.default_rng(seed)))
+    points = random_points(free, d.model.params, np.random.default_rng(seed), 3 * POINTS)
+    decision, worst = compare_values(pairs, points, want=POINTS, real=True)
     if decision.equal:
         return True, f"linear model reproduced exactly ({decision.how()})"
     names = [*(q.name for q in d.model.coordinates), *(w.name for w in d.model.states)]

@@ -25,7 +25,7 @@ from symveh.model import Model, t
 from symveh.replace import xreplace
 from symveh.symbols import PlainSymbols
 from symveh.transfer_policy import tf_policy
-from symveh.value_agreement import Decision, compare_values, random_points
+from symveh.value_agreement import POINTS, Decision, compare_values, random_points
 
 if TYPE_CHECKING:
     from sympy.physics.mechanics import LagrangesMethod
@@ -221,8 +221,8 @@ def compare(model: Model, newton: EquationsOfMotion, lagrange: EquationsOfMotion
         return Agreement(())
     pairs = [(rn, rl) for _, rn, rl, _ in pending]
     free = set().union(*(rn.free_symbols | rl.free_symbols for rn, rl in pairs))
-    points = random_points(free, model.params, np.random.default_rng(seed))
-    decision, worst = compare_values(pairs, points)
+    points = random_points(free, model.params, np.random.default_rng(seed), 3 * POINTS)
+    decision, worst = compare_values(pairs, points, want=POINTS, real=True)
     found = tuple(Disagreement(q.name, diff) for (q, _, _, diff), w in zip(pending, worst)
                   if not Decision(decision.exact, decision.points, w).equal)
     return Agreement(found, how=decision.how())

@@ -95,19 +95,25 @@ class Decision:
         The random points compared.
     worst : float
         Largest relative difference found (0 when exact and equal).
+    tried : int
+        The random points drawn (more than ``points`` where some lay outside the forms' domain).
     """
 
     exact: bool
     points: int
     worst: float = 0.0
+    tried: int = 0
 
     @property
     def equal(self) -> bool:
-        """True when the two sides agree at every point (exactly, or to the tolerance)."""
-        return self.worst == 0 if self.exact else self.worst <= TOLERANCE
+        """True when the two sides agree at every point (exactly, or to the tolerance), and some point was compared."""
+        return self.points > 0 and (self.worst == 0 if self.exact else self.worst <= TOLERANCE)
 
     def how(self) -> str:
         """``"exact rational arithmetic at 2 random points"`` or ``"numerically to 1e-30 at 4 random points ..."``."""
+        if not self.points:
+            return (f"undecided: none of {self.tried} random points gave real, finite values on both sides "
+                    "(check the model's domain: a negative base of a power, a square root of a negative number)")
         if self.exact:
             return f"exact rational arithmetic at {self.points} random points"
         return (f"numerically to {TOLERANCE:.0e} at {self.points} random points ({DIGITS} digits; "
@@ -115,8 +121,8 @@ class Decision:
 
 
 def compare_values(pairs: Sequence[tuple[sp.Expr, sp.Expr]], points: Iterable[Mapping[sp.Symbol, sp.Rational]],
-                   ) -> tuple[Decision, list[float]]:
-    """Compare each pair ``(a, b)`` at every point; exact when every value is rational.
+                   want: int | None = None, real: bool = False) -> tuple[Decision, list[float]]:
+    """Compare each pair ``(a, b)`` at ``want`` of the points; exact when every value is rational.
 
     Parameters
     ----------
@@ -124,6 +130,14 @@ def compare_values(pairs: Sequence[tuple[sp.Expr, sp.Expr]], points: Iterable[Ma
         The two sides of each comparison.
     points : iterable of dict
         Symbol -> rational value; every free symbol of the pairs should have one.
+    want : int, optional
+        Points to compare (default: all of them); with ``real`` the later points stand in
+        for the ones skipped.
+    real : bool, default False
+        The forms are real functions (a model's equations): a point where a value is not
+        real and finite lies outside their domain (a power of a negative gas column, a
+        square root of a negative number), where equal real forms may take different
+        complex branches, and is skipped.
 
     Returns
     -------
@@ -140,8 +154,9 @@ def compare_values(pairs: Sequence[tuple[sp.Expr, sp.Expr]], points: Iterable[Ma
     (False, True)
     """
     points = list(points)
+    want = len(points) if want is None else min(want, len(points))
     exact = []
-    for point in points:
+    for point in points[:want]:
         values = [(a.xreplace(point), b.xreplace(point)) for a, b in pairs]
         if not all(is_exact(v) for pair in values for v in pair):
             break
@@ -149,15 +164,28 @@ def compare_values(pairs: Sequence[tuple[sp.Expr, sp.Expr]], points: Iterable[Ma
     else:
         worst = [0.0 if all(sp.expand(va - vb) == 0 for va, vb in (vals[i] for vals in exact)) else float("inf")
                  for i in range(len(pairs))]
-        return Decision(True, len(points), max(worst, default=0.0)), worst
+        return Decision(True, want, max(worst, default=0.0), tried=want), worst
     worst = [0.0] * len(pairs)
+    used = tried = 0
     for point in points:
+        if used == want:
+            break
+        tried += 1
         floats = as_floats(point)
         values = [(to_mp(a.xreplace(floats)), to_mp(b.xreplace(floats))) for a, b in pairs]
+        if real and not all(_real_and_finite(v) for pair in values for v in pair):
+            continue
+        used += 1
         floor = norm_floor(values)
         for i, (va, vb) in enumerate(values):
             worst[i] = max(worst[i], relative_difference(va, vb, floor))
-    return Decision(False, len(points), max(worst, default=0.0)), worst
+    return Decision(False, used, max(worst, default=0.0), tried=tried), worst
+
+
+def _real_and_finite(value: mpmath.mpc) -> bool:
+    """Finite, with an imaginary part below the tolerance of its magnitude."""
+    with mpmath.workdps(DIGITS + 10):
+        return bool(mpmath.isfinite(value)) and abs(value.imag) <= TOLERANCE * abs(value)
 
 
 def norm_floor(values: Iterable[tuple[mpmath.mpc, mpmath.mpc]]) -> mpmath.mpf:

@@ -209,3 +209,15 @@ def test_a_models_own_check_compares_a_closed_form_by_value():
     assert context.equal(sp.Matrix([[k_s, 0], [0, k_t]]), sp.diag(k_s, k_t)) == (True, "identical after expansion")
     ok, how = context.equal(sp.sqrt(k_s + k_t), sp.sqrt(k_s + k_t) * (1 + sp.Rational(1, 10**20)) + 0 * k_s)
     assert not ok and "numerically" in how
+
+
+def test_points_outside_a_real_forms_domain_are_skipped_not_failed():
+    x, n = sp.Symbol("x", real=True), sp.Symbol("n", positive=True)
+    # Equal for x > 0; for x < 0 the right side is complex (another branch), the left real.
+    pts = [{x: sp.Rational(sign * k, 7), n: sp.Rational(5, 3)} for k, sign in ((3, -1), (4, -1), (5, 1), (9, 1))]
+    pair = [((x**2) ** n, x ** (2 * n))]
+    assert not compare_values(pair, pts)[0].equal
+    decision, _ = compare_values(pair, pts, want=2, real=True)
+    assert decision.equal and (decision.points, decision.tried) == (2, 4)
+    undecided, _ = compare_values(pair, pts[:2], want=2, real=True)
+    assert not undecided.equal and undecided.how().startswith("undecided: none of 2 random points")
