@@ -326,9 +326,9 @@ class ClosedLoop:
         params = dict(params or {})
         for name in params:
             if name in PID_GAINS.values() and isinstance(self.controller, PID) and name not in self.gains:
-                zero = " (given as 0, so it adds no term and no state)" if getattr(self.controller, name) == 0 else ""
-                raise SymvehError(f"gain {name} is for a term the controller does not have{zero} (it has "
-                                  f"{', '.join(self.gains) or 'none'}); drop it or close the loop with a nonzero "
+                zero = ", given as 0 (no term, no state)" if getattr(self.controller, name) == 0 else ""
+                raise SymvehError(f"gain {name} is for a term the controller does not have{zero}; it has "
+                                  f"{', '.join(self.gains) or 'none'}: drop {name} or close the loop with a nonzero "
                                   f"{name}.")
             self.model.param(name)
         return ParameterSet.of(self.model, params).single("a stability verdict")

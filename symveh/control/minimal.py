@@ -174,9 +174,19 @@ def _confirm(shortfall: int, sigma: np.ndarray, candidate: np.ndarray) -> np.nda
 def exact_point(model, values: dict[str, np.ndarray]) -> Callable[[int], tuple[list, list, list] | None]:
     """Design ``k``'s ``(A, B, C)`` as rows of Fractions from ``model``'s symbolic state space (None: not exact).
 
-    ``values`` maps parameter names to arrays over the batch (or numbers); each float
-    is taken as the rational it is, so a cancellation the symbols hold (``K1 + Kp = 0``)
-    holds exactly.
+    Parameters
+    ----------
+    model : Model
+        The closed loop (its symbolic state space is derived once and cached).
+    values : mapping of str to array
+        Every parameter's value, SI, an array over the batch or one number.  Each
+        float is taken as the rational it is, so a cancellation the symbols hold
+        (``K1 + Kp = 0``) holds exactly.
+
+    Returns
+    -------
+    callable
+        ``at(k)``: design ``k``'s rows, or None when an entry is not a number there.
     """
     import sympy as sp
 
