@@ -986,7 +986,7 @@ class ModelSpec:
     def _check_derivatives(self, expr: sp.Expr, signals: set, place: tuple[str | None, int | None]) -> None:
         """Refuse what no plain symbol stands for: a third derivative, an input's second one, time outside a signal."""
         inputs = {u.function.func for u in self._inputs}
-        rates = expr.atoms(sp.Derivative)
+        rates, bare_time = _rates_and_time(expr)
         for d in rates:
             name = getattr(d.expr, "func", d.expr)
             if any(v != t for v in d.variables) or not isinstance(d.expr, sp.core.function.AppliedUndef):
@@ -997,13 +997,32 @@ class ModelSpec:
                 raise ModelFileError(f"model {self.name!r} uses {d}, a derivative of order {d.derivative_count} of "
                                      f"{name}; the equations take at most the {most} derivative of it (declare an "
                                      "internal state with spec.state for a higher order).", *place)
-        if t in expr.free_symbols:
-            bare = expr.xreplace({d: sp.Dummy() for d in rates})
-            bare = bare.xreplace({f: sp.Dummy() for f in signals})
-            if t in bare.free_symbols:
-                raise ModelFileError(f"model {self.name!r} uses the time t outside a signal; the equations are "
-                                     "autonomous: bring a force that varies in time in through an input "
-                                     "(spec.input) and give its history to simulate.", *place)
+        if bare_time:
+            raise ModelFileError(f"model {self.name!r} uses the time t outside a signal; the equations are "
+                                 "autonomous: bring a force that varies in time in through an input "
+                                 "(spec.input) and give its history to simulate.", *place)
+
+
+def _rates_and_time(expr: sp.Expr) -> tuple[list[sp.Derivative], bool]:
+    """The derivatives in ``expr`` and whether ``t`` appears outside a signal, in one walk.
+
+    Each shared subtree (a law met in several terms) is visited once; the walk
+    stops at signals and their derivatives, so it costs a fraction of the
+    ``xreplace`` that would take them out.
+    """
+    rates, bare_time, seen, stack = [], False, set(), [expr]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, sp.Derivative):
+            rates.append(node)
+        elif node is t or (isinstance(node, sp.Symbol) and node == t):
+            bare_time = True
+        elif not isinstance(node, sp.core.function.AppliedUndef):
+            stack.extend(node.args)
+    return rates, bare_time
 
 
 def _signal_name(signal: sp.Expr | str) -> str:
