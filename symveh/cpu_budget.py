@@ -18,8 +18,8 @@ Two ways to spend a budget:
   everything computed so far), caps the worker's address space with
   ``RLIMIT_AS``, reads the worker's CPU time from ``/proc/<pid>/stat`` every
   :data:`POLL_SECONDS` and kills it with ``SIGKILL`` when the budget is spent;
-  ``RLIMIT_CPU`` one second above the budget is the kernel's hard stop (and the
-  only CPU limit where ``/proc`` is missing).  Use it for work that cannot
+  ``RLIMIT_CPU`` at the budget rounded up plus one second is the kernel's hard
+  stop (and the only CPU limit where ``/proc`` is missing).  Use it for work that cannot
   check a clock itself (a sympy ``simplify`` or ``expand``).
 - :func:`cpu_budget` is a context manager for work that loops and can check
   between steps (a tuning iteration, a sweep chunk): ``budget.check()`` raises
@@ -29,7 +29,7 @@ Both raise :class:`BudgetExceeded`, whose ``resource`` says what ran out:
 ``"cpu"``, ``"wall"`` or ``"memory"``.
 
 Should the caller of :func:`run_bounded` itself be killed, the worker dies with
-it (``PR_SET_PDEATHSIG`` on Linux), and ``RLIMIT_CPU`` ends it in any case.
+it (``PR_SET_PDEATHSIG`` on Linux), and ``RLIMIT_CPU`` ends a computing one in any case.
 Where ``fork`` is not available the work runs in-process, unbounded.  A known
 limit of forking: a worker forked from a process with other threads can block
 on a lock one of them held at the fork; it then spends no CPU and the wall
