@@ -278,7 +278,7 @@ def describe(tf: CompactTransfer, model: str, input: str, output: str) -> tuple[
         for lhs, rhs in line.steps:
             lines += tl.equation(lhs.name, rhs, indent="    ", width=width)
         lines += tl.equation(label, line.result, width=width)
-    lines.append("  (`symveh tf` without --compact gives the expanded polynomials of a small model)")
+    lines.append("  (`symveh tf --expanded` gives the expanded polynomials)")
 
     def program(line: StraightLine) -> dict:
         return {"steps": [[lhs.name, str(rhs)] for lhs, rhs in line.steps], "result": str(line.result)}

@@ -252,7 +252,7 @@ def describe(nf: NestedForm, input: str, output: str) -> tuple[list[str], dict]:
                 lines += tl.equation(f"S[{row},{col}]", nf.S[a, b], indent="    ", width=width)
     lines.append(f"  det Z = {' * '.join(_impedance_label(name) for name in nf.z)} * det S")
     lines += tl.equation(f"{output}/{input}", G, width=width)
-    lines.append(f"  ({sp.count_ops(G)} operations; the expanded form is given by `symveh tf` without --nested)")
+    lines.append(f"  ({sp.count_ops(G)} operations; the expanded form is given by `symveh tf --expanded`)")
     data = {
         "leaves": list(nf.leaves), "core": list(nf.core),
         "z": {name: str(expr) for name, expr in nf.z.items()},

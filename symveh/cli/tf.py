@@ -1,4 +1,9 @@
-"""``symveh tf MODEL --input IN --output OUT``: one exact transfer function, symbolic and at a parameter set."""
+"""``symveh tf MODEL --input IN --output OUT``: one exact transfer function, symbolic and at a parameter set.
+
+The form (expanded, nested or compact) is the one asked for, or else chosen from an estimate of the
+expanded form's size made before it is built (:func:`symveh.transfer_policy.choose_form`); the output
+says which form it shows and how to ask for the others.
+"""
 
 from __future__ import annotations
 
@@ -15,14 +20,15 @@ TEX_ROOM = 50
 
 
 def cmd_tf(args) -> int:
-    """Print one transfer function, symbolic and at a parameter set."""
+    """Print one transfer function, symbolic and at a parameter set, in the form chosen or asked for."""
     from symveh import numeric
     from symveh.derivation import derive
     from symveh.errors import SymvehError
-    from symveh.transfer_policy import tf_policy
+    from symveh.transfer_policy import choose_form, tf_policy
 
-    if args.compact and args.nested:
-        raise SymvehError("--compact and --nested are two forms of the same transfer function; give one of them.")
+    asked = [form for form in ("expanded", "nested", "compact") if getattr(args, form)]
+    if len(asked) > 1:
+        raise SymvehError(f"--{' and --'.join(asked)} are forms of the same transfer function; give one of them.")
     model = load_model_arg(args)
     model.input_index(args.input)
     model.output_index(args.output)
@@ -32,21 +38,29 @@ def cmd_tf(args) -> int:
         raise SymvehError(f"model {model.name!r} is linearized at a numerically solved equilibrium, whose point the "
                           "compact form would hold only as unknown symbols; drop --compact for the transfer function "
                           "at the parameter set.")
+    symbolic_policy = tf_policy(d.linear).symbolic
+    choice = None
+    if symbolic_policy or asked:
+        choice = choose_form(d.linear, model.output_index(args.output), model.input_index(args.input),
+                             asked[0] if asked else None, f"{args.output}/{args.input} of {model.name}")
     num, den = numeric.tf_coefficients(model, args.input, args.output, values)
     data = {"model": model.name, "input": args.input, "output": args.output, "parameters": values,
             "num": num, "den": den}
     symbolic = nested = compact = None
-    if args.compact:
-        from symveh.compact_tf import compact_pair, describe, readable
-
-        compact = readable(compact_pair(d.linear, model, args.output, args.input))
-        head, data["compact"] = describe(compact, model.name, args.input, args.output)
-    elif args.nested:
-        from symveh.nested import describe, nested_form
-
-        nested = nested_form(d.linear, model)
-        head, data["nested"] = describe(nested, args.input, args.output)
-    elif not tf_policy(d.linear).symbolic:
+    form = choice.form if choice else "numeric"
+    if form == "expanded" and not symbolic_policy:
+        raise SymvehError(f"model {model.name!r} is large and linearized at a numerically solved equilibrium, so its "
+                          "transfer functions have no symbolic form; drop --expanded for the coefficients at the "
+                          "parameter set.")
+    if form in ("nested", "compact"):
+        shorts = _short_forms(d, model, args, [form] if choice.asked or form == "compact" else ["nested", "compact"])
+        # Chosen by the estimate: the shorter of the two exact short forms (the nested one reads as a
+        # vehicle's structure, the compact one stays short for any structure).
+        form = min(shorts, key=lambda f: len("\n".join(shorts[f][1])))
+        value, head, data[form] = shorts[form]
+        nested, compact = (value, None) if form == "nested" else (None, value)
+        choice = choice.shown_as(form)
+    elif form == "numeric":
         # Symbolic polynomials at a numerically solved equilibrium are not expanded (see Derivation.transfer).
         data.update(num_symbolic=None, den_symbolic=None, operating_point="static equilibrium, solved numerically")
         from symveh import text_layout as tl
@@ -54,17 +68,63 @@ def cmd_tf(args) -> int:
         head = tl.prose(f"{args.output}/{args.input} of {model.name} at its static equilibrium (solved numerically; "
                         "coefficients from det(M s^2 + C s + K) evaluated there, no symbolic form):", tl.line_width())
     else:
-        symbolic = d.transfer.get(args.input, args.output)
+        symbolic = _expanded(d, args.input, args.output, choice)
         data.update(num_symbolic=str(symbolic[0].as_expr()), den_symbolic=str(symbolic[1].as_expr()))
         head = _symbolic_text(args, model.name, *symbolic)
+    data["form"] = form
+    if choice is not None:
+        data["expanded_estimate"] = {"characters": choice.estimate.characters, "terms_bound": choice.estimate.terms}
+        data["form_note"] = choice.note()
     if args.json:
         emit(data, True, "")
         return 0
     if args.format == "text":
-        emit(data, False, _text(head, values, num, den))
+        emit(data, False, _text(head, values, num, den, choice.note() if choice else None))
     else:
-        emit(data, False, _typeset(args, model.name, values, num, den, symbolic, nested, compact))
+        emit(data, False, _typeset(args, model.name, values, num, den, symbolic, nested, compact,
+                                   choice.note() if choice else None))
     return 0
+
+
+def _short_forms(d, model, args, forms: list[str]) -> dict:
+    """``form -> (value, text lines, JSON dict)`` of the nested and/or compact form of one pair."""
+    from symveh.errors import SymvehError
+
+    out = {}
+    if "compact" in forms:
+        from symveh.compact_tf import compact_pair, describe, readable
+
+        compact = readable(compact_pair(d.linear, model, args.output, args.input))
+        out["compact"] = (compact, *describe(compact, model.name, args.input, args.output))
+    if "nested" in forms:
+        from symveh.nested import describe, nested_form
+
+        try:
+            nested = nested_form(d.linear, model)
+        except SymvehError:
+            if forms == ["nested"]:
+                raise
+        else:
+            out["nested"] = (nested, *describe(nested, args.input, args.output))
+    return out
+
+
+def _expanded(d, input: str, output: str, choice) -> tuple:
+    """The expanded ``(num, den)``; one larger than the default size is built under a CPU and memory budget."""
+    from symveh.errors import SymvehError
+    from symveh.transfer_policy import EXPANDED_CPU_SECONDS, EXPANDED_DEFAULT_MAX_CHARS, EXPANDED_MEMORY
+
+    if choice.estimate.characters <= EXPANDED_DEFAULT_MAX_CHARS:
+        return d.transfer.get(input, output)
+    from symveh.verify.budget import BudgetExceeded, run_bounded
+
+    try:
+        return run_bounded(lambda: d.transfer.get(input, output), seconds=EXPANDED_CPU_SECONDS,
+                           memory=EXPANDED_MEMORY)
+    except BudgetExceeded as exc:
+        raise SymvehError(f"the expanded form of {output}/{input} ran out of its {exc.resource} budget (estimated "
+                          f"{choice.estimate.characters:,} characters); use --compact (or --nested) for its exact "
+                          "short form.") from None
 
 
 def _symbolic_text(args, model: str, num, den) -> list[str]:
@@ -78,13 +138,14 @@ def _symbolic_text(args, model: str, num, den) -> list[str]:
             *tl.equation("D(s)", tl.poly_lines(den, room), width=width)]
 
 
-def _text(head: list[str], values: dict, num: list[float], den: list[float]) -> str:
+def _text(head: list[str], values: dict, num: list[float], den: list[float], note: str | None = None) -> str:
     from symveh import text_layout as tl
 
     width = tl.line_width()
     settings = ", ".join(f"{k}={v:g}" for k, v in values.items())
     return "\n".join([
         *head,
+        *(tl.prose(note, width) if note else []),
         "",
         *tl.prose(f"at the parameters {settings}:", width),
         *tl.equation("num", tl.number_poly_lines(num, width - 8), width=width),
@@ -127,7 +188,7 @@ def _tex_numbers(lhs: str, coeffs: list[float]) -> list[str]:
 
 
 def _typeset(args, model: str, values: dict, num: list[float], den: list[float], symbolic, nested,
-             compact=None) -> str:
+             compact=None, note: str | None = None) -> str:
     """The transfer function as LaTeX (``align*``) or Markdown (``$$`` blocks)."""
     import sympy as sp
 
@@ -157,6 +218,8 @@ def _typeset(args, model: str, values: dict, num: list[float], den: list[float],
             blocks.append(broken(label, line.result))
     else:
         intro = f"{args.output}/{args.input} of {model} at its static equilibrium (solved numerically; no symbolic form)"
+    if note:
+        intro = f"{intro}; {note}"
     settings = ", ".join(f"{k} = {v:g}" for k, v in values.items())
     numbers = [*_tex_numbers("N(s)", num), *_tex_numbers(r"\Delta(s)", den)]
     if args.format == "latex":
@@ -179,6 +242,8 @@ def register(sub, parents: Parents) -> None:
     p.add_argument("model")
     p.add_argument("--input", required=True, help="input name")
     p.add_argument("--output", required=True, help="output name")
+    p.add_argument("--expanded", action="store_true",
+                   help="the expanded polynomials (the default while they are short; refused when too large to build)")
     p.add_argument("--nested", action="store_true",
                    help="the nested exact form: wheels eliminated through a Schur complement (see symveh.nested)")
     p.add_argument("--compact", action="store_true",
