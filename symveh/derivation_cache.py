@@ -14,9 +14,9 @@ any change to any input is a new key, so a stale entry is never read.
 Only models in a ``models/`` folder (a project's or the package's) are
 cached: a loose model file may import files beside it that the key does not
 see.  Only a run that succeeds and writes nothing to standard error is
-stored.  A missing, unreadable or corrupt entry is ignored (and rewritten by
-the run); a cache folder that cannot be written leaves the command's result
-unchanged.
+stored, and at most :data:`MAX_ENTRIES` are kept.  A missing, unreadable or
+corrupt entry is ignored (and rewritten by the run); a cache folder that
+cannot be written leaves the command's result unchanged.
 
 The folder is ``$SYMVEH_CACHE_DIR`` when set (an empty value turns caching
 off), else ``$XDG_CACHE_HOME/symveh``, else ``~/.cache/symveh``.
@@ -35,6 +35,9 @@ from pathlib import Path
 
 #: Environment variable naming the cache folder; set it empty to turn the cache off.
 CACHE_ENV = "SYMVEH_CACHE_DIR"
+
+#: Most entries kept; storing one more deletes the oldest.
+MAX_ENTRIES = 200
 
 #: Version of the entry layout; part of every key.
 _FORMAT = 1
@@ -159,8 +162,21 @@ def _store(path: Path, key: str, stdout: str) -> None:
 
     try:
         atomic_write(path, json.dumps({"key": key, "stdout": stdout}))
+        _prune(path.parent.parent)
     except OSError:
         pass  # the cache is an optimization: an unwritable folder changes nothing else
+
+
+def _prune(folder: Path) -> None:
+    """Delete the entries least recently written beyond :data:`MAX_ENTRIES` (each edit of a checkout adds keys)."""
+    entries = []
+    for entry in folder.glob("*/*.json"):
+        try:
+            entries.append((entry.stat().st_mtime_ns, entry))
+        except OSError:  # removed by a concurrent run meanwhile
+            pass
+    for _, entry in sorted(entries, reverse=True)[MAX_ENTRIES:]:
+        entry.unlink(missing_ok=True)
 
 
 def cached_run(command: str, model_file: Path, options: Sequence[str], run: Callable[[], int],

@@ -70,7 +70,7 @@ def test_list_reads_names_and_titles_without_building_the_models(tmp_path):
     from symveh.loader import load_model
 
     assert rows[names.index("quarter_car")]["title"] == load_model("quarter_car", ROOT).title
-    assert not any(m.startswith("symveh_model_") for m in modules) and "symveh.model" not in modules
+    assert "symveh.model" not in modules  # no model was built (a model file imports it)
 
 
 def test_list_loads_a_model_whose_header_is_not_plain_text(tmp_path):
@@ -138,3 +138,43 @@ def test_modes_is_stored_with_its_settings_in_the_key(tmp_path):
     expected = np.sort(np.sqrt(np.linalg.eigvals(np.linalg.solve(mass, stiffness)).real))
     assert np.allclose(sorted(json.loads(heavier)["undamped_wn_rad_s"]), expected, rtol=1e-9)
     assert not np.allclose(sorted(json.loads(first)["undamped_wn_rad_s"]), expected, rtol=1e-3)
+
+
+def test_only_clean_successful_runs_are_stored_and_the_oldest_go(tmp_path, monkeypatch, capsys):
+    from symveh import derivation_cache
+
+    model = tmp_path / "models" / "m.py"
+    model.parent.mkdir()
+    model.write_text("# a model file\n")
+    monkeypatch.setenv("SYMVEH_CACHE_DIR", str(tmp_path / "cache"))
+    calls = []
+
+    def work(status: int = 0, err: str = ""):
+        def run() -> int:
+            calls.append(1)
+            print("the text")
+            print(err, end="", file=sys.stderr)
+            return status
+        return run
+
+    for _ in range(2):
+        assert derivation_cache.cached_run("x", model, ("ok",), work()) == 0
+    assert len(calls) == 1 and capsys.readouterr().out == "the text\n" * 2
+    for _ in range(2):   # a warning on stderr, a failure: computed every time
+        derivation_cache.cached_run("x", model, ("warns",), work(err="a note\n"))
+        assert derivation_cache.cached_run("x", model, ("fails",), work(status=1)) == 1
+    assert len(calls) == 5 and capsys.readouterr().err == "a note\n" * 2
+    loose = tmp_path / "m.py"   # a loose model file may import files beside it: never stored
+    loose.write_text("# a model file\n")
+    for _ in range(2):
+        derivation_cache.cached_run("x", loose, ("ok",), work())
+    assert len(calls) == 7
+    monkeypatch.setattr(derivation_cache, "MAX_ENTRIES", 2)
+    for option in ("a", "b", "c"):
+        derivation_cache.cached_run("x", model, (option,), work())
+    assert len(list((tmp_path / "cache").rglob("*.json"))) == 2
+    blocked = tmp_path / "a-file"   # an unusable cache folder changes nothing but the speed
+    blocked.write_text("")
+    monkeypatch.setenv("SYMVEH_CACHE_DIR", str(blocked))
+    capsys.readouterr()
+    assert derivation_cache.cached_run("x", model, ("ok",), work()) == 0 and capsys.readouterr().out == "the text\n"
