@@ -285,6 +285,8 @@ def test_a_small_model_with_a_closed_form_operating_point_keeps_its_formulas():
     text = render(load_model("quarter_car", ROOT), "julia", "auto", {"m_s": 300.0})["quarter_car.jl"]
     assert "function state_space(m_s, m_u, k_s, c_s, k_t, c_t)" in text
     assert "(default 227.0; value given 300.0)" in text
+    script = render(load_model("quarter_car", ROOT), "matlab", "auto", {"m_s": "300 kg"})["quarter_car_model.m"]
+    assert "\nm_s = 300.0;" in script and "\nm_u = 22.7;" in script  # the formulas' variables take the set values
     numbers = render(load_model("quarter_car", ROOT), "julia", "numeric", {"m_s": 300.0})["quarter_car.jl"]
     assert "function state_space()" in numbers and "Operating point (closed form)" in numbers
     assert close(read_julia(numbers)["A"], numeric.state_space(load_model("quarter_car", ROOT), {"m_s": 300.0}).A)

@@ -10,7 +10,9 @@ numbers instead (``symveh export --form numeric``, chosen by ``--form auto``):
 - a model larger than :data:`symveh.transfer_policy.EXPANDED_MAX_DOF`
   coordinates and internal states: its expanded transfer-function
   coefficients run to hundreds of kilobytes and take seconds to tens of
-  seconds to form (a 6-DOF truck with a cab: 180 KB and 10 s of CPU).
+  seconds to minutes to form (as a MATLAB script: the 6-DOF truck with a cab of
+  ``tests/user_models/cab_truck.py`` 453 KB and 38 s of CPU, the 7-DOF
+  ``full_car`` 1.96 MB and 286 s; in numbers 12 KB and 57 KB in 2.5 s).
 
 :func:`point_export` evaluates the model's generated module once at the
 parameters: ``static_equilibrium``, then ``state_space``, ``tf_den`` and
@@ -30,7 +32,7 @@ import numpy as np
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
-from symveh.transfer_policy import EXPANDED_MAX_DOF
+from symveh.transfer_policy import EXPANDED_MAX_DOF, tf_policy
 
 #: The forms ``symveh export --form`` takes.
 FORMS = ("auto", "symbolic", "numeric")
@@ -72,7 +74,8 @@ def export_form(model: Model, form: str = "auto") -> str:
                           "equilibrium of the parameters given with --set.")
     if form != "auto":
         return form
-    return "numeric" if lin.numeric_equilibrium or lin.size > EXPANDED_MAX_DOF else "symbolic"
+    # Numbers exactly where the generated module, tf and report stop expanding (one documented limit).
+    return "numeric" if lin.numeric_equilibrium or not tf_policy(lin).expanded else "symbolic"
 
 
 def literal(x: float) -> str:
