@@ -140,8 +140,10 @@ def test_bode_against_a_direct_solve(chain):
     got = np.array(data["magnitude"]) * np.exp(1j * np.radians(data["phase_deg"]))
     # x = (-w^2 M + j w C + K)^-1 B y; the output is the last mass.
     want = chain.response(w)
-    # 1e-5: the far tail (gains of 1e-10, 100 dB below the peak) is a ratio of degree-2n polynomials in floats.
-    np.testing.assert_allclose(got, want, rtol=1e-5)
+    # The far tail (gains of 1e-13, 200 dB below the peak) holds only to rounding of the largest gain on
+    # the state-space route (one eigendecomposition) and to 1e-5 on the coefficient route (a ratio of
+    # degree-2n polynomials in floats).
+    np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-12 * np.abs(want).max())
     # The first resonance: the largest gain of a fine grid around it, from the same direct solve.
     peak = data["resonances"][0]
     fine = np.linspace(0.9, 1.1, 2001) * peak["w"]
@@ -176,12 +178,37 @@ def test_generate_into_a_project(chain):
     assert_bounded(symveh("generate", name, "--check", "--root", chain.project), allow_refusal=False)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 23: tf builds the expanded form of a 12- or 20-mass chain by default "
-                   "(a MemoryError at 2 GB) until it chooses the form from a size estimate")
-def test_tf(chain):
-    result = symveh("tf", chain.file, "--input", "y", "--output", "x_last")
+def _steps_value(part: dict, values: dict) -> complex:
+    """The value of a compact or nested form's ``steps`` and ``result`` at ``values`` (sympy, no symveh)."""
+    import sympy as sp
+
+    known = dict(values)
+    for name, text in part["steps"]:
+        known[sp.Symbol(name)] = complex(sp.sympify(text).xreplace(known))
+    return complex(sp.sympify(part["result"]).xreplace(known))
+
+
+def test_tf_numbers_and_short_form(chain):
+    result = symveh("tf", chain.file, "--input", "y", "--output", "x_last", "--json")
     assert_bounded(result)
-    assert result[1].strip() or result[0] == 2
+    if result[0] == 2:
+        return
+    data = json.loads(result[1])
+    w = np.array([1.0, 7.0, 30.0, 120.0])
+    want = chain.response(w)
+    got = np.polyval(data["num"], 1j * w) / np.polyval(data["den"], 1j * w)
+    np.testing.assert_allclose(got, want, rtol=1e-8)
+    form = data["form"]
+    assert form in ("expanded", "nested", "compact")
+    if form != "expanded":  # the short form, its steps evaluated by sympy, is the same function
+        import sympy as sp
+
+        part = data[form]
+        values = {sp.Symbol(name): sp.Float(v) for name, v in data["parameters"].items()}
+        for wk, ref in zip(w[:2], want[:2]):
+            at = values | {sp.Symbol("s"): sp.I * sp.Float(wk)}
+            ratio = _steps_value(part["numerator"], at) / _steps_value(part["denominator"], at)
+            assert ratio == pytest.approx(ref, rel=1e-8)
 
 
 def test_report(chain):
