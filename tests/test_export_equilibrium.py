@@ -268,6 +268,13 @@ def test_cli_refuses_formulas_at_a_solved_equilibrium(cli, tmp_path):
     assert status == 2 and err.count("\n") == 1 and "m_s" in err
 
 
+def test_cli_refuses_a_design_without_an_equilibrium(cli, tmp_path):
+    # 10^6 t on the full car's springs: the solver's equilibrium tips the body over, so there is none to export.
+    status, out, err = cli("export", "full_car_nl", "--lang", "julia", "--set", "m_s=1e9", "-o", str(tmp_path / "x"))
+    assert status == 2 and out == "" and err.count("\n") == 1 and "static equilibrium" in err
+    assert not (tmp_path / "x").exists()
+
+
 def test_the_mat_file_holds_the_set_design_and_its_equilibrium(cli, tmp_path):
     import scipy.io
 

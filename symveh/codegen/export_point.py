@@ -150,9 +150,10 @@ class PointExport:
         else:
             lines += [f"The linear model at the parameters below, in numbers: the model has {lin.size} coordinates "
                       "and internal states,",
-                      f"more than {EXPANDED_MAX_DOF} (symveh.transfer_policy.EXPANDED_MAX_DOF), where the exact "
-                      "transfer-function",
-                      "coefficients expand to hundreds of kilobytes of formulas and take seconds to form.",
+                      f"more than {EXPANDED_MAX_DOF} (symveh.transfer_policy.EXPANDED_MAX_DOF), beyond which symveh "
+                      "does not expand",
+                      "transfer functions: their formulas grow fast with size (as a MATLAB script, a 6-DOF truck's",
+                      "run to 453 KB and 38 s of CPU, the 7-DOF full car's to 1.96 MB and 286 s).",
                       f"The formulas (slow, large): {command} --form symbolic",
                       f"For another design: {command} --set NAME=VALUE ..."]
         where = "Static equilibrium" if self.numeric_equilibrium else "Operating point (closed form)"
