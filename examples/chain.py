@@ -41,9 +41,10 @@ import os
 
 from symveh import ModelSpec, t
 
-N = int(os.environ.get("SYMVEH_CHAIN_N", "12"))
-if N < 2:
-    raise ValueError(f"SYMVEH_CHAIN_N={N}: the chain needs at least 2 masses; set SYMVEH_CHAIN_N=2 or more")
+SIZE = os.environ.get("SYMVEH_CHAIN_N", "12")
+if not SIZE.strip().isdigit() or int(SIZE) < 2:
+    raise ValueError(f"SYMVEH_CHAIN_N={SIZE!r} is not a whole number of masses of at least 2; set e.g. SYMVEH_CHAIN_N=12")
+N = int(SIZE)
 
 spec = ModelSpec(f"chain_{N}", f"Chain of {N} masses on springs and dampers, on a moving base", __doc__)
 

@@ -27,7 +27,7 @@ from tests.conftest import ROOT
 pytestmark = pytest.mark.slow
 
 EXAMPLE = ROOT / "examples" / "chain.py"
-SIZE_LINE = 'N = int(os.environ.get("SYMVEH_CHAIN_N", "12"))'
+SIZE_LINE = "N = int(SIZE)"
 CPU_BACKSTOP_S = 600  # RLIMIT_CPU: the kernel stops a child beyond it (counts CPU, not the clock)
 MEMORY_BACKSTOP = 2 * 2**30  # RLIMIT_AS, bytes: a runaway stops at a MemoryError, not in swap
 PEAK_RSS_GOAL_MB = 1024
@@ -38,15 +38,20 @@ def _limits() -> None:
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_BACKSTOP, MEMORY_BACKSTOP))
 
 
-def symveh(*args: str, cwd: Path = ROOT) -> tuple[int, str, str, float]:
+def symveh(*args: str, cwd: Path = ROOT, env: dict | None = None) -> tuple[int, str, str, float]:
     """Run ``python -m symveh ARGS`` in a limited child: (exit status, stdout, stderr, peak RSS in MB)."""
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         child = subprocess.Popen([sys.executable, "-m", "symveh", *map(str, args)], cwd=cwd, stdout=out,
-                                 stderr=err, preexec_fn=_limits, env={**os.environ, "COLUMNS": "100"})
+                                 stderr=err, preexec_fn=_limits, env={**os.environ, "COLUMNS": "100", **(env or {})})
         _, raw, usage = os.wait4(child.pid, 0)  # this child's own usage, not all children's
         child.returncode = os.waitstatus_to_exitcode(raw)
         out.seek(0), err.seek(0)
         return child.returncode, out.read().decode(), err.read().decode(), usage.ru_maxrss / 1024
+
+
+def symveh_env(env: dict, *args: str) -> tuple[int, str, str]:
+    """``symveh ARGS`` with ``env`` added to the environment: (exit status, stdout, stderr)."""
+    return symveh(*args, env=env)[:3]
 
 
 def assert_bounded(result, allow_refusal: bool = True) -> None:
@@ -235,3 +240,17 @@ def test_export(chain):
     result = symveh("export", chain.file, "--lang", "octave", "--output", folder)
     assert_bounded(result, allow_refusal=False)
     assert any(folder.iterdir())
+
+
+@pytest.mark.parametrize("size", ["1", "twelve"])
+def test_a_bad_size_is_one_sentence(size):
+    status, out, err = symveh_env({"SYMVEH_CHAIN_N": size}, "show", EXAMPLE)
+    assert status == 2 and not out and len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert f"SYMVEH_CHAIN_N={size!r}" in err and "SYMVEH_CHAIN_N=12" in err
+
+
+def test_the_size_comes_from_the_environment():
+    status, out, err = symveh_env({"SYMVEH_CHAIN_N": "3"}, "show", EXAMPLE, "--json")
+    assert status == 0, err
+    data = json.loads(out)
+    assert data["model"] == "chain_3" and len(data["coordinates"]) == 3
