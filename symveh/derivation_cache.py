@@ -36,6 +36,11 @@ from pathlib import Path
 #: Environment variable naming the cache folder; set it empty to turn the cache off.
 CACHE_ENV = "SYMVEH_CACHE_DIR"
 
+#: What ``--help`` of a command that stores its output says about it.
+HELP = ("The text printed for a model in a models/ folder is stored by content and printed again while nothing it "
+        f"depends on changes: in ${CACHE_ENV} (else $XDG_CACHE_HOME/symveh, else ~/.cache/symveh); "
+        f"{CACHE_ENV}= (empty) turns this off.")
+
 #: Most entries kept; storing one more deletes the oldest.
 MAX_ENTRIES = 200
 
@@ -60,7 +65,7 @@ VERSION_FILES = {"sympy": "release.py", "numpy": "version.py", "scipy": "version
 
 @lru_cache(maxsize=8)
 def _code_digest(libraries: tuple[str, ...]) -> str | None:
-    """SHA-256 of every file of the symveh package (its code, and its models and data in a wheel) and the libraries' versions.
+    """SHA-256 of every file of the symveh package (its code; its models and data in a wheel) and of ``libraries``.
 
     Byte code and hidden files (an editor's or a writer's temporary files) are left out.
     """

@@ -79,7 +79,8 @@ def test_list_loads_a_model_whose_header_is_not_plain_text(tmp_path):
     source = (ROOT / "models" / "smd.py").read_text()
     title = '"Single spring-mass-damper driven by a force"'
     assert title in source
-    (project / "models" / "smd.py").write_text(source.replace(title, "TITLE").replace("spec = ", f"TITLE = {title}\nspec = ", 1))
+    source = source.replace(title, "TITLE").replace("spec = ", f"TITLE = {title}\nspec = ", 1)
+    (project / "models" / "smd.py").write_text(source)
     status, out, modules = run(tmp_path, "list", "--root", str(project), "--json")
     assert status == 0 and json.loads(out)[0]["title"] == "Single spring-mass-damper driven by a force"
     assert "symveh.model" in modules  # read by building it

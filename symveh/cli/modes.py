@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from symveh import derivation_cache
 from symveh.cli.support import Parents, emit, load_model_arg
 
 
@@ -131,13 +132,13 @@ def _tex_note(note: str, escape) -> str:
 
 
 def cmd_modes(args) -> int:
-    """Undamped natural frequencies and mode shapes, damped poles (stored by content, :mod:`symveh.derivation_cache`)."""
-    from symveh.derivation_cache import cached_run
+    """Undamped natural frequencies and mode shapes, damped poles (kept by content)."""
     from symveh.loader import find_root, model_path
 
     path = model_path(args.model, find_root(args.root), fallback=args.root is None)
     options = ("json" if args.json else args.format, f"unchecked={args.unchecked_forms}", *args.set)
-    return cached_run("modes", path, options, lambda: _modes(args), libraries=("sympy", "numpy", "scipy"))
+    return derivation_cache.cached_run("modes", path, options, lambda: _modes(args),
+                                       libraries=("sympy", "numpy", "scipy"))
 
 
 def _modes(args) -> int:
@@ -155,7 +156,7 @@ def _modes(args) -> int:
 def register(sub, parents: Parents) -> None:
     """Add ``modes`` to the command line."""
     p = sub.add_parser("modes", parents=[parents.common, parents.numeric, parents.settable, parents.as_json],
-                       help="natural frequencies, mode shapes, poles")
+                       help="natural frequencies, mode shapes, poles", epilog=derivation_cache.HELP)
     p.add_argument("model")
     p.add_argument("--format", choices=["text", "latex", "markdown"], default="text",
                    help="plain text for a terminal (default), LaTeX or Markdown")
