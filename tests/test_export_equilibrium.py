@@ -23,6 +23,7 @@ from conftest import ROOT
 
 from symveh import load_model, numeric
 from symveh.cli.export import render
+from symveh.codegen.export_point import EXPORT_MAX_CHARS, formula_size
 from symveh.derivation import derive
 from symveh.equilibrium import linearize, solve
 
@@ -296,41 +297,17 @@ def test_a_small_model_with_a_closed_form_operating_point_keeps_its_formulas():
     assert "\nm_s = 300.0;" in script and "\nm_u = 22.7;" in script  # the formulas' variables take the set values
     numbers = render(load_model("quarter_car", ROOT), "julia", "numeric", {"m_s": 300.0})["quarter_car.jl"]
     assert "function state_space()" in numbers and "Operating point (closed form)" in numbers
+    assert "numbers asked for with --form numeric" in numbers
     assert close(read_julia(numbers)["A"], numeric.state_space(load_model("quarter_car", ROOT), {"m_s": 300.0}).A)
 
 
 # ----------------------------------------------------------------------------- a medium (6-DOF) model
 
-CHAIN = '''"""Six masses in a chain on springs and dampers, the first on a road input."""
-
-from symveh import ModelSpec, t
-
-spec = ModelSpec("chain6", "Six-mass chain", __doc__)
-ms = [spec.param(f"m{i}", 100.0 + 10 * i, "kg", f"mass {i}") for i in range(6)]
-ks = [spec.param(f"k{i}", 20000.0 + 1000 * i, "N/m", f"spring below mass {i}") for i in range(6)]
-cs = [spec.param(f"c{i}", 500.0 + 50 * i, "N*s/m", f"damper below mass {i}") for i in range(6)]
-zs = [spec.coordinate(f"z{i}", "m", f"mass {i} heave, up") for i in range(6)]
-r = spec.input("r", "m", "road, up")
-below = [r] + zs[:-1]
-force = [ks[i] * (below[i] - zs[i]) + cs[i] * (below[i].diff(t) - zs[i].diff(t)) for i in range(6)]
-for i in range(6):
-    spec.output(f"z{i}", zs[i], "m", f"mass {i} heave")
-    spec.newton(zs[i], ms[i] * zs[i].diff(t, 2), force[i] - (force[i + 1] if i < 5 else 0))
-    spec.mass(ms[i], zs[i].diff(t))
-    spec.spring(ks[i], zs[i] - below[i])
-    spec.damper(cs[i], zs[i].diff(t) - below[i].diff(t))
-MODEL = spec.build()
-'''
-
-
 @pytest.fixture(scope="module")
-def medium(tmp_path_factory):
-    """The 6-DOF cab-on-frame truck of tests/user_models when present, else a 6-mass chain."""
-    path = USER / "cab_truck.py"
-    if not path.is_file():
-        path = tmp_path_factory.mktemp("medium") / "chain6.py"
-        path.write_text(CHAIN)
-    return load_model(str(path), ROOT), str(path)
+def medium():
+    """The user's 6-DOF truck: a frame on two axles, a cab on two mounts (tests/user_models/cab_truck.py)."""
+    path = str(USER / "cab_truck.py")
+    return load_model(path, ROOT), path
 
 
 def test_a_medium_model_exports_numbers_with_the_way_to_the_formulas(medium, tmp_path):
@@ -343,7 +320,8 @@ def test_a_medium_model_exports_numbers_with_the_way_to_the_formulas(medium, tmp
         assert size < 40_000, (lang, size)  # the formulas run to hundreds of kilobytes
         text = next(iter(files.values()))
         assert f"symveh export {source} --lang {lang} --form symbolic" in text
-        assert "6 coordinates and internal states" in text
+        chars = int(re.search(r"would be about ([\d,]+) characters of formulas", text)[1].replace(",", ""))
+        assert chars > EXPORT_MAX_CHARS and chars == formula_size(model)
         got = read_back(lang, files, model.name, tmp_path)
         for key in ("A", "B", "C", "D", "den", "num"):
             assert close(got[key], want[key]), (lang, key)

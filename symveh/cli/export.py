@@ -4,8 +4,8 @@
 linear model at one parameter set (defaults, or ``--set``) in numbers, at its
 operating point, which the file's header lists with every parameter value.
 ``--form auto`` (the default) writes numbers for a model linearized at a
-numerically solved equilibrium or larger than the expanded-form limit
-(:mod:`symveh.codegen.export_point`), formulas otherwise.
+numerically solved equilibrium or whose expanded formulas would pass
+:data:`symveh.codegen.export_point.EXPORT_MAX_CHARS`, formulas otherwise.
 """
 
 from __future__ import annotations
@@ -33,8 +33,8 @@ def render(model, lang: str, form: str = "auto", values: dict[str, float] | None
     form : {"auto", "symbolic", "numeric"}
         Formulas of the parameters, or the linear model at one parameter set
         in numbers; ``auto`` gives numbers for a model linearized at a
-        numerically solved equilibrium or larger than the expanded-form limit
-        (:func:`symveh.codegen.export_point.export_form`).  ``mat`` is always numbers.
+        numerically solved equilibrium or whose expanded formulas would be
+        large (:func:`symveh.codegen.export_point.export_form`).  ``mat`` is always numbers.
     values : dict, optional
         Parameter overrides (SI, or text with a unit): where the numbers are
         taken, or the values a symbolic export lists (and the MATLAB script assigns).
@@ -132,11 +132,9 @@ def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
                             "with named ss/tf objects; a .mat file")
     p.add_argument("model", help="built-in model name or path to a model file")
     p.add_argument("--lang", choices=LANGUAGES, required=True)
-    from symveh.transfer_policy import EXPANDED_MAX_DOF  # no sympy: cheap at parser time
-
     p.add_argument("--form", choices=("auto", "symbolic", "numeric"), default="auto",
                    help="formulas of the parameters, or the linear model at the parameters (--set) in numbers; "
-                        "auto: numbers for a model linearized at a numerically solved equilibrium or with more "
-                        f"than {EXPANDED_MAX_DOF} coordinates and internal states (default: auto)")
+                        "auto: numbers for a model linearized at a numerically solved equilibrium or whose "
+                        "expanded formulas would pass 400,000 characters, estimated first (default: auto)")
     p.add_argument("--output", "-o", metavar="DIR", help="folder to write the file(s) into (default: print)")
     p.set_defaults(func=cmd_export)

@@ -7,11 +7,11 @@ numbers instead (``symveh export --form numeric``, chosen by ``--form auto``):
 - a model linearized at a numerically solved static equilibrium (gravity on a
   nonlinear spring): its matrices are functions of that point, which a
   formula export would have to solve for;
-- a model larger than :data:`symveh.transfer_policy.EXPANDED_MAX_DOF`
-  coordinates and internal states: its expanded transfer-function
-  coefficients run to hundreds of kilobytes and take seconds to tens of
-  seconds to minutes to form (as a MATLAB script: the 6-DOF truck with a cab of
-  ``tests/user_models/cab_truck.py`` 453 KB and 38 s of CPU, the 7-DOF
+- a model whose expanded transfer-function coefficients would pass
+  :data:`EXPORT_MAX_CHARS`, estimated before anything is expanded
+  (:func:`formula_size`): as formulas they run to hundreds of kilobytes and
+  take tens of seconds to minutes (as a MATLAB script: the 6-DOF truck with a
+  cab of ``tests/user_models/cab_truck.py`` 453 KB and 38 s of CPU, the 7-DOF
   ``full_car`` 1.96 MB and 286 s; in numbers 12 KB and 57 KB in 2.5 s).
 
 :func:`point_export` evaluates the model's generated module once at the
@@ -32,10 +32,38 @@ import numpy as np
 from symveh.derivation import derive
 from symveh.errors import SymvehError
 from symveh.model import Model
-from symveh.transfer_policy import EXPANDED_MAX_DOF, tf_policy
+from symveh.transfer_policy import estimate_determinant
 
 #: The forms ``symveh export --form`` takes.
 FORMS = ("auto", "symbolic", "numeric")
+
+#: Estimated characters of the expanded coefficients (the denominator and every numerator, before the
+#: export's CSE) above which ``--form auto`` writes numbers.  Measured as MATLAB scripts (estimate ->
+#: file, CPU): half_car_interconnected 323,000 -> 51 KB, 4.8 s and a 6-mass chain 35,000 -> 48 KB, 3.7 s
+#: stay formulas; a 6-DOF truck with a cab on two mounts 523,000 -> 180 KB, 10 s, cab_truck 3.5 million
+#: -> 453 KB, 38 s and full_car 52 million -> 1.96 MB, 286 s are written in numbers.
+EXPORT_MAX_CHARS = 400_000
+
+
+def formula_size(model: Model) -> int:
+    """Estimated characters of ``model``'s expanded transfer-function coefficients, without expanding them.
+
+    The sum of :func:`symveh.transfer_policy.estimate_determinant` over
+    ``det Z`` and every output/input bordered determinant (milliseconds a
+    pair; half a second for the full car's 136).
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> formula_size(load_model("quarter_car")) < 1000 < formula_size(load_model("full_car"))
+    True
+    """
+    from symveh.transfer import bordered, impedance
+
+    lin = derive(model).linear
+    return estimate_determinant(impedance(lin)).characters + sum(
+        estimate_determinant(bordered(lin, i, j)).characters
+        for i in range(len(model.outputs)) for j in range(len(model.inputs)))
 
 
 def export_form(model: Model, form: str = "auto") -> str:
@@ -46,8 +74,8 @@ def export_form(model: Model, form: str = "auto") -> str:
     model : Model
     form : {"auto", "symbolic", "numeric"}
         ``auto`` gives numbers for a model linearized at a numerically solved
-        equilibrium or larger than ``EXPANDED_MAX_DOF`` coordinates and
-        internal states, formulas otherwise.
+        equilibrium or whose formulas would pass :data:`EXPORT_MAX_CHARS`
+        (:func:`formula_size`), formulas otherwise.
 
     Returns
     -------
@@ -74,8 +102,7 @@ def export_form(model: Model, form: str = "auto") -> str:
                           "equilibrium of the parameters given with --set.")
     if form != "auto":
         return form
-    # Numbers exactly where the generated module, tf and report stop expanding (one documented limit).
-    return "numeric" if lin.numeric_equilibrium or not tf_policy(lin).expanded else "symbolic"
+    return "numeric" if lin.numeric_equilibrium or formula_size(model) > EXPORT_MAX_CHARS else "symbolic"
 
 
 def literal(x: float) -> str:
@@ -104,6 +131,8 @@ class PointExport:
         ``det(M s^2 + C s + K)`` at the point, highest power of s first.
     num : numpy.ndarray, shape (outputs, inputs, width)
         Each numerator, zero-padded to ``den``'s length.
+    formula_chars : int or None
+        :func:`formula_size` where the operating point is in closed form (else None: no formulas).
     """
 
     model: Model
@@ -120,6 +149,7 @@ class PointExport:
     D: np.ndarray
     den: np.ndarray
     num: np.ndarray
+    formula_chars: int | None = None
 
     @property
     def width(self) -> int:
@@ -140,7 +170,7 @@ class PointExport:
             The export command, e.g. ``"symveh export nl_quarter --lang c"``, for the lines on how
             to write the file for other parameters or in formulas.
         """
-        m, lin = self.model, derive(self.model).linear
+        m = self.model
         lines = [f"{m.name}: {m.title}", "Written by `symveh export` from the generated model; do not edit by hand.", ""]
         if self.numeric_equilibrium:
             lines += ["The linear model at the static equilibrium solved numerically (the generated",
@@ -148,13 +178,13 @@ class PointExport:
                       "numbers, not formulas, since the equilibrium itself has no formula.",
                       f"For another design: {command} --set NAME=VALUE ..."]
         else:
-            lines += [f"The linear model at the parameters below, in numbers: the model has {lin.size} coordinates "
-                      "and internal states,",
-                      f"more than {EXPANDED_MAX_DOF} (symveh.transfer_policy.EXPANDED_MAX_DOF), beyond which symveh "
-                      "does not expand",
-                      "transfer functions: their formulas grow fast with size (as a MATLAB script, a 6-DOF truck's",
-                      "run to 453 KB and 38 s of CPU, the 7-DOF full car's to 1.96 MB and 286 s).",
-                      f"The formulas (slow, large): {command} --form symbolic",
+            size = self.formula_chars or 0
+            why = (f"more than the {EXPORT_MAX_CHARS:,} an export writes" if size > EXPORT_MAX_CHARS
+                   else "numbers asked for with --form numeric")
+            lines += ["The linear model at the parameters below, in numbers: expanded, its transfer-function",
+                      f"coefficients would be about {size:,} characters of formulas (estimated before building them;",
+                      f"{why}).",
+                      f"The formulas (slow and large beyond that size): {command} --form symbolic",
                       f"For another design: {command} --set NAME=VALUE ..."]
         where = "Static equilibrium" if self.numeric_equilibrium else "Operating point (closed form)"
         lines += ["", f"{where}, SI (the exported equilibrium, in this order):"]
@@ -218,7 +248,8 @@ def point_export(model: Model, overrides: Mapping[str, object] | None = None) ->
     names = (*mod.COORDINATES, *mod.INTERNAL_STATES)
     export = PointExport(model, values, tuple(n for n in (overrides or {}) if n in values),
                          {n: float(v) for n, v in zip(names, q.reshape(-1))}, numeric_eq, tuple(mod.STATES),
-                         tuple(mod.INPUTS), tuple(mod.OUTPUTS), A, B, C, D, den, num)
+                         tuple(mod.INPUTS), tuple(mod.OUTPUTS), A, B, C, D, den, num,
+                         None if numeric_eq else formula_size(model))
     for name, array in export.arrays().items():
         bad = np.argwhere(~np.isfinite(array))
         if len(bad):
