@@ -3,13 +3,15 @@
 ``symveh show MODEL`` derives the model (seconds of sympy for the full car)
 and prints a pure function of what it was given; so does ``symveh modes``
 from the generated module.  The printed text is stored under a key that
-hashes every input it depends on: the model file's bytes, its generated
-module's bytes (when there is one), the bytes of every file of the installed
-symveh package, the version files of the libraries the command uses (sympy;
-numpy and scipy for numbers), the Python version, the command's options and
-the terminal width the text was laid out for.  A
-repeat with the same inputs prints the stored text without importing sympy;
-any change to any input is a new key, so a stale entry is never read.
+hashes every input it depends on: the bytes of the model's ``models/``
+folder (its file and any data beside it), its generated module's bytes
+(when there is one), the bytes of every file of the installed symveh
+package, the version files of the libraries the command uses (sympy; numpy
+and scipy for numbers), the Python version, the command's options and the
+terminal width the text was laid out for.  A repeat with the same inputs
+prints the stored text without importing sympy; a change to any of them is
+a new key.  (A model that reads files outside its folder is the one case
+the key cannot see: ``SYMVEH_CACHE_DIR=`` turns the cache off.)
 
 Only models in a ``models/`` folder (a project's or the package's) are
 cached: a loose model file may import files beside it that the key does not
@@ -43,6 +45,9 @@ HELP = ("The text printed for a model in a models/ folder is stored by content a
 
 #: Most entries kept; storing one more deletes the oldest.
 MAX_ENTRIES = 200
+
+#: A models/ folder holding more than this (bytes) is not cached: hashing it would cost what the cache saves.
+MAX_FOLDER_BYTES = 32 * 2**20
 
 #: Version of the entry layout; part of every key.
 _FORMAT = 1
@@ -112,7 +117,7 @@ def entry_key(command: str, model_file: Path, options: Sequence[str],
     command : str
         The command's name (``"show"``).
     model_file : Path
-        The model file the command reads.
+        The model file the command reads (in a ``models/`` folder, else nothing is cached).
     options : sequence of str
         Everything else the output depends on (its format, its options).
     libraries : sequence of str
@@ -126,15 +131,31 @@ def entry_key(command: str, model_file: Path, options: Sequence[str],
         return None
     generated = model_file.parent.parent / "generated" / f"{model_file.stem}.py"
     try:
-        source = model_file.read_bytes()
+        models = _folder_digest(model_file.parent)
         module = generated.read_bytes() if generated.is_file() else b"(none)"
     except OSError:
         return None
+    if models is None:
+        return None
     digest = hashlib.sha256()
-    for part in (str(_FORMAT), command, code, sys.version, _terminal(), *options):
+    for part in (str(_FORMAT), command, code, sys.version, _terminal(), model_file.name, models, *options):
         digest.update(part.encode() + b"\0")
-    for part in (source, module):
-        digest.update(hashlib.sha256(part).digest())
+    digest.update(hashlib.sha256(module).digest())
+    return digest.hexdigest()
+
+
+def _folder_digest(folder: Path) -> str | None:
+    """SHA-256 of every file in a ``models/`` folder (a model may read data beside it), or ``None`` when too large."""
+    digest, size = hashlib.sha256(), 0
+    for path in sorted(folder.rglob("*")):
+        relative = path.relative_to(folder).parts
+        if not path.is_file() or "__pycache__" in relative or any(part.startswith(".") for part in relative):
+            continue
+        data = path.read_bytes()
+        size += len(data)
+        if size > MAX_FOLDER_BYTES:
+            return None
+        digest.update("/".join(relative).encode() + b"\0" + hashlib.sha256(data).digest())
     return digest.hexdigest()
 
 

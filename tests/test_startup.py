@@ -170,6 +170,9 @@ def test_only_clean_successful_runs_are_stored_and_the_oldest_go(tmp_path, monke
     for _ in range(2):
         derivation_cache.cached_run("x", loose, ("ok",), work())
     assert len(calls) == 7
+    key = derivation_cache.entry_key("x", model, ("ok",))
+    (model.parent / "road.csv").write_text("0, 0\n")   # data beside the model is part of the key
+    assert derivation_cache.entry_key("x", model, ("ok",)) not in (key, None)
     monkeypatch.setattr(derivation_cache, "MAX_ENTRIES", 2)
     for option in ("a", "b", "c"):
         derivation_cache.cached_run("x", model, (option,), work())
