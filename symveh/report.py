@@ -155,8 +155,18 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
         return out + [Block("text", "The linear model sits at a static equilibrium solved numerically for each "
                                     "parameter set, so its transfer functions are given in numbers: print one with "
                                     f"`symveh tf {m.name} --input IN --output OUT --set NAME=VALUE`.")]
-    if policy.nested_report:
-        return out + _nested_blocks(d)
+    from symveh.transfer import impedance
+    from symveh.transfer_policy import EXPANDED_DEFAULT_MAX_CHARS, estimate_determinant, pair_estimate, short_form
+
+    den_size = estimate_determinant(impedance(d.linear)).characters
+    if den_size > EXPANDED_DEFAULT_MAX_CHARS:
+        # Chosen before anything is expanded: the denominator alone would not fit (symveh.transfer_policy).
+        form = short_form(d.linear)
+        out.append(Block("text", f"Shown in {form} form: expanded, the denominator alone would be about "
+                                 f"{den_size:,} characters (estimated from the impedance matrix), more than the "
+                                 f"{EXPANDED_DEFAULT_MAX_CHARS:,} set out in full; `symveh tf {m.name} --input IN "
+                                 "--output OUT --expanded` prints one pair expanded."))
+        return out + (_nested_blocks(d) if form == "nested" else _compact_blocks(d))
     tf = d.transfer
     if d.linear.n_states:
         out.append(Block("text", r"Exact, by Cramer's rule from the impedance matrix of the coordinates and internal "
@@ -171,16 +181,22 @@ def _transfer_blocks(d: Derivation) -> list[Block]:
         out.append(Block("text", f"$\\Delta(s) = \\det Z(s)$, of degree {tf.den.degree()} in $s$ with "
                                  f"{_size(tf.den)} terms in its coefficients (too long to typeset)."))
     skipped = []
-    for u in m.inputs:
-        for y in m.outputs:
+    for j, u in enumerate(m.inputs):
+        for k, y in enumerate(m.outputs):
+            size = pair_estimate(d.linear, k, j).characters
+            if size > EXPANDED_DEFAULT_MAX_CHARS:  # estimated before the numerator is built
+                skipped.append(f"{y.name}/{u.name} (about {size:,} characters)")
+                continue
             num = tf.num[(y.name, u.name)]
             if _size(num) > PRINT_MAX_TERMS:
                 skipped.append(f"{y.name}/{u.name} ({_size(num)} terms)")
                 continue
             out += [Block("math", f) for f in _tf_math(rf"\frac{{{tex_name(y.name)}}}{{{tex_name(u.name)}}}(s)", num)]
     if skipped:
-        out.append(Block("text", f"Numerators too long to typeset (more than {PRINT_MAX_TERMS} terms): "
-                                 f"{', '.join(skipped)}; print one with `symveh tf {m.name} --input IN --output OUT`."))
+        out.append(Block("text", f"Numerators too long to typeset (more than {PRINT_MAX_TERMS} terms, or an expanded "
+                                 f"form estimated beyond {EXPANDED_DEFAULT_MAX_CHARS:,} characters): "
+                                 f"{', '.join(skipped)}; print one with `symveh tf {m.name} --input IN --output OUT` "
+                                 "(its short form) or with `--expanded`."))
     return out
 
 
@@ -226,6 +242,24 @@ def _nested_blocks(d: Derivation) -> list[Block]:
         out += _named_transfer(nf, u, y, sub)
     out.append(Block("text", f"Any other pair, nested: `symveh tf {m.name} --input IN --output OUT --nested`; "
                              "expanded: the same without `--nested`."))
+    return out
+
+
+def _compact_blocks(d: Derivation) -> list[Block]:
+    """One pair in the compact form of :mod:`symveh.compact_tf` (numbered steps), for a model with no short nested form."""
+    from symveh.compact_tf import compact_pair, readable
+
+    m = d.model
+    u = (m.roles.road_inputs or [m.inputs[0].name])[0]
+    y = m.outputs[-1].name
+    tf = readable(compact_pair(d.linear, m, y, u))
+    out = [Block("text", f"Exact, ${tex_name(y)}/{tex_name(u)}$ as two straight-line programs: the determinants of "
+                         "$Z(s)$ and of the bordered matrix by sparse elimination in minimum-degree order, every "
+                         f"intermediate a named temporary ({tf.size} operations):")]
+    for label, line in (("N(s)", tf.num), (r"\Delta(s)", tf.den)):
+        rows = [row for name, expr in line.steps for row in broken(sp.latex(name), expr)]
+        out.append(Block("math", aligned([*rows, *broken(label, line.result)])))
+    out.append(Block("text", f"Any other pair: `symveh tf {m.name} --input IN --output OUT --compact`."))
     return out
 
 
