@@ -29,6 +29,7 @@ MODEL_NAMES = builtin_names(ROOT)
 MAX_WORKERS = 8
 
 
+@pytest.hookimpl(optionalhook=True)  # an xdist hook: the suite still runs with -p no:xdist
 def pytest_xdist_auto_num_workers(config) -> int:
     """``-n auto``: one worker per core this process may run on, at most :data:`MAX_WORKERS`."""
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
