@@ -105,6 +105,12 @@ def main() -> None:
     parser.add_argument("--memory", type=float, default=2.0, help="address-space limit of a child, GB")
     args = parser.parse_args()
     rows, notes = [], []
+    # The anchor: an interpreter that only imports sympy, the floor of every command that derives.
+    child = subprocess.Popen([sys.executable, "-c", "import sympy"])
+    _, _, usage = os.wait4(child.pid, 0)
+    child.returncode = 0  # reaped by wait4
+    anchor = {"cpu": usage.ru_utime + usage.ru_stime, "rss_mb": usage.ru_maxrss / 1024}
+    print(f"   - import sympy CPU {anchor['cpu']:8.2f} s  peak RSS {anchor['rss_mb']:7.0f} MB (python -c \"import sympy\")")
     for n in args.sizes:
         scratch = Path(tempfile.mkdtemp(prefix=f"symveh_chain_{n}_"))
         try:
@@ -124,6 +130,7 @@ def main() -> None:
     print()
     print("| n | command | exit | CPU s | peak RSS MB |")
     print("| ---: | --- | --- | ---: | ---: |")
+    print(f"| - | `python -c \"import sympy\"` | 0 | {anchor['cpu']:.2f} | {anchor['rss_mb']:.0f} |")
     for n, name, f in rows:
         print(f"| {n} | {name} | {f['exit']} | {f['cpu']:.2f} | {f['rss_mb']:.0f} |")
     for note in notes:
