@@ -13,8 +13,10 @@ in the environment, the whole run (any selection of tests) runs beside the
 busy loops.
 
 :func:`run_cpu_bounded` runs a command whose hang guard is CPU seconds
-(``RLIMIT_CPU``) with the package's wall-clock backstop, instead of a
-``timeout=`` that a loaded machine can run out.
+(``RLIMIT_CPU``, :func:`cpu_cap`) with the package's wall-clock backstop less
+the time the command and its children waited for a core
+(:func:`communicate_bounded`), instead of a ``timeout=`` that a loaded machine
+can run out.
 """
 
 from __future__ import annotations
@@ -22,7 +24,9 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-from collections.abc import Iterator
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
 
 import pytest
 
@@ -92,18 +96,102 @@ def busy_machine() -> Iterator[None]:
         _stop(loops)
 
 
-def run_cpu_bounded(command: list[str], cpu_seconds: float, **kwargs) -> subprocess.CompletedProcess:
-    """``subprocess.run(command, **kwargs)`` stopped by the kernel after ``cpu_seconds`` of CPU.
+def cpu_cap(cpu_seconds: float, then: Callable[[], None] | None = None) -> Callable[[], None]:
+    """A ``preexec_fn`` that caps the child at ``cpu_seconds`` of CPU (``RLIMIT_CPU``), then calls ``then``.
 
-    The wall-clock limit is only the backstop of :func:`symveh.cpu_budget.wall_backstop`, for a command
-    that waits instead of computing; a command over its CPU seconds dies of ``SIGXCPU`` (a negative
-    return code).
+    The soft limit sends ``SIGXCPU`` at the seconds rounded up plus one, the hard limit ``SIGKILL`` a second
+    later (should the command catch ``SIGXCPU``).  Every process the command starts inherits the cap.
     """
-    import resource
-
     limit = int(cpu_seconds) + 1
 
     def cap() -> None:
-        resource.setrlimit(resource.RLIMIT_CPU, (limit, limit + 1))
+        import resource
 
-    return subprocess.run(command, preexec_fn=cap, timeout=wall_backstop(cpu_seconds), **kwargs)
+        resource.setrlimit(resource.RLIMIT_CPU, (limit, limit + 1))
+        if then is not None:
+            then()
+
+    return cap
+
+
+def _tree(pid: int) -> list[int]:
+    """``pid`` and its live descendants (``/proc/<pid>/task/<tid>/children``; ``pid`` alone without it)."""
+    found, todo = [], [pid]
+    while todo:
+        current = todo.pop()
+        found.append(current)
+        for task in Path(f"/proc/{current}/task").glob("*/children"):
+            try:
+                todo.extend(int(child) for child in task.read_text().split())
+            except (OSError, ValueError):
+                continue
+    return found
+
+
+def tree_queue_wait(pid: int, seen: dict[int, float]) -> float:
+    """Seconds the threads of ``pid`` and its descendants have waited in the run queue for a core.
+
+    ``seen`` keeps the last reading of every thread (by id) from one call to the next, so a process that
+    has ended still counts; threads that waited side by side each count (a wall backstop less this sum
+    is lenient on a busy machine, never strict).  0 where ``/proc/<pid>/task/<tid>/schedstat`` is missing.
+    """
+    for proc in _tree(pid):
+        for stat in Path(f"/proc/{proc}/task").glob("*/schedstat"):
+            try:
+                seen[int(stat.parent.name)] = int(stat.read_text().split()[1]) / 1e9
+            except (OSError, ValueError, IndexError):
+                continue
+    return sum(seen.values())
+
+
+def communicate_bounded(proc: subprocess.Popen, cpu_seconds: float, input: str | bytes | None = None,
+                        wall: float | None = None) -> tuple:
+    """``proc.communicate(input)`` with a wall-clock backstop that leaves out the time spent waiting for a core.
+
+    The backstop (default :func:`symveh.cpu_budget.wall_backstop` of ``cpu_seconds``) counts wall-clock
+    seconds less :func:`tree_queue_wait` of the process and its children, so a command that is starved of
+    the cores on a busy machine is not taken for one that hangs; the command's CPU seconds are the
+    kernel's to count (:func:`cpu_cap`).  On the backstop the process is killed and
+    :class:`subprocess.TimeoutExpired` raised, as ``subprocess.run(timeout=...)`` does.
+
+    Returns
+    -------
+    tuple
+        ``(stdout, stderr)`` as ``communicate`` gives them.
+    """
+    wall = wall_backstop(cpu_seconds) if wall is None else wall
+    start, seen = time.monotonic(), {}
+    while True:
+        left = wall - (time.monotonic() - start - tree_queue_wait(proc.pid, seen))
+        if left <= 0:
+            proc.kill()
+            out, err = proc.communicate()
+            raise subprocess.TimeoutExpired(proc.args, wall, out, err)
+        try:
+            # Retrying communicate after TimeoutExpired loses no output (subprocess's documented contract).
+            return proc.communicate(input, timeout=min(left, 0.5))
+        except subprocess.TimeoutExpired:
+            input = None  # being sent already: a retry must not pass it again
+
+
+def run_cpu_bounded(command: list[str], cpu_seconds: float, *, input: str | bytes | None = None,
+                    preexec_fn: Callable[[], None] | None = None, capture_output: bool = False,
+                    wall: float | None = None, **kwargs) -> subprocess.CompletedProcess:
+    """``subprocess.run(command, **kwargs)`` stopped by the kernel after ``cpu_seconds`` of CPU.
+
+    The wall-clock limit is only the backstop of :func:`communicate_bounded` (by default
+    :func:`symveh.cpu_budget.wall_backstop`, less the time the command waited for a core), for a command
+    that waits instead of computing; a command over its CPU seconds dies of ``SIGXCPU`` (a negative
+    return code).  ``preexec_fn`` runs in the child after the CPU cap is set.
+    """
+    if capture_output:
+        kwargs["stdout"] = kwargs["stderr"] = subprocess.PIPE
+    if input is not None:
+        kwargs["stdin"] = subprocess.PIPE
+    with subprocess.Popen(command, preexec_fn=cpu_cap(cpu_seconds, preexec_fn), **kwargs) as proc:
+        try:
+            out, err = communicate_bounded(proc, cpu_seconds, input, wall)
+        except BaseException:  # KeyboardInterrupt as well: no command outlives the test
+            proc.kill()
+            raise
+    return subprocess.CompletedProcess(command, proc.returncode, out, err)

@@ -10,6 +10,7 @@ import subprocess
 
 import numpy as np
 import pytest
+from busy import run_cpu_bounded
 from conftest import ROOT
 
 from symveh import load_model, numeric
@@ -192,8 +193,8 @@ def test_octave_export_runs_under_octave(name, tmp_path):
     script = (f"[A, B, C, D] = {name}_state_space({args}); [den, num] = {name}_tf_coefficients({args}); "
               "for v = {A, B, C, D, den, num}; x = v{1}; printf('%d ', size(x)); printf('\\n'); "
               "printf('%.17g ', permute(x, ndims(x):-1:1)); printf('\\n'); end")
-    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", script], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cpu_bounded([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", script], cwd=tmp_path,
+                           capture_output=True, text=True, cpu_seconds=120)  # CPU, not the clock
     assert proc.returncode == 0, proc.stderr
     lines = proc.stdout.strip().splitlines()
     got = {}
@@ -248,8 +249,8 @@ def test_mat_export_needs_a_folder(cli):
 
 
 def _octave_has_control() -> bool:
-    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", "pkg load control"],
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cpu_bounded([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", "pkg load control"],
+                           capture_output=True, text=True, cpu_seconds=120)  # CPU, not the clock
     return proc.returncode == 0
 
 
@@ -267,8 +268,8 @@ def test_matlab_script_builds_named_ss_and_tf_under_octave(tmp_path):
               "printf('%s\\n', strjoin(sys.outname', ',')); "
               "printf('%.17g ', A.'); printf('\\n'); "
               f"H = squeeze(freqresp(G, {w})); printf('%.17g ', real(H.')); printf('\\n'); printf('%.17g ', imag(H.'));")
-    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", script], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cpu_bounded([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", script], cwd=tmp_path,
+                           capture_output=True, text=True, cpu_seconds=120)  # CPU, not the clock
     assert proc.returncode == 0, proc.stderr
     states, inputs, outputs, a, re_h, im_h = proc.stdout.strip().splitlines()
     sys = numeric.state_space(model)

@@ -19,6 +19,7 @@ import subprocess
 
 import numpy as np
 import pytest
+from busy import run_cpu_bounded
 from conftest import ROOT
 
 from symveh import load_model, numeric
@@ -238,8 +239,8 @@ def test_octave_runs_the_exported_functions(case, tmp_path):
         (tmp_path / file).write_text(text)
     script = (f"[A, B, C, D] = {name}_state_space(); printf('%.17g ', A.'); printf('\\n'); "
               f"q = {name}_equilibrium(); printf('%.17g ', q);")
-    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", script], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cpu_bounded([OCTAVE, "--no-gui", "--quiet", "--no-window-system", "--eval", script], cwd=tmp_path,
+                           capture_output=True, text=True, cpu_seconds=120)  # CPU, not the clock
     assert proc.returncode == 0, proc.stderr
     a, q = proc.stdout.strip().splitlines()
     assert close(np.array(a.split(), dtype=float).reshape(d["want"]["A"].shape), d["want"]["A"])

@@ -1,8 +1,8 @@
 """Hostile input through the real command line: exit 2 with one line, or a correct result, and nothing left behind.
 
-Each case runs ``python -m symveh`` in a subprocess under a time limit and a
-memory cap (the cases run a few at a time, all in one module-scoped fixture).
-A case asserts its exit status, exactly one line on stderr for an error, no
+Each case runs ``python -m symveh`` in a subprocess under a limit of CPU
+seconds (not of the clock, which a busy machine runs out of) and a memory cap
+(the cases run a few at a time, all in one module-scoped fixture).  A case asserts its exit status, exactly one line on stderr for an error, no
 traceback, strict JSON where ``--json`` was given, and that the folder it
 ran in holds exactly the files it should afterwards.  Cases that need no
 process of their own (bad paths refused before any work) run in-process
@@ -21,11 +21,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
+from busy import communicate_bounded, cpu_cap, run_cpu_bounded
 from conftest import ROOT
 
 pytestmark = pytest.mark.xdist_group("fuzz_cli")  # one worker runs every case once (the module fixture)
 
-TIMEOUT_S = 60
+#: CPU seconds a case may spend (RLIMIT_CPU): a hang guard that a busy machine cannot run out of.
+CPU_LIMIT_S = 60
 MEMORY_BYTES = 1 << 30  # 1 GB of address space: symveh's imports need about 0.6 GB
 
 
@@ -124,14 +126,13 @@ def _run(case: Case, folder: Path) -> subprocess.CompletedProcess:
 
     command = [sys.executable, "-m", "symveh", *case.args]
     if not case.closed_stdout:
-        return subprocess.run(command, cwd=folder, env=env, capture_output=True, text=True, timeout=TIMEOUT_S,
-                              preexec_fn=pre)
-    proc = subprocess.Popen(command, cwd=folder, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, preexec_fn=pre)
-    proc.stdout.close()  # like `| head -1` that has already exited
-    err = proc.stderr.read()
-    proc.stderr.close()
-    return subprocess.CompletedProcess(command, proc.wait(timeout=TIMEOUT_S), "", err)
+        return run_cpu_bounded(command, CPU_LIMIT_S, cwd=folder, env=env, capture_output=True, text=True,
+                               preexec_fn=pre)
+    with subprocess.Popen(command, cwd=folder, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          text=True, preexec_fn=cpu_cap(CPU_LIMIT_S, pre)) as proc:
+        proc.stdout.close()  # like `| head -1` that has already exited
+        _, err = communicate_bounded(proc, CPU_LIMIT_S)
+    return subprocess.CompletedProcess(command, proc.returncode, "", err)
 
 
 def _listing(folder: Path) -> set[str]:

@@ -10,12 +10,12 @@ import dataclasses
 import functools
 import re
 import shutil
-import subprocess
 import sys
 from html.parser import HTMLParser
 
 import pytest
 import sympy as sp
+from busy import run_cpu_bounded
 from conftest import MODEL_NAMES, ROOT
 
 from symveh import SymvehError, load_model
@@ -241,8 +241,8 @@ def _pdflatex_overfull(tex: str, folder) -> list[float]:
     """Compile ``tex`` twice (longtable settles its column widths on the second run); the overfull boxes in pt."""
     (folder / "r.tex").write_text(tex)
     for _ in range(2):
-        proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "r.tex"], cwd=folder,
-                              capture_output=True, text=True, timeout=120)
+        proc = run_cpu_bounded(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "r.tex"], cwd=folder,
+                               capture_output=True, text=True, cpu_seconds=120)  # CPU, not the clock
         assert proc.returncode == 0, proc.stdout[-3000:]
     assert (folder / "r.pdf").stat().st_size > 10_000
     log = (folder / "r.log").read_text(errors="replace")

@@ -13,6 +13,7 @@ import subprocess
 from html.parser import HTMLParser
 
 import pytest
+from busy import run_cpu_bounded
 from conftest import MODEL_NAMES, ROOT
 from test_report import model_page
 
@@ -42,7 +43,8 @@ def _chromium(url: str, *args: str, tmp) -> subprocess.CompletedProcess:
     command = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={profile}",
                "--proxy-server=127.0.0.1:9", "--window-size=1200,2400", *args, url]
-    proc = subprocess.run(command, capture_output=True, text=True, timeout=180)
+    # CPU seconds of each Chromium process (RLIMIT_CPU), and a wall backstop that leaves out the waits for a core.
+    proc = run_cpu_bounded(command, 180, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
     return proc
 

@@ -10,12 +10,12 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from busy import run_cpu_bounded
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -40,8 +40,8 @@ def run(tmp_path: Path, *args: str, cache: Path | None = None, cwd: Path | None 
     """``symveh ARGS`` in a fresh interpreter: (exit status, stdout, the modules it imported)."""
     record = tmp_path / f"modules-{len(list(tmp_path.glob('modules-*')))}.json"
     env = {**os.environ, "SYMVEH_CACHE_DIR": "" if cache is None else str(cache)}
-    proc = subprocess.run([sys.executable, "-c", SCRIPT, str(record), *args], cwd=cwd or tmp_path, env=env,
-                          capture_output=True, text=True, timeout=600)
+    proc = run_cpu_bounded([sys.executable, "-c", SCRIPT, str(record), *args], cwd=cwd or tmp_path, env=env,
+                           capture_output=True, text=True, cpu_seconds=600)  # CPU, not the clock
     assert proc.returncode == 0, proc.stderr
     data = json.loads(record.read_text())
     return data["status"], proc.stdout, set(data["modules"])

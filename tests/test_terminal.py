@@ -8,6 +8,7 @@ import random
 import numpy as np
 import pytest
 import sympy as sp
+from busy import run_cpu_bounded
 
 from symveh import derive, load_model, numeric
 from symveh import text_layout as tl
@@ -213,7 +214,6 @@ def test_simulate_reports_rise_time_0_100(cli):
 def test_tf_and_modes_latex_compile_without_overfull_boxes(cli, tmp_path):
     import re
     import shutil
-    import subprocess
 
     if shutil.which("pdflatex") is None:
         pytest.skip("pdflatex is not installed: the LaTeX of tf and modes is checked structurally only")
@@ -231,8 +231,8 @@ def test_tf_and_modes_latex_compile_without_overfull_boxes(cli, tmp_path):
     parts.append("\\begin{align*}" + " \\\\\n".join(rows) + "\\end{align*}")
     (tmp_path / "t.tex").write_text("\\documentclass{article}\\usepackage{amsmath}\\begin{document}\n"
                                     + "\n".join(parts) + "\n\\end{document}\n")
-    proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "t.tex"], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cpu_bounded(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "t.tex"], cwd=tmp_path,
+                           capture_output=True, text=True, cpu_seconds=120)  # CPU seconds: load cannot run them out
     log = (tmp_path / "t.log").read_text(errors="replace")
     assert proc.returncode == 0, log[-2000:]
     widths = [float(w) for w in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide\)", log)]

@@ -204,9 +204,10 @@ def test_a_worker_dies_with_its_killed_caller(tmp_path):
         assert _alive(worker)
         caller.send_signal(signal.SIGKILL)
         caller.wait()
-        for _ in range(100):
-            if not _alive(worker):
-                break
+        # The kernel kills the worker at once (PR_SET_PDEATHSIG); the deadline only waits for that to be seen,
+        # and is generous (120 s of the clock) so that a busy machine, slow to schedule the kill, cannot miss it.
+        deadline = time.monotonic() + 120
+        while _alive(worker) and time.monotonic() < deadline:
             time.sleep(0.05)
         assert not _alive(worker)
     finally:

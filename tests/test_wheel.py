@@ -12,7 +12,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import subprocess
 import sys
 import sysconfig
 import tomllib
@@ -20,6 +19,7 @@ import venv
 from pathlib import Path
 
 import pytest
+from busy import run_cpu_bounded
 from conftest import MODEL_NAMES, ROOT
 
 pytestmark = [
@@ -42,7 +42,9 @@ def _oldest_pins() -> list[str]:
 def _run(cmd, cwd, **kw):
     # Without PYTHONPATH: a checkout on it would shadow the installed wheel (the fresh venv must stand alone).
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=900, env=env, **kw)
+    # pip waits on the package registry (a server), so the wall deadline stays, generous at 900 s, and leaves
+    # out the time pip and its children wait for a core; the CPU seconds are the kernel's to count.
+    return run_cpu_bounded(cmd, 900, wall=900, cwd=cwd, capture_output=True, text=True, env=env, **kw)
 
 
 @pytest.fixture(scope="module")
