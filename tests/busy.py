@@ -107,7 +107,11 @@ def cpu_cap(cpu_seconds: float, then: Callable[[], None] | None = None) -> Calla
     def cap() -> None:
         import resource
 
-        resource.setrlimit(resource.RLIMIT_CPU, (limit, limit + 1))
+        hard = resource.getrlimit(resource.RLIMIT_CPU)[1]
+        if hard == resource.RLIM_INFINITY:
+            resource.setrlimit(resource.RLIMIT_CPU, (limit, limit + 1))
+        else:  # an unprivileged process cannot raise its hard limit: stay within it
+            resource.setrlimit(resource.RLIMIT_CPU, (min(limit, hard), hard))
         if then is not None:
             then()
 
