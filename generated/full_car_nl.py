@@ -2,7 +2,7 @@
 # model-sha256: f7d8909a701ea26db0230cd2b5bd8b241e3ffc68ae1c50273567070cbba8048c
 # sympy-version: 1.14.0
 # symveh-version: 0.1.0
-# body-sha256: 4e43029a29018e12d76268db54cc52264e70003ca24e3f936cbb6dc5c5c5230a
+# body-sha256: 3f9f9aaf43219ae506f89d8ea907c7ba6f428ae291a9deb3895a5dd46520f662
 """Generated numeric code for the model 'full_car_nl': Full car 7-DOF, nonlinear: large angles, progressive springs, lift-off.
 
 Plain numpy, vectorized over parameter arrays: every argument broadcasts,
@@ -5644,8 +5644,11 @@ def output_maps(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=5
 def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0, m_u=59.0, k_sf=35000.0, k_sr=38000.0, n_s=1.5, d_sf=0.17285915322580644, d_sr=0.1311160759762309, c_s=1000.0, c_s_rebound=720.0, k_t=190000.0, n_t=1.25, d_tf=0.030341924946943974, d_tr=0.025659207947792865, c_t=10.0, a=1.4, b=1.7, track=3.0, g=9.80665, x_d=0.3, y_d=0.4, tol=1e-12, max_iter=60):
     """Static equilibrium: the coordinates where the equations at rest vanish.
 
-    Damped Newton from the reference position (all coordinates zero),
-    vectorized over parameter arrays.
+    Damped Newton from the reference position (all coordinates zero), then,
+    for any parameter set whose point is not balanced, from a few fixed
+    other starts; vectorized over parameter arrays.  A point is accepted
+    only when every equation's residual divided by the largest entry of its
+    row of the Jacobian (force / stiffness, in m or rad) is at most 1e-10.
 
     Parameters
     ----------
@@ -5696,9 +5699,9 @@ def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0
     y_d : float or array_like, default 0.4
         driver seat position left of the CG [m]
     tol : float, default 1e-12
-        Converged when every Newton step is below tol * (1 + |q|) (SI units).
+        A start's iteration stops when every Newton step is below tol * (1 + |q|) (SI units).
     max_iter : int, default 60
-        Newton steps before giving up.
+        Newton steps per start.
 
     Returns
     -------
@@ -5708,20 +5711,65 @@ def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0
     Raises
     ------
     EquilibriumError
-        (a RuntimeError) When some parameter set has no equilibrium the iteration can reach,
-        or one with an angle coordinate at 90 degrees or more (the car does
-        not rest on its springs).
+        (a RuntimeError) When for some parameter set no start reaches a
+        balanced point (the sentence names the largest residual left and
+        where), or the equilibrium found has an angle coordinate at 90
+        degrees or more (the car does not rest on its springs).
     """
     params = dict(m_s=m_s, I_roll=I_roll, I_pitch=I_pitch, I_yaw=I_yaw, m_u=m_u, k_sf=k_sf, k_sr=k_sr, n_s=n_s, d_sf=d_sf, d_sr=d_sr, c_s=c_s, c_s_rebound=c_s_rebound, k_t=k_t, n_t=n_t, d_tf=d_tf, d_tr=d_tr, c_t=c_t, a=a, b=b, track=track, g=g, x_d=x_d, y_d=y_d)
     shape = numpy.broadcast_shapes(*(numpy.shape(v) for v in params.values()))
-    q = numpy.zeros(shape + (7,))
+    # A trial step may take a power of a negative base or overflow (nan, inf): that step is halved.
+    with numpy.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        q, r, J = _rest_newton(numpy.zeros(shape + (7,)), params, tol, max_iter)
+        balanced, scaled = _rest_balanced(q, r, J)
+        rng = numpy.random.default_rng(0)  # fixed starts: the same answer on every call
+        starts = [s * numpy.ones(7) for s in (-1e-3, 1e-3, -1e-2, 1e-2, -0.1, 0.1)]
+        starts += [s * rng.standard_normal(7) for s in (1e-2, 1e-2, 0.1, 0.1)]
+        for start in starts:
+            if balanced.all():
+                break
+            q2, r2, J2 = _rest_newton(numpy.broadcast_to(start, shape + (7,)), params, tol, max_iter)
+            ok2, scaled2 = _rest_balanced(q2, r2, J2)
+            take = ok2 & ~balanced
+            better = take | (~balanced & ~ok2 & (scaled2.max(axis=-1) < scaled.max(axis=-1)))
+            q = numpy.where(better[..., None], q2, q)
+            r = numpy.where(better[..., None], r2, r)
+            scaled = numpy.where(better[..., None], scaled2, scaled)
+            balanced = balanced | take
+    if not balanced.all():
+        left = numpy.where(numpy.isnan(r), numpy.inf, numpy.abs(r))
+        worst = numpy.unravel_index(numpy.argmax(numpy.where(balanced, -1.0, left.max(axis=-1))), shape)
+        names, units, forces = ['z', 'theta', 'phi', 'z_fl', 'z_fr', 'z_rl', 'z_rr'], ['m', 'rad', 'rad', 'm', 'm', 'm', 'm'], [' N', ' N*m', ' N*m', ' N', ' N', ' N', ' N']
+        at = ", ".join(f"{name} = {value:.4g} {unit}" for name, value, unit in zip(names, q[worst], units))
+        row = int(numpy.argmax(left[worst]))
+        raise EquilibriumError(
+            f"full_car_nl: no static equilibrium found for these parameters (largest residual "
+            f"{left[worst][row]:.4g}{forces[row]} in the {names[row]} equation, at {at}); "
+            "check the forces at rest or --set other values."
+        )
+    tipped = numpy.abs(q[..., [1, 2]]) >= numpy.pi / 2
+    if tipped.any():
+        raise EquilibriumError(
+            "the static equilibrium of model 'full_car_nl' found for some parameter set has an angle "
+            "of 90 degrees or more (the body tipped over); check that the springs can carry the loads "
+            "(masses, g and the reference deflections)."
+        )
+    return q
+
+
+def _rest_newton(q, params, tol, max_iter):
+    """Damped Newton on the equations at rest from q; a parameter set that runs off beyond 1000 (m or rad) stops there."""
+    shape = q.shape[:-1]
+    q = numpy.array(q, dtype=float)
     r = static_residual(q, **params)
+    active = numpy.ones(shape, dtype=bool)
     for _ in range(max_iter):
         J = static_jacobian(q, **params)
         try:
             step = numpy.linalg.solve(J, -r[..., None])[..., 0]
         except numpy.linalg.LinAlgError:  # a wheel off the road and its spring slack: least squares
             step = (numpy.linalg.pinv(J) @ -r[..., None])[..., 0]
+        step = numpy.where(active[..., None] & numpy.isfinite(step), step, 0.0)
         size = numpy.linalg.norm(r, axis=-1)
         scale = numpy.ones(shape)
         for _ in range(40):
@@ -5733,19 +5781,23 @@ def static_equilibrium(*, m_s=1500.0, I_roll=460.0, I_pitch=2160.0, I_yaw=2620.0
                 break
             scale = numpy.where(worse, scale / 2, scale)
         q, r = trial, r_trial
+        # Far from the reference position no vehicle rests: the forces fade there rather than balance.
+        active &= numpy.all(numpy.abs(q) <= 1000.0, axis=-1)
         if numpy.all(numpy.abs(scale[..., None] * step) <= tol * (1 + numpy.abs(q))):
-            tipped = numpy.abs(q[..., [1, 2]]) >= numpy.pi / 2
-            if tipped.any():
-                raise EquilibriumError(
-                    "the static equilibrium of model 'full_car_nl' found for some parameter set has an angle "
-                    "of 90 degrees or more (the body tipped over); check that the springs can carry the loads "
-                    "(masses, g and the reference deflections)."
-                )
-            return q
-    raise EquilibriumError(
-        "static equilibrium of model 'full_car_nl' not found in " + str(max_iter) + " Newton steps; "
-        "check that the loads can rest on the springs (masses, g and the reference deflections)."
-    )
+            break
+    return q, r, static_jacobian(q, **params)
+
+
+def _rest_balanced(q, r, J):
+    """Whether each point balances: every residual / the largest entry of its Jacobian row at most 1e-10 (m or rad)."""
+    stiffness = numpy.max(numpy.abs(J), axis=-1)
+    # A row with no stiffness balances only with no force (a free coordinate: nothing acts along it).
+    scaled = numpy.where(stiffness > 0, numpy.abs(r) / numpy.where(stiffness > 0, stiffness, 1.0),
+                         numpy.where(r == 0, 0.0, numpy.inf))
+    scaled = numpy.where(numpy.isfinite(scaled), scaled, numpy.inf)
+    ok = numpy.all(scaled <= 1e-10, axis=-1)
+    ok &= numpy.all(numpy.isfinite(q), axis=-1) & numpy.all(numpy.abs(q) <= 1000.0, axis=-1)
+    return ok, scaled
 
 
 def rhs_kernel(state, inputs, input_rates, params, out):
