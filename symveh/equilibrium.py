@@ -19,17 +19,34 @@ import numpy as np
 import scipy.optimize
 import sympy as sp
 
+from symveh.codegen import equilibrium as _generated
 from symveh.derivation import Derivation
 from symveh.errors import SymvehError
 from symveh.linear import at_rest, rest_unknowns
 from symveh.numeric import parameter_values
+
+#: Residual over stiffness (m or rad) below which a point balances: the generated solver's bound.
+RESIDUAL_TOL = _generated.RESIDUAL_TOL
+
+
+def _balance(r: np.ndarray, J: np.ndarray) -> float:
+    """The largest |residual| / largest |entry| of its Jacobian row (inf where a row without stiffness is loaded)."""
+    stiffness = np.max(np.abs(J), axis=-1) if J.size else np.zeros(r.shape)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        scaled = np.where(stiffness > 0, np.abs(r) / np.where(stiffness > 0, stiffness, 1.0),
+                          np.where(r == 0, 0.0, np.inf))
+    scaled = np.where(np.isfinite(scaled), scaled, np.inf)
+    return float(np.max(scaled, initial=0.0))
 
 
 def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
           guess: Mapping[str, float] | None = None) -> dict[str, float]:
     """The static equilibrium at a parameter set, by ``scipy.optimize.root`` (hybr) with the exact Jacobian.
 
-    Converged when hybr says so or the Newton step left is below 1e-10 (m or rad).
+    Accepted when every equation's residual over the largest entry of its
+    Jacobian row (force / stiffness) is at most :data:`RESIDUAL_TOL` (m or
+    rad), as the generated solver; otherwise solved again from a few fixed
+    starts about the guess.
 
     Parameters
     ----------
@@ -48,7 +65,7 @@ def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
     Raises
     ------
     SymvehError
-        When the solver does not converge.
+        When no start reaches a balanced point (the sentence names the largest residual left and where).
     """
     model, lin = d.model, d.linear
     values = parameter_values(model, params)
@@ -66,15 +83,34 @@ def solve(d: Derivation, params: Mapping[str, float | str] | None = None,
     jac = sp.lambdify([variables], stiffness.xreplace(numbers), "numpy")
     signals = (*model.coordinates, *model.states)
     x0 = np.array([float((guess or {}).get(q.name, 0.0)) for q in signals])
-    sol = scipy.optimize.root(lambda x: np.asarray(f(x), dtype=float), x0,
-                              jac=lambda x: np.asarray(jac(x), dtype=float), method="hybr", tol=1e-13)
-    # hybr's test is relative to |x|, which fails at an equilibrium at zero: judge by the
-    # size of the Newton step left instead (1e-10 m or rad).
-    step = np.linalg.lstsq(np.asarray(jac(sol.x), dtype=float), np.asarray(f(sol.x), dtype=float), rcond=None)[0]
-    if not (sol.success or np.max(np.abs(step)) < 1e-10):
-        raise SymvehError(f"static equilibrium of {model.name!r} not found ({sol.message}); "
-                          "check the loads and springs or give a starting guess.")
-    return {q.name: float(v) for q, v in zip(signals, sol.x)}
+
+    def residual_of(x):
+        return np.asarray(f(x), dtype=float)
+
+    def jacobian_of(x):
+        return np.asarray(jac(x), dtype=float)
+
+    best = None
+    # The guess first, then the generated solver's fixed starts (a start on a contact's kink stalls).
+    for start in (x0, *(x0 + s for s in (-1e-3, 1e-3, -1e-2, 1e-2, -0.1, 0.1))):
+        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+            sol = scipy.optimize.root(residual_of, start, jac=jacobian_of, method="hybr", tol=1e-13)
+            r, J = residual_of(sol.x), jacobian_of(sol.x)
+        # Beyond FAR the forces fade rather than balance (their residual may underflow to zero).
+        left = _balance(r, J) if np.all(np.abs(sol.x) <= _generated.FAR) else np.inf
+        if best is None or left < best[0]:
+            best = (left, sol.x, r)
+        if left <= RESIDUAL_TOL:
+            break
+    left, x, r = best
+    if not left <= RESIDUAL_TOL:
+        row = int(np.argmax(np.where(np.isfinite(r), np.abs(r), np.inf)))
+        at = ", ".join(f"{q.name} = {v:.4g} {q.unit}" for q, v in zip(signals, x))
+        force = _generated.FORCE_UNITS.get(signals[row].unit, "") if row < len(model.coordinates) else ""
+        raise SymvehError(f"{model.name}: no static equilibrium found for these parameters (largest residual "
+                          f"{abs(r[row]):.4g}{force} in the {signals[row].name} equation, at {at}); "
+                          "check the forces at rest or --set other values.")
+    return {q.name: float(v) for q, v in zip(signals, x)}
 
 
 @dataclass(frozen=True)
