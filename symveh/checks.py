@@ -347,8 +347,14 @@ def check_generated_code(d: Derivation, seed: int = 0) -> tuple[bool, str]:
             rest = np.array(lin.equilibrium_residual.xreplace(subs).evalf(SYMBOLIC_DIGITS), dtype=float).ravel()
             scale = max(float(np.max(np.abs(np.array(lin.K.xreplace(subs).evalf(SYMBOLIC_DIGITS), dtype=float)))), 1.0)
             residual_worst = max(residual_worst, float(np.max(np.abs(rest))) / scale)
+    # The transfer functions once for all points (the generated functions are vectorised over parameter
+    # arrays, index [..., k, j, :]): a large model's tf_num expands 137 determinants however many points
+    # it gets, so one batched call costs what a single point does.
+    batch = {p.name: np.array([point[p.name] for point in points], dtype=float) for p in model.params}
+    nums = np.asarray(mod.tf_num(**batch)) if pairs else None
+    dens = np.asarray(mod.tf_den(**batch)).reshape(len(points), -1) if pointwise and not lin.numeric_equilibrium else None
     worst = 0.0
-    for point, subs in zip(points, exact):
+    for at, (point, subs) in enumerate(zip(points, exact)):
         for matrix, generated in functions.values():
             want = np.array(matrix.xreplace(subs).evalf(SYMBOLIC_DIGITS), dtype=float).reshape(matrix.shape)
             got = np.asarray(generated(**point)).reshape(matrix.shape)
@@ -356,11 +362,11 @@ def check_generated_code(d: Derivation, seed: int = 0) -> tuple[bool, str]:
             # as a cancellation residue (1e-11 N m/rad beside 1e5) does not count as an error.
             scale = max(float(np.max(np.abs(want), initial=0.0)), 1e-300)
             worst = max(worst, float(np.max(np.abs(got - want), initial=0.0)) / scale)
-        num = mod.tf_num(**point) if pairs else None
+        num = nums[at] if pairs else None
         rational = {sym: sp.Rational(repr(float(v))) for sym, v in subs.items()}
         if pointwise and not lin.numeric_equilibrium:
             want = np.array([float(c) for c in determinant_poly(impedance(lin).xreplace(rational)).all_coeffs()])
-            got = np.asarray(mod.tf_den(**point)).ravel()
+            got = dens[at]
             worst = max(worst, float(np.max(np.abs(got[got.size - want.size:] - want))) / float(np.max(np.abs(want))))
         for k, j in pairs:
             if pointwise:
