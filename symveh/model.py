@@ -30,7 +30,7 @@ from symveh.roles import (
     SuspensionUnit,
     Tyre,
 )
-from symveh.units import unit_problem
+from symveh.units import KNOWN_UNIT_NAMES, registry, unit_problem
 
 #: The time symbol shared by every model (equal to sympy.physics.mechanics' ``dynamicsymbols._t``).
 t = sp.Symbol("t")
@@ -879,7 +879,7 @@ class ModelSpec:
             if name not in outputs:
                 raise SymvehError(f"{where(role)} names output {name!r}, which is not declared; "
                                   f"declare it with spec.output(...) (outputs: {', '.join(outputs) or 'none'}).")
-            if unit and _unit(outputs[name].unit) != _unit(unit):
+            if unit and not _same_unit(outputs[name].unit, unit):
                 raise SymvehError(f"{where(role)} needs output {name!r} in {unit}; it is in {outputs[name].unit}.")
 
         def need_params(expr: sp.Expr, role: str) -> None:
@@ -892,7 +892,7 @@ class ModelSpec:
             self._blamed = c  # a refusal below names the line that declared it
             if c.input not in inputs:
                 raise SymvehError(f"{where(f'road contact {c.name!r}')} names input {c.input!r}, which is not declared.")
-            if _unit(inputs[c.input].unit) != "m":
+            if not _same_unit(inputs[c.input].unit, "m"):
                 raise SymvehError(f"{where(f'road contact {c.name!r}')} needs a road height in m; "
                                   f"input {c.input!r} is in {inputs[c.input].unit}.")
             need_params(c.x, f"road contact {c.name!r}")
@@ -922,7 +922,7 @@ class ModelSpec:
         if self._speed is not None:
             need_params(self._speed, "the speed")
             unit = next(p.unit for p in self._params if p.symbol == self._speed)
-            if _unit(unit) != "m/s":
+            if not _same_unit(unit, "m/s"):
                 raise SymvehError(f"{where('the speed')} needs a parameter in m/s; {self._speed} is in {unit}.")
         for pt in self._points:
             self._blamed = pt  # a refusal below names the line that declared it
@@ -1037,3 +1037,22 @@ def _signal_name(signal: sp.Expr | str) -> str:
 def _unit(text: str) -> str:
     """A unit string in one canonical spelling (``m/s^2`` and ``m/s**2`` alike, no spaces)."""
     return text.replace(" ", "").replace("^", "**")
+
+
+def _same_unit(a: str, b: str) -> bool:
+    """Whether two unit strings name the same unit (``m`` and ``meter``; not ``mm``, whose numbers differ).
+
+    The same text, or two different common names, is decided without pint;
+    anything else by pint: the same dimensionality and a conversion factor of 1.
+    """
+    a, b = _unit(a), _unit(b)
+    if a == b:
+        return True
+    if a in KNOWN_UNIT_NAMES and b in KNOWN_UNIT_NAMES:
+        return False  # distinct common names are distinct units (tests/test_units_at_build.py)
+    ureg = registry()
+    try:
+        one, other = ureg.Quantity(1.0, a), ureg.Quantity(1.0, b)
+        return one.dimensionality == other.dimensionality and math.isclose(one.to(b).magnitude, 1.0, rel_tol=1e-12)
+    except Exception:  # a unit pint cannot read was refused where it was declared; here it is just not equal
+        return False

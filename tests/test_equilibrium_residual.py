@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from conftest import ROOT
 
-from symveh import derive, load_model
+from symveh import ModelSpec, derive, load_model, t
 from symveh.cli.main import main
 from symveh.equilibrium import solve
 from symveh.errors import SymvehError
@@ -114,3 +114,45 @@ def test_scipy_route_balances_the_kink_start_and_refuses_no_equilibrium():
     np.testing.assert_allclose(values["k_t"] * -point["z_u"], (values["m_s"] + values["m_u"]) * values["g"], rtol=1e-9)
     with pytest.raises(SymvehError, match="no_equilibrium: no static equilibrium found"):
         solve(derive(load_model(USER / "no_equilibrium.py")))
+
+
+# --------------------------------------------------------------------------- roles compare units by meaning
+
+
+def _quarter_car_with_roles(length: str, speed: str) -> ModelSpec:
+    """A quarter car declaring every unit-checked role with lengths in ``length`` and its speed in ``speed``."""
+    spec = ModelSpec("unit_roles", "Quarter car whose roles spell their units", "Roles in other unit spellings.")
+    m_s, m_u = spec.param("m_s", 250.0, "kg", "body"), spec.param("m_u", 35.0, "kg", "wheel")
+    k_s, k_t = spec.param("k_s", 2e4, "N/m", "spring"), spec.param("k_t", 2e5, "N/m", "tyre")
+    c_s = spec.param("c_s", 1500.0, "N*s/m", "damper")
+    v = spec.param("v", 20.0, speed, "forward speed")
+    z_s, z_u = spec.coordinate("z_s", "m", "body, up"), spec.coordinate("z_u", "m", "wheel, up")
+    r = spec.input("r", length, "road, up")
+    spec.output("acc", z_s.diff(t, 2), f"{length}/s**2", "body acceleration")
+    spec.output("travel", z_s - z_u, length, "suspension extension")
+    spec.output("squash", z_u - r, length, "tyre deflection")
+    spec.road_contact("wheel", r)
+    spec.tyre("wheel", "squash", k_t)
+    spec.suspension("wheel", "travel", k_s, c_s)
+    spec.speed(v)
+    spec.measurement_point("body", "acc")
+    force = -k_s * (z_s - z_u) - c_s * (z_s - z_u).diff(t)
+    spec.newton(z_s, m_s * z_s.diff(t, 2), force)
+    spec.newton(z_u, m_u * z_u.diff(t, 2), -force - k_t * (z_u - r))
+    return spec
+
+
+@pytest.mark.parametrize(("length", "speed"), [("m", "m/s"), ("meter", "meter/second"), ("metre", "m/s")])
+def test_roles_accept_any_spelling_of_the_same_unit(length, speed):
+    model = _quarter_car_with_roles(length, speed).build()
+    roles = model.roles
+    assert [c.input for c in roles.contacts] == ["r"]
+    assert [s.travel for s in roles.suspensions] == ["travel"]
+    assert [ty.deflection for ty in roles.tyres] == ["squash"]
+    assert str(roles.speed) == "v"
+
+
+@pytest.mark.parametrize(("length", "speed", "refused"), [("mm", "m/s", "in mm"), ("m", "km/hour", "in km/hour")])
+def test_roles_refuse_a_unit_of_other_numbers(length, speed, refused):
+    with pytest.raises(SymvehError, match=refused):
+        _quarter_car_with_roles(length, speed).build()
