@@ -70,15 +70,18 @@ def test_kink_start_balances_every_parameter_set_of_a_batch(kink):
     np.testing.assert_allclose(tyre, (values["m_s"] + values["m_u"]) * values["g"], rtol=1e-9)
 
 
-@pytest.mark.parametrize("command", ["modes", "check"])
-def test_no_equilibrium_is_one_sentence_and_exit_2(command, capsys):
-    status = main([command, str(USER / "no_equilibrium.py")])
+@pytest.mark.parametrize("command", ["modes", "check", "show", "export"])
+def test_no_equilibrium_is_one_sentence_and_exit_2(command, capsys, tmp_path):
+    target = tmp_path / "no_equilibrium.m"
+    extra = ["--lang", "octave", "-o", str(target)] if command == "export" else []
+    status = main([command, str(USER / "no_equilibrium.py"), *extra])
     out, err = capsys.readouterr()
     assert status == 2
     assert NO_EQUILIBRIUM in err
     assert "check the forces at rest or --set other values." in err
     assert "Traceback" not in err
     assert "Poles" not in out and "PASS" not in out and "FAIL" not in out
+    assert list(tmp_path.iterdir()) == []  # nothing written
 
 
 def test_no_equilibrium_raises_from_the_module_without_warnings():
