@@ -6,6 +6,9 @@ operating point, which the file's header lists with every parameter value.
 ``--form auto`` (the default) writes numbers for a model linearized at a
 numerically solved equilibrium or whose expanded formulas would pass
 :data:`symveh.codegen.export_point.EXPORT_MAX_CHARS`, formulas otherwise.
+``--form symbolic`` past that size builds them in a forked worker within
+:data:`~symveh.codegen.export_point.EXPORT_CPU_SECONDS` of CPU, and refuses, before
+building anything, past :data:`~symveh.codegen.export_point.EXPORT_BUILD_MAX_CHARS`.
 """
 
 from __future__ import annotations
@@ -46,10 +49,12 @@ def render(model, lang: str, form: str = "auto", values: dict[str, float] | None
     ------
     SymvehError
         ``form="symbolic"`` for a model linearized at a numerically solved
-        equilibrium (no formula for that point), a bad parameter value, or no
-        equilibrium for it.
+        equilibrium (no formula for that point), or whose formulas are estimated
+        past :data:`~symveh.codegen.export_point.EXPORT_BUILD_MAX_CHARS` or do not
+        build within :data:`~symveh.codegen.export_point.EXPORT_CPU_SECONDS`; a bad
+        parameter value, or no equilibrium for it.
     """
-    from symveh.codegen.export_point import export_form, point_export
+    from symveh.codegen.export_point import export_choice, point_export
     from symveh.numeric import parameter_values
 
     values = dict(values or {})
@@ -57,7 +62,8 @@ def render(model, lang: str, form: str = "auto", values: dict[str, float] | None
         from symveh.codegen.export_matlab import render_mat
 
         return render_mat(model, values)
-    if export_form(model, form) == "numeric":
+    choice = export_choice(model, form)
+    if choice.form == "numeric":
         point = point_export(model, values)
         command = f"symveh export {source or model.name} --lang {lang}"
         if lang == "c":
@@ -76,21 +82,58 @@ def render(model, lang: str, form: str = "auto", values: dict[str, float] | None
 
         return render_octave_point(point, command)
     si = parameter_values(model, values)  # checked even where the formulas take them as arguments
+    if not choice.bounded:
+        return render_symbolic(model, lang, si)
+    return _bounded_symbolic(model, lang, si, choice.characters)
+
+
+def render_symbolic(model, lang: str, values: dict[str, float]) -> dict[str, str]:
+    """File name -> text of the export of ``model``'s formulas in ``lang`` (one of :data:`LANGUAGES` but mat).
+
+    Parameters
+    ----------
+    model : Model
+    lang : str
+    values : dict
+        SI parameter values the header lists (and the MATLAB script assigns).
+    """
     if lang == "c":
         from symveh.codegen.export_c import render_c
 
-        return {f"{model.name}.c": render_c(model, si)}
+        return {f"{model.name}.c": render_c(model, values)}
     if lang == "julia":
         from symveh.codegen.export_julia import render_julia
 
-        return {f"{model.name}.jl": render_julia(model, si)}
+        return {f"{model.name}.jl": render_julia(model, values)}
     if lang == "matlab":
         from symveh.codegen.export_matlab import render_matlab
 
-        return render_matlab(model, si)
+        return render_matlab(model, values)
     from symveh.codegen.export_octave import render_octave_files
 
-    return render_octave_files(model, si)
+    return render_octave_files(model, values)
+
+
+def _bounded_symbolic(model, lang: str, values: dict[str, float], characters: int) -> dict[str, str]:
+    """:func:`render_symbolic` in a forked worker within the export's CPU and memory budget.
+
+    Formulas past the size ``--form auto`` writes take tens of seconds to minutes to build and
+    the estimate may be several times low (a chain): the budget stops one that would run away.
+    """
+    from symveh.codegen.export_point import EXPORT_CPU_SECONDS, EXPORT_MEMORY
+    from symveh.cpu_budget import BudgetExceeded, run_bounded
+    from symveh.errors import SymvehError
+
+    try:
+        return run_bounded(lambda: render_symbolic(model, lang, values), seconds=EXPORT_CPU_SECONDS,
+                           memory=EXPORT_MEMORY)
+    except BudgetExceeded as exc:
+        limit = (f"{exc.limit:g} CPU seconds" if exc.resource == "cpu" else
+                 f"{exc.limit / 2**30:g} GiB of memory" if exc.resource == "memory" else
+                 f"{exc.limit:g} s of wall-clock time")
+        raise SymvehError(f"the formulas of model {model.name!r} (estimated {characters:,} characters expanded) "
+                          f"did not build within the export's limit of {limit}; use --form numeric for the "
+                          "linear model at the parameters (--set) in numbers.") from None
 
 
 def cmd_export(args: argparse.Namespace) -> int:
@@ -135,6 +178,7 @@ def register(sub: argparse._SubParsersAction, parents: Parents) -> None:
     p.add_argument("--form", choices=("auto", "symbolic", "numeric"), default="auto",
                    help="formulas of the parameters, or the linear model at the parameters (--set) in numbers; "
                         "auto: numbers for a model linearized at a numerically solved equilibrium or whose "
-                        "expanded formulas would pass 400,000 characters, estimated first (default: auto)")
+                        "expanded formulas would pass 400,000 characters, estimated first (default: auto); "
+                        "symbolic is refused past 60 million estimated and stopped after 600 CPU seconds")
     p.add_argument("--output", "-o", metavar="DIR", help="folder to write the file(s) into (default: print)")
     p.set_defaults(func=cmd_export)

@@ -14,6 +14,11 @@ numbers instead (``symveh export --form numeric``, chosen by ``--form auto``):
   cab of ``tests/user_models/cab_truck.py`` 453 KB and 38 s of CPU, the 7-DOF
   ``full_car`` 1.96 MB and 286 s; in numbers 12 KB and 57 KB in 2.5 s).
 
+Formulas are built only on request beyond :data:`EXPORT_MAX_CHARS`, within
+:data:`EXPORT_CPU_SECONDS` of CPU (a forked worker, :func:`symveh.cpu_budget.run_bounded`),
+and refused in one sentence, before anything is built, beyond
+:data:`EXPORT_BUILD_MAX_CHARS` (:func:`export_choice`).
+
 :func:`point_export` evaluates the model's generated module once at the
 parameters: ``static_equilibrium``, then ``state_space``, ``tf_den`` and
 ``tf_num`` at that point, the numbers :mod:`symveh.numeric` gives.  Each
@@ -44,6 +49,16 @@ FORMS = ("auto", "symbolic", "numeric")
 #: -> 453 KB, 38 s and full_car 52 million -> 1.96 MB, 286 s are written in numbers.
 EXPORT_MAX_CHARS = 400_000
 
+#: Estimated characters beyond which ``--form symbolic`` refuses to build the formulas at all: the full car
+#: (52 million estimated, 286 s of CPU as a MATLAB script) is built; a 12-mass chain (131 million estimated;
+#: the estimate is 2-5x under for chains) would take hours of CPU.  See :func:`export_choice`.
+EXPORT_BUILD_MAX_CHARS = 60_000_000
+
+#: CPU seconds, and bytes of address space, that formulas larger than :data:`EXPORT_MAX_CHARS` may take to
+#: build (:func:`symveh.cpu_budget.run_bounded`): twice the full car's 286 s, so a model whose estimate is
+#: low (a chain) is stopped instead of running away.
+EXPORT_CPU_SECONDS, EXPORT_MEMORY = 600.0, 4 * 2**30
+
 
 def formula_size(model: Model) -> int:
     """Estimated characters of ``model``'s expanded transfer-function coefficients, without expanding them.
@@ -66,8 +81,30 @@ def formula_size(model: Model) -> int:
         for i in range(len(model.outputs)) for j in range(len(model.inputs)))
 
 
-def export_form(model: Model, form: str = "auto") -> str:
-    """``"symbolic"`` or ``"numeric"``: the form an export of ``model`` is written in.
+@dataclass(frozen=True)
+class ExportChoice:
+    """The form an export is written in, and the estimate it was chosen from.
+
+    Attributes
+    ----------
+    form : str
+        ``"symbolic"`` or ``"numeric"``.
+    characters : int or None
+        :func:`formula_size` where it was estimated (``auto`` at a closed-form
+        operating point, and ``symbolic``); None otherwise.
+    """
+
+    form: str
+    characters: int | None = None
+
+    @property
+    def bounded(self) -> bool:
+        """The formulas are built under :data:`EXPORT_CPU_SECONDS` (their estimate passes :data:`EXPORT_MAX_CHARS`)."""
+        return self.form == "symbolic" and (self.characters or 0) > EXPORT_MAX_CHARS
+
+
+def export_choice(model: Model, form: str = "auto") -> ExportChoice:
+    """The form an export of ``model`` is written in, with the size estimate behind it.
 
     Parameters
     ----------
@@ -79,19 +116,21 @@ def export_form(model: Model, form: str = "auto") -> str:
 
     Returns
     -------
-    str
+    ExportChoice
 
     Raises
     ------
     SymvehError
         ``symbolic`` for a model linearized at a numerically solved equilibrium
-        (a formula export would need that point as a formula, which it has not).
+        (a formula export would need that point as a formula, which it has not),
+        or one whose formulas are estimated beyond :data:`EXPORT_BUILD_MAX_CHARS`
+        (refused before anything is built).
 
     Examples
     --------
     >>> from symveh import load_model
-    >>> export_form(load_model("quarter_car")), export_form(load_model("full_car_nl"))
-    ('symbolic', 'numeric')
+    >>> export_choice(load_model("quarter_car"), "symbolic")
+    ExportChoice(form='symbolic', characters=349)
     """
     if form not in FORMS:
         raise SymvehError(f"unknown export form {form!r}; use one of {', '.join(FORMS)}.")
@@ -100,9 +139,29 @@ def export_form(model: Model, form: str = "auto") -> str:
         raise SymvehError(f"model {model.name!r} is linearized at a numerically solved equilibrium, which has no "
                           "formula to export; use --form numeric (the default) for the linear model at the "
                           "equilibrium of the parameters given with --set.")
-    if form != "auto":
-        return form
-    return "numeric" if lin.numeric_equilibrium or formula_size(model) > EXPORT_MAX_CHARS else "symbolic"
+    if form == "numeric" or lin.numeric_equilibrium:
+        return ExportChoice("numeric")
+    size = formula_size(model)
+    if form == "symbolic" and size > EXPORT_BUILD_MAX_CHARS:
+        raise SymvehError(f"the formulas of model {model.name!r} would be about {size:,} characters expanded "
+                          f"(estimated before building them), more than the limit of {EXPORT_BUILD_MAX_CHARS:,} "
+                          "an export builds; use --form numeric for the linear model at the parameters (--set) "
+                          "in numbers.")
+    if form == "symbolic" or size <= EXPORT_MAX_CHARS:
+        return ExportChoice("symbolic", size)
+    return ExportChoice("numeric", size)
+
+
+def export_form(model: Model, form: str = "auto") -> str:
+    """``"symbolic"`` or ``"numeric"``: the form an export of ``model`` is written in (:func:`export_choice`).
+
+    Examples
+    --------
+    >>> from symveh import load_model
+    >>> export_form(load_model("quarter_car")), export_form(load_model("full_car_nl"))
+    ('symbolic', 'numeric')
+    """
+    return export_choice(model, form).form
 
 
 def literal(x: float) -> str:
@@ -184,7 +243,9 @@ class PointExport:
             lines += ["The linear model at the parameters below, in numbers: expanded, its transfer-function",
                       f"coefficients would be about {size:,} characters of formulas (estimated before building them;",
                       f"{why}).",
-                      f"The formulas (slow and large beyond that size): {command} --form symbolic",
+                      (f"The formulas (slow and large beyond that size): {command} --form symbolic"
+                       if size <= EXPORT_BUILD_MAX_CHARS else
+                       f"No formulas: more than the {EXPORT_BUILD_MAX_CHARS:,} characters an export builds."),
                       f"For another design: {command} --set NAME=VALUE ..."]
         where = "Static equilibrium" if self.numeric_equilibrium else "Operating point (closed form)"
         lines += ["", f"{where}, SI (the exported equilibrium, in this order):"]
