@@ -254,3 +254,23 @@ def test_the_size_comes_from_the_environment():
     assert status == 0, err
     data = json.loads(out)
     assert data["model"] == "chain_3" and len(data["coordinates"]) == 3
+
+
+def test_resonances_of_a_long_chain_from_its_coefficients(tmp_path):
+    """A 40-mass chain's x_last/y as num/den, built here with numpy: |H|^2 in w^2 overflows unscaled."""
+    from symveh.analysis.frequency import resonances
+
+    chain = Chain(40, tmp_path)
+    # det(M s^2 + C s + K) = prod(m) prod(s - pole); the numerator is k_1 prod_{i>=2}(c_i s + k_i).
+    den = np.prod(chain.m) * np.real(np.poly(np.linalg.eigvals(chain.state_space()[0])))
+    num = np.array([chain.k[0]])
+    for c, k in zip(chain.c[1:], chain.k[1:]):
+        num = np.polymul(num, [c, k])
+    with np.errstate(over="ignore"):
+        assert not np.all(np.isfinite(np.polymul(den, den)))  # the overflow the scaling avoids
+    peaks = resonances(num, den)
+    assert peaks
+    fine = np.linspace(0.9, 1.1, 4001) * peaks[0].w
+    gains = np.abs(chain.response(fine))
+    assert peaks[0].gain == pytest.approx(gains.max(), rel=1e-6)
+    assert peaks[0].w == pytest.approx(fine[gains.argmax()], rel=1e-4)

@@ -301,6 +301,8 @@ def resonances(num: np.ndarray, den: np.ndarray) -> list[Resonance]:
     for xi in x:
         with np.errstate(divide="ignore"):  # an undamped pole: an unbounded peak
             f = np.polyval(P, xi) / np.polyval(Q, xi)
+        if not f > 0:  # |H|^2 at or below 0: rounding far down a long chain's tail, not a peak
+            continue
         lo, hi = xi * (1 - 1e-4), xi * (1 + 1e-4)
         if f >= np.polyval(P, lo) / np.polyval(Q, lo) and f >= np.polyval(P, hi) / np.polyval(Q, hi):
             w = float(w0 * np.sqrt(xi))
