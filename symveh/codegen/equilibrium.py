@@ -23,6 +23,8 @@ dominate the batch evaluation this module exists for.
 
 from __future__ import annotations
 
+from symveh.model import _same_unit
+
 #: Docstring lines of the ``equilibrium`` argument of a module with a numerically solved operating point.
 EQUILIBRIUM_DOC = [
     "    equilibrium : array_like, shape (..., coordinates), optional",
@@ -174,12 +176,13 @@ def _rest_balanced(q, r, J):
 def solver(model, signature: str, param_doc: list[str]) -> list[str]:
     """Source lines of ``static_equilibrium`` for ``model``."""
     names = ", ".join(f"{p.name}={p.name}" for p in model.params)
-    angles = [i for i, q in enumerate(model.coordinates) if q.unit == "rad"]
+    # A coordinate in 'radian' is an angle as one in 'rad' is.
+    angles = [i for i, q in enumerate(model.coordinates) if _same_unit(q.unit, "rad")]
     unknowns = (*model.coordinates, *model.states)  # internal states rest with the coordinates
     # The generalized force of a length coordinate is in N, of an angle in N m; an internal
     # state's equation has no force unit.
-    forces = [FORCE_UNITS.get(q.unit, "") if i < len(model.coordinates) else ""
-              for i, q in enumerate(unknowns)]
+    forces = [next((f for u, f in FORCE_UNITS.items() if _same_unit(q.unit, u)), "") if i < len(model.coordinates)
+              else "" for i, q in enumerate(unknowns)]
     text = TEMPLATE.format(
         signature=signature, param_doc="\n".join(param_doc), n=len(unknowns), angles=angles,
         coordinates=", ".join(q.name for q in unknowns), names=names, model=model.name,
