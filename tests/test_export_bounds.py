@@ -148,3 +148,16 @@ def test_the_help_states_the_limits(cli):
     assert status == 0
     assert f"{EXPORT_BUILD_MAX_CHARS // 10**6} million" in flat and f"{EXPORT_CPU_SECONDS:g} CPU seconds" in flat
     assert f"{EXPORT_MAX_CHARS:,} characters" in flat
+
+
+def test_every_language_shares_one_plan_per_derivation():
+    from symveh.codegen.export_c import plan
+
+    model = load_model("quarter_car")
+    assert plan(derive(model)) is plan(derive(model))
+    # The plan holds no parameter values: other values change the header only.
+    values = {p.name: p.default for p in model.params}
+    plain = render_symbolic(model, "c", values)["quarter_car.c"]
+    other = render_symbolic(model, "c", {**values, "m_s": 300.0})["quarter_car.c"]
+    assert "value given 300.0" in other and "value given" not in plain
+    assert plain.split("*/", 1)[1] == other.split("*/", 1)[1]

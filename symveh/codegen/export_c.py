@@ -30,6 +30,7 @@ gives the operating point (``MODEL_N_EQUILIBRIUM`` values).
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import sympy as sp
@@ -123,8 +124,24 @@ def one_based_index(flat: int, shape: tuple[int, ...]) -> str:
     return ", ".join(str(i) for i in reversed(subs))
 
 
+#: Plans per derivation: every language's export of a model shares one (a plan holds no parameter
+#: values, which only its header lists), and its CSE is most of an export's cost: half_car_interconnected
+#: in all four languages in one process takes 3.3 s of CPU with one plan, 7.2 s with one per language.
+_PLANS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def plan(d: Derivation) -> ExportPlan:
-    """The export plan of a derived model: one CSE over the state space and all transfer-function coefficients."""
+    """The export plan of a derived model: one CSE over the state space and all transfer-function coefficients.
+
+    Computed once per derivation (derivations are cached per model) and shared by every language.
+    """
+    cached = _PLANS.get(d)
+    if cached is None:
+        cached = _PLANS[d] = _plan(d)
+    return cached
+
+
+def _plan(d: Derivation) -> ExportPlan:
     model, ss, tf = d.model, d.state_space, d.transfer
     den = tf.den.all_coeffs()
     width = len(den)
