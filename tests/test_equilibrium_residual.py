@@ -92,7 +92,13 @@ def test_no_equilibrium_raises_from_the_module_without_warnings():
             mod.static_equilibrium()
 
 
-@pytest.mark.parametrize("params", [{}, {"m_s": 1800.0, "k_sf": 28000.0}])
+#: A design 0.5x-2x off the defaults where Newton from the reference position alone does not settle.
+ODD = dict(m_s=1244.38, I_roll=411.58, I_pitch=2099.2, I_yaw=2854.3, m_u=51.86, k_sf=55185.3, k_sr=60215.3,
+           n_s=0.8946, d_sf=0.2831, d_sr=0.1347, k_t=177769.9, n_t=1.1046, d_tf=0.0281, d_tr=0.0288,
+           a=2.5021, b=2.3061, track=5.88, g=5.4473)
+
+
+@pytest.mark.parametrize("params", [{}, {"m_s": 1800.0, "k_sf": 28000.0}, ODD])
 def test_full_car_nl_equilibrium_equals_scipy(full_car_nl, params):
     model, mod, d = full_car_nl
     want = solve(d, params)

@@ -237,22 +237,21 @@ def test_an_independent_kanes_method_build_gives_the_same_equations(model):
                            np.array(M.xreplace(point).evalf(), dtype=float), rtol=1e-12)
 
 
-def test_lighter_gravity_lifts_the_car_and_a_car_off_its_springs_is_refused(model, mod):
+def test_lighter_gravity_lifts_the_car_and_an_odd_design_still_rests(model, mod):
     p = dict(model.defaults, g=4.0)
     q = mod.static_equilibrium(**p)
     assert q[0] > 0.01  # the preloads, set for 9.81 m/s^2, lift the body
     # A design 0.5x-2x off the defaults (found by the benchmark's sampler): spring preloads far from the
-    # loads and a 5.9 m track; no equilibrium the car can rest in.
+    # loads and a 5.9 m track. Newton from the reference position does not settle, yet the car rests there
+    # (scipy's root finds the same point: tests/test_equilibrium_residual.py).
     odd = dict(m_s=1244.38, I_roll=411.58, I_pitch=2099.2, I_yaw=2854.3, m_u=51.86, k_sf=55185.3, k_sr=60215.3,
                n_s=0.8946, d_sf=0.2831, d_sr=0.1347, k_t=177769.9, n_t=1.1046, d_tf=0.0281, d_tr=0.0288,
                a=2.5021, b=2.3061, track=5.88, g=5.4473)
-    with pytest.raises(RuntimeError, match="static equilibrium of model 'full_car_nl'"):
-        mod.static_equilibrium(**odd)
+    q = mod.static_equilibrium(**odd)
+    assert abs(q[1]) < np.pi / 2 and np.max(np.abs(mod.static_residual(q, **odd))) < 1e-6  # N, beside 1e4 N loads
 
 
 def test_the_command_line_says_so_in_one_line(cli):
-    settings = [f"--set={k}={v}" for k, v in dict(m_s=1244.38, k_sf=55185.3, n_s=0.8946, d_sf=0.2831, d_sr=0.1347,
-                                                  n_t=1.1046, a=2.5021, b=2.3061, track=5.88, g=5.4473,
-                                                  d_tf=0.0281, k_t=177769.9).items()]
-    status, out, err = cli("modes", "full_car_nl", *settings)
+    # full_car_nl rests for every valid parameter set tried; a user's model without an equilibrium does not.
+    status, out, err = cli("modes", "tests/user_models/no_equilibrium.py")
     assert status == 2 and "static equilibrium" in err and len(err.strip().splitlines()) == 1
