@@ -149,8 +149,6 @@ def _scratch(tmp_path, request, argv: list[str]) -> list[str]:
     for name in ("front.tir", "rear.tir"):
         if name in argv:
             shutil.copyfile(SAMPLE_TIR, tmp_path / name)
-    if any(word.startswith("examples/") for word in argv):  # the repository's example model files
-        shutil.copytree(ROOT / "examples", tmp_path / "examples")
     if "tcp://HOST:8786" in argv:
         address = request.getfixturevalue("dask_address")
         argv = [address if word == "tcp://HOST:8786" else word for word in argv]
