@@ -64,7 +64,7 @@ def render(model, lang: str, form: str = "auto", values: dict[str, float] | None
         return render_mat(model, values)
     choice = export_choice(model, form)
     if choice.form == "numeric":
-        point = point_export(model, values)
+        point = point_export(model, values, choice.characters)
         command = f"symveh export {source or model.name} --lang {lang}"
         if lang == "c":
             from symveh.codegen.export_c import render_c_point

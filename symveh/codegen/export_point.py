@@ -263,7 +263,8 @@ class PointExport:
         return lines
 
 
-def point_export(model: Model, overrides: Mapping[str, object] | None = None) -> PointExport:
+def point_export(model: Model, overrides: Mapping[str, object] | None = None,
+                 formula_chars: int | None = None) -> PointExport:
     """The linear model of ``model`` at its operating point for one parameter set, in numbers.
 
     Parameters
@@ -272,6 +273,9 @@ def point_export(model: Model, overrides: Mapping[str, object] | None = None) ->
     overrides : mapping, optional
         Parameter name -> value (SI number, or text with a unit), as for
         :meth:`symveh.numeric.ParameterSet.of`.
+    formula_chars : int, optional
+        :func:`formula_size` where the caller has it already (:attr:`ExportChoice.characters`);
+        estimated here otherwise (a second for the full car).
 
     Returns
     -------
@@ -310,7 +314,7 @@ def point_export(model: Model, overrides: Mapping[str, object] | None = None) ->
     export = PointExport(model, values, tuple(n for n in (overrides or {}) if n in values),
                          {n: float(v) for n, v in zip(names, q.reshape(-1))}, numeric_eq, tuple(mod.STATES),
                          tuple(mod.INPUTS), tuple(mod.OUTPUTS), A, B, C, D, den, num,
-                         None if numeric_eq else formula_size(model))
+                         None if numeric_eq else formula_chars or formula_size(model))
     for name, array in export.arrays().items():
         bad = np.argwhere(~np.isfinite(array))
         if len(bad):
