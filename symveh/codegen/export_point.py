@@ -55,8 +55,8 @@ EXPORT_MAX_CHARS = 400_000
 EXPORT_BUILD_MAX_CHARS = 60_000_000
 
 #: CPU seconds, and bytes of address space, that formulas larger than :data:`EXPORT_MAX_CHARS` may take to
-#: build (:func:`symveh.cpu_budget.run_bounded`): twice the full car's 286 s, so a model whose estimate is
-#: low (a chain) is stopped instead of running away.
+#: build (:func:`symveh.cpu_budget.run_bounded`): twice the full car's 286 s (its worker peaks at 0.8 GB of
+#: address space, 0.45 GB resident), so a model whose estimate is low (a chain) is stopped instead of running away.
 EXPORT_CPU_SECONDS, EXPORT_MEMORY = 600.0, 4 * 2**30
 
 
