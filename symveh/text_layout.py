@@ -25,6 +25,9 @@ DEFAULT_WIDTH = 100
 
 #: Coefficients with more terms than this are not factored (sympy's factor grows fast with size).
 FACTOR_MAX_TERMS = 40
+#: Coefficients with more terms than this are not even searched for a common factor (``factor_terms``
+#: costs about 1 ms a term; on the 200- to 2,500-term coefficients of a 6-DOF truck it shortened none).
+FACTOR_TERMS_MAX_TERMS = 200
 
 
 def line_width() -> int:
@@ -322,10 +325,11 @@ def coefficients(poly: sp.Poly) -> list[tuple[int, sp.Expr]]:
     """``(k, c_k)`` of a polynomial, highest power first, each coefficient factored where that is shorter."""
     out = []
     for (k,), c in poly.terms():
-        if len(sp.Add.make_args(c)) <= FACTOR_MAX_TERMS:
-            factored = sp.factor(c)
-        else:
-            factored = sp.factor_terms(c)
+        terms = len(sp.Add.make_args(c))
+        if terms > FACTOR_TERMS_MAX_TERMS:  # factor_terms of a coefficient this long costs seconds, rarely shortens
+            out.append((k, c))
+            continue
+        factored = sp.factor(c) if terms <= FACTOR_MAX_TERMS else sp.factor_terms(c)
         out.append((k, factored if len(text(factored)) < len(text(c)) else c))
     return out
 

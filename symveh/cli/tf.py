@@ -116,11 +116,13 @@ def _expanded(d, input: str, output: str, choice) -> tuple:
 
     if choice.estimate.characters <= EXPANDED_DEFAULT_MAX_CHARS:
         return d.transfer.get(input, output)
-    from symveh.verify.budget import BudgetExceeded, run_bounded
+    from symveh.cpu_budget import BudgetExceeded, run_bounded
+    from symveh.poly_transport import pack_poly, unpack_poly
 
     try:
-        return run_bounded(lambda: d.transfer.get(input, output), seconds=EXPANDED_CPU_SECONDS,
-                           memory=EXPANDED_MEMORY)
+        packed = run_bounded(lambda: tuple(pack_poly(p) for p in d.transfer.get(input, output)),
+                             seconds=EXPANDED_CPU_SECONDS, memory=EXPANDED_MEMORY)
+        return tuple(unpack_poly(p) for p in packed)
     except BudgetExceeded as exc:
         raise SymvehError(f"the expanded form of {output}/{input} ran out of its {exc.resource} budget (estimated "
                           f"{choice.estimate.characters:,} characters); use --compact (or --nested) for its exact "
