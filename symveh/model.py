@@ -70,6 +70,7 @@ RESERVED = frozenset({
     "output_matrix_kernel", "feedthrough_matrix_kernel", "out", "fill", "math",
     # builtins the generated code calls
     "dict", "float", "range", "str", "len", "int", "tuple", "list", "min", "max", "abs", "ValueError", "RuntimeError",
+    "zip",
 })
 
 #: Physical constraints a parameter may carry, with the sympy assumptions

@@ -109,7 +109,8 @@ def test_the_package_has_no_import_cycle():
 def test_the_leaf_modules_import_nothing_above_them():
     graph = import_graph()
     assert graph["symveh.version"] == set()
-    assert graph["symveh.transfer_policy"] <= {"symveh.linear"}
+    # The policy estimates a determinant's size from the impedance matrix: the symbolic layer only.
+    assert graph["symveh.transfer_policy"] <= {"symveh.linear", "symveh.transfer", "symveh.nested", "symveh.errors"}
     assert graph["symveh.numeric.protocol"] == set()
 
 
