@@ -18,6 +18,7 @@ The main entry points:
 
 from typing import TYPE_CHECKING
 
+from symveh.lazy_exports import lazy_exports
 from symveh.version import __version__
 
 #: Public name -> the module that defines it.  Imported on first use (PEP 562), so
@@ -38,18 +39,7 @@ if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
     from symveh.transfer import s
 
 
-def __getattr__(name: str):
-    if name in _LAZY:
-        import importlib
-
-        value = getattr(importlib.import_module(_LAZY[name]), name)
-        globals()[name] = value  # later lookups skip this hook
-        return value
-    raise AttributeError(f"module 'symveh' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_exports(globals(), _LAZY)
 
 __all__ = [
     "Derivation",

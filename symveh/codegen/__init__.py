@@ -6,8 +6,9 @@ The names load on first use (PEP 562): reading a generated file's header
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
+
+from symveh.lazy_exports import lazy_exports
 
 #: Public name -> the submodule that defines it.
 _LAZY = {
@@ -21,16 +22,7 @@ if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
     from symveh.codegen.numpy_module import render_module
 
 
-def __getattr__(name: str):
-    if name in _LAZY:
-        value = getattr(importlib.import_module(_LAZY[name]), name)
-        globals()[name] = value  # later lookups skip this hook
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_exports(globals(), _LAZY)
 
 
 __all__ = ["CheckResult", "check_generated", "generate", "generated_path", "render_module"]

@@ -11,10 +11,11 @@ as :mod:`symveh.numeric.forms`) does not import sympy, scipy or python-control.
 
 from __future__ import annotations
 
-import importlib
 import sys
 import types
 from typing import TYPE_CHECKING
+
+from symveh.lazy_exports import lazy_exports
 
 #: Public name -> the submodule that defines it.
 _LAZY = {
@@ -35,16 +36,7 @@ if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
     from symveh.numeric.systems import state_space, state_space_matrices, transfer_function
 
 
-def __getattr__(name: str):
-    if name in _LAZY:
-        value = getattr(importlib.import_module(_LAZY[name]), name)
-        globals()[name] = value  # later lookups skip this hook
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_exports(globals(), _LAZY)
 
 
 class _Package(types.ModuleType):
