@@ -78,6 +78,7 @@ class Chain:
         self.file.write_text(source)
         (folder / "project" / "models" / f"chain_{n}.py").write_text(source)
         self.project = folder / "project"
+        self.model: tuple[str, ...] = (str(self.file),)  # what a command names the model by
         self.folder = folder
         # The documented values: m_i = 10 + 0.5 i, k_i = 20000 + 1000 i, c_i = 400 + 20 i (no c_1).
         i = np.arange(1, n + 1)
@@ -112,19 +113,28 @@ class Chain:
         return A, B, C, np.zeros((1, 1))
 
 
+#: How each size is run: the 12-mass chain as a loose file (its code built in memory by every command), the
+#: 20-mass one as a project's model after ``generate --root`` (the code read from generated/).
+AS_PROJECT = {12: False, 20: True}
+
+
 @pytest.fixture(scope="module", params=[12, 20], ids=lambda n: f"n{n}")
 def chain(request, tmp_path_factory):
-    return Chain(request.param, tmp_path_factory.mktemp(f"chain_{request.param}"))
+    chain = Chain(request.param, tmp_path_factory.mktemp(f"chain_{request.param}"))
+    if AS_PROJECT[chain.n]:
+        assert_bounded(symveh("generate", f"chain_{chain.n}", "--root", chain.project), allow_refusal=False)
+        chain.model = (f"chain_{chain.n}", "--root", str(chain.project))
+    return chain
 
 
 def test_show(chain):
-    result = symveh("show", chain.file)
+    result = symveh("show", *chain.model)
     assert_bounded(result, allow_refusal=False)
     assert f"chain_{chain.n}" in result[1] and "x_last" in result[1]
 
 
 def test_modes_against_numpy(chain):
-    result = symveh("modes", chain.file, "--json")
+    result = symveh("modes", *chain.model, "--json")
     assert_bounded(result, allow_refusal=False)
     data = json.loads(result[1])
     wn = np.sqrt(np.sort(scipy.linalg.eigh(chain.K, chain.M, eigvals_only=True)))
@@ -136,7 +146,7 @@ def test_modes_against_numpy(chain):
 
 
 def test_bode_against_a_direct_solve(chain):
-    result = symveh("bode", chain.file, "--input", "y", "--output", "x_last", "--f-min", "0.2", "--f-max", "40",
+    result = symveh("bode", *chain.model, "--input", "y", "--output", "x_last", "--f-min", "0.2", "--f-max", "40",
                     "--points", "60", "--json")
     assert_bounded(result, allow_refusal=False)
     data = json.loads(result[1])
@@ -158,7 +168,7 @@ def test_bode_against_a_direct_solve(chain):
 
 
 def test_simulate_against_scipy(chain):
-    result = symveh("simulate", chain.file, "--road", "step:0.01", "--t-end", "2", "--dt", "1ms", "--output",
+    result = symveh("simulate", *chain.model, "--road", "step:0.01", "--t-end", "2", "--dt", "1ms", "--output",
                     "x_last", "--json")
     assert_bounded(result, allow_refusal=False)
     got = json.loads(result[1])["outputs"]["x_last"]
@@ -169,7 +179,7 @@ def test_simulate_against_scipy(chain):
 
 
 def test_check(chain):
-    result = symveh("check", chain.file, "--json")
+    result = symveh("check", *chain.model, "--json")
     assert_bounded(result, allow_refusal=False)
     checks = json.loads(result[1])
     assert checks and all(c["passed"] for c in checks), checks
@@ -194,7 +204,7 @@ def _steps_value(part: dict, values: dict) -> complex:
 
 
 def test_tf_numbers_and_short_form(chain):
-    result = symveh("tf", chain.file, "--input", "y", "--output", "x_last", "--json")
+    result = symveh("tf", *chain.model, "--input", "y", "--output", "x_last", "--json")
     assert_bounded(result)
     if result[0] == 2:
         return
@@ -218,7 +228,7 @@ def test_tf_numbers_and_short_form(chain):
 
 def test_report(chain):
     target = chain.folder / "report.md"
-    result = symveh("report", chain.file, "--format", "markdown", "--output", target)
+    result = symveh("report", *chain.model, "--format", "markdown", "--output", target)
     assert_bounded(result)
     assert target.is_file() == (result[0] == 0)
     if result[0] == 0:
@@ -228,16 +238,16 @@ def test_report(chain):
 def test_verify(chain):
     n = chain.n
     written = f"m{n} x{n}'' = k{n} (x{n - 1} - x{n}) + c{n} (x{n - 1}' - x{n}') + F"
-    result = symveh("verify", chain.file, f"eom:x{n}", written)
+    result = symveh("verify", *chain.model, f"eom:x{n}", written)
     assert_bounded(result, allow_refusal=False)
     assert "EQUAL" in result[1]
-    wrong = symveh("verify", chain.file, "K[0,0]", "k1")  # k1 + k2 by hand: the check can fail
+    wrong = symveh("verify", *chain.model, "K[0,0]", "k1")  # k1 + k2 by hand: the check can fail
     assert wrong[0] == 1 and "EQUAL" not in wrong[1].replace("NOT EQUAL", ""), wrong
 
 
 def test_export(chain):
     folder = chain.folder / "octave"
-    result = symveh("export", chain.file, "--lang", "octave", "--output", folder)
+    result = symveh("export", *chain.model, "--lang", "octave", "--output", folder)
     assert_bounded(result, allow_refusal=False)
     assert any(folder.iterdir())
 
