@@ -66,21 +66,7 @@ def render(model, lang: str, form: str = "auto", values: dict[str, float] | None
     if choice.form == "numeric":
         point = point_export(model, values, choice.characters)
         command = f"symveh export {source or model.name} --lang {lang}"
-        if lang == "c":
-            from symveh.codegen.export_c import render_c_point
-
-            return {f"{model.name}.c": render_c_point(point, command)}
-        if lang == "julia":
-            from symveh.codegen.export_julia import render_julia_point
-
-            return {f"{model.name}.jl": render_julia_point(point, command)}
-        if lang == "matlab":
-            from symveh.codegen.export_matlab import render_matlab_point
-
-            return render_matlab_point(point, command)
-        from symveh.codegen.export_octave import render_octave_point
-
-        return render_octave_point(point, command)
+        return _render(lang, "numbers", model, point, command)
     si = parameter_values(model, values)  # checked even where the formulas take them as arguments
     if not choice.bounded:
         return render_symbolic(model, lang, si)
@@ -97,21 +83,26 @@ def render_symbolic(model, lang: str, values: dict[str, float]) -> dict[str, str
     values : dict
         SI parameter values the header lists (and the MATLAB script assigns).
     """
-    if lang == "c":
-        from symveh.codegen.export_c import render_c
+    return _render(lang, "formulas", model, model, values)
 
-        return {f"{model.name}.c": render_c(model, values)}
-    if lang == "julia":
-        from symveh.codegen.export_julia import render_julia
 
-        return {f"{model.name}.jl": render_julia(model, values)}
-    if lang == "matlab":
-        from symveh.codegen.export_matlab import render_matlab
+#: Language -> its writer module, the function writing the formulas, the one writing the numbers at a point,
+#: and the suffix of its one file (None: the function returns file name -> text itself).
+_WRITERS = {
+    "c": ("symveh.codegen.export_c", "render_c", "render_c_point", ".c"),
+    "julia": ("symveh.codegen.export_julia", "render_julia", "render_julia_point", ".jl"),
+    "matlab": ("symveh.codegen.export_matlab", "render_matlab", "render_matlab_point", None),
+    "octave": ("symveh.codegen.export_octave", "render_octave_files", "render_octave_point", None),
+}
 
-        return render_matlab(model, values)
-    from symveh.codegen.export_octave import render_octave_files
 
-    return render_octave_files(model, values)
+def _render(lang: str, kind: str, model, *args) -> dict[str, str]:
+    """File name -> text from ``lang``'s writer of ``kind`` (``formulas`` or ``numbers``) called with ``args``."""
+    import importlib
+
+    module, formulas, numbers, suffix = _WRITERS[lang]
+    text = getattr(importlib.import_module(module), formulas if kind == "formulas" else numbers)(*args)
+    return {f"{model.name}{suffix}": text} if suffix else text
 
 
 def _bounded_symbolic(model, lang: str, values: dict[str, float], characters: int) -> dict[str, str]:
